@@ -1,0 +1,1 @@
+//! Vertex-colour convention and outline-geometry lint rules for cel-shaded glTF assets.

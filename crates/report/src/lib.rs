@@ -1,0 +1,23 @@
+//! The one finding type that every celkit checker emits (the vertex-colour
+//! lint, the texture check, the UV-layout check), the filters a user applies
+//! to findings, and the renderers that print them as human text, JSON in the
+//! shape of the Khronos glTF-Validator report, or SARIF 2.1.0.
+//!
+//! ```
+//! use cel_report::{Finding, Report, Severity};
+//! let mut report = Report::new("model.gltf");
+//! report.push(
+//!     Finding::new("COLOR_NO_ALPHA", Severity::Error, "COLOR_0 is VEC3")
+//!         .at_pointer("/meshes/0/primitives/0/attributes/COLOR_0"),
+//! );
+//! assert_eq!(report.counts().errors, 1);
+//! ```
+
+mod filter;
+mod finding;
+pub mod render;
+mod rules;
+
+pub use filter::{FilterError, FilterOptions};
+pub use finding::{Counts, Finding, Location, LocationKind, Report, Sample, Severity};
+pub use rules::RuleInfo;

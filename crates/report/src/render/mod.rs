@@ -1,0 +1,62 @@
+//! Renderers: the same findings as human text, validator-shaped JSON, or SARIF.
+
+mod human;
+mod json;
+mod sarif;
+
+pub use human::human;
+pub use json::{json, report_json};
+pub use sarif::sarif;
+
+/// The output formats every checker offers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Format {
+    /// Compiler-like text for a person.
+    #[default]
+    Human,
+    /// The Khronos glTF-Validator report shape, with celkit's fields added.
+    Json,
+    /// SARIF 2.1.0 for CI code scanning.
+    Sarif,
+}
+
+impl std::str::FromStr for Format {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "human" => Ok(Format::Human),
+            "json" => Ok(Format::Json),
+            "sarif" => Ok(Format::Sarif),
+            other => Err(format!(
+                "unknown format `{other}` (use human, json or sarif)"
+            )),
+        }
+    }
+}
+
+/// Renders `reports` in `format`. JSON gives one object for one report and an
+/// array for several; SARIF gives one log with one run.
+pub fn render(
+    format: Format,
+    reports: &[crate::Report],
+    rules: &[crate::RuleInfo],
+    tool: &str,
+    color: bool,
+) -> String {
+    match format {
+        Format::Human => human(reports, color),
+        Format::Json => {
+            let value = json(reports, tool);
+            let mut text =
+                serde_json::to_string_pretty(&value).expect("JSON values always serialise");
+            text.push('\n');
+            text
+        }
+        Format::Sarif => {
+            let mut text = serde_json::to_string_pretty(&sarif(reports, rules, tool))
+                .expect("JSON values always serialise");
+            text.push('\n');
+            text
+        }
+    }
+}

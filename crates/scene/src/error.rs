@@ -1,0 +1,57 @@
+//! Load and save errors: each names the file, and the JSON pointer or byte
+//! offset where the problem is.
+
+use std::path::PathBuf;
+
+/// Why a glTF asset could not be read or written.
+#[derive(Debug, thiserror::Error)]
+pub enum SceneError {
+    /// The file (or a file it references) could not be read or written.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// The GLB container is malformed.
+    #[error("{path}: GLB byte {offset}: {reason}")]
+    Glb {
+        /// The file.
+        path: PathBuf,
+        /// Byte offset of the problem.
+        offset: u64,
+        /// What is wrong.
+        reason: String,
+    },
+    /// The JSON does not parse.
+    #[error("{path}: JSON line {line}, column {column}: {reason}")]
+    Json {
+        /// The file.
+        path: PathBuf,
+        /// 1-based line.
+        line: usize,
+        /// 1-based column.
+        column: usize,
+        /// serde's message.
+        reason: String,
+    },
+    /// The document parses but is not usable glTF at `pointer`.
+    #[error("{path}: {pointer}: {reason}")]
+    Invalid {
+        /// The file.
+        path: PathBuf,
+        /// RFC 6901 JSON pointer.
+        pointer: String,
+        /// What is wrong.
+        reason: String,
+    },
+    /// A required extension that celkit cannot read.
+    #[error("{path}: /extensionsRequired: extension `{extension}` is required but not supported")]
+    UnsupportedExtension {
+        /// The file.
+        path: PathBuf,
+        /// The extension name.
+        extension: String,
+    },
+}

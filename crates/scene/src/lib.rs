@@ -1,0 +1,13 @@
+//! glTF 2.0 (`.gltf` with external or `data:` buffers, and `.glb`) read into a
+//! plain owned [`Scene`], and written back with only the changed attributes
+//! replaced. This is the only celkit crate that knows glTF.
+//!
+//! Every mesh, primitive and accessor carries its RFC 6901 JSON pointer, and
+//! every attribute keeps its source format (VEC3 or VEC4; float, normalized
+//! u8 or u16, …), because the lint reports on both.
+
+mod error;
+mod model;
+
+pub use error::SceneError;
+pub use model::*;

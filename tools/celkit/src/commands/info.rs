@@ -1,0 +1,26 @@
+//! `celkit info`.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::{bail, Result};
+
+use super::demo::DemoContext;
+
+/// `celkit info` arguments.
+#[derive(clap::Args)]
+pub struct Args {
+    /// Input files.
+    paths: Vec<PathBuf>,
+}
+
+/// Runs the command.
+pub fn run(args: Args) -> Result<ExitCode> {
+    let _ = args.paths;
+    bail!("`celkit info` is not available yet")
+}
+
+/// The demo stage.
+pub fn demo(_ctx: &DemoContext) -> Result<Vec<PathBuf>> {
+    Ok(Vec::new())
+}

@@ -1,0 +1,183 @@
+//! What every command shares: exit codes, input expansion, parallel runs
+//! with `--jobs`, colour detection, atomic output files, and the batch summary.
+
+use std::io::{IsTerminal, Write};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::{bail, Context, Result};
+
+/// Exit code: nothing wrong.
+pub const EXIT_OK: u8 = 0;
+/// Exit code: findings at error level (or warnings under `--deny warnings`).
+pub const EXIT_FINDINGS: u8 = 1;
+/// Exit code: an input could not be read, or the command could not run.
+pub const EXIT_CANNOT_RUN: u8 = 2;
+
+/// Colour on stderr/stdout only for a terminal and when `NO_COLOR` is unset.
+pub fn use_color_stdout() -> bool {
+    std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty()) && std::io::stdout().is_terminal()
+}
+
+/// Colour on stderr, same rules.
+pub fn use_color_stderr() -> bool {
+    std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty()) && std::io::stderr().is_terminal()
+}
+
+/// Expands files and directories into a sorted, de-duplicated file list.
+/// Directories are walked recursively for files whose extension is in `extensions`
+/// (lower-case, without the dot); named files are taken as they are.
+pub fn collect_inputs(paths: &[PathBuf], extensions: &[&str]) -> Result<Vec<PathBuf>> {
+    let mut files = Vec::new();
+    for path in paths {
+        if path.is_dir() {
+            walk(path, extensions, &mut files)
+                .with_context(|| format!("{}: cannot list the directory", path.display()))?;
+        } else {
+            files.push(path.clone());
+        }
+    }
+    files.sort();
+    files.dedup();
+    if files.is_empty() {
+        bail!(
+            "no input files (looked for .{} files)",
+            extensions.join(", .")
+        );
+    }
+    Ok(files)
+}
+
+fn walk(dir: &Path, extensions: &[&str], out: &mut Vec<PathBuf>) -> std::io::Result<()> {
+    let mut entries: Vec<_> = std::fs::read_dir(dir)?.collect::<std::io::Result<_>>()?;
+    entries.sort_by_key(|e| e.path());
+    for entry in entries {
+        let path = entry.path();
+        if entry.file_type()?.is_dir() {
+            walk(&path, extensions, out)?;
+        } else if path
+            .extension()
+            .and_then(|e| e.to_str())
+            .is_some_and(|e| extensions.contains(&e.to_ascii_lowercase().as_str()))
+        {
+            out.push(path);
+        }
+    }
+    Ok(())
+}
+
+/// Runs `job` over `items` on `jobs` threads (0 = one per core), keeping the
+/// input order in the result so output never depends on scheduling.
+pub fn run_parallel<I, T, F>(items: &[I], jobs: usize, job: F) -> Vec<T>
+where
+    I: Sync,
+    T: Send,
+    F: Fn(&I) -> T + Sync + Send,
+{
+    use rayon::prelude::*;
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(jobs).build();
+    match pool {
+        Ok(pool) => pool.install(|| items.par_iter().map(&job).collect()),
+        Err(_) => items.iter().map(job).collect(),
+    }
+}
+
+/// Writes `bytes` to `path` through a temporary file in the same folder and
+/// a rename, so a failure never leaves a half-written file.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    let dir = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    std::fs::create_dir_all(dir)
+        .with_context(|| format!("{}: cannot create the folder", dir.display()))?;
+    let mut tmp = tempfile::NamedTempFile::new_in(dir)
+        .with_context(|| format!("{}: cannot write here", dir.display()))?;
+    tmp.write_all(bytes)
+        .with_context(|| format!("{}: cannot write", path.display()))?;
+    tmp.persist(path)
+        .map_err(|e| e.error)
+        .with_context(|| format!("{}: cannot write", path.display()))?;
+    Ok(())
+}
+
+/// Refuses an output path that is one of the inputs, unless `overwrite` was asked for.
+pub fn check_not_input(output: &Path, inputs: &[&Path], overwrite: bool) -> Result<()> {
+    if overwrite {
+        return Ok(());
+    }
+    let canon = |p: &Path| std::fs::canonicalize(p).ok();
+    if let Some(out) = canon(output) {
+        for input in inputs {
+            if canon(input).as_ref() == Some(&out) {
+                bail!(
+                    "{}: refusing to overwrite an input (pass --overwrite to allow it)",
+                    output.display()
+                );
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Writes `text` to `-o FILE` (atomically) or to stdout.
+pub fn emit(output: Option<&Path>, text: &str) -> Result<()> {
+    match output {
+        Some(path) => write_atomic(path, text.as_bytes()),
+        None => {
+            let mut stdout = std::io::stdout().lock();
+            stdout
+                .write_all(text.as_bytes())
+                .context("cannot write to stdout")?;
+            stdout.flush().ok();
+            Ok(())
+        }
+    }
+}
+
+/// How one file of a batch ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum FileStatus {
+    /// Clean.
+    Ok,
+    /// Findings at a failing level.
+    Failed,
+    /// Could not be read.
+    Unreadable,
+}
+
+/// Prints the one summary line of a batch on stderr, failing files sorted,
+/// and returns the exit code: 2 if any file was unreadable, 1 if any failed, else 0.
+pub fn summarise(results: &[(PathBuf, FileStatus)]) -> ExitCode {
+    let failed: Vec<_> = results
+        .iter()
+        .filter(|(_, s)| *s == FileStatus::Failed)
+        .map(|(p, _)| p)
+        .collect();
+    let unreadable: Vec<_> = results
+        .iter()
+        .filter(|(_, s)| *s == FileStatus::Unreadable)
+        .map(|(p, _)| p)
+        .collect();
+    if results.len() > 1 {
+        eprintln!(
+            "celkit: {} file(s): {} clean, {} failed, {} unreadable",
+            results.len(),
+            results.len() - failed.len() - unreadable.len(),
+            failed.len(),
+            unreadable.len()
+        );
+        let mut sorted: Vec<_> = failed.iter().chain(unreadable.iter()).collect();
+        sorted.sort();
+        for path in sorted {
+            eprintln!("  failed: {}", path.display());
+        }
+    }
+    ExitCode::from(if !unreadable.is_empty() {
+        EXIT_CANNOT_RUN
+    } else if !failed.is_empty() {
+        EXIT_FINDINGS
+    } else {
+        EXIT_OK
+    })
+}

@@ -1,0 +1,68 @@
+//! `celkit`: the command-line interface. Glue only: it parses flags, expands
+//! inputs, runs the library crates in parallel, prints, and picks exit codes
+//! (0 clean, 1 findings at error level, 2 could not run).
+
+mod commands;
+mod common;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+/// Tools for cel-shaded (anime-style, Guilty Gear Xrd) 3D game assets.
+#[derive(Parser)]
+#[command(name = "celkit", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run every stage on the bundled sample, writing into ./celkit-demo/.
+    Demo(commands::demo::Args),
+    /// Describe glTF assets: meshes, attributes and formats, materials, extensions.
+    Info(commands::info::Args),
+    /// Check vertex-colour conventions and outline geometry.
+    Lint(commands::lint::Args),
+    /// Write fixes and derived data back into a glTF.
+    #[command(subcommand)]
+    Bake(commands::bake::Command),
+    /// Pack separate maps into a channel-packed texture (ilm, ORM, …).
+    Pack(commands::texture::PackArgs),
+    /// Split a channel-packed texture into one greyscale PNG per channel.
+    Unpack(commands::texture::UnpackArgs),
+    /// Check a channel-packed texture against its preset.
+    Texcheck(commands::texture::TexcheckArgs),
+    /// SSS shadow-tint textures.
+    #[command(subcommand)]
+    Sss(commands::texture::SssCommand),
+    /// Motomura line textures, UV strips, and UV-layout checks.
+    #[command(subcommand)]
+    Lines(commands::lines::Command),
+    /// Render a preview on the CPU: toon shading, outlines, inner lines, debug views.
+    Render(commands::render::Args),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Demo(args) => commands::demo::run(args),
+        Command::Info(args) => commands::info::run(args),
+        Command::Lint(args) => commands::lint::run(args),
+        Command::Bake(cmd) => commands::bake::run(cmd),
+        Command::Pack(args) => commands::texture::pack(args),
+        Command::Unpack(args) => commands::texture::unpack(args),
+        Command::Texcheck(args) => commands::texture::texcheck(args),
+        Command::Sss(cmd) => commands::texture::sss(cmd),
+        Command::Lines(cmd) => commands::lines::run(cmd),
+        Command::Render(args) => commands::render::run(args),
+    };
+    match result {
+        Ok(code) => code,
+        Err(error) => {
+            eprintln!("celkit: error: {error:#}");
+            ExitCode::from(common::EXIT_CANNOT_RUN)
+        }
+    }
+}

@@ -1,0 +1,2 @@
+//! Writes samples/: the clean and the seeded-mistake sample character.
+fn main() {}
