@@ -6,8 +6,15 @@
 //! every attribute keeps its source format (VEC3 or VEC4; float, normalized
 //! u8 or u16, …), because the lint reports on both.
 
+mod edit;
 mod error;
+mod images;
+mod load;
 mod model;
+mod new_asset;
+mod write;
 
+pub use edit::{AttributeData, AttributeEdit};
 pub use error::SceneError;
 pub use model::*;
+pub use new_asset::*;
