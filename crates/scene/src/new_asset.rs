@@ -96,7 +96,7 @@ struct BufferBuilder {
 
 impl BufferBuilder {
     fn push(&mut self, data: &[u8], target: Option<u32>, accessor: Value) -> usize {
-        while self.bytes.len() % 4 != 0 {
+        while !self.bytes.len().is_multiple_of(4) {
             self.bytes.push(0);
         }
         let mut view =
@@ -303,11 +303,11 @@ pub fn new_asset_document(asset: &NewAsset) -> (Value, Vec<u8>) {
 /// Packs a document and its binary chunk into GLB bytes.
 pub fn glb_bytes(document: &Value, bin: &[u8]) -> Vec<u8> {
     let mut json_bytes = serde_json::to_vec(document).expect("JSON values always serialise");
-    while json_bytes.len() % 4 != 0 {
+    while !json_bytes.len().is_multiple_of(4) {
         json_bytes.push(b' ');
     }
     let mut bin = bin.to_vec();
-    while bin.len() % 4 != 0 {
+    while !bin.len().is_multiple_of(4) {
         bin.push(0);
     }
     let total = 12 + 8 + json_bytes.len() + if bin.is_empty() { 0 } else { 8 + bin.len() };

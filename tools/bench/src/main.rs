@@ -1,2 +1,29 @@
-//! The benchmark suite.
-fn main() {}
+//! `cel-bench`: the end-to-end benchmark suite. Each area times celkit's
+//! method against its rival in the same run, writes a CSV under
+//! `target/bench/`, and draws its charts from that CSV.
+//!
+//! `cargo run --release -p cel-bench -- <area>`; `--help` lists the areas.
+
+mod chart;
+mod stats;
+
+use clap::{Parser, Subcommand};
+
+/// celkit's end-to-end benchmark suite.
+#[derive(Parser)]
+struct Cli {
+    #[command(subcommand)]
+    area: Area,
+}
+
+#[derive(Subcommand)]
+enum Area {
+    /// Draw a chart from an existing CSV (see `chart --help`).
+    Chart(chart::ChartArgs),
+}
+
+fn main() -> anyhow::Result<()> {
+    match Cli::parse().area {
+        Area::Chart(args) => chart::run(args),
+    }
+}

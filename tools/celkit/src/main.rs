@@ -3,6 +3,8 @@
 //! (0 clean, 1 findings at error level, 2 could not run).
 
 mod commands;
+// Some shared helpers are used only once every command is in.
+#[allow(dead_code)]
 mod common;
 
 use std::process::ExitCode;

@@ -1,0 +1,220 @@
+//! Charts from CSV files: one SVG line chart of column Y against column X,
+//! one line per value of a series column. Every area's charts go through
+//! this, so the charts are always drawn from the CSV, never from memory.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use anyhow::{bail, Context, Result};
+use plotters::prelude::*;
+
+/// `cel-bench chart` arguments.
+#[derive(clap::Args)]
+pub struct ChartArgs {
+    /// The CSV file (header row, comma-separated).
+    csv: PathBuf,
+    /// X column.
+    #[arg(long)]
+    x: String,
+    /// Y column.
+    #[arg(long)]
+    y: String,
+    /// Column whose values name the lines.
+    #[arg(long)]
+    series: String,
+    /// Output SVG.
+    #[arg(short, long)]
+    output: PathBuf,
+    /// Logarithmic X axis.
+    #[arg(long)]
+    log_x: bool,
+    /// Logarithmic Y axis.
+    #[arg(long)]
+    log_y: bool,
+}
+
+/// A chart to draw.
+pub struct Chart<'a> {
+    /// Title.
+    pub title: &'a str,
+    /// X column (and axis label).
+    pub x: &'a str,
+    /// Y column (and axis label).
+    pub y: &'a str,
+    /// Series column.
+    pub series: &'a str,
+    /// Log X.
+    pub log_x: bool,
+    /// Log Y.
+    pub log_y: bool,
+}
+
+/// Reads a CSV into a header and rows of strings.
+pub fn read_csv(path: &Path) -> Result<(Vec<String>, Vec<Vec<String>>)> {
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("{}: cannot read", path.display()))?;
+    let mut lines = text.lines().filter(|l| !l.trim().is_empty());
+    let header: Vec<String> = lines
+        .next()
+        .context("empty CSV")?
+        .split(',')
+        .map(|s| s.trim().to_string())
+        .collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|s| s.trim().to_string()).collect())
+        .collect();
+    Ok((header, rows))
+}
+
+/// Draws `chart` from the CSV at `csv` into the SVG at `output`.
+pub fn draw(csv: &Path, chart: &Chart, output: &Path) -> Result<()> {
+    let (header, rows) = read_csv(csv)?;
+    let col = |name: &str| {
+        header
+            .iter()
+            .position(|h| h == name)
+            .with_context(|| format!("no column `{name}` in {}", csv.display()))
+    };
+    let (xi, yi, si) = (col(chart.x)?, col(chart.y)?, col(chart.series)?);
+    let mut series: BTreeMap<String, Vec<(f64, f64)>> = BTreeMap::new();
+    for row in &rows {
+        let (Some(x), Some(y)) = (
+            row.get(xi).and_then(|v| v.parse().ok()),
+            row.get(yi).and_then(|v| v.parse().ok()),
+        ) else {
+            continue;
+        };
+        let (x, y): (f64, f64) = (x, y);
+        if (chart.log_x && x <= 0.0)
+            || (chart.log_y && y <= 0.0)
+            || !x.is_finite()
+            || !y.is_finite()
+        {
+            continue;
+        }
+        series
+            .entry(row.get(si).cloned().unwrap_or_default())
+            .or_default()
+            .push((x, y));
+    }
+    if series.is_empty() {
+        bail!(
+            "no plottable rows for {} against {} in {}",
+            chart.y,
+            chart.x,
+            csv.display()
+        );
+    }
+    for points in series.values_mut() {
+        points.sort_by(|a, b| a.0.total_cmp(&b.0));
+    }
+    let all = series.values().flatten();
+    let (mut x0, mut x1, mut y0, mut y1) = (
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    );
+    for &(x, y) in all {
+        x0 = x0.min(x);
+        x1 = x1.max(x);
+        y0 = y0.min(y);
+        y1 = y1.max(y);
+    }
+    let pad = |a: f64, b: f64, log: bool| {
+        if log {
+            (a / 1.5, b * 1.5)
+        } else {
+            let d = (b - a).abs().max(1e-9) * 0.05;
+            (a - d, b + d)
+        }
+    };
+    let (x0, x1) = pad(x0, x1, chart.log_x);
+    let (y0, y1) = pad(y0, y1, chart.log_y);
+    let root = SVGBackend::new(output, (800, 500)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let mut builder = ChartBuilder::on(&root);
+    builder
+        .caption(chart.title, ("sans-serif", 20))
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(60);
+    macro_rules! plot {
+        ($ctx:expr) => {{
+            let mut ctx = $ctx;
+            ctx.configure_mesh()
+                .x_desc(chart.x)
+                .y_desc(chart.y)
+                .draw()?;
+            for (i, (name, points)) in series.iter().enumerate() {
+                let color = Palette99::pick(i).mix(0.9);
+                ctx.draw_series(LineSeries::new(
+                    points.iter().copied(),
+                    color.stroke_width(2),
+                ))?
+                .label(name.as_str())
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 16, y)], color.stroke_width(2))
+                });
+                ctx.draw_series(points.iter().map(|&p| Circle::new(p, 3, color.filled())))?;
+            }
+            ctx.configure_series_labels()
+                .background_style(WHITE.mix(0.8))
+                .border_style(BLACK)
+                .draw()?;
+        }};
+    }
+    match (chart.log_x, chart.log_y) {
+        (false, false) => plot!(builder.build_cartesian_2d(x0..x1, y0..y1)?),
+        (true, false) => plot!(builder.build_cartesian_2d((x0..x1).log_scale(), y0..y1)?),
+        (false, true) => plot!(builder.build_cartesian_2d(x0..x1, (y0..y1).log_scale())?),
+        (true, true) => {
+            plot!(builder.build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale())?)
+        }
+    }
+    root.present()?;
+    Ok(())
+}
+
+/// `cel-bench chart`.
+pub fn run(args: ChartArgs) -> Result<()> {
+    let title = format!("{} vs {}", args.y, args.x);
+    let chart = Chart {
+        title: &title,
+        x: &args.x,
+        y: &args.y,
+        series: &args.series,
+        log_x: args.log_x,
+        log_y: args.log_y,
+    };
+    draw(&args.csv, &chart, &args.output)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn draws_an_svg_from_a_csv() {
+        let dir = std::env::temp_dir().join(format!("cel-bench-chart-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let csv = dir.join("t.csv");
+        std::fs::write(&csv, "method,size,ms\na,1,2\na,2,3\nb,1,4\n").unwrap();
+        let svg = dir.join("t.svg");
+        let chart = Chart {
+            title: "t",
+            x: "size",
+            y: "ms",
+            series: "method",
+            log_x: false,
+            log_y: false,
+        };
+        draw(&csv, &chart, &svg).unwrap();
+        let text = std::fs::read_to_string(&svg).unwrap();
+        assert!(
+            text.contains("<svg") && text.contains("\na\n") && text.contains("\nb\n"),
+            "{text}"
+        );
+        assert!(draw(&csv, &Chart { y: "nope", ..chart }, &svg).is_err());
+    }
+}
