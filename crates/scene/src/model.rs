@@ -604,7 +604,7 @@ mod tests {
     }
 
     #[test]
-    fn colour_formats_glTF_allows() {
+    fn colour_formats_gltf_allows() {
         let f = |c, n, d| AccessorFormat {
             component: c,
             normalized: n,
