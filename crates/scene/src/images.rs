@@ -1,21 +1,68 @@
-//! Image bytes and decoding, on request only.
+//! Image bytes and decoding, on request only. The header's dimensions are
+//! read first and checked against a cap, and the decoder runs under
+//! `image::Limits`, so a hostile image cannot allocate without bound.
 
-use crate::{Scene, SceneError};
+use std::io::Cursor;
+
+use crate::{ImageSource, Scene, SceneError};
+
+/// Largest width or height decoded.
+pub const MAX_IMAGE_SIDE: u32 = 16384;
 
 impl Scene {
-    /// The encoded bytes of image `index` (file, data URI or buffer view).
-    pub fn image_bytes(&self, index: usize) -> Result<Vec<u8>, SceneError> {
-        Err(SceneError::Invalid {
+    fn image_error(&self, index: usize, reason: impl Into<String>) -> SceneError {
+        SceneError::Invalid {
             path: self.path.clone(),
             pointer: format!("/images/{index}"),
-            reason: "not written yet".into(),
-        })
+            reason: reason.into(),
+        }
     }
 
-    /// Decodes image `index`.
+    /// The encoded bytes of image `index` (file, data URI or buffer view).
+    pub fn image_bytes(&self, index: usize) -> Result<Vec<u8>, SceneError> {
+        let image = self
+            .images
+            .get(index)
+            .ok_or_else(|| self.image_error(index, "image does not exist"))?;
+        match &image.source {
+            ImageSource::File(path) => std::fs::read(path).map_err(|source| SceneError::Io {
+                path: path.clone(),
+                source,
+            }),
+            ImageSource::Embedded(bytes) => Ok(bytes.clone()),
+            ImageSource::BufferView(view) => {
+                let v = self
+                    .document
+                    .pointer(&format!("/bufferViews/{view}"))
+                    .ok_or_else(|| {
+                        self.image_error(index, format!("buffer view {view} does not exist"))
+                    })?;
+                let get = |k: &str| v.get(k).and_then(serde_json::Value::as_u64);
+                let (buffer, offset, length) = (
+                    get("buffer").unwrap_or(0) as usize,
+                    get("byteOffset").unwrap_or(0),
+                    get("byteLength").unwrap_or(0),
+                );
+                let data = self.buffers.get(buffer).map_or(&[][..], Vec::as_slice);
+                let end = offset.saturating_add(length);
+                if end > data.len() as u64 {
+                    return Err(self.image_error(
+                        index,
+                        format!(
+                            "buffer view {view} needs bytes {offset}..{end} of buffer {buffer}, which has {} bytes",
+                            data.len()
+                        ),
+                    ));
+                }
+                Ok(data[offset as usize..end as usize].to_vec())
+            }
+        }
+    }
+
+    /// Decodes image `index` (PNG, JPEG, WebP, TGA, BMP).
     pub fn decode_image(&self, index: usize) -> Result<image::DynamicImage, SceneError> {
-        let _ = self.image_bytes(index)?;
-        unreachable!()
+        let bytes = self.image_bytes(index)?;
+        decode_image_bytes(&bytes).map_err(|reason| self.image_error(index, reason))
     }
 
     /// Decodes the image behind glTF texture `texture`.
@@ -31,4 +78,43 @@ impl Scene {
             })?;
         self.decode_image(source)
     }
+}
+
+/// Decodes encoded image bytes after checking the header's dimensions.
+///
+/// ```
+/// let mut png = Vec::new();
+/// image::RgbaImage::new(2, 3)
+///     .write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
+///     .unwrap();
+/// let img = cel_scene::decode_image_bytes(&png).unwrap();
+/// assert_eq!((img.width(), img.height()), (2, 3));
+/// assert!(cel_scene::decode_image_bytes(&png[..20]).is_err());
+/// ```
+pub fn decode_image_bytes(bytes: &[u8]) -> Result<image::DynamicImage, String> {
+    let reader = image::ImageReader::new(Cursor::new(bytes))
+        .with_guessed_format()
+        .map_err(|e| format!("cannot read the image: {e}"))?;
+    if reader.format().is_none() {
+        return Err("not an image format celkit reads (PNG, JPEG, WebP, TGA, BMP)".into());
+    }
+    let (w, h) = reader
+        .into_dimensions()
+        .map_err(|e| format!("the image header is unreadable: {e}"))?;
+    if w == 0 || h == 0 || w > MAX_IMAGE_SIDE || h > MAX_IMAGE_SIDE {
+        return Err(format!(
+            "image is {w}×{h}; sides must be 1..={MAX_IMAGE_SIDE}"
+        ));
+    }
+    let mut reader = image::ImageReader::new(Cursor::new(bytes))
+        .with_guessed_format()
+        .map_err(|e| format!("cannot read the image: {e}"))?;
+    let mut limits = image::Limits::default();
+    limits.max_image_width = Some(MAX_IMAGE_SIDE);
+    limits.max_image_height = Some(MAX_IMAGE_SIDE);
+    limits.max_alloc = Some(u64::from(w) * u64::from(h) * 16 + (1 << 20));
+    reader.limits(limits);
+    reader
+        .decode()
+        .map_err(|e| format!("the image does not decode (truncated or corrupt?): {e}"))
 }

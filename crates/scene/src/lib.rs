@@ -6,15 +6,27 @@
 //! every attribute keeps its source format (VEC3 or VEC4; float, normalized
 //! u8 or u16, …), because the lint reports on both.
 
+mod accessor;
+mod buffers;
 mod edit;
 mod error;
+mod glb;
 mod images;
+mod json;
 mod load;
+mod materials;
+mod meshes;
+mod meshopt_decode;
+mod meshopt_filters;
 mod model;
 mod new_asset;
+mod nodes;
+mod uri;
 mod write;
 
 pub use edit::{AttributeData, AttributeEdit};
 pub use error::SceneError;
+pub use images::{decode_image_bytes, MAX_IMAGE_SIDE};
+pub use load::SUPPORTED_EXTENSIONS;
 pub use model::*;
 pub use new_asset::*;

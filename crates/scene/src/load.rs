@@ -1,16 +1,151 @@
-//! Reading `.gltf` / `.glb` into a [`Scene`].
+//! Reading `.gltf` / `.glb` into a [`Scene`]: the container, the JSON
+//! document (kept whole), the required-extension check, then buffers,
+//! meshes, materials and nodes, each in its own module.
 
 use std::path::Path;
 
-use crate::{Scene, SceneError};
+use serde_json::Value;
+
+use crate::buffers::{read_buffers, read_views};
+use crate::json::Fields;
+use crate::materials::{read_images, read_materials, read_textures};
+use crate::meshes::read_meshes;
+use crate::nodes::read_nodes;
+use crate::{glb, Scene, SceneError};
+
+/// Required extensions the loader reads.
+pub const SUPPORTED_EXTENSIONS: &[&str] = &[
+    "KHR_mesh_quantization",
+    "EXT_meshopt_compression",
+    "EXT_texture_webp",
+    "KHR_materials_unlit",
+];
+
+fn parse_json(path: &Path, bytes: &[u8]) -> Result<Value, SceneError> {
+    if bytes.starts_with(&[0xEF, 0xBB, 0xBF]) {
+        return Err(SceneError::Json {
+            path: path.to_path_buf(),
+            line: 1,
+            column: 1,
+            reason: "the JSON starts with a byte-order mark, which glTF forbids".into(),
+        });
+    }
+    let doc: Value = serde_json::from_slice(bytes).map_err(|e| SceneError::Json {
+        path: path.to_path_buf(),
+        line: e.line(),
+        column: e.column(),
+        reason: e.to_string(),
+    })?;
+    if !doc.is_object() {
+        return Err(SceneError::Invalid {
+            path: path.to_path_buf(),
+            pointer: String::new(),
+            reason: "the glTF JSON must be an object".into(),
+        });
+    }
+    Ok(doc)
+}
+
+fn names(f: Fields<'_>, doc: &Value, key: &str) -> Result<Vec<String>, SceneError> {
+    f.list(doc, key, "")?
+        .iter()
+        .enumerate()
+        .map(|(i, v)| {
+            v.as_str()
+                .map(str::to_string)
+                .ok_or_else(|| f.invalid(format!("/{key}/{i}"), "must be a string"))
+        })
+        .collect()
+}
 
 impl Scene {
     /// Reads a `.gltf` (external or `data:` buffers) or `.glb` file.
+    ///
+    /// ```
+    /// # let dir = tempfile::tempdir().unwrap();
+    /// # let path = dir.path().join("tri.glb");
+    /// use cel_scene::{write_new_asset, NewAsset, NewMesh, Scene};
+    /// let mesh = NewMesh {
+    ///     positions: vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+    ///     indices: vec![0, 1, 2],
+    ///     ..Default::default()
+    /// };
+    /// write_new_asset(&NewAsset { meshes: vec![mesh], ..Default::default() }, &path).unwrap();
+    /// let scene = Scene::load(&path).unwrap();
+    /// assert_eq!(scene.triangle_count(), 1);
+    /// ```
     pub fn load(path: &Path) -> Result<Scene, SceneError> {
-        Err(SceneError::Invalid {
+        let bytes = std::fs::read(path).map_err(|source| SceneError::Io {
             path: path.to_path_buf(),
-            pointer: String::new(),
-            reason: "loader not written yet".into(),
+            source,
+        })?;
+        let binary = glb::is_glb(&bytes)
+            || path
+                .extension()
+                .is_some_and(|e| e.eq_ignore_ascii_case("glb"));
+        let (doc, bin) = if binary {
+            let split = glb::split(path, bytes)?;
+            (parse_json(path, &split.json)?, split.bin)
+        } else {
+            if bytes.is_empty() {
+                return Err(SceneError::Json {
+                    path: path.to_path_buf(),
+                    line: 1,
+                    column: 1,
+                    reason: "the file is empty".into(),
+                });
+            }
+            (parse_json(path, &bytes)?, None)
+        };
+        Scene::from_document(path, binary, doc, bin)
+    }
+
+    /// Builds a scene from a parsed document and the GLB BIN chunk (if any);
+    /// external buffers and images resolve against `path`'s folder.
+    pub fn from_document(
+        path: &Path,
+        binary: bool,
+        document: Value,
+        bin: Option<Vec<u8>>,
+    ) -> Result<Scene, SceneError> {
+        let f = Fields { path };
+        let doc = &document;
+        let extensions_used = names(f, doc, "extensionsUsed")?;
+        let extensions_required = names(f, doc, "extensionsRequired")?;
+        if let Some(ext) = extensions_required
+            .iter()
+            .find(|e| !SUPPORTED_EXTENSIONS.contains(&e.as_str()))
+        {
+            return Err(SceneError::UnsupportedExtension {
+                path: path.to_path_buf(),
+                extension: ext.clone(),
+            });
+        }
+        let mut notes = Vec::new();
+        let data = read_buffers(f, doc, bin)?;
+        let bufs = read_views(f, doc, data)?;
+        let meshes = read_meshes(f, doc, &bufs, &mut notes)?;
+        let textures = read_textures(f, doc)?;
+        let images = read_images(f, doc)?;
+        let materials = read_materials(f, doc, &textures, &images, &mut notes)?;
+        let nodes = read_nodes(f, doc)?;
+        let skins = f.list(doc, "skins", "")?.len();
+        let animations = f.list(doc, "animations", "")?.len();
+        Ok(Scene {
+            path: path.to_path_buf(),
+            binary,
+            buffers: bufs.data,
+            meshes,
+            nodes,
+            materials,
+            textures,
+            images,
+            skins,
+            animations,
+            extensions_used,
+            extensions_required,
+            notes,
+            document,
         })
     }
 }

@@ -1,0 +1,440 @@
+//! Accessor decoding (glTF 2.0 spec §3.6 "Accessors"): element size, byte
+//! stride and matrix column padding, normalized integers (§3.11, the
+//! `max(c / (2^(n-1) − 1), −1)` and `c / (2^n − 1)` formulas), sparse
+//! substitution, and zero fill for accessors without a buffer view.
+//! Every declared count, offset and stride is checked against the bytes
+//! that back it, in u64 arithmetic, before anything is allocated.
+
+use serde_json::Value;
+
+use crate::buffers::Buffers;
+use crate::json::Fields;
+use crate::{AccessorFormat, ComponentType, Dimensions, SceneError};
+
+/// Elements an accessor without a buffer view may declare (it has no bytes
+/// to bound it): 16 M, far beyond any real mesh.
+const MAX_ZERO_FILLED: u64 = 1 << 24;
+
+/// A parsed accessor header.
+#[derive(Debug, Clone)]
+pub(crate) struct Accessor {
+    /// Index in `accessors`.
+    pub index: usize,
+    /// `/accessors/N`.
+    pub pointer: String,
+    /// Declared format.
+    pub format: AccessorFormat,
+    /// Element count.
+    pub count: usize,
+    view: Option<usize>,
+    offset: u64,
+    sparse: Option<Sparse>,
+}
+
+#[derive(Debug, Clone)]
+struct Sparse {
+    count: u64,
+    indices_view: usize,
+    indices_offset: u64,
+    indices_component: ComponentType,
+    values_view: usize,
+    values_offset: u64,
+}
+
+/// Reads accessor `index` of `doc`.
+pub(crate) fn parse(
+    f: Fields<'_>,
+    doc: &Value,
+    index: usize,
+    views: usize,
+) -> Result<Accessor, SceneError> {
+    let list = f.list(doc, "accessors", "")?;
+    let at = format!("/accessors/{index}");
+    let a = list.get(index).ok_or_else(|| {
+        f.invalid(
+            at.clone(),
+            format!(
+                "accessor {index} does not exist (the file has {})",
+                list.len()
+            ),
+        )
+    })?;
+    let code = f.u64(a, "componentType", &at)?;
+    let component = ComponentType::from_code(code).ok_or_else(|| {
+        f.invalid(
+            format!("{at}/componentType"),
+            format!("unknown componentType {code}"),
+        )
+    })?;
+    let kind = f.opt_str(a, "type", &at)?.unwrap_or("");
+    let dimensions = Dimensions::from_name(kind).ok_or_else(|| {
+        f.invalid(
+            format!("{at}/type"),
+            format!("unknown accessor type `{kind}`"),
+        )
+    })?;
+    let normalized = a
+        .get("normalized")
+        .and_then(Value::as_bool)
+        .unwrap_or(false);
+    let count = f.u64(a, "count", &at)?;
+    let view = f.opt_index(a, "bufferView", &at, views, "buffer view")?;
+    let offset = f.opt_u64(a, "byteOffset", &at)?.unwrap_or(0);
+    let sparse = match a.get("sparse") {
+        None => None,
+        Some(s) => {
+            let sat = format!("{at}/sparse");
+            let iat = format!("{sat}/indices");
+            let vat = format!("{sat}/values");
+            let indices = s
+                .get("indices")
+                .ok_or_else(|| f.invalid(iat.clone(), "required field is missing"))?;
+            let values = s
+                .get("values")
+                .ok_or_else(|| f.invalid(vat.clone(), "required field is missing"))?;
+            let icode = f.u64(indices, "componentType", &iat)?;
+            let indices_component =
+                match ComponentType::from_code(icode) {
+                    Some(c @ (ComponentType::U8 | ComponentType::U16 | ComponentType::U32)) => c,
+                    _ => return Err(f.invalid(
+                        format!("{iat}/componentType"),
+                        format!(
+                            "sparse indices must be unsigned integers, found componentType {icode}"
+                        ),
+                    )),
+                };
+            let sparse_count = f.u64(s, "count", &sat)?;
+            if sparse_count > count {
+                return Err(f.invalid(
+                    format!("{sat}/count"),
+                    format!("{sparse_count} sparse values for an accessor of {count} elements"),
+                ));
+            }
+            Some(Sparse {
+                count: sparse_count,
+                indices_view: f.index(indices, "bufferView", &iat, views, "buffer view")?,
+                indices_offset: f.opt_u64(indices, "byteOffset", &iat)?.unwrap_or(0),
+                indices_component,
+                values_view: f.index(values, "bufferView", &vat, views, "buffer view")?,
+                values_offset: f.opt_u64(values, "byteOffset", &vat)?.unwrap_or(0),
+            })
+        }
+    };
+    if view.is_none() && count > MAX_ZERO_FILLED {
+        return Err(f.invalid(
+            format!("{at}/count"),
+            format!("{count} elements without a buffer view (at most {MAX_ZERO_FILLED} are zero-filled)"),
+        ));
+    }
+    Ok(Accessor {
+        index,
+        pointer: at,
+        format: AccessorFormat {
+            component,
+            normalized,
+            dimensions,
+        },
+        count: count as usize,
+        view,
+        offset,
+        sparse,
+    })
+}
+
+/// Byte offsets of the components within one element, with matrix columns
+/// padded to 4 bytes (spec §3.6.2.4), and the element's size.
+fn layout(format: &AccessorFormat) -> ([usize; 16], usize) {
+    let size = format.component.size();
+    let (columns, rows) = match format.dimensions {
+        Dimensions::Mat2 => (2, 2),
+        Dimensions::Mat3 => (3, 3),
+        Dimensions::Mat4 => (4, 4),
+        d => (1, d.components()),
+    };
+    let column_bytes = if columns > 1 {
+        (rows * size).div_ceil(4) * 4
+    } else {
+        rows * size
+    };
+    let mut offsets = [0usize; 16];
+    for c in 0..columns {
+        for r in 0..rows {
+            offsets[c * rows + r] = c * column_bytes + r * size;
+        }
+    }
+    (offsets, columns * column_bytes)
+}
+
+/// Checks that `count` elements of `elem` bytes every `stride` bytes from
+/// `offset` fit in `len` bytes; returns the byte range they span.
+fn span(count: u64, offset: u64, stride: u64, elem: u64, len: u64) -> Option<(usize, usize)> {
+    if count == 0 {
+        return Some((0, 0));
+    }
+    let end = (count - 1)
+        .checked_mul(stride)?
+        .checked_add(offset)?
+        .checked_add(elem)?;
+    (end <= len).then_some((offset as usize, end as usize))
+}
+
+/// Decodes `acc` into `N`-wide elements of `T`: the first `min(N, components)`
+/// components are read with `read` (given each component's bytes), the rest
+/// come from `fill`. `size` is the component size in bytes.
+fn decode_with<T: Copy, const N: usize>(
+    f: Fields<'_>,
+    bufs: &Buffers,
+    acc: &Accessor,
+    fill: [T; N],
+    zero: T,
+    read: impl Fn(&[u8]) -> T,
+) -> Result<Vec<[T; N]>, SceneError> {
+    let (offsets, elem) = layout(&acc.format);
+    let size = acc.format.component.size();
+    let take = acc.format.dimensions.components().min(N);
+    let mut zeroed = fill;
+    zeroed[..take].fill(zero);
+    let gather =
+        |bytes: &[u8], start: usize, stride: usize, count: usize, out: &mut Vec<[T; N]>| {
+            for i in 0..count {
+                let e = &bytes[start + i * stride..start + i * stride + elem];
+                let mut v = fill;
+                for (k, slot) in v.iter_mut().enumerate().take(take) {
+                    *slot = read(&e[offsets[k]..offsets[k] + size]);
+                }
+                out.push(v);
+            }
+        };
+    let mut out: Vec<[T; N]> = match acc.view {
+        None => vec![zeroed; acc.count],
+        Some(view) => {
+            let (bytes, stride) =
+                bufs.view_bytes(f, view, &format!("{}/bufferView", acc.pointer))?;
+            let stride = stride.unwrap_or(elem as u64);
+            if stride < elem as u64 {
+                return Err(f.invalid(
+                    format!("{}/bufferView", acc.pointer),
+                    format!(
+                        "byteStride {stride} of buffer view {view} is smaller than the {elem}-byte {} element",
+                        acc.format.describe()
+                    ),
+                ));
+            }
+            let (start, _) = span(acc.count as u64, acc.offset, stride, elem as u64, bytes.len() as u64)
+                .ok_or_else(|| {
+                    f.invalid(
+                        format!("{}/count", acc.pointer),
+                        format!(
+                            "{} elements of {elem} bytes from byte {} every {stride} bytes do not fit in buffer view {view} ({} bytes)",
+                            acc.count,
+                            acc.offset,
+                            bytes.len()
+                        ),
+                    )
+                })?;
+            let mut out = Vec::with_capacity(acc.count);
+            gather(bytes, start, stride as usize, acc.count, &mut out);
+            out
+        }
+    };
+    if let Some(sparse) = &acc.sparse {
+        let sat = format!("{}/sparse", acc.pointer);
+        let n = sparse.count;
+        let isize = sparse.indices_component.size() as u64;
+        let (ibytes, _) =
+            bufs.view_bytes(f, sparse.indices_view, &format!("{sat}/indices/bufferView"))?;
+        let (istart, _) = span(n, sparse.indices_offset, isize, isize, ibytes.len() as u64)
+            .ok_or_else(|| {
+                f.invalid(
+                    format!("{sat}/indices"),
+                    format!("{n} sparse indices do not fit in their buffer view"),
+                )
+            })?;
+        let (vbytes, _) =
+            bufs.view_bytes(f, sparse.values_view, &format!("{sat}/values/bufferView"))?;
+        let (vstart, _) = span(
+            n,
+            sparse.values_offset,
+            elem as u64,
+            elem as u64,
+            vbytes.len() as u64,
+        )
+        .ok_or_else(|| {
+            f.invalid(
+                format!("{sat}/values"),
+                format!("{n} sparse values do not fit in their buffer view"),
+            )
+        })?;
+        let mut values = Vec::with_capacity(n as usize);
+        gather(vbytes, vstart, elem, n as usize, &mut values);
+        for (i, value) in values.into_iter().enumerate() {
+            let b = &ibytes[istart + i * isize as usize..];
+            let target = match sparse.indices_component {
+                ComponentType::U8 => u64::from(b[0]),
+                ComponentType::U16 => u64::from(u16::from_le_bytes([b[0], b[1]])),
+                _ => u64::from(u32::from_le_bytes([b[0], b[1], b[2], b[3]])),
+            };
+            let slot = out.get_mut(target as usize).ok_or_else(|| {
+                f.invalid(
+                    format!("{sat}/indices"),
+                    format!(
+                        "sparse index {target} (entry {i}) is outside the accessor's {} elements",
+                        acc.count
+                    ),
+                )
+            })?;
+            *slot = value;
+        }
+    }
+    Ok(out)
+}
+
+fn f32_le(b: &[u8]) -> f32 {
+    f32::from_le_bytes([b[0], b[1], b[2], b[3]])
+}
+
+fn u16_le(b: &[u8]) -> u16 {
+    u16::from_le_bytes([b[0], b[1]])
+}
+
+fn u32_le(b: &[u8]) -> u32 {
+    u32::from_le_bytes([b[0], b[1], b[2], b[3]])
+}
+
+/// Decodes `acc` to floats. Integer components are mapped to [0, 1] / [−1, 1]
+/// when `normalized` (pass the accessor's flag, or `true` to force it);
+/// otherwise converted as they are (KHR_mesh_quantization positions).
+pub(crate) fn decode_f32<const N: usize>(
+    f: Fields<'_>,
+    bufs: &Buffers,
+    acc: &Accessor,
+    fill: [f32; N],
+    normalized: bool,
+) -> Result<Vec<[f32; N]>, SceneError> {
+    use ComponentType as C;
+    match (acc.format.component, normalized) {
+        (C::F32, _) => decode_with(f, bufs, acc, fill, 0.0, f32_le),
+        (C::U8, true) => decode_with(f, bufs, acc, fill, 0.0, |b| f32::from(b[0]) / 255.0),
+        (C::I8, true) => decode_with(f, bufs, acc, fill, 0.0, |b| {
+            (f32::from(b[0] as i8) / 127.0).max(-1.0)
+        }),
+        (C::U16, true) => decode_with(f, bufs, acc, fill, 0.0, |b| f32::from(u16_le(b)) / 65535.0),
+        (C::I16, true) => decode_with(f, bufs, acc, fill, 0.0, |b| {
+            (f32::from(u16_le(b) as i16) / 32767.0).max(-1.0)
+        }),
+        (C::U32, true) => decode_with(f, bufs, acc, fill, 0.0, |b| {
+            (f64::from(u32_le(b)) / f64::from(u32::MAX)) as f32
+        }),
+        (C::U8, false) => decode_with(f, bufs, acc, fill, 0.0, |b| f32::from(b[0])),
+        (C::I8, false) => decode_with(f, bufs, acc, fill, 0.0, |b| f32::from(b[0] as i8)),
+        (C::U16, false) => decode_with(f, bufs, acc, fill, 0.0, |b| f32::from(u16_le(b))),
+        (C::I16, false) => decode_with(f, bufs, acc, fill, 0.0, |b| f32::from(u16_le(b) as i16)),
+        (C::U32, false) => decode_with(f, bufs, acc, fill, 0.0, |b| u32_le(b) as f32),
+    }
+}
+
+/// Decodes `acc` to unsigned integers (indices, joints). Floats are
+/// truncated and negative values clamp to 0.
+pub(crate) fn decode_u32<const N: usize>(
+    f: Fields<'_>,
+    bufs: &Buffers,
+    acc: &Accessor,
+) -> Result<Vec<[u32; N]>, SceneError> {
+    use ComponentType as C;
+    let fill = [0u32; N];
+    match acc.format.component {
+        C::U8 | C::I8 => decode_with(f, bufs, acc, fill, 0, |b| u32::from(b[0])),
+        C::U16 | C::I16 => decode_with(f, bufs, acc, fill, 0, |b| u32::from(u16_le(b))),
+        C::U32 => decode_with(f, bufs, acc, fill, 0, u32_le),
+        C::F32 => decode_with(f, bufs, acc, fill, 0, |b| f32_le(b) as u32),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::buffers::{read_views, Buffers};
+    use serde_json::json;
+    use std::path::Path;
+
+    fn fields() -> Fields<'static> {
+        Fields {
+            path: Path::new("t.gltf"),
+        }
+    }
+
+    fn setup(doc: &Value, bytes: Vec<u8>) -> Buffers {
+        read_views(fields(), doc, vec![bytes]).unwrap()
+    }
+
+    #[test]
+    fn strided_normalized_bytes_decode_with_fill() {
+        let doc = json!({
+            "buffers": [{"byteLength": 8}],
+            "bufferViews": [{"buffer": 0, "byteLength": 8, "byteStride": 4}],
+            "accessors": [{"bufferView": 0, "componentType": 5121, "normalized": true, "count": 2, "type": "VEC3"}]
+        });
+        let bufs = setup(&doc, vec![255, 0, 51, 9, 0, 255, 0, 9]);
+        let acc = parse(fields(), &doc, 0, 1).unwrap();
+        let v = decode_f32(fields(), &bufs, &acc, [0.0, 0.0, 0.0, 1.0], true).unwrap();
+        assert_eq!(v, vec![[1.0, 0.0, 0.2, 1.0], [0.0, 1.0, 0.0, 1.0]]);
+    }
+
+    #[test]
+    fn sparse_values_replace_zero_fill() {
+        let mut bytes = vec![1u8, 0]; // u16 index 1
+        bytes.extend_from_slice(&[0, 0]);
+        bytes.extend_from_slice(&7.5f32.to_le_bytes());
+        let doc = json!({
+            "bufferViews": [{"buffer": 0, "byteLength": 2}, {"buffer": 0, "byteOffset": 4, "byteLength": 4}],
+            "accessors": [{"componentType": 5126, "count": 3, "type": "SCALAR",
+                "sparse": {"count": 1, "indices": {"bufferView": 0, "componentType": 5123}, "values": {"bufferView": 1}}}]
+        });
+        let bufs = setup(&doc, bytes);
+        let acc = parse(fields(), &doc, 0, 2).unwrap();
+        let v = decode_f32(fields(), &bufs, &acc, [0.0], false).unwrap();
+        assert_eq!(v, vec![[0.0], [7.5], [0.0]]);
+    }
+
+    #[test]
+    fn declared_count_beyond_the_bytes_is_an_error_not_an_allocation() {
+        let doc = json!({
+            "bufferViews": [{"buffer": 0, "byteLength": 12}],
+            "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4000000000u64, "type": "VEC3"}]
+        });
+        let bufs = setup(&doc, vec![0; 12]);
+        let acc = parse(fields(), &doc, 0, 1).unwrap();
+        let e = decode_f32(fields(), &bufs, &acc, [0.0; 3], false)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("/accessors/0/count"), "{e}");
+    }
+
+    #[test]
+    fn signed_normalized_clamps_at_minus_one() {
+        let doc = json!({
+            "bufferViews": [{"buffer": 0, "byteLength": 4}],
+            "accessors": [{"bufferView": 0, "componentType": 5122, "normalized": true, "count": 1, "type": "VEC2"}]
+        });
+        let bufs = setup(
+            &doc,
+            [i16::MIN.to_le_bytes(), 32767i16.to_le_bytes()].concat(),
+        );
+        let acc = parse(fields(), &doc, 0, 1).unwrap();
+        assert_eq!(
+            decode_f32(fields(), &bufs, &acc, [0.0; 2], true).unwrap(),
+            vec![[-1.0, 1.0]]
+        );
+    }
+
+    #[test]
+    fn matrix_columns_are_padded() {
+        let (offsets, size) = layout(&AccessorFormat {
+            component: ComponentType::U8,
+            normalized: true,
+            dimensions: Dimensions::Mat3,
+        });
+        assert_eq!(size, 12);
+        assert_eq!(&offsets[..4], &[0, 1, 2, 4]);
+    }
+}

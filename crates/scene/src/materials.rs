@@ -1,0 +1,192 @@
+//! Materials, textures and images: base colour factor and texture, the
+//! celkit textures from `extras.celkit` (CONVENTIONS.md §8) or, failing
+//! that, `<base-image-stem>_ilm.png` / `_sss.png` sidecar files next to the
+//! base-colour image (said in `notes`), textures' sources including
+//! `EXT_texture_webp`, and where each image's bytes are.
+
+use std::path::Path;
+
+use serde_json::Value;
+
+use crate::json::Fields;
+use crate::uri::{resolve, Resolved};
+use crate::{
+    CelTexture, Filter, Image, ImageSource, Material, SceneError, Texture, TextureRef, Wrap,
+};
+
+fn texture_ref(
+    f: Fields<'_>,
+    obj: &Value,
+    at: &str,
+    textures: usize,
+) -> Result<TextureRef, SceneError> {
+    Ok(TextureRef {
+        texture: f.index(obj, "index", at, textures, "texture")?,
+        texcoord: f
+            .opt_u64(obj, "texCoord", at)?
+            .unwrap_or(0)
+            .min(u64::from(u32::MAX)) as u32,
+        pointer: at.to_string(),
+    })
+}
+
+fn wrap(code: Option<u64>) -> Wrap {
+    match code {
+        Some(33071) => Wrap::ClampToEdge,
+        Some(33648) => Wrap::MirroredRepeat,
+        _ => Wrap::Repeat,
+    }
+}
+
+/// Reads `textures` (with their samplers).
+pub(crate) fn read_textures(f: Fields<'_>, doc: &Value) -> Result<Vec<Texture>, SceneError> {
+    let images = f.list(doc, "images", "")?.len();
+    let samplers = f.list(doc, "samplers", "")?;
+    let mut out = Vec::new();
+    for (i, t) in f.list(doc, "textures", "")?.iter().enumerate() {
+        let at = format!("/textures/{i}");
+        let mut source = f.opt_index(t, "source", &at, images, "image")?;
+        if let Some(webp) = t.pointer("/extensions/EXT_texture_webp") {
+            let wat = format!("{at}/extensions/EXT_texture_webp");
+            source = f
+                .opt_index(webp, "source", &wat, images, "image")?
+                .or(source);
+        }
+        let sampler = f
+            .opt_index(t, "sampler", &at, samplers.len(), "sampler")?
+            .map(|s| &samplers[s]);
+        let field = |key: &str| sampler.and_then(|s| s.get(key)).and_then(Value::as_u64);
+        out.push(Texture {
+            source,
+            wrap_s: wrap(field("wrapS")),
+            wrap_t: wrap(field("wrapT")),
+            mag_filter: if field("magFilter") == Some(9728) {
+                Filter::Nearest
+            } else {
+                Filter::Linear
+            },
+        });
+    }
+    Ok(out)
+}
+
+/// Reads `images`: where each one's bytes are (not decoded).
+pub(crate) fn read_images(f: Fields<'_>, doc: &Value) -> Result<Vec<Image>, SceneError> {
+    let base = f.path.parent().unwrap_or(Path::new(""));
+    let views = f.list(doc, "bufferViews", "")?.len();
+    let mut out = Vec::new();
+    for (i, img) in f.list(doc, "images", "")?.iter().enumerate() {
+        let at = format!("/images/{i}");
+        let source = match (
+            f.opt_str(img, "uri", &at)?,
+            f.opt_index(img, "bufferView", &at, views, "buffer view")?,
+        ) {
+            (Some(uri), _) => {
+                match resolve(uri, base).map_err(|r| f.invalid(format!("{at}/uri"), r))? {
+                    Resolved::Data(bytes) => ImageSource::Embedded(bytes),
+                    Resolved::File(path) => ImageSource::File(path),
+                }
+            }
+            (None, Some(view)) => ImageSource::BufferView(view),
+            (None, None) => return Err(f.invalid(at, "image has neither `uri` nor `bufferView`")),
+        };
+        out.push(Image {
+            index: i,
+            name: f.opt_str(img, "name", &at)?.map(str::to_string),
+            mime_type: f.opt_str(img, "mimeType", &at)?.map(str::to_string),
+            source,
+        });
+    }
+    Ok(out)
+}
+
+/// The sidecar `<stem><suffix>.png` beside the base-colour image of `material`, if it exists.
+fn sidecar(
+    base: Option<&TextureRef>,
+    textures: &[Texture],
+    images: &[Image],
+    suffix: &str,
+) -> Option<std::path::PathBuf> {
+    let image = textures.get(base?.texture)?.source?;
+    let ImageSource::File(path) = &images.get(image)?.source else {
+        return None;
+    };
+    let stem = path.file_stem()?.to_str()?;
+    let candidate = path.with_file_name(format!("{stem}{suffix}.png"));
+    candidate.is_file().then_some(candidate)
+}
+
+/// Reads `materials`.
+pub(crate) fn read_materials(
+    f: Fields<'_>,
+    doc: &Value,
+    textures: &[Texture],
+    images: &[Image],
+    notes: &mut Vec<String>,
+) -> Result<Vec<Material>, SceneError> {
+    let mut out = Vec::new();
+    for (i, m) in f.list(doc, "materials", "")?.iter().enumerate() {
+        let at = format!("/materials/{i}");
+        let pbr_at = format!("{at}/pbrMetallicRoughness");
+        let pbr = m.get("pbrMetallicRoughness").unwrap_or(&Value::Null);
+        let base_color_texture = match pbr.get("baseColorTexture") {
+            Some(t) => Some(texture_ref(
+                f,
+                t,
+                &format!("{pbr_at}/baseColorTexture"),
+                textures.len(),
+            )?),
+            None => None,
+        };
+        let cel_at = format!("{at}/extras/celkit");
+        let cel = m.pointer("/extras/celkit").unwrap_or(&Value::Null);
+        let mut cel_texture = |key: &str, suffix: &str| -> Result<Option<CelTexture>, SceneError> {
+            if let Some(t) = cel.get(key) {
+                return Ok(Some(CelTexture::Extras(texture_ref(
+                    f,
+                    t,
+                    &format!("{cel_at}/{key}"),
+                    textures.len(),
+                )?)));
+            }
+            Ok(
+                sidecar(base_color_texture.as_ref(), textures, images, suffix).map(|path| {
+                    notes.push(format!(
+                        "{at}: no extras.celkit.{key}; using the sidecar file {}",
+                        path.display()
+                    ));
+                    CelTexture::Sidecar(path)
+                }),
+            )
+        };
+        let ilm_texture = cel_texture("ilmTexture", "_ilm")?;
+        let sss_texture = cel_texture("sssTexture", "_sss")?;
+        let line_texture = match cel.get("lineTexture") {
+            Some(t) => Some(CelTexture::Extras(texture_ref(
+                f,
+                t,
+                &format!("{cel_at}/lineTexture"),
+                textures.len(),
+            )?)),
+            None => None,
+        };
+        out.push(Material {
+            index: i,
+            name: f.opt_str(m, "name", &at)?.map(str::to_string),
+            base_color_factor: f
+                .opt_floats::<4>(pbr, "baseColorFactor", &pbr_at)?
+                .unwrap_or([1.0; 4]),
+            base_color_texture,
+            ilm_texture,
+            sss_texture,
+            line_texture,
+            outline_color: f.opt_floats::<4>(cel, "outlineColor", &cel_at)?,
+            double_sided: m
+                .get("doubleSided")
+                .and_then(Value::as_bool)
+                .unwrap_or(false),
+            pointer: at,
+        });
+    }
+    Ok(out)
+}
