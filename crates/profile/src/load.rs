@@ -132,6 +132,7 @@ impl Profile {
             ("outline.width", self.outline.width),
             ("outline.d_ref", self.outline.d_ref),
             ("target.fov_deg", self.target.fov_deg),
+            ("target.min_outline_pixels", self.target.min_outline_pixels),
             ("outline.fov_ref_deg", self.outline.fov_ref_deg),
             ("tolerances.seam_position", self.tolerances.seam_position),
             (

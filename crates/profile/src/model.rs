@@ -167,6 +167,14 @@ pub struct Target {
     pub fov_deg: f32,
     /// Camera distances the game uses, world units, nearest first.
     pub distances: Vec<f32>,
+    /// Narrowest outline, in pixels at `resolution`, that does not flicker
+    /// (the `OUTLINE_SUBPIXEL` limit). Optional in profile files; 1 by default.
+    #[serde(default = "default_min_outline_pixels")]
+    pub min_outline_pixels: f32,
+}
+
+fn default_min_outline_pixels() -> f32 {
+    1.0
 }
 
 /// Tolerances of the checks.

@@ -1,0 +1,3 @@
+//! Criterion benchmarks of the lint (filled in below).
+
+fn main() {}

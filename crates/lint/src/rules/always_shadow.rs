@@ -1,0 +1,63 @@
+//! `ALWAYS_SHADOW` (info): the share of surface (vertex-area weighted) that no
+//! light direction can light, by the profile's shade formula with neutral
+//! ilm.G ([`Profile::is_permanent_shadow`]); R = 0 is always such a place.
+
+use cel_profile::Profile;
+use cel_report::Finding;
+
+use super::finding;
+use crate::PrimitiveView;
+
+/// ilm.G that neither helps nor hinders the light (CONVENTIONS.md §2).
+const NEUTRAL_ILM_G: f32 = 0.5;
+
+/// The rule.
+pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
+    view.painted()?;
+    let r = profile.vertex_color.shadow_offset;
+    let dark = |i: usize| profile.is_permanent_shadow(view.control(i, r), NEUTRAL_ILM_G);
+    let vertices: Vec<u32> = (0..view.len())
+        .filter(|&i| dark(i))
+        .map(|i| i as u32)
+        .collect();
+    if vertices.is_empty() {
+        return None;
+    }
+    let share = view.surface_share(dark);
+    let location = view.vertex_location(vertices);
+    Some(
+        finding(
+            "ALWAYS_SHADOW",
+            format!(
+                "{:.1}% of the surface ({} of {} vertices) is always in shadow by {} (with neutral ilm.G)",
+                share * 100.0,
+                location.count,
+                location.total,
+                r.channel.letter()
+            ),
+        )
+        .at_pointer(&view.color?.pointer)
+        .with_values(serde_json::json!({ "surfaceShare": share }))
+        .with_location(location),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::rules::testing::{clean_grid, run};
+
+    #[test]
+    fn r_zero_gives_its_share_standard_r_gives_none() {
+        let mut prim = clean_grid(2);
+        assert!(run(super::check, &prim).is_none());
+        for i in [0, 1, 3, 4] {
+            prim.colors[0].values[i][0] = 0.0;
+        }
+        let f = run(super::check, &prim).expect("finding");
+        let share = f.values.unwrap()["surfaceShare"].as_f64().unwrap();
+        // Corner 0 (area 1/6 of a quad's two triangles …) to centre 4: a quarter
+        // of the grid's vertex area belongs to those four vertices and more.
+        assert!(share > 0.2 && share < 0.6, "{share}");
+        assert_eq!(f.severity, cel_report::Severity::Info);
+    }
+}

@@ -1,0 +1,86 @@
+//! `COLOR_RANGE`: `COLOR_0` values outside [0, 1], NaN or infinite. Every
+//! channel is control data in [0, 1] (CONVENTIONS.md §1); normalized integers
+//! cannot leave it, so in practice this finds float accessors.
+
+use cel_profile::{Channel, Profile};
+use cel_report::Finding;
+
+use super::finding;
+use crate::PrimitiveView;
+
+/// The rule.
+pub fn check(view: &PrimitiveView, _profile: &Profile) -> Option<Finding> {
+    let color = view.color?;
+    let mut bad = Vec::new();
+    let mut non_finite = 0usize;
+    let mut low = [f32::INFINITY; 4];
+    let mut high = [f32::NEG_INFINITY; 4];
+    for (i, v) in color.values.iter().enumerate() {
+        let mut wrong = false;
+        for k in 0..4 {
+            if !v[k].is_finite() {
+                non_finite += 1;
+                wrong = true;
+            } else {
+                low[k] = low[k].min(v[k]);
+                high[k] = high[k].max(v[k]);
+                wrong |= !(0.0..=1.0).contains(&v[k]);
+            }
+        }
+        if wrong && i < view.len() {
+            bad.push(i as u32);
+        }
+    }
+    if bad.is_empty() {
+        return None;
+    }
+    let channels: serde_json::Map<String, serde_json::Value> = Channel::ALL
+        .iter()
+        .filter(|c| low[c.index()] < 0.0 || high[c.index()] > 1.0)
+        .map(|c| {
+            (
+                c.letter().to_string(),
+                serde_json::json!({ "min": low[c.index()], "max": high[c.index()] }),
+            )
+        })
+        .collect();
+    let location = view.vertex_location(bad);
+    Some(
+        finding(
+            "COLOR_RANGE",
+            format!(
+                "COLOR_0 leaves [0, 1] on {} of {} vertices{}",
+                location.count,
+                location.total,
+                if non_finite > 0 {
+                    format!(" ({non_finite} NaN or infinite values)")
+                } else {
+                    String::new()
+                }
+            ),
+        )
+        .at_pointer(&color.pointer)
+        .with_values(serde_json::json!({ "channels": channels, "nonFinite": non_finite }))
+        .with_location(location)
+        .with_hint("clamp the painted values to [0, 1] and check the export's colour conversion"),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::rules::testing::{clean_grid, run};
+
+    #[test]
+    fn values_above_one_and_nan_give_it_the_clean_twin_does_not() {
+        let mut prim = clean_grid(3);
+        assert!(run(super::check, &prim).is_none());
+        prim.colors[0].values[2][3] = 1.5;
+        prim.colors[0].values[5][0] = f32::NAN;
+        let f = run(super::check, &prim).expect("finding");
+        let loc = f.location.unwrap();
+        assert_eq!(loc.count, 2);
+        assert_eq!(loc.first[0].index, Some(2));
+        assert_eq!(f.values.as_ref().unwrap()["channels"]["A"]["max"], 1.5);
+        assert_eq!(f.values.unwrap()["nonFinite"], 1);
+    }
+}

@@ -1,0 +1,145 @@
+//! `COLOR_SRGB_SUSPECT`: control channels that an exporter converted from
+//! sRGB to linear, as if they were colour. Conventional painted values are
+//! simple fractions (multiples of 1/8: 0.25, 0.5, 0.75 …); after the sRGB
+//! decode (IEC 61966-2-1) they land on 0.051, 0.214, 0.522 …. A channel is
+//! suspect when, of its values away from 0 and 1 (which the decode keeps),
+//! at least a fifth of all vertices sit on a decoded image, and more than
+//! twice as many as sit on the plain fractions.
+
+use cel_profile::{Channel, Profile};
+use cel_report::Finding;
+
+use super::finding;
+use crate::{srgb, PrimitiveView};
+
+/// How close a value must be to a conventional value to count (about one 8-bit step).
+const NEAR: f32 = 0.004;
+/// The share of vertices on decoded values that makes a channel suspect.
+const MIN_SHARE: f64 = 0.2;
+
+/// Counts of one channel's values near the plain fractions and near their sRGB-decoded images.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Cluster {
+    /// Values within [`NEAR`] of a multiple of 1/8 (excluding 0 and 1).
+    pub plain: usize,
+    /// Values within [`NEAR`] of the sRGB decode of such a multiple.
+    pub decoded: usize,
+}
+
+fn conventional() -> impl Iterator<Item = f32> {
+    (1..8).map(|k| k as f32 / 8.0)
+}
+
+/// Counts how channel `channel` of `values` clusters.
+pub fn cluster(values: &[[f32; 4]], channel: Channel) -> Cluster {
+    let decoded: Vec<f32> = conventional().map(srgb::decode).collect();
+    let plain: Vec<f32> = conventional().collect();
+    let near = |v: f32, set: &[f32]| set.iter().any(|c| (v - c).abs() <= NEAR);
+    let mut out = Cluster::default();
+    for v in values.iter().map(|v| v[channel.index()]) {
+        if !v.is_finite() || v <= NEAR || v >= 1.0 - NEAR {
+            continue;
+        }
+        if near(v, &plain) {
+            out.plain += 1;
+        } else if near(v, &decoded) {
+            out.decoded += 1;
+        }
+    }
+    out
+}
+
+/// The channels of `values` that look sRGB-decoded (alpha only when present).
+pub fn suspect_channels(values: &[[f32; 4]], has_alpha: bool) -> Vec<(Channel, Cluster)> {
+    Channel::ALL
+        .iter()
+        .filter(|c| has_alpha || **c != Channel::A)
+        .map(|&c| (c, cluster(values, c)))
+        .filter(|(_, k)| {
+            k.decoded as f64 >= MIN_SHARE * values.len() as f64 && k.decoded > 2 * k.plain
+        })
+        .collect()
+}
+
+/// The rule.
+pub fn check(view: &PrimitiveView, _profile: &Profile) -> Option<Finding> {
+    let values = view.painted()?;
+    let color = view.color?;
+    let suspects = suspect_channels(values, color.has_alpha());
+    if suspects.is_empty() {
+        return None;
+    }
+    let letters: Vec<String> = suspects
+        .iter()
+        .map(|(c, _)| c.letter().to_string())
+        .collect();
+    let channels: serde_json::Map<String, serde_json::Value> = suspects
+        .iter()
+        .map(|(c, k)| {
+            (
+                c.letter().to_string(),
+                serde_json::json!({ "nearDecoded": k.decoded, "nearConventional": k.plain }),
+            )
+        })
+        .collect();
+    let picked: Vec<usize> = suspects.iter().map(|(c, _)| c.index()).collect();
+    let decoded: Vec<f32> = conventional().map(srgb::decode).collect();
+    let on_decoded: Vec<u32> = (0..values.len())
+        .filter(|&i| {
+            picked
+                .iter()
+                .any(|&k| decoded.iter().any(|d| (values[i][k] - d).abs() <= NEAR))
+        })
+        .map(|i| i as u32)
+        .collect();
+    Some(
+        finding(
+            "COLOR_SRGB_SUSPECT",
+            format!(
+                "COLOR_0 channel(s) {} cluster on sRGB-decoded values (0.5 reads 0.214): the exporter treated control data as colour",
+                letters.join(", ")
+            ),
+        )
+        .at_pointer(&color.pointer)
+        .with_values(serde_json::json!({ "channels": channels }))
+        .with_location(view.vertex_location(on_decoded))
+        .with_hint(format!(
+            "export vertex colours as linear data, or repair with `celkit bake fix-srgb IN -o OUT --channels {}`",
+            letters.join(",")
+        )),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rules::testing::{clean_grid, run};
+
+    #[test]
+    fn decoded_g_and_a_give_it_naming_both_the_clean_twin_does_not() {
+        let mut prim = clean_grid(6);
+        // Painted in conventional steps.
+        for (i, v) in prim.colors[0].values.iter_mut().enumerate() {
+            v[3] = [0.25, 0.5, 0.75][i % 3];
+        }
+        assert!(run(check, &prim).is_none());
+        for v in &mut prim.colors[0].values {
+            v[1] = srgb::decode(v[1]);
+            v[3] = srgb::decode(v[3]);
+        }
+        let f = run(check, &prim).expect("finding");
+        assert!(f.message.contains("G, A"), "{}", f.message);
+        assert!(f.hint.unwrap().contains("--channels G,A"));
+    }
+
+    #[test]
+    fn a_smooth_gradient_is_not_suspect() {
+        let values: Vec<[f32; 4]> = (0..1000)
+            .map(|i| {
+                let v = i as f32 / 999.0;
+                [v, v, v, v]
+            })
+            .collect();
+        assert!(suspect_channels(&values, true).is_empty());
+    }
+}

@@ -1,0 +1,53 @@
+//! `COLOR_UNPAINTED`: every vertex of the primitive carries the same RGBA,
+//! the mark of a mesh that was never painted (or an exporter's default white).
+
+use cel_profile::Profile;
+use cel_report::Finding;
+
+use super::{finding, num};
+use crate::PrimitiveView;
+
+/// The rule.
+pub fn check(view: &PrimitiveView, _profile: &Profile) -> Option<Finding> {
+    let values = view.painted()?;
+    let first = *values.first()?;
+    if view.triangles.is_empty() || values.iter().any(|v| *v != first) {
+        return None;
+    }
+    let white = first == [1.0; 4];
+    let shown: Vec<String> = first.iter().map(|&v| num(v)).collect();
+    Some(
+        finding(
+            "COLOR_UNPAINTED",
+            format!(
+                "all {} vertices carry the same COLOR_0 ({}){}",
+                values.len(),
+                shown.join(", "),
+                if white {
+                    ": the exporter's white, thickest outline and no controls painted"
+                } else {
+                    ""
+                }
+            ),
+        )
+        .at_pointer(&view.color?.pointer)
+        .with_values(serde_json::json!({ "rgba": first }))
+        .with_hint("paint the controls (at least the taper of the outline thickness), or ignore this rule for a prop that uses one value"),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::rules::testing::{clean_grid, run};
+
+    #[test]
+    fn one_colour_everywhere_gives_it_a_painted_twin_does_not() {
+        let mut prim = clean_grid(3);
+        assert!(run(super::check, &prim).is_none());
+        for v in &mut prim.colors[0].values {
+            *v = [1.0; 4];
+        }
+        let f = run(super::check, &prim).expect("finding");
+        assert!(f.message.contains("white"), "{}", f.message);
+    }
+}

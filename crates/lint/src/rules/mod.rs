@@ -1,0 +1,82 @@
+//! The rules, one per file, each a function from a prepared primitive to at
+//! most one finding (one finding per accessor per rule).
+
+use cel_profile::Profile;
+use cel_report::Finding;
+
+use crate::PrimitiveView;
+
+mod always_shadow;
+mod color_format;
+mod color_missing;
+mod color_no_alpha;
+mod color_range;
+pub(crate) mod color_srgb_suspect;
+mod color_unpainted;
+mod control_seam;
+mod hull_crack;
+mod no_outline;
+mod normal_invalid;
+mod outline_buried;
+mod outline_normal_split;
+mod outline_subpixel;
+mod thickness_jump;
+
+/// A rule: a prepared primitive and the profile in, at most one finding out.
+pub type Check = fn(&PrimitiveView, &Profile) -> Option<Finding>;
+
+/// Every rule, in the order of the rule table.
+pub const CHECKS: &[Check] = &[
+    color_missing::check,
+    color_format::check,
+    color_no_alpha::check,
+    color_range::check,
+    color_unpainted::check,
+    color_srgb_suspect::check,
+    control_seam::check,
+    thickness_jump::check,
+    outline_buried::check,
+    outline_subpixel::check,
+    hull_crack::check,
+    normal_invalid::check,
+    outline_normal_split::check,
+    always_shadow::check,
+    no_outline::check,
+];
+
+/// A finding of `code` at its default severity.
+fn finding(code: &str, message: impl Into<String>) -> Finding {
+    let severity = crate::rule(code)
+        .map(|r| r.default_severity)
+        .unwrap_or(cel_report::Severity::Error);
+    Finding::new(code, severity, message)
+}
+
+/// Formats a value for messages: three decimals, no trailing noise.
+fn num(v: f32) -> String {
+    format!("{:.3}", v)
+}
+
+/// The angle between two vectors in degrees (0 for a zero vector).
+fn angle_deg(a: [f32; 3], b: [f32; 3]) -> f32 {
+    let dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let la = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
+    let lb = (b[0] * b[0] + b[1] * b[1] + b[2] * b[2]).sqrt();
+    if la == 0.0 || lb == 0.0 {
+        return 0.0;
+    }
+    (dot / (la * lb)).clamp(-1.0, 1.0).acos().to_degrees()
+}
+
+/// The largest angle (degrees) between the first member's direction and any
+/// other member's in `group`, as read from `dirs`.
+fn group_spread_deg(group: &[u32], dirs: &[[f32; 3]]) -> f32 {
+    let first = dirs[group[0] as usize];
+    group[1..]
+        .iter()
+        .map(|&j| angle_deg(first, dirs[j as usize]))
+        .fold(0.0, f32::max)
+}
+
+#[cfg(test)]
+pub(crate) mod testing;

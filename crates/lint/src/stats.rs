@@ -1,0 +1,152 @@
+//! Per-primitive statistics for `Report.info`: for every `COLOR_0` channel
+//! its min, max, mean, a ten-bin histogram over [0, 1] and the share of
+//! vertices at the profile's standard value; plus counts of vertices,
+//! triangles and coincident corners.
+
+use cel_profile::{Channel, Profile};
+use serde_json::{json, Map, Value};
+
+use crate::PrimitiveView;
+
+/// Histogram bins over [0, 1].
+pub const BINS: usize = 10;
+
+/// A value counts as standard within half an 8-bit step.
+const AT_STANDARD: f32 = 0.5 / 255.0;
+
+/// Statistics of one channel.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ChannelStats {
+    /// Smallest finite value.
+    pub min: f32,
+    /// Largest finite value.
+    pub max: f32,
+    /// Mean of the finite values.
+    pub mean: f64,
+    /// Counts per tenth of [0, 1] (values outside go to the end bins).
+    pub histogram: [u64; BINS],
+    /// Share of vertices at the standard value.
+    pub at_standard: f64,
+}
+
+/// Statistics of `channel` of `values` against `standard`.
+pub fn channel_stats(values: &[[f32; 4]], channel: Channel, standard: f32) -> ChannelStats {
+    let mut s = ChannelStats {
+        min: f32::INFINITY,
+        max: f32::NEG_INFINITY,
+        mean: 0.0,
+        histogram: [0; BINS],
+        at_standard: 0.0,
+    };
+    let (mut sum, mut finite, mut standard_count) = (0f64, 0usize, 0usize);
+    for v in values.iter().map(|v| v[channel.index()]) {
+        if !v.is_finite() {
+            continue;
+        }
+        finite += 1;
+        sum += v as f64;
+        s.min = s.min.min(v);
+        s.max = s.max.max(v);
+        let bin = ((v * BINS as f32).floor().max(0.0) as usize).min(BINS - 1);
+        s.histogram[bin] += 1;
+        if (v - standard).abs() <= AT_STANDARD {
+            standard_count += 1;
+        }
+    }
+    if finite > 0 {
+        s.mean = sum / finite as f64;
+    } else {
+        s.min = f32::NAN;
+        s.max = f32::NAN;
+    }
+    if !values.is_empty() {
+        s.at_standard = standard_count as f64 / values.len() as f64;
+    }
+    s
+}
+
+/// The `info.primitives[]` entry of one primitive.
+pub fn primitive_stats(view: &PrimitiveView, profile: &Profile) -> Value {
+    let mut entry = Map::new();
+    entry.insert("pointer".into(), json!(view.prim.pointer));
+    entry.insert("mode".into(), json!(format!("{:?}", view.prim.mode)));
+    entry.insert("vertices".into(), json!(view.len()));
+    entry.insert("triangles".into(), json!(view.triangles.len()));
+    entry.insert(
+        "coincidentCorners".into(),
+        json!({
+            "groups": view.corners.groups.len(),
+            "vertices": view.corners.grouped_vertices(),
+        }),
+    );
+    entry.insert(
+        "outlineNormals".into(),
+        json!(view.prim.outline_normals.is_some()),
+    );
+    if let Some(color) = view.color {
+        let mut channels = Map::new();
+        for (name, control) in profile.vertex_color.controls() {
+            let s = channel_stats(&color.values, control.channel, control.standard);
+            channels.insert(
+                control.channel.letter().to_string(),
+                json!({
+                    "control": name,
+                    "min": finite_or_null(s.min),
+                    "max": finite_or_null(s.max),
+                    "mean": s.mean,
+                    "histogram": s.histogram,
+                    "standard": control.standard,
+                    "atStandard": s.at_standard,
+                }),
+            );
+        }
+        entry.insert(
+            "color".into(),
+            json!({
+                "pointer": color.pointer,
+                "format": color.format.describe(),
+                "channels": channels,
+            }),
+        );
+    }
+    Value::Object(entry)
+}
+
+fn finite_or_null(v: f32) -> Value {
+    if v.is_finite() {
+        json!(v)
+    } else {
+        Value::Null
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn min_max_mean_histogram_and_standard_share() {
+        let values = vec![
+            [0.0, 0.0, 0.0, 0.5],
+            [0.0, 0.0, 0.0, 0.5],
+            [0.0, 0.0, 0.0, 1.0],
+            [0.0, 0.0, 0.0, 0.05],
+        ];
+        let s = channel_stats(&values, Channel::A, 0.5);
+        assert_eq!(s.min, 0.05);
+        assert_eq!(s.max, 1.0);
+        assert!((s.mean - 0.5125).abs() < 1e-6);
+        assert_eq!(s.histogram[0], 1);
+        assert_eq!(s.histogram[5], 2);
+        assert_eq!(s.histogram[9], 1);
+        assert_eq!(s.at_standard, 0.5);
+    }
+
+    #[test]
+    fn non_finite_values_are_left_out() {
+        let values = vec![[f32::NAN; 4], [0.25; 4]];
+        let s = channel_stats(&values, Channel::R, 1.0);
+        assert_eq!(s.min, 0.25);
+        assert_eq!(s.histogram.iter().sum::<u64>(), 1);
+    }
+}

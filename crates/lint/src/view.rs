@@ -1,0 +1,158 @@
+//! What every rule reads about one primitive, computed once: its triangles,
+//! the coincident-corner groups, per-vertex surface area, and the vertex
+//! colour as the shader reads it (glTF's white when `COLOR_0` is absent).
+
+use cel_profile::{Control, Profile};
+use cel_report::{Location, LocationKind};
+use cel_scene::{ColorSet, Primitive};
+
+use crate::corners::Corners;
+
+/// One primitive prepared for the rules.
+#[derive(Debug)]
+pub struct PrimitiveView<'a> {
+    /// The primitive.
+    pub prim: &'a Primitive,
+    /// `COLOR_0`, if present.
+    pub color: Option<&'a ColorSet>,
+    /// Triangles as vertex-index triples (empty for points and lines).
+    pub triangles: Vec<[u32; 3]>,
+    /// Coincident corners (same position within the profile's tolerance).
+    pub corners: Corners,
+    /// A third of the area of every triangle touching each vertex.
+    pub vertex_area: Vec<f32>,
+}
+
+/// The value a shader reads for a vertex without `COLOR_0` (glTF: white).
+const DEFAULT_RGBA: [f32; 4] = [1.0; 4];
+
+impl<'a> PrimitiveView<'a> {
+    /// Prepares `prim` under `profile`'s tolerances.
+    pub fn new(prim: &'a Primitive, profile: &Profile) -> Self {
+        let triangles = prim.triangles();
+        let corners = Corners::build(&prim.positions, relative_tolerance(prim, profile));
+        let mut vertex_area = vec![0.0f32; prim.positions.len()];
+        for t in &triangles {
+            let area = triangle_area(prim, t);
+            if area.is_finite() {
+                for &v in t {
+                    vertex_area[v as usize] += area / 3.0;
+                }
+            }
+        }
+        PrimitiveView {
+            prim,
+            color: prim.color0(),
+            triangles,
+            corners,
+            vertex_area,
+        }
+    }
+
+    /// True for triangle primitives, the only ones that get outlines.
+    pub fn is_triangles(&self) -> bool {
+        self.prim.mode.is_triangles()
+    }
+
+    /// Vertex count.
+    pub fn len(&self) -> usize {
+        self.prim.positions.len()
+    }
+
+    /// True for a primitive without vertices.
+    pub fn is_empty(&self) -> bool {
+        self.prim.positions.is_empty()
+    }
+
+    /// The painted colours, when `COLOR_0` exists in a format glTF allows and
+    /// has one value per vertex: the data the value rules look at.
+    pub fn painted(&self) -> Option<&'a [[f32; 4]]> {
+        let color = self.color?;
+        (color.format.is_valid_color() && color.values.len() == self.len())
+            .then_some(color.values.as_slice())
+    }
+
+    /// The RGBA a shader reads at vertex `i` (white without usable `COLOR_0`).
+    pub fn rgba(&self, i: usize) -> [f32; 4] {
+        self.painted()
+            .and_then(|v| v.get(i).copied())
+            .unwrap_or(DEFAULT_RGBA)
+    }
+
+    /// The value of `control` at vertex `i`.
+    pub fn control(&self, i: usize, control: Control) -> f32 {
+        self.rgba(i)[control.channel.index()]
+    }
+
+    /// True when the shader draws an outline at vertex `i` (thickness above 0).
+    pub fn has_outline(&self, i: usize, profile: &Profile) -> bool {
+        self.control(i, profile.vertex_color.outline_thickness) > ZERO
+    }
+
+    /// A vertex location over this primitive from `indices` (sorted here,
+    /// so the first places are the lowest indices).
+    pub fn vertex_location(&self, mut indices: Vec<u32>) -> Location {
+        indices.sort_unstable();
+        indices.dedup();
+        let mut location = Location::new(LocationKind::Vertex, self.len() as u64);
+        for i in indices {
+            let i = i as usize;
+            location.add_vertex(i, self.prim.positions[i]);
+        }
+        location
+    }
+
+    /// Surface share (by area, or by vertex count for a mesh without area)
+    /// of the vertices where `pick` holds.
+    pub fn surface_share(&self, pick: impl Fn(usize) -> bool) -> f64 {
+        let total: f64 = self.vertex_area.iter().map(|&a| a as f64).sum();
+        if total > 0.0 {
+            let picked: f64 = (0..self.len())
+                .filter(|&i| pick(i))
+                .map(|i| self.vertex_area[i] as f64)
+                .sum();
+            picked / total
+        } else if self.is_empty() {
+            0.0
+        } else {
+            (0..self.len()).filter(|&i| pick(i)).count() as f64 / self.len() as f64
+        }
+    }
+}
+
+/// Normals shorter than this count as zero.
+const MIN_NORMAL_LENGTH: f32 = 1e-6;
+
+/// True for a normal the hull can use: finite and not zero-length.
+pub(crate) fn usable_normal(n: &[f32; 3]) -> bool {
+    n.iter().all(|c| c.is_finite())
+        && (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt() > MIN_NORMAL_LENGTH
+}
+
+/// Values at or below this count as 0 (half of one 8-bit step).
+pub const ZERO: f32 = 0.5 / 255.0;
+
+/// The coincident-corner distance: the profile's fraction of the mesh's
+/// bounding-box diagonal.
+fn relative_tolerance(prim: &Primitive, profile: &Profile) -> f32 {
+    let diagonal = prim
+        .bounds()
+        .map(|(min, max)| {
+            ((max[0] - min[0]).powi(2) + (max[1] - min[1]).powi(2) + (max[2] - min[2]).powi(2))
+                .sqrt()
+        })
+        .unwrap_or(0.0);
+    (profile.tolerances.seam_position * diagonal).max(f32::MIN_POSITIVE)
+}
+
+fn triangle_area(prim: &Primitive, t: &[u32; 3]) -> f32 {
+    let [a, b, c] = t.map(|v| prim.positions[v as usize]);
+    let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+    let v = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
+    let n = [
+        u[1] * v[2] - u[2] * v[1],
+        u[2] * v[0] - u[0] * v[2],
+        u[0] * v[1] - u[1] * v[0],
+    ];
+    0.5 * (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt()
+}
