@@ -5,7 +5,7 @@
 use cel_profile::Profile;
 use cel_report::Finding;
 
-use super::finding;
+use super::share_finding;
 use crate::PrimitiveView;
 
 /// ilm.G that neither helps nor hinders the light (CONVENTIONS.md §2).
@@ -16,30 +16,12 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
     view.painted()?;
     let r = profile.vertex_color.shadow_offset;
     let dark = |i: usize| profile.is_permanent_shadow(view.control(i, r), NEUTRAL_ILM_G);
-    let vertices: Vec<u32> = (0..view.len())
-        .filter(|&i| dark(i))
-        .map(|i| i as u32)
-        .collect();
-    if vertices.is_empty() {
-        return None;
-    }
-    let share = view.surface_share(dark);
-    let location = view.vertex_location(vertices);
-    Some(
-        finding(
-            "ALWAYS_SHADOW",
-            format!(
-                "{:.1}% of the surface ({} of {} vertices) is always in shadow by {} (with neutral ilm.G)",
-                share * 100.0,
-                location.count,
-                location.total,
-                r.channel.letter()
-            ),
+    share_finding(view, "ALWAYS_SHADOW", dark, |percent, count, total| {
+        format!(
+            "{percent:.1}% of the surface ({count} of {total} vertices) is always in shadow by {} (with neutral ilm.G)",
+            r.channel.letter()
         )
-        .at_pointer(&view.color?.pointer)
-        .with_values(serde_json::json!({ "surfaceShare": share }))
-        .with_location(location),
-    )
+    })
 }
 
 #[cfg(test)]

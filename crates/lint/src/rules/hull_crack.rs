@@ -6,7 +6,7 @@
 use cel_profile::Profile;
 use cel_report::Finding;
 
-use super::{finding, group_spread_deg, num};
+use super::{finding, num, split_corners};
 use crate::PrimitiveView;
 
 /// The rule.
@@ -19,23 +19,13 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
         return None;
     }
     let limit = profile.tolerances.hull_crack_angle_deg;
-    let mut vertices = Vec::new();
-    let mut corners = 0usize;
-    let mut worst = 0f32;
-    for group in &view.corners.groups {
-        if !group.iter().any(|&i| view.has_outline(i as usize, profile)) {
-            continue;
-        }
-        let spread = group_spread_deg(group, normals);
-        if spread > limit {
-            corners += 1;
-            worst = worst.max(spread);
-            vertices.extend_from_slice(group);
-        }
-    }
-    if vertices.is_empty() {
+    let split = split_corners(view, normals, limit, |group| {
+        group.iter().any(|&i| view.has_outline(i as usize, profile))
+    });
+    if split.vertices.is_empty() {
         return None;
     }
+    let (corners, worst) = (split.groups, split.worst_deg);
     Some(
         finding(
             "HULL_CRACK",
@@ -46,7 +36,7 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
         )
         .at_pointer(view.prim.attribute_pointer("NORMAL"))
         .with_values(serde_json::json!({ "corners": corners, "maxAngleDeg": worst, "limitDeg": limit }))
-        .with_location(view.vertex_location(vertices))
+        .with_location(view.vertex_location(split.vertices))
         .with_hint("bake averaged outline normals: `celkit bake outline-normals IN -o OUT` (shading normals stay as they are)"),
     )
 }

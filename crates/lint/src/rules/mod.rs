@@ -78,5 +78,65 @@ fn group_spread_deg(group: &[u32], dirs: &[[f32; 3]]) -> f32 {
         .fold(0.0, f32::max)
 }
 
+/// Coincident-corner groups whose directions spread wider than a limit.
+#[derive(Debug, Default)]
+struct SplitCorners {
+    /// How many groups.
+    groups: usize,
+    /// The widest spread, degrees.
+    worst_deg: f32,
+    /// Every vertex of those groups.
+    vertices: Vec<u32>,
+}
+
+/// The groups of `view` accepted by `consider` whose `dirs` spread more than `limit_deg`.
+fn split_corners(
+    view: &PrimitiveView,
+    dirs: &[[f32; 3]],
+    limit_deg: f32,
+    consider: impl Fn(&[u32]) -> bool,
+) -> SplitCorners {
+    let mut out = SplitCorners::default();
+    for group in view.corners.groups.iter().filter(|g| consider(g)) {
+        let spread = group_spread_deg(group, dirs);
+        if spread > limit_deg {
+            out.groups += 1;
+            out.worst_deg = out.worst_deg.max(spread);
+            out.vertices.extend_from_slice(group);
+        }
+    }
+    out
+}
+
+/// An info finding giving the surface share of the vertices where `pick`
+/// holds, or `None` when there are none. `describe` gets the share in
+/// percent, the count and the total and returns the message.
+fn share_finding(
+    view: &PrimitiveView,
+    code: &str,
+    pick: impl Fn(usize) -> bool,
+    describe: impl Fn(f64, u64, u64) -> String,
+) -> Option<Finding> {
+    let pointer = &view.color?.pointer;
+    let vertices: Vec<u32> = (0..view.len())
+        .filter(|&i| pick(i))
+        .map(|i| i as u32)
+        .collect();
+    if vertices.is_empty() {
+        return None;
+    }
+    let share = view.surface_share(pick);
+    let location = view.vertex_location(vertices);
+    Some(
+        finding(
+            code,
+            describe(share * 100.0, location.count, location.total),
+        )
+        .at_pointer(pointer)
+        .with_values(serde_json::json!({ "surfaceShare": share }))
+        .with_location(location),
+    )
+}
+
 #[cfg(test)]
 pub(crate) mod testing;

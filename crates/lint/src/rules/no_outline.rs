@@ -4,37 +4,17 @@
 use cel_profile::Profile;
 use cel_report::Finding;
 
-use super::finding;
+use super::share_finding;
 use crate::PrimitiveView;
 
 /// The rule.
 pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
     view.painted()?;
     let none = |i: usize| !view.has_outline(i, profile);
-    let vertices: Vec<u32> = (0..view.len())
-        .filter(|&i| none(i))
-        .map(|i| i as u32)
-        .collect();
-    if vertices.is_empty() {
-        return None;
-    }
-    let share = view.surface_share(none);
-    let location = view.vertex_location(vertices);
-    Some(
-        finding(
-            "NO_OUTLINE",
-            format!(
-                "{:.1}% of the surface ({} of {} vertices) has no outline ({} = 0)",
-                share * 100.0,
-                location.count,
-                location.total,
-                profile.vertex_color.outline_thickness.channel.letter()
-            ),
-        )
-        .at_pointer(&view.color?.pointer)
-        .with_values(serde_json::json!({ "surfaceShare": share }))
-        .with_location(location),
-    )
+    let letter = profile.vertex_color.outline_thickness.channel.letter();
+    share_finding(view, "NO_OUTLINE", none, |percent, count, total| {
+        format!("{percent:.1}% of the surface ({count} of {total} vertices) has no outline ({letter} = 0)")
+    })
 }
 
 #[cfg(test)]

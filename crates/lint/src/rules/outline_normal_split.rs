@@ -5,7 +5,7 @@
 use cel_profile::Profile;
 use cel_report::Finding;
 
-use super::{finding, group_spread_deg, num};
+use super::{finding, num, split_corners};
 use crate::view::usable_normal as usable;
 use crate::PrimitiveView;
 
@@ -22,16 +22,9 @@ pub fn check(view: &PrimitiveView, _profile: &Profile) -> Option<Finding> {
         .filter(|&i| !usable(&normals[i as usize]))
         .collect();
     let unusable = vertices.len();
-    let mut split = 0usize;
-    let mut worst = 0f32;
-    for group in &view.corners.groups {
-        let spread = group_spread_deg(group, normals);
-        if spread > SAME_DIRECTION_DEG {
-            split += 1;
-            worst = worst.max(spread);
-            vertices.extend_from_slice(group);
-        }
-    }
+    let spread = split_corners(view, normals, SAME_DIRECTION_DEG, |_| true);
+    let (split, worst) = (spread.groups, spread.worst_deg);
+    vertices.extend(spread.vertices);
     if vertices.is_empty() {
         return None;
     }
