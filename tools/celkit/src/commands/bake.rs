@@ -1,25 +1,163 @@
-//! `celkit bake`.
+//! `celkit bake`: write fixes back into a glTF (outline normals, sRGB repair),
+//! leaving the rest of the document as it was.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use anyhow::{bail, Result};
+use anyhow::{anyhow, bail, Result};
+use cel_profile::{Channel, Profile};
+use cel_report::FilterOptions;
+use cel_scene::{AttributeEdit, Scene};
 
 use super::demo::DemoContext;
+use crate::common;
+
+/// Input, output and overwrite flags every bake shares.
+#[derive(clap::Args)]
+pub struct InOut {
+    /// The glTF / GLB to read.
+    input: PathBuf,
+    /// Where to write the result (`.gltf` or `.glb`).
+    #[arg(short = 'o', long = "output", value_name = "OUT")]
+    output: Option<PathBuf>,
+    /// Allow writing over the input (also the default output when -o is left out).
+    #[arg(long)]
+    overwrite: bool,
+}
+
+impl InOut {
+    fn output(&self) -> Result<PathBuf> {
+        let out = match (&self.output, self.overwrite) {
+            (Some(out), _) => out.clone(),
+            (None, true) => self.input.clone(),
+            (None, false) => bail!("give -o OUT (or --overwrite to write over the input)"),
+        };
+        common::check_not_input(&out, &[&self.input], self.overwrite)?;
+        Ok(out)
+    }
+}
 
 /// `celkit bake` subcommands.
 #[derive(clap::Subcommand)]
 pub enum Command {
-    /// Placeholder.
-    Todo,
+    /// Write `_OUTLINE_NORMAL`: for each position, the angle-weighted average of the normals
+    /// of its coincident corners, so the inverted hull stays closed at hard edges.
+    #[command(
+        after_help = "Example:\n  celkit bake outline-normals character.gltf -o character_outline.gltf"
+    )]
+    OutlineNormals {
+        /// Input and output.
+        #[command(flatten)]
+        io: InOut,
+        /// Profile (its coincident-corner tolerance): a built-in name or a JSON file.
+        #[arg(long, default_value = "ggxrd", value_name = "NAME|FILE")]
+        profile: String,
+    },
+    /// Convert sRGB-mangled COLOR_0 control channels back to linear.
+    #[command(
+        after_help = "Examples:\n  celkit bake fix-srgb character.gltf -o fixed.gltf --channels G,A\n  celkit bake fix-srgb character.gltf -o fixed.gltf   (the channels the lint suspects)"
+    )]
+    FixSrgb {
+        /// Input and output.
+        #[command(flatten)]
+        io: InOut,
+        /// Channels to convert (comma-separated R,G,B,A); default: those
+        /// COLOR_SRGB_SUSPECT flags on each primitive.
+        #[arg(long, value_name = "R,G,B,A", value_delimiter = ',', value_parser = parse_channel)]
+        channels: Option<Vec<Channel>>,
+    },
+}
+
+fn parse_channel(text: &str) -> Result<Channel, String> {
+    Channel::parse(text).ok_or_else(|| format!("`{text}` is not a channel (use R, G, B or A)"))
+}
+
+fn load(path: &Path) -> Result<Scene> {
+    Scene::load(path).map_err(|e| anyhow!(e))
+}
+
+fn save(scene: &Scene, edits: &[AttributeEdit], out: &Path) -> Result<()> {
+    scene.save(edits, out).map_err(|e| anyhow!(e))
+}
+
+/// Bakes outline normals from `input` into `out`; returns how many primitives got one.
+pub fn outline_normals(input: &Path, out: &Path, profile: &Profile) -> Result<usize> {
+    let scene = load(input)?;
+    let edits = cel_lint::fix::bake_outline_normals(&scene, profile);
+    save(&scene, &edits, out)?;
+    Ok(edits.len())
+}
+
+/// Repairs sRGB-mangled channels from `input` into `out`; returns one line
+/// per changed primitive.
+pub fn fix_srgb(input: &Path, out: &Path, channels: Option<&[Channel]>) -> Result<Vec<String>> {
+    let scene = load(input)?;
+    let repairs = cel_lint::fix::fix_srgb(&scene, channels);
+    let edits: Vec<AttributeEdit> = repairs.iter().map(|r| r.edit.clone()).collect();
+    save(&scene, &edits, out)?;
+    Ok(repairs
+        .iter()
+        .map(|r| {
+            let letters: String = r.channels.iter().map(|c| c.letter()).collect();
+            format!(
+                "/meshes/{}/primitives/{}: {} channels {letters}",
+                r.edit.mesh, r.edit.primitive, r.edit.name
+            )
+        })
+        .collect())
 }
 
 /// Runs the command.
-pub fn run(_cmd: Command) -> Result<ExitCode> {
-    bail!("`celkit bake` is not available yet")
+pub fn run(cmd: Command) -> Result<ExitCode> {
+    match cmd {
+        Command::OutlineNormals { io, profile } => {
+            let profile = Profile::resolve(&profile).map_err(|e| anyhow!("--profile: {e}"))?;
+            let out = io.output()?;
+            let n = outline_normals(&io.input, &out, &profile)?;
+            eprintln!(
+                "celkit: wrote _OUTLINE_NORMAL on {n} primitive(s) to {}",
+                out.display()
+            );
+        }
+        Command::FixSrgb { io, channels } => {
+            let out = io.output()?;
+            let changed = fix_srgb(&io.input, &out, channels.as_deref())?;
+            if changed.is_empty() {
+                eprintln!(
+                    "celkit: nothing to convert; wrote {} unchanged",
+                    out.display()
+                );
+            }
+            for line in changed {
+                eprintln!("celkit: converted {line}");
+            }
+        }
+    }
+    Ok(ExitCode::SUCCESS)
 }
 
-/// The demo stage.
-pub fn demo(_ctx: &DemoContext) -> Result<Vec<PathBuf>> {
-    Ok(Vec::new())
+/// The demo stage: bake outline normals and repair sRGB on the mistakes
+/// sample, lint again, and print which findings went away.
+pub fn demo(ctx: &DemoContext) -> Result<Vec<PathBuf>> {
+    let input = ctx.mistakes_sample();
+    let profile = Profile::ggxrd();
+    let filter = FilterOptions::default();
+    let before = super::lint::lint_file(&input, &profile, &filter)?;
+    let outlined = ctx.output("character_mistakes_outline.gltf");
+    outline_normals(&input, &outlined, &profile)?;
+    let baked = ctx.output("character_mistakes_baked.gltf");
+    for line in fix_srgb(&outlined, &baked, None)? {
+        eprintln!("bake fix-srgb: converted {line}");
+    }
+    let (after, mut written) = super::lint::demo_reports(ctx, &baked)?;
+    eprintln!("before bake: {}", super::lint::summary_line(&before));
+    eprintln!("after bake:  {}", super::lint::summary_line(&after));
+    let codes = |r: &cel_report::Report| -> std::collections::BTreeSet<String> {
+        r.findings.iter().map(|f| f.code.clone()).collect()
+    };
+    let gone: Vec<String> = codes(&before).difference(&codes(&after)).cloned().collect();
+    eprintln!("gone after bake: {}", gone.join(", "));
+    written.insert(0, outlined);
+    written.insert(1, baked);
+    Ok(written)
 }

@@ -1,26 +1,191 @@
-//! `celkit lint`.
+//! `celkit lint`: vertex-colour conventions and outline geometry, as findings.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use anyhow::{bail, Result};
+use anyhow::{anyhow, bail, Context, Result};
+use cel_profile::Profile;
+use cel_report::render::{render, Format};
+use cel_report::{FilterOptions, Report};
+use cel_scene::Scene;
 
 use super::demo::DemoContext;
+use crate::common::{self, FileStatus};
 
 /// `celkit lint` arguments.
 #[derive(clap::Args)]
+#[command(after_help = "Examples:
+  celkit lint samples/character.gltf
+  celkit lint assets/ --format json -o lint.json --jobs 4
+  celkit lint model.glb --profile ggxrd-multiplicative --ignore COLOR_UNPAINTED --deny warnings
+  celkit lint --explain CONTROL_SEAM
+
+Exit codes: 0 no errors, 1 errors (or warnings under --deny warnings), 2 a file could not be read.")]
 pub struct Args {
-    /// Input files.
+    /// glTF / GLB files, or folders to search for .gltf and .glb files.
+    #[arg(required_unless_present = "explain")]
     paths: Vec<PathBuf>,
+    /// Profile: a built-in name (ggxrd, ggxrd-multiplicative) or a JSON file.
+    #[arg(long, default_value = "ggxrd", value_name = "NAME|FILE")]
+    profile: String,
+    /// Output format.
+    #[arg(long, default_value = "human", value_parser = |s: &str| s.parse::<Format>())]
+    format: Format,
+    /// Rule codes to drop (comma-separated).
+    #[arg(long, value_name = "CODES")]
+    ignore: Vec<String>,
+    /// Keep only these rule codes (comma-separated).
+    #[arg(long, value_name = "CODES")]
+    only: Vec<String>,
+    /// Change a rule's severity: CODE=error|warning|info|hint (repeatable, comma-separated).
+    #[arg(long, value_name = "CODE=LEVEL")]
+    severity: Vec<String>,
+    /// `--deny warnings`: warnings fail the run (exit 1) too.
+    #[arg(long, value_name = "warnings", value_parser = ["warnings"])]
+    deny: Option<String>,
+    /// Files linted at once (0: one per core).
+    #[arg(long, short = 'j', default_value_t = 0)]
+    jobs: usize,
+    /// Write the report here instead of stdout.
+    #[arg(short = 'o', long = "output", value_name = "FILE")]
+    output: Option<PathBuf>,
+    /// Print what a rule means (or every rule, without a code) and exit.
+    #[arg(long, value_name = "CODE", num_args = 0..=1, default_missing_value = "")]
+    explain: Option<String>,
+}
+
+/// Loads and lints one file under `profile`, with the user's filters applied.
+pub fn lint_file(path: &Path, profile: &Profile, filter: &FilterOptions) -> Result<Report> {
+    let scene = Scene::load(path).map_err(|e| anyhow!(e))?;
+    let mut report = cel_lint::lint_scene(&scene, profile, &path.display().to_string());
+    filter.apply(&mut report);
+    Ok(report)
 }
 
 /// Runs the command.
 pub fn run(args: Args) -> Result<ExitCode> {
-    let _ = args.paths;
-    bail!("`celkit lint` is not available yet")
+    if let Some(code) = &args.explain {
+        return explain(code);
+    }
+    let profile = Profile::resolve(&args.profile).map_err(|e| anyhow!("--profile: {e}"))?;
+    let filter = FilterOptions::parse(&args.ignore, &args.only, &args.severity, cel_lint::RULES)
+        .map_err(|e| anyhow!(e))?;
+    let deny_warnings = args.deny.is_some();
+    let files = common::collect_inputs(&args.paths, &["gltf", "glb"])?;
+    if let Some(out) = &args.output {
+        let inputs: Vec<&Path> = files.iter().map(PathBuf::as_path).collect();
+        common::check_not_input(out, &inputs, false)?;
+    }
+    let results =
+        common::run_parallel(&files, args.jobs, |path| lint_file(path, &profile, &filter));
+    let mut reports = Vec::new();
+    let mut statuses = Vec::new();
+    for (path, result) in files.iter().zip(results) {
+        match result {
+            Ok(report) => {
+                let status = if report.fails(deny_warnings) {
+                    FileStatus::Failed
+                } else {
+                    FileStatus::Ok
+                };
+                statuses.push((path.clone(), status));
+                reports.push(report);
+            }
+            Err(error) => {
+                eprintln!("celkit: error: {error:#}");
+                statuses.push((path.clone(), FileStatus::Unreadable));
+            }
+        }
+    }
+    if !reports.is_empty() || args.format != Format::Human {
+        let color = args.output.is_none() && common::use_color_stdout();
+        let text = render(args.format, &reports, cel_lint::RULES, "celkit lint", color);
+        common::emit(args.output.as_deref(), &text)?;
+    }
+    Ok(common::summarise(&statuses))
 }
 
-/// The demo stage.
-pub fn demo(_ctx: &DemoContext) -> Result<Vec<PathBuf>> {
-    Ok(Vec::new())
+fn explain(code: &str) -> Result<ExitCode> {
+    let text = if code.is_empty() {
+        cel_lint::RULES
+            .iter()
+            .map(|r| r.to_markdown())
+            .collect::<Vec<_>>()
+            .join("\n")
+    } else {
+        match cel_lint::rule(code) {
+            Some(rule) => rule.to_markdown(),
+            None => bail!(
+                "unknown rule code `{code}` (known: {})",
+                cel_lint::RULES
+                    .iter()
+                    .map(|r| r.code)
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+        }
+    };
+    common::emit(None, &text)?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// Lints `path` with the default profile and writes the report in every
+/// format into `ctx.out` as `<stem>.lint.{json,sarif,txt}`.
+pub fn demo_reports(ctx: &DemoContext, path: &Path) -> Result<(Report, Vec<PathBuf>)> {
+    let profile = Profile::ggxrd();
+    let report = lint_file(path, &profile, &FilterOptions::default())
+        .with_context(|| format!("linting {}", path.display()))?;
+    let stem = path
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .unwrap_or("model")
+        .to_string();
+    let mut written = Vec::new();
+    let reports = std::slice::from_ref(&report);
+    for (format, ext) in [
+        (Format::Json, "json"),
+        (Format::Sarif, "sarif"),
+        (Format::Human, "txt"),
+    ] {
+        let out = ctx.output(&format!("{stem}.lint.{ext}"));
+        let text = render(format, reports, cel_lint::RULES, "celkit lint", false);
+        common::write_atomic(&out, text.as_bytes())?;
+        written.push(out);
+    }
+    Ok((report, written))
+}
+
+/// One line per finding code with its count, for the demo's console.
+pub fn summary_line(report: &Report) -> String {
+    let c = report.counts();
+    let mut codes: Vec<&str> = report
+        .findings
+        .iter()
+        .filter(|f| f.severity <= cel_report::Severity::Warning)
+        .map(|f| f.code.as_str())
+        .collect();
+    codes.sort_unstable();
+    codes.dedup();
+    format!(
+        "{} error(s), {} warning(s), {} info(s){}",
+        c.errors,
+        c.warnings,
+        c.infos,
+        if codes.is_empty() {
+            String::new()
+        } else {
+            format!(": {}", codes.join(", "))
+        }
+    )
+}
+
+/// The demo stage: lint both samples, reports in JSON, SARIF and text.
+pub fn demo(ctx: &DemoContext) -> Result<Vec<PathBuf>> {
+    let mut written = Vec::new();
+    for path in [ctx.clean_sample(), ctx.mistakes_sample()] {
+        let (report, files) = demo_reports(ctx, &path)?;
+        eprintln!("lint {}: {}", path.display(), summary_line(&report));
+        written.extend(files);
+    }
+    Ok(written)
 }
