@@ -30,7 +30,11 @@ impl<'a> PrimitiveView<'a> {
     /// Prepares `prim` under `profile`'s tolerances.
     pub fn new(prim: &'a Primitive, profile: &Profile) -> Self {
         let triangles = prim.triangles();
-        let corners = Corners::build(&prim.positions, relative_tolerance(prim, profile));
+        // A primitive without extent (every position the same) has no seams to speak of.
+        let corners = match relative_tolerance(prim, profile) {
+            Some(tolerance) => Corners::build(&prim.positions, tolerance),
+            None => Corners::default(),
+        };
         let mut vertex_area = vec![0.0f32; prim.positions.len()];
         for t in &triangles {
             let area = triangle_area(prim, t);
@@ -133,8 +137,8 @@ pub(crate) fn usable_normal(n: &[f32; 3]) -> bool {
 pub const ZERO: f32 = 0.5 / 255.0;
 
 /// The coincident-corner distance: the profile's fraction of the mesh's
-/// bounding-box diagonal.
-fn relative_tolerance(prim: &Primitive, profile: &Profile) -> f32 {
+/// bounding-box diagonal; `None` for a primitive without extent.
+fn relative_tolerance(prim: &Primitive, profile: &Profile) -> Option<f32> {
     let diagonal = prim
         .bounds()
         .map(|(min, max)| {
@@ -142,7 +146,8 @@ fn relative_tolerance(prim: &Primitive, profile: &Profile) -> f32 {
                 .sqrt()
         })
         .unwrap_or(0.0);
-    (profile.tolerances.seam_position * diagonal).max(f32::MIN_POSITIVE)
+    let tolerance = profile.tolerances.seam_position * diagonal;
+    (tolerance > 0.0 && tolerance.is_finite()).then_some(tolerance)
 }
 
 fn triangle_area(prim: &Primitive, t: &[u32; 3]) -> f32 {

@@ -5,7 +5,7 @@
 use cel_profile::{Channel, Profile};
 use cel_report::Finding;
 
-use super::finding;
+use super::{f, finding};
 use crate::PrimitiveView;
 
 /// The rule.
@@ -40,7 +40,7 @@ pub fn check(view: &PrimitiveView, _profile: &Profile) -> Option<Finding> {
         .map(|c| {
             (
                 c.letter().to_string(),
-                serde_json::json!({ "min": low[c.index()], "max": high[c.index()] }),
+                serde_json::json!({ "min": f(low[c.index()]), "max": f(high[c.index()]) }),
             )
         })
         .collect();

@@ -4,7 +4,7 @@
 use cel_profile::Profile;
 use cel_report::Finding;
 
-use super::{finding, num};
+use super::{f, finding, num};
 use crate::PrimitiveView;
 
 /// The rule.
@@ -31,7 +31,7 @@ pub fn check(view: &PrimitiveView, _profile: &Profile) -> Option<Finding> {
             ),
         )
         .at_pointer(&view.color?.pointer)
-        .with_values(serde_json::json!({ "rgba": first }))
+        .with_values(serde_json::json!({ "rgba": first.map(f) }))
         .with_hint("paint the controls (at least the taper of the outline thickness), or ignore this rule for a prop that uses one value"),
     )
 }

@@ -7,7 +7,7 @@
 use cel_profile::{Channel, Profile};
 use cel_report::{Finding, Severity};
 
-use super::{finding, num};
+use super::{f, finding, num};
 use crate::PrimitiveView;
 
 /// The rule.
@@ -63,7 +63,7 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
         .map(|c| {
             (
                 c.letter().to_string(),
-                serde_json::json!({ "corners": groups[c.index()], "maxDifference": worst[c.index()] }),
+                serde_json::json!({ "corners": groups[c.index()], "maxDifference": f(worst[c.index()]) }),
             )
         })
         .collect();
@@ -80,7 +80,7 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
         ),
     )
     .at_pointer(&view.color?.pointer)
-    .with_values(serde_json::json!({ "channels": channels, "tolerance": tolerance }))
+    .with_values(serde_json::json!({ "channels": channels, "tolerance": f(tolerance) }))
     .with_location(view.vertex_location(vertices))
     .with_hint("weld the vertex colours across the UV seam / hard edge so every copy of a corner carries the same value");
     if !outline_torn {
@@ -118,5 +118,17 @@ mod tests {
         let f = run(super::check, &prim).expect("finding");
         assert_eq!(f.severity, Severity::Warning);
         assert_eq!(f.location.unwrap().count, 2);
+    }
+
+    #[test]
+    fn a_primitive_without_extent_has_no_seams() {
+        // Regression: a degenerate triangle (all corners at the origin, as in
+        // the validator's colors_non_clamped) was reported as a torn seam.
+        let mut prim = clean_grid(1);
+        for p in &mut prim.positions {
+            *p = [0.0; 3];
+        }
+        prim.colors[0].values[0] = [0.0; 4];
+        assert!(run(super::check, &prim).is_none());
     }
 }

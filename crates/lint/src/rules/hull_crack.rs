@@ -6,7 +6,7 @@
 use cel_profile::Profile;
 use cel_report::Finding;
 
-use super::{finding, num, split_corners};
+use super::{f, finding, num, split_corners};
 use crate::PrimitiveView;
 
 /// The rule.
@@ -35,7 +35,7 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
             ),
         )
         .at_pointer(view.prim.attribute_pointer("NORMAL"))
-        .with_values(serde_json::json!({ "corners": corners, "maxAngleDeg": worst, "limitDeg": limit }))
+        .with_values(serde_json::json!({ "corners": corners, "maxAngleDeg": f(worst), "limitDeg": f(limit) }))
         .with_location(view.vertex_location(split.vertices))
         .with_hint("bake averaged outline normals: `celkit bake outline-normals IN -o OUT` (shading normals stay as they are)"),
     )

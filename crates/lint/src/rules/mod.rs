@@ -52,6 +52,11 @@ fn finding(code: &str, message: impl Into<String>) -> Finding {
     Finding::new(code, severity, message)
 }
 
+/// An `f32` as the `f64` of its shortest decimal form, so JSON shows `0.02`, not `0.0199999995`.
+fn f(v: f32) -> f64 {
+    v.to_string().parse().unwrap_or(f64::NAN)
+}
+
 /// Formats a value for messages: three decimals, no trailing noise.
 fn num(v: f32) -> String {
     format!("{:.3}", v)

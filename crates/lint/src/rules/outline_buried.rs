@@ -7,7 +7,7 @@
 use cel_profile::Profile;
 use cel_report::Finding;
 
-use super::{finding, num};
+use super::{f, finding, num};
 use crate::PrimitiveView;
 
 /// True when the hull at a vertex with these controls is buried.
@@ -50,9 +50,9 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
         )
         .at_pointer(&view.color?.pointer)
         .with_values(serde_json::json!({
-            "maxZOffsetValue": worst_b,
-            "zMax": profile.outline.z_max,
-            "width": profile.outline.width,
+            "maxZOffsetValue": f(worst_b),
+            "zMax": f(profile.outline.z_max),
+            "width": f(profile.outline.width),
         }))
         .with_location(location)
         .with_hint(format!(

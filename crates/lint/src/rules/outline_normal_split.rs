@@ -5,7 +5,7 @@
 use cel_profile::Profile;
 use cel_report::Finding;
 
-use super::{finding, num, split_corners};
+use super::{f, finding, num, split_corners};
 use crate::view::usable_normal as usable;
 use crate::PrimitiveView;
 
@@ -37,7 +37,7 @@ pub fn check(view: &PrimitiveView, _profile: &Profile) -> Option<Finding> {
             ),
         )
         .at_pointer(view.prim.attribute_pointer("_OUTLINE_NORMAL"))
-        .with_values(serde_json::json!({ "unusable": unusable, "splitCorners": split, "maxAngleDeg": worst }))
+        .with_values(serde_json::json!({ "unusable": unusable, "splitCorners": split, "maxAngleDeg": f(worst) }))
         .with_location(view.vertex_location(vertices))
         .with_hint("re-bake with `celkit bake outline-normals IN -o OUT`"),
     )

@@ -7,7 +7,7 @@
 use cel_profile::Profile;
 use cel_report::Finding;
 
-use super::{finding, num};
+use super::{f, finding, num};
 use crate::PrimitiveView;
 
 /// The rule.
@@ -59,10 +59,10 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
         )
         .at_pointer(&view.color?.pointer)
         .with_values(serde_json::json!({
-            "startsAtDistance": starts,
-            "thinnestPixels": thinnest,
-            "farthestDistance": far,
-            "minPixels": min_px,
+            "startsAtDistance": f(starts),
+            "thinnestPixels": f(thinnest),
+            "farthestDistance": f(far),
+            "minPixels": f(min_px),
         }))
         .with_location(location)
         .with_hint(format!(

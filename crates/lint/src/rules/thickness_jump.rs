@@ -6,7 +6,7 @@
 use cel_profile::Profile;
 use cel_report::{Finding, Location, LocationKind};
 
-use super::{finding, num};
+use super::{f, finding, num};
 use crate::PrimitiveView;
 
 /// The rule.
@@ -49,8 +49,8 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
         )
         .at_pointer(&view.color?.pointer)
         .with_values(serde_json::json!({
-            "maxJump": worst,
-            "tolerance": tolerance,
+            "maxJump": f(worst),
+            "tolerance": f(tolerance),
             "firstEdges": edges.iter().take(Location::MAX_SAMPLES).map(|e| [e.0, e.1]).collect::<Vec<_>>(),
         }))
         .with_location(location)
