@@ -16,7 +16,10 @@ fn split_grid(quads: usize) -> Primitive {
         for x in 0..quads {
             let base = positions.len() as u32;
             for (dx, dy) in [(0, 0), (1, 0), (1, 1), (0, 1)] {
-                let (px, py) = ((x + dx) as f32 / quads as f32, (y + dy) as f32 / quads as f32);
+                let (px, py) = (
+                    (x + dx) as f32 / quads as f32,
+                    (y + dy) as f32 / quads as f32,
+                );
                 positions.push([px, py, (px * 6.0).sin() * 0.1]);
                 normals.push([0.0, 0.0, 1.0]);
                 colors.push([1.0, 0.5, 0.0, 0.4 + 0.2 * px]);
