@@ -3,7 +3,7 @@
 //! and the coincident-corner index alone, over several vertex counts.
 
 use cel_scene::{AccessorFormat, ColorSet, ComponentType, Dimensions, Primitive};
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use criterion::{criterion_main, BenchmarkId, Criterion, Throughput};
 
 /// A grid of `quads`×`quads` quads, each with its own four vertices (every
 /// inner corner split four ways, as along UV seams), painted and with normals.
@@ -72,5 +72,10 @@ fn bench(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench);
-criterion_main!(benches);
+// criterion's macro generates an undocumented function.
+#[allow(missing_docs)]
+mod group {
+    criterion::criterion_group!(benches, super::bench);
+}
+
+criterion_main!(group::benches);
