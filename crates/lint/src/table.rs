@@ -90,9 +90,9 @@ pub const RULES: &[RuleInfo] = &[
         default_severity: Severity::Warning,
         summary: "B pushes the hull deeper than its width can show while A > 0.",
         explanation: "The hull moves `B·z_max` away from the eye. Where that exceeds the \
-            outline width at the reference view (`W·2A·…` of the profile) the line \
-            disappears into the neighbouring surface, although A asks for one. Erase the \
-            line with A = 0, or lower B.",
+            outline width (`W·2A·…` of the profile) at one of the profile's target camera \
+            distances, the line disappears into the neighbouring surface there, although A \
+            asks for one. Erase the line with A = 0, or lower B.",
     },
     RuleInfo {
         code: "OUTLINE_SUBPIXEL",

@@ -5,6 +5,7 @@
 //! `cargo run --release -p cel-bench -- <area>`; `--help` lists the areas.
 
 mod chart;
+mod lint;
 mod stats;
 
 use clap::{Parser, Subcommand};
@@ -20,10 +21,13 @@ struct Cli {
 enum Area {
     /// Draw a chart from an existing CSV (see `chart --help`).
     Chart(chart::ChartArgs),
+    /// `celkit lint` against the Khronos glTF-Validator on generated assets up to 1M vertices.
+    Lint(lint::LintArgs),
 }
 
 fn main() -> anyhow::Result<()> {
     match Cli::parse().area {
         Area::Chart(args) => chart::run(args),
+        Area::Lint(args) => lint::run(args),
     }
 }

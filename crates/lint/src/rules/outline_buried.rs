@@ -1,8 +1,9 @@
 //! `OUTLINE_BURIED`: vertices where, by the profile's formulas, the hull's
 //! depth offset (`B·z_max`, [`Profile::outline_z_offset`]) exceeds the outline
-//! width at the reference view ([`Profile::outline_width_world`] at `d_ref`,
-//! `fov_ref`) while A > 0: the line sinks into the neighbouring surface and
-//! cannot show, although A asks for one (CONVENTIONS.md §1, §4).
+//! width ([`Profile::outline_width_world`]) at some target camera distance
+//! of the profile (the reference view when it lists none) while A > 0: the
+//! line sinks into the neighbouring surface and cannot show there, although
+//! A asks for one (CONVENTIONS.md §1, §4).
 
 use cel_profile::Profile;
 use cel_report::Finding;
@@ -10,11 +11,25 @@ use cel_report::Finding;
 use super::{f, finding, num};
 use crate::PrimitiveView;
 
-/// True when the hull at a vertex with these controls is buried.
-pub fn is_buried(profile: &Profile, a: f32, g: f32, b: f32) -> bool {
+/// The narrowest outline width (world units) over the profile's target
+/// distances, for controls `a` and `g`.
+fn narrowest_width(profile: &Profile, a: f32, g: f32) -> f32 {
     let o = &profile.outline;
-    let width = profile.outline_width_world(a, g, o.d_ref, o.fov_ref_deg.to_radians());
-    a > crate::view::ZERO && profile.outline_z_offset(b) > width
+    if profile.target.distances.is_empty() {
+        return profile.outline_width_world(a, g, o.d_ref, o.fov_ref_deg.to_radians());
+    }
+    let fov = profile.target.fov_deg.to_radians();
+    profile
+        .target
+        .distances
+        .iter()
+        .map(|&d| profile.outline_width_world(a, g, d, fov))
+        .fold(f32::INFINITY, f32::min)
+}
+
+/// True when the hull at a vertex with these controls is buried at some target distance.
+pub fn is_buried(profile: &Profile, a: f32, g: f32, b: f32) -> bool {
+    a > crate::view::ZERO && profile.outline_z_offset(b) > narrowest_width(profile, a, g)
 }
 
 /// The rule.
@@ -66,6 +81,15 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
 #[cfg(test)]
 mod tests {
     use crate::rules::testing::{clean_grid, run};
+
+    #[test]
+    fn buried_means_deeper_than_wide_at_the_nearest_target_distance() {
+        let p = cel_profile::Profile::ggxrd();
+        // ggxrd: A 0.5, G 0.5 at 1 m is 2/3 of W = 0.002 wide; B·z_max = B·0.01.
+        assert!(!super::is_buried(&p, 0.5, 0.5, 0.19));
+        assert!(super::is_buried(&p, 0.5, 0.5, 0.21));
+        assert!(!super::is_buried(&p, 0.0, 0.5, 1.0));
+    }
 
     #[test]
     fn high_b_with_a_line_gives_it_and_high_b_with_a_zero_does_not() {
