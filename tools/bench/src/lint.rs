@@ -56,12 +56,11 @@ fn asset(vertices: usize) -> NewAsset {
     }
     // Seams: the quads of every fourth column use their own copies of their left corners.
     let mut copy = vec![u32::MAX; side * side];
-    for q in (0..indices.len()).step_by(6) {
-        let first = indices[q] as usize;
-        let x = first % side;
-        if x % 4 == 0 && x > 0 {
-            for k in q..q + 6 {
-                let v = indices[k] as usize;
+    for quad in indices.chunks_exact_mut(6) {
+        let x = quad[0] as usize % side;
+        if x.is_multiple_of(4) && x > 0 {
+            for index in quad.iter_mut() {
+                let v = *index as usize;
                 if v % side == x {
                     if copy[v] == u32::MAX {
                         copy[v] = positions.len() as u32;
@@ -69,7 +68,7 @@ fn asset(vertices: usize) -> NewAsset {
                         normals.push(normals[v]);
                         colors.push(colors[v]);
                     }
-                    indices[k] = copy[v];
+                    *index = copy[v];
                 }
             }
         }
