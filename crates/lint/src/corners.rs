@@ -2,16 +2,19 @@
 //! position (within a distance), because an exporter split one corner along a
 //! UV seam or a hard edge.
 //!
-//! Based on a uniform hash grid (as in spatial hashing for collision
-//! detection): positions are bucketed into cells four tolerances wide, the
-//! buckets sorted by cell, and each vertex compared only with the vertices of
-//! its own cell and, when it lies within a tolerance of a cell face, of the
-//! neighbouring cells. Pairs within the tolerance are merged with union–find.
-//! Expected time is O(n log n) for the sort; never quadratic for real meshes.
-//! The result does not depend on hashing order: each group is the sorted list
-//! of its vertex indices, and groups are ordered by their lowest index.
+//! Based on a uniform grid with sorting instead of a hash table (as in
+//! sort-based spatial hashing for particle neighbour search): positions are
+//! bucketed into cells at least four tolerances wide, each cell's coordinates
+//! packed into one 63-bit key, and the vertices sorted by key, so that one
+//! cell's vertices are contiguous. Each vertex is compared with the later
+//! vertices of its own cell and, only when it lies within a tolerance of a
+//! cell face, with the vertices of the neighbouring cells whose key is larger
+//! (found by binary search); each close pair is thus seen once and merged with
+//! union–find. Time is O(n log n) for the sort; never quadratic for real
+//! meshes. The result does not depend on any ordering: each group is the
+//! sorted list of its vertex indices, and groups are ordered by their lowest index.
 
-use std::collections::HashMap;
+use rayon::slice::ParallelSliceMut;
 
 /// Groups of coincident vertices.
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
@@ -21,60 +24,85 @@ pub struct Corners {
     pub groups: Vec<Vec<u32>>,
 }
 
-/// Cell width in tolerances: wide enough that most vertices need only their own cell.
-const CELL_IN_TOLERANCES: f32 = 4.0;
+/// Smallest cell width in tolerances: wide enough that most vertices need only their own cell.
+const CELL_IN_TOLERANCES: f32 = 8.0;
 
-type Cell = [i64; 3];
+/// Bits per axis in a packed cell key.
+const AXIS_BITS: u32 = 21;
+const AXIS_MAX: i64 = (1 << AXIS_BITS) - 1;
+
+fn pack(cell: [i64; 3]) -> u64 {
+    ((cell[0] as u64) << (2 * AXIS_BITS)) | ((cell[1] as u64) << AXIS_BITS) | cell[2] as u64
+}
 
 impl Corners {
     /// Groups `positions` that lie within `tolerance` of each other
     /// (transitively). Non-finite positions are never grouped.
     pub fn build(positions: &[[f32; 3]], tolerance: f32) -> Corners {
-        let cell_size = tolerance * CELL_IN_TOLERANCES;
-        let cell_of = |p: &[f32; 3]| -> Cell { p.map(|c| (c / cell_size).floor() as i64) };
-        let mut order: Vec<(Cell, u32)> = positions
+        let Some((min, max)) = cel_scene::bounds_of(positions.iter()) else {
+            return Corners::default();
+        };
+        let extent = (0..3).map(|k| max[k] - min[k]).fold(0.0f32, f32::max);
+        // Cells never so small that a coordinate overflows its bits.
+        let cell_size = (tolerance * CELL_IN_TOLERANCES)
+            .max(extent / (AXIS_MAX - 1) as f32)
+            .max(f32::MIN_POSITIVE);
+        let cell_of = |p: &[f32; 3]| -> [i64; 3] {
+            std::array::from_fn(|k| (((p[k] - min[k]) / cell_size) as i64).clamp(0, AXIS_MAX))
+        };
+        let mut order: Vec<(u64, u32)> = positions
             .iter()
             .enumerate()
             .filter(|(_, p)| p.iter().all(|c| c.is_finite()))
-            .map(|(i, p)| (cell_of(p), i as u32))
+            .map(|(i, p)| (pack(cell_of(p)), i as u32))
             .collect();
-        order.sort_unstable();
-        let mut ranges: HashMap<Cell, (usize, usize)> = HashMap::with_capacity(order.len());
-        let mut start = 0;
-        while start < order.len() {
-            let mut end = start + 1;
-            while end < order.len() && order[end].0 == order[start].0 {
-                end += 1;
-            }
-            ranges.insert(order[start].0, (start, end));
-            start = end;
-        }
+        // Keys are unique (vertex index last), so the parallel sort is deterministic.
+        order.par_sort_unstable();
 
         let mut parent: Vec<u32> = (0..positions.len() as u32).collect();
         let tol2 = tolerance * tolerance;
         let close = |a: &[f32; 3], b: &[f32; 3]| {
             (a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2) <= tol2
         };
-        for &(cell, i) in &order {
+        for (at, &(key, i)) in order.iter().enumerate() {
             let p = &positions[i as usize];
-            // Which neighbour cells this vertex can reach, per axis.
+            // The rest of this cell.
+            for &(other, j) in &order[at + 1..] {
+                if other != key {
+                    break;
+                }
+                if close(p, &positions[j as usize]) {
+                    union(&mut parent, i, j);
+                }
+            }
+            // Neighbouring cells with a larger key, where this vertex is near their face.
+            let cell = cell_of(p);
             let mut reach = [[0i64; 2]; 3];
+            let mut near_face = false;
             for k in 0..3 {
-                let local = p[k] - cell[k] as f32 * cell_size;
+                let local = p[k] - min[k] - cell[k] as f32 * cell_size;
                 reach[k] = [
-                    if local <= tolerance { -1 } else { 0 },
-                    if local >= cell_size - tolerance { 1 } else { 0 },
+                    -i64::from(local <= tolerance && cell[k] > 0),
+                    i64::from(local >= cell_size - tolerance && cell[k] < AXIS_MAX),
                 ];
+                near_face |= reach[k] != [0, 0];
+            }
+            if !near_face {
+                continue;
             }
             for dx in reach[0][0]..=reach[0][1] {
                 for dy in reach[1][0]..=reach[1][1] {
                     for dz in reach[2][0]..=reach[2][1] {
-                        let neighbour = [cell[0] + dx, cell[1] + dy, cell[2] + dz];
-                        let Some(&(s, e)) = ranges.get(&neighbour) else {
+                        let neighbour = pack([cell[0] + dx, cell[1] + dy, cell[2] + dz]);
+                        if neighbour <= key {
                             continue;
-                        };
-                        for &(_, j) in &order[s..e] {
-                            if j > i && close(p, &positions[j as usize]) {
+                        }
+                        let from = order.partition_point(|e| e.0 < neighbour);
+                        for &(other, j) in &order[from..] {
+                            if other != neighbour {
+                                break;
+                            }
+                            if close(p, &positions[j as usize]) {
                                 union(&mut parent, i, j);
                             }
                         }
@@ -82,18 +110,29 @@ impl Corners {
                 }
             }
         }
+        drop(order);
 
-        // Roots are the lowest member, so sorting (root, vertex) pairs gives
-        // groups in order of their first member, members ascending.
-        let mut pairs: Vec<(u32, u32)> = (0..positions.len() as u32)
-            .map(|i| (find(&mut parent, i), i))
+        // Roots are the lowest member, so visiting vertices in index order
+        // fills each group ascending; groups are then ordered by their root.
+        let roots: Vec<u32> = (0..positions.len() as u32)
+            .map(|i| find(&mut parent, i))
             .collect();
-        pairs.sort_unstable();
+        let mut size = vec![0u32; positions.len()];
+        for &root in &roots {
+            size[root as usize] += 1;
+        }
+        let mut slot = vec![u32::MAX; positions.len()];
         let mut groups: Vec<Vec<u32>> = Vec::new();
-        for chunk in pairs.chunk_by(|a, b| a.0 == b.0) {
-            if chunk.len() > 1 {
-                groups.push(chunk.iter().map(|&(_, i)| i).collect());
+        for (i, &root) in roots.iter().enumerate() {
+            let root = root as usize;
+            if size[root] < 2 {
+                continue;
             }
+            if slot[root] == u32::MAX {
+                slot[root] = groups.len() as u32;
+                groups.push(Vec::with_capacity(size[root] as usize));
+            }
+            groups[slot[root] as usize].push(i as u32);
         }
         Corners { groups }
     }

@@ -40,12 +40,22 @@ use cel_scene::{Primitive, Scene};
 /// Runs every rule on one primitive: its findings (in rule-table order) and
 /// its statistics object for `Report.info`.
 pub fn lint_primitive(prim: &Primitive, profile: &Profile) -> (Vec<Finding>, serde_json::Value) {
+    use rayon::prelude::*;
     let view = PrimitiveView::new(prim, profile);
-    let findings = rules::CHECKS
-        .iter()
-        .filter_map(|check| check(&view, profile))
-        .collect();
-    (findings, stats::primitive_stats(&view, profile))
+    // Rules are independent; collecting keeps the rule-table order.
+    let (findings, stats) = rayon::join(
+        || -> Vec<Finding> {
+            rules::CHECKS
+                .par_iter()
+                .map(|check| check(&view, profile))
+                .collect::<Vec<_>>()
+                .into_iter()
+                .flatten()
+                .collect()
+        },
+        || stats::primitive_stats(&view, profile),
+    );
+    (findings, stats)
 }
 
 /// Lints every primitive of `scene` (in parallel, output in document order)

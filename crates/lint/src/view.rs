@@ -2,6 +2,8 @@
 //! the coincident-corner groups, per-vertex surface area, and the vertex
 //! colour as the shader reads it (glTF's white when `COLOR_0` is absent).
 
+use std::borrow::Cow;
+
 use cel_profile::{Control, Profile};
 use cel_report::{Location, LocationKind};
 use cel_scene::{ColorSet, Primitive};
@@ -15,12 +17,15 @@ pub struct PrimitiveView<'a> {
     pub prim: &'a Primitive,
     /// `COLOR_0`, if present.
     pub color: Option<&'a ColorSet>,
-    /// Triangles as vertex-index triples (empty for points and lines).
-    pub triangles: Vec<[u32; 3]>,
+    /// Triangles as vertex-index triples (empty for points and lines),
+    /// borrowed from the index buffer when it is a plain triangle list.
+    pub triangles: Cow<'a, [[u32; 3]]>,
     /// Coincident corners (same position within the profile's tolerance).
     pub corners: Corners,
     /// A third of the area of every triangle touching each vertex.
     pub vertex_area: Vec<f32>,
+    /// `COLOR_0` values when usable (see [`PrimitiveView::painted`]).
+    painted: Option<&'a [[f32; 4]]>,
 }
 
 /// The value a shader reads for a vertex without `COLOR_0` (glTF: white).
@@ -29,27 +34,38 @@ const DEFAULT_RGBA: [f32; 4] = [1.0; 4];
 impl<'a> PrimitiveView<'a> {
     /// Prepares `prim` under `profile`'s tolerances.
     pub fn new(prim: &'a Primitive, profile: &Profile) -> Self {
-        let triangles = prim.triangles();
-        // A primitive without extent (every position the same) has no seams to speak of.
-        let corners = match relative_tolerance(prim, profile) {
-            Some(tolerance) => Corners::build(&prim.positions, tolerance),
-            None => Corners::default(),
-        };
-        let mut vertex_area = vec![0.0f32; prim.positions.len()];
-        for t in &triangles {
-            let area = triangle_area(prim, t);
-            if area.is_finite() {
-                for &v in t {
-                    vertex_area[v as usize] += area / 3.0;
+        // The corner index and the triangle areas are independent: build both at once.
+        let (corners, (triangles, vertex_area)) = rayon::join(
+            || match relative_tolerance(prim, profile) {
+                Some(tolerance) => Corners::build(&prim.positions, tolerance),
+                // A primitive without extent (every position the same) has no seams to speak of.
+                None => Corners::default(),
+            },
+            || {
+                let triangles = triangles_of(prim);
+                let mut vertex_area = vec![0.0f32; prim.positions.len()];
+                for t in triangles.iter() {
+                    let area = triangle_area(prim, t);
+                    if area.is_finite() {
+                        for &v in t {
+                            vertex_area[v as usize] += area / 3.0;
+                        }
+                    }
                 }
-            }
-        }
+                (triangles, vertex_area)
+            },
+        );
+        let color = prim.color0();
+        let painted = color
+            .filter(|c| c.format.is_valid_color() && c.values.len() == prim.positions.len())
+            .map(|c| c.values.as_slice());
         PrimitiveView {
             prim,
-            color: prim.color0(),
+            color,
             triangles,
             corners,
             vertex_area,
+            painted,
         }
     }
 
@@ -71,16 +87,15 @@ impl<'a> PrimitiveView<'a> {
     /// The painted colours, when `COLOR_0` exists in a format glTF allows and
     /// has one value per vertex: the data the value rules look at.
     pub fn painted(&self) -> Option<&'a [[f32; 4]]> {
-        let color = self.color?;
-        (color.format.is_valid_color() && color.values.len() == self.len())
-            .then_some(color.values.as_slice())
+        self.painted
     }
 
     /// The RGBA a shader reads at vertex `i` (white without usable `COLOR_0`).
     pub fn rgba(&self, i: usize) -> [f32; 4] {
-        self.painted()
-            .and_then(|v| v.get(i).copied())
-            .unwrap_or(DEFAULT_RGBA)
+        match self.painted {
+            Some(values) => values[i],
+            None => DEFAULT_RGBA,
+        }
     }
 
     /// The value of `control` at vertex `i`.
@@ -148,6 +163,19 @@ fn relative_tolerance(prim: &Primitive, profile: &Profile) -> Option<f32> {
         .unwrap_or(0.0);
     let tolerance = profile.tolerances.seam_position * diagonal;
     (tolerance > 0.0 && tolerance.is_finite()).then_some(tolerance)
+}
+
+/// The triangles of `prim`: borrowed from an indexed triangle list whose
+/// indices are all in range, else built by [`Primitive::triangles`].
+fn triangles_of(prim: &Primitive) -> Cow<'_, [[u32; 3]]> {
+    let n = prim.positions.len() as u32;
+    if let (cel_scene::Mode::Triangles, Some(indices)) = (prim.mode, &prim.indices) {
+        let (triangles, rest) = indices.as_chunks::<3>();
+        if rest.is_empty() && indices.iter().all(|&i| i < n) {
+            return Cow::Borrowed(triangles);
+        }
+    }
+    Cow::Owned(prim.triangles())
 }
 
 fn triangle_area(prim: &Primitive, t: &[u32; 3]) -> f32 {

@@ -32,9 +32,10 @@ pub struct LintArgs {
 }
 
 /// A character-like test asset: a bumpy grid of quads split along every
-/// fourth column (UV seams), painted with tapering A, `vertices` vertices or a few more.
+/// fourth column (UV seams), painted with tapering A, about `vertices` vertices.
 fn asset(vertices: usize) -> NewAsset {
-    let side = ((vertices as f64).sqrt() as usize).max(2);
+    // A quarter of the columns are copied for the seams.
+    let side = ((vertices as f64 / 1.25).sqrt() as usize).max(2);
     let mut positions = Vec::with_capacity(side * side * 5 / 4);
     let mut colors = Vec::with_capacity(positions.capacity());
     let mut normals = Vec::with_capacity(positions.capacity());

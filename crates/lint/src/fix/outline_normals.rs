@@ -20,7 +20,7 @@ pub fn outline_normals(prim: &Primitive, profile: &Profile) -> Vec<[f32; 3]> {
     let n = prim.positions.len();
     let mut weight = vec![0f32; n];
     let mut face = vec![[0f32; 3]; n];
-    for t in &view.triangles {
+    for t in view.triangles.iter() {
         let p = t.map(|v| prim.positions[v as usize]);
         let normal = normalize(cross(sub(p[1], p[0]), sub(p[2], p[0])));
         for k in 0..3 {

@@ -57,6 +57,31 @@ fn f(v: f32) -> f64 {
     v.to_string().parse().unwrap_or(f64::NAN)
 }
 
+/// Remembers the last result of an expensive function of one `f32`:
+/// painted controls come in runs of equal values, so this saves most calls
+/// to the profile's formulas on large meshes.
+struct Memo<F: Fn(f32) -> f32> {
+    f: F,
+    last: Option<(u32, f32)>,
+}
+
+impl<F: Fn(f32) -> f32> Memo<F> {
+    fn new(f: F) -> Self {
+        Memo { f, last: None }
+    }
+
+    fn get(&mut self, x: f32) -> f32 {
+        match self.last {
+            Some((bits, value)) if bits == x.to_bits() => value,
+            _ => {
+                let value = (self.f)(x);
+                self.last = Some((x.to_bits(), value));
+                value
+            }
+        }
+    }
+}
+
 /// Formats a value for messages: three decimals, no trailing noise.
 fn num(v: f32) -> String {
     format!("{:.3}", v)

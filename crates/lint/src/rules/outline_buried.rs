@@ -8,7 +8,7 @@
 use cel_profile::Profile;
 use cel_report::Finding;
 
-use super::{f, finding, num};
+use super::{f, finding, num, Memo};
 use crate::PrimitiveView;
 
 /// The narrowest outline width (world units) over the profile's target
@@ -32,17 +32,31 @@ pub fn is_buried(profile: &Profile, a: f32, g: f32, b: f32) -> bool {
     a > crate::view::ZERO && profile.outline_z_offset(b) > narrowest_width(profile, a, g)
 }
 
+/// [`is_buried`] for many vertices: the width is linear in A (`W·(2·A)·…`),
+/// so it is computed once per value of G for A = 1 and scaled.
+fn buried_fast(
+    profile: &Profile,
+    unit: &mut Memo<impl Fn(f32) -> f32>,
+    a: f32,
+    g: f32,
+    b: f32,
+) -> bool {
+    let z = profile.outline_z_offset(b);
+    a > crate::view::ZERO && z > 0.0 && z > a * unit.get(g)
+}
+
 /// The rule.
 pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
     view.painted()?;
     let vc = &profile.vertex_color;
     let mut buried = Vec::new();
     let mut worst_b = 0f32;
+    let mut unit = Memo::new(|g| narrowest_width(profile, 1.0, g));
     for i in 0..view.len() {
         let a = view.control(i, vc.outline_thickness);
         let g = view.control(i, vc.outline_distance);
         let b = view.control(i, vc.outline_z_offset);
-        if is_buried(profile, a, g, b) {
+        if buried_fast(profile, &mut unit, a, g, b) {
             buried.push(i as u32);
             worst_b = worst_b.max(b);
         }

@@ -7,7 +7,7 @@
 use cel_profile::Profile;
 use cel_report::Finding;
 
-use super::{f, finding, num};
+use super::{f, finding, num, Memo};
 use crate::PrimitiveView;
 
 /// The rule.
@@ -22,13 +22,15 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
     let mut thin = Vec::new();
     let mut starts = f32::INFINITY;
     let mut thinnest = f32::INFINITY;
+    let mut unit_px = Memo::new(|g| profile.outline_width_target_pixels(1.0, g, far));
     for i in 0..view.len() {
         if !view.has_outline(i, profile) {
             continue;
         }
         let a = view.control(i, vc.outline_thickness);
         let g = view.control(i, vc.outline_distance);
-        let px = profile.outline_width_target_pixels(a, g, far);
+        // The width is linear in A (`W·(2·A)·…`): one formula call per value of G.
+        let px = a * unit_px.get(g);
         if px < min_px {
             thin.push(i as u32);
             thinnest = thinnest.min(px);

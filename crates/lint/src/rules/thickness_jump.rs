@@ -17,7 +17,7 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
     let a = |i: u32| view.control(i as usize, thickness);
     let mut edges = Vec::new();
     let mut worst = 0f32;
-    for t in &view.triangles {
+    for t in view.triangles.iter() {
         for (p, q) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
             let jump = (a(p) - a(q)).abs();
             if jump > tolerance {

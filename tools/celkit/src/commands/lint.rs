@@ -56,7 +56,9 @@ pub struct Args {
 
 /// Loads and lints one file under `profile`, with the user's filters applied.
 pub fn lint_file(path: &Path, profile: &Profile, filter: &FilterOptions) -> Result<Report> {
-    let scene = Scene::load(path).map_err(|e| anyhow!(e))?;
+    let mut scene = Scene::load(path).map_err(|e| anyhow!(e))?;
+    // The lint reads only the decoded attributes: free the raw buffers early.
+    scene.buffers = Vec::new();
     let mut report = cel_lint::lint_scene(&scene, profile, &path.display().to_string());
     filter.apply(&mut report);
     Ok(report)
