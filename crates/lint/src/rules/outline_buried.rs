@@ -27,14 +27,10 @@ fn narrowest_width(profile: &Profile, a: f32, g: f32) -> f32 {
         .fold(f32::INFINITY, f32::min)
 }
 
-/// True when the hull at a vertex with these controls is buried at some target distance.
-pub fn is_buried(profile: &Profile, a: f32, g: f32, b: f32) -> bool {
-    a > crate::view::ZERO && profile.outline_z_offset(b) > narrowest_width(profile, a, g)
-}
-
-/// [`is_buried`] for many vertices: the width is linear in A (`W·(2·A)·…`),
-/// so it is computed once per value of G for A = 1 and scaled.
-fn buried_fast(
+/// True when the hull at a vertex with these controls is buried at some
+/// target distance. The width is linear in A (`W·(2·A)·…`), so `unit`
+/// gives it for A = 1, once per value of G.
+fn is_buried(
     profile: &Profile,
     unit: &mut Memo<impl Fn(f32) -> f32>,
     a: f32,
@@ -56,7 +52,7 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
         let a = view.control(i, vc.outline_thickness);
         let g = view.control(i, vc.outline_distance);
         let b = view.control(i, vc.outline_z_offset);
-        if buried_fast(profile, &mut unit, a, g, b) {
+        if is_buried(profile, &mut unit, a, g, b) {
             buried.push(i as u32);
             worst_b = worst_b.max(b);
         }
@@ -99,10 +95,11 @@ mod tests {
     #[test]
     fn buried_means_deeper_than_wide_at_the_nearest_target_distance() {
         let p = cel_profile::Profile::ggxrd();
+        let mut unit = super::Memo::new(|g| super::narrowest_width(&p, 1.0, g));
         // ggxrd: A 0.5, G 0.5 at 1 m is 2/3 of W = 0.002 wide; B·z_max = B·0.01.
-        assert!(!super::is_buried(&p, 0.5, 0.5, 0.19));
-        assert!(super::is_buried(&p, 0.5, 0.5, 0.21));
-        assert!(!super::is_buried(&p, 0.0, 0.5, 1.0));
+        assert!(!super::is_buried(&p, &mut unit, 0.5, 0.5, 0.19));
+        assert!(super::is_buried(&p, &mut unit, 0.5, 0.5, 0.21));
+        assert!(!super::is_buried(&p, &mut unit, 0.0, 0.5, 1.0));
     }
 
     #[test]
