@@ -47,9 +47,11 @@ pub(crate) fn read_buffers(
         let data = match f.opt_str(buffer, "uri", &at)? {
             Some(uri) => match resolve(uri, base).map_err(|r| f.invalid(format!("{at}/uri"), r))? {
                 Resolved::Data(bytes) => bytes,
-                Resolved::File(file) => std::fs::read(&file).map_err(|source| SceneError::Io {
-                    path: file.clone(),
-                    source,
+                Resolved::File(file) => std::fs::read(&file).map_err(|e| {
+                    f.invalid(
+                        format!("{at}/uri"),
+                        format!("cannot read {}: {e}", file.display()),
+                    )
                 })?,
             },
             // The GLB BIN chunk is buffer 0 without a URI.

@@ -37,9 +37,10 @@ fn parse_json(path: &Path, bytes: &[u8]) -> Result<Value, SceneError> {
         reason: e.to_string(),
     })?;
     if !doc.is_object() {
-        return Err(SceneError::Invalid {
+        return Err(SceneError::Json {
             path: path.to_path_buf(),
-            pointer: String::new(),
+            line: 1,
+            column: 1,
             reason: "the glTF JSON must be an object".into(),
         });
     }
