@@ -12,8 +12,8 @@ use crate::json::Fields;
 use crate::{AccessorFormat, ComponentType, Dimensions, SceneError};
 
 /// Elements an accessor without a buffer view may declare (it has no bytes
-/// to bound it): 16 M, far beyond any real mesh.
-const MAX_ZERO_FILLED: u64 = 1 << 24;
+/// to bound it): 4 M, beyond any real mesh that leans on zero fill.
+const MAX_ZERO_FILLED: u64 = 1 << 22;
 
 /// A parsed accessor header.
 #[derive(Debug, Clone)]

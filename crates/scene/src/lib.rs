@@ -21,6 +21,7 @@ mod meshopt_filters;
 mod model;
 mod new_asset;
 mod nodes;
+mod relative_uri;
 mod uri;
 mod write;
 
