@@ -113,29 +113,37 @@ impl BufferBuilder {
     }
 
     fn floats<const N: usize>(&mut self, values: &[[f32; N]], with_bounds: bool) -> usize {
-        let data: Vec<u8> = values
-            .iter()
-            .flatten()
-            .flat_map(|v| v.to_le_bytes())
-            .collect();
-        let kind = ["", "SCALAR", "VEC2", "VEC3", "VEC4"][N];
-        let mut accessor = json!({ "componentType": 5126, "count": values.len(), "type": kind });
-        if with_bounds {
-            let mut min = [f32::INFINITY; N];
-            let mut max = [f32::NEG_INFINITY; N];
-            for v in values {
-                for k in 0..N {
-                    min[k] = min[k].min(v[k]);
-                    max[k] = max[k].max(v[k]);
-                }
-            }
-            if !values.is_empty() {
-                accessor["min"] = json!(min.to_vec());
-                accessor["max"] = json!(max.to_vec());
-            }
-        }
+        let (data, accessor) = float_accessor(values, with_bounds);
         self.push(&data, Some(34962), accessor)
     }
+}
+
+/// Little-endian FLOAT bytes of `values` and their accessor (no `bufferView`
+/// yet), with `min`/`max` when `with_bounds` (glTF requires them on POSITION).
+pub(crate) fn float_accessor<const N: usize>(
+    values: &[[f32; N]],
+    with_bounds: bool,
+) -> (Vec<u8>, Value) {
+    let data: Vec<u8> = values
+        .iter()
+        .flatten()
+        .flat_map(|v| v.to_le_bytes())
+        .collect();
+    let kind = ["", "SCALAR", "VEC2", "VEC3", "VEC4"][N];
+    let mut accessor = json!({ "componentType": 5126, "count": values.len(), "type": kind });
+    if with_bounds && !values.is_empty() {
+        let mut min = [f32::INFINITY; N];
+        let mut max = [f32::NEG_INFINITY; N];
+        for v in values {
+            for k in 0..N {
+                min[k] = min[k].min(v[k]);
+                max[k] = max[k].max(v[k]);
+            }
+        }
+        accessor["min"] = json!(min.to_vec());
+        accessor["max"] = json!(max.to_vec());
+    }
+    (data, accessor)
 }
 
 fn texture_info(

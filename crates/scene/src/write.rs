@@ -10,35 +10,18 @@ use std::path::{Path, PathBuf};
 
 use serde_json::{json, Value};
 
+use crate::new_asset::float_accessor;
 use crate::relative_uri::{normalise, path_to_uri, relative_path};
 use crate::uri::percent_decode;
 use crate::{glb_bytes, write_file_atomic, AttributeData, AttributeEdit, Scene, SceneError};
 
 /// The bytes and accessor fields of one edit.
 fn encode(data: &AttributeData, name: &str) -> (Vec<u8>, Value) {
-    fn floats<const N: usize>(v: &[[f32; N]], bounds: bool) -> (Vec<u8>, Value) {
-        let bytes = v.iter().flatten().flat_map(|f| f.to_le_bytes()).collect();
-        let kind = ["", "SCALAR", "VEC2", "VEC3", "VEC4"][N];
-        let mut acc = json!({ "componentType": 5126, "count": v.len(), "type": kind });
-        if bounds && !v.is_empty() {
-            let mut min = [f32::INFINITY; N];
-            let mut max = [f32::NEG_INFINITY; N];
-            for e in v {
-                for k in 0..N {
-                    min[k] = min[k].min(e[k]);
-                    max[k] = max[k].max(e[k]);
-                }
-            }
-            acc["min"] = json!(min.to_vec());
-            acc["max"] = json!(max.to_vec());
-        }
-        (bytes, acc)
-    }
     let position = name == "POSITION";
     match data {
-        AttributeData::F32x2(v) => floats(v, position),
-        AttributeData::F32x3(v) => floats(v, position),
-        AttributeData::F32x4(v) => floats(v, position),
+        AttributeData::F32x2(v) => float_accessor(v, position),
+        AttributeData::F32x3(v) => float_accessor(v, position),
+        AttributeData::F32x4(v) => float_accessor(v, position),
         AttributeData::U8x4Norm(v) => (
             v.iter().flatten().copied().collect(),
             json!({ "componentType": 5121, "normalized": true, "count": v.len(), "type": "VEC4" }),

@@ -5,7 +5,9 @@
 
 use std::path::Path;
 
-use cel_scene::{write_new_asset, AttributeData, AttributeEdit, NewAsset, NewMesh, Scene};
+use cel_scene::{
+    write_new_asset, AttributeData, AttributeEdit, NewAsset, NewMesh, Primitive, Scene,
+};
 use cel_testassets::assets_or_skip;
 use serde_json::Value;
 
@@ -110,10 +112,7 @@ fn gltf_saved_elsewhere_keeps_the_document_and_resolves_its_uris() {
         mesh: 0,
         primitive: 0,
         name: "COLOR_0".into(),
-        data: AttributeData::U8x4Norm(vec![
-            [255, 0, 128, 255];
-            scene.meshes[0].primitives[0].vertex_count()
-        ]),
+        data: AttributeData::U8x4Norm(vec![[255, 0, 128, 255]; first(&scene).vertex_count()]),
     };
     let edits = [outline_edit(&scene, 0), colour];
     let tmp = tempfile::tempdir().unwrap();
@@ -125,10 +124,7 @@ fn gltf_saved_elsewhere_keeps_the_document_and_resolves_its_uris() {
     assert_same_document(&saved, &scene.document, &edits);
     assert!(tmp.path().join("nested/cube_baked.bin").is_file());
     let baked = Scene::load(&out).unwrap_or_else(|e| panic!("{e}"));
-    let (a, b) = (
-        &scene.meshes[0].primitives[0],
-        &baked.meshes[0].primitives[0],
-    );
+    let (a, b) = (&first(&scene), &first(&baked));
     assert_eq!(a.positions, b.positions);
     assert_eq!(a.indices, b.indices);
     assert_eq!(
@@ -165,18 +161,19 @@ fn glb_with_meshopt_round_trips_to_glb_deterministically() {
     let baked = Scene::load(&one).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(baked.triangle_count(), scene.triangle_count());
     assert_eq!(
-        baked.meshes[0].primitives[0]
-            .outline_normals
-            .as_ref()
-            .unwrap()
-            .len(),
-        scene.meshes[0].primitives[0].vertex_count()
+        first(&baked).outline_normals.as_ref().unwrap().len(),
+        first(&scene).vertex_count()
     );
     assert_eq!(baked.extensions_required, scene.extensions_required);
     assert!(
         baked.decode_texture(0).is_ok(),
         "images in the BIN chunk kept"
     );
+}
+
+/// Primitive 0 of mesh 0.
+fn first(scene: &Scene) -> &Primitive {
+    &scene.meshes[0].primitives[0]
 }
 
 fn small_asset(path: &Path) {
@@ -217,14 +214,8 @@ fn saving_over_the_input_never_overwrites_its_buffer_file() {
     );
     assert!(tmp.path().join("a_1.bin").is_file());
     let again = Scene::load(&path).unwrap();
-    assert_eq!(
-        again.meshes[0].primitives[0].texcoord(0).unwrap(),
-        &[[0.25, 0.75]; 3]
-    );
-    assert_eq!(
-        again.meshes[0].primitives[0].positions,
-        scene.meshes[0].primitives[0].positions
-    );
+    assert_eq!(first(&again).texcoord(0).unwrap(), &[[0.25, 0.75]; 3]);
+    assert_eq!(first(&again).positions, first(&scene).positions);
 }
 
 #[test]
@@ -237,10 +228,7 @@ fn glb_saved_as_gltf_carries_the_bin_chunk_into_a_file() {
     scene.save(&[], &out).unwrap();
     let back = Scene::load(&out).unwrap();
     assert!(!back.binary);
-    assert_eq!(
-        back.meshes[0].primitives[0].positions,
-        scene.meshes[0].primitives[0].positions
-    );
+    assert_eq!(first(&back).positions, first(&scene).positions);
     // And a .gltf saved as .glb puts the new bytes in a BIN chunk.
     let edits = [AttributeEdit {
         mesh: 0,
@@ -252,13 +240,10 @@ fn glb_saved_as_gltf_carries_the_bin_chunk_into_a_file() {
     back.save(&edits, &glb2).unwrap();
     let again = Scene::load(&glb2).unwrap();
     assert_eq!(
-        again.meshes[0].primitives[0].color0().unwrap().values[1],
+        first(&again).color0().unwrap().values[1],
         [0.0, 1.0, 0.0, 1.0]
     );
-    assert_eq!(
-        again.meshes[0].primitives[0].positions,
-        scene.meshes[0].primitives[0].positions
-    );
+    assert_eq!(first(&again).positions, first(&scene).positions);
 }
 
 #[test]
