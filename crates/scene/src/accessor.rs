@@ -12,8 +12,8 @@ use crate::json::Fields;
 use crate::{AccessorFormat, ComponentType, Dimensions, SceneError};
 
 /// Elements an accessor without a buffer view may declare (it has no bytes
-/// to bound it): 16 M, far beyond any real mesh.
-const MAX_ZERO_FILLED: u64 = 1 << 24;
+/// to bound it): 4 M, beyond any real mesh that leans on zero fill.
+const MAX_ZERO_FILLED: u64 = 1 << 22;
 
 /// A parsed accessor header.
 #[derive(Debug, Clone)]
@@ -93,16 +93,17 @@ pub(crate) fn parse(
                 .get("values")
                 .ok_or_else(|| f.invalid(vat.clone(), "required field is missing"))?;
             let icode = f.u64(indices, "componentType", &iat)?;
-            let indices_component =
-                match ComponentType::from_code(icode) {
-                    Some(c @ (ComponentType::U8 | ComponentType::U16 | ComponentType::U32)) => c,
-                    _ => return Err(f.invalid(
+            let indices_component = match ComponentType::from_code(icode) {
+                Some(c @ (ComponentType::U8 | ComponentType::U16 | ComponentType::U32)) => c,
+                _ => {
+                    return Err(f.invalid(
                         format!("{iat}/componentType"),
                         format!(
                             "sparse indices must be unsigned integers, found componentType {icode}"
                         ),
-                    )),
-                };
+                    ))
+                }
+            };
             let sparse_count = f.u64(s, "count", &sat)?;
             if sparse_count > count {
                 return Err(f.invalid(
