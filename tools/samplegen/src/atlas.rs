@@ -1,0 +1,253 @@
+//! The texture atlas layout shared by every sample texture, and the line
+//! texture spec (`lines.json`, the format `celkit lines texture` reads): the
+//! Motomura lines of CONVENTIONS.md §6, horizontal and vertical texel runs
+//! only, placed on texel rows and columns that the lattices of
+//! [`crate::body`] put mesh edges on.
+//!
+//! Atlas, 256² texels (x right, y down, as glTF UVs):
+//!
+//! | texels x, y, w, h     | piece |
+//! |-----------------------|-------|
+//! | 0, 0, 128, 128        | head |
+//! | 128, 0, 128, 96       | hair cap |
+//! | 128, 96, 8·11, 32     | hair strands, 8 texels each (5 bangs, 6 back) |
+//! | 216, 96, 16, 32 (×2)  | fists, left then right |
+//! | 0, 128, 128, 128      | torso and neck |
+//! | 128, 128, 64, 128     | left arm; 192, 128 the right arm |
+
+use serde_json::{json, Value};
+
+use crate::grid::Region;
+
+/// Head region.
+pub const HEAD: Region = Region::new(0.0, 0.0, 128.0, 128.0);
+/// Hair cap region.
+pub const HAIR: Region = Region::new(128.0, 0.0, 128.0, 96.0);
+/// Torso region.
+pub const TORSO: Region = Region::new(0.0, 128.0, 128.0, 128.0);
+/// Number of strands over the forehead.
+pub const BANGS: usize = 5;
+/// Number of strands down the back.
+pub const BACK_STRANDS: usize = 6;
+
+/// Width of every texture line, texels (Motomura: texture lines have one width).
+pub const LINE_WIDTH: f32 = 2.0;
+/// Head texel row of the cheek lines.
+pub const CHEEK_ROW: f32 = 72.0;
+/// Torso texel row of the collar's hard rim.
+pub const COLLAR_RIM: f32 = 32.0;
+/// Torso texel row of the collar stitch line, just under the rim.
+pub const COLLAR_LINE_ROW: f32 = 34.0;
+/// Torso texel rows of the belt's top and bottom lines.
+pub const BELT_ROWS: [f32; 2] = [84.0, 92.0];
+/// Torso texels of the chest pocket rectangle: min x, min y, max x, max y.
+pub const POCKET: [f32; 4] = [68.0, 60.0, 80.0, 76.0];
+/// Arm texel row of the cuff line, below the cuff's top rim.
+pub const CUFF_LINE_ROW: f32 = 106.0;
+
+/// Region of strand slot `k`.
+pub fn strand_region(k: usize) -> Region {
+    Region::new(128.0 + 8.0 * k as f32, 96.0, 8.0, 32.0)
+}
+
+/// Arm region for `side` +1 (left) or −1 (right).
+pub fn arm_region(side: f32) -> Region {
+    Region::new(if side > 0.0 { 128.0 } else { 192.0 }, 128.0, 64.0, 128.0)
+}
+
+/// Fist region for `side` +1 (left) or −1 (right).
+pub fn hand_region(side: f32) -> Region {
+    Region::new(if side > 0.0 { 216.0 } else { 232.0 }, 96.0, 16.0, 32.0)
+}
+
+/// Torso lattice rows that line edges need (both sides of every line).
+pub fn torso_line_rows() -> Vec<f32> {
+    let [_, y0, _, y1] = POCKET;
+    let mut rows = vec![COLLAR_LINE_ROW, COLLAR_LINE_ROW + LINE_WIDTH];
+    for y in BELT_ROWS {
+        rows.extend([y, y + LINE_WIDTH]);
+    }
+    rows.extend([y0, y0 + LINE_WIDTH, y1 - LINE_WIDTH, y1]);
+    rows
+}
+
+/// Torso lattice columns that the pocket's vertical sides need.
+pub fn torso_line_columns() -> Vec<f32> {
+    let [x0, _, x1, _] = POCKET;
+    vec![x0, x0 + LINE_WIDTH, x1 - LINE_WIDTH, x1]
+}
+
+/// Texel coordinates as the integers the spec format uses.
+fn texel(p: [f32; 2]) -> [u32; 2] {
+    p.map(|v| v as u32)
+}
+
+fn segment(from: [f32; 2], to: [f32; 2]) -> Value {
+    json!({ "from": texel(from), "to": texel(to), "width": LINE_WIDTH as u32 })
+}
+
+/// The line-texture spec: every line in atlas texels.
+pub fn line_spec() -> Value {
+    let torso_row = |y: f32| TORSO.y + y;
+    let mut segments = vec![
+        // Cheek lines, one per cheek, across two head lattice columns.
+        segment([40.0, CHEEK_ROW], [48.0, CHEEK_ROW]),
+        segment([80.0, CHEEK_ROW], [88.0, CHEEK_ROW]),
+        // Collar stitch, all the way round the torso.
+        segment(
+            [0.0, torso_row(COLLAR_LINE_ROW)],
+            [TORSO.w, torso_row(COLLAR_LINE_ROW)],
+        ),
+    ];
+    for y in BELT_ROWS {
+        segments.push(segment([0.0, torso_row(y)], [TORSO.w, torso_row(y)]));
+    }
+    for side in [1.0, -1.0] {
+        let r = arm_region(side);
+        let y = r.y + CUFF_LINE_ROW;
+        segments.push(segment([r.x, y], [r.x + r.w, y]));
+    }
+    let [x0, y0, x1, y1] = POCKET;
+    json!({
+        "size": [crate::grid::ATLAS, crate::grid::ATLAS],
+        "paper": 1.0,
+        "ink": 0.0,
+        "segments": segments,
+        "rects": [ {
+            "min": texel([x0, torso_row(y0)]),
+            "max": texel([x1, torso_row(y1)]),
+            "width": LINE_WIDTH as u32,
+        } ],
+    })
+}
+
+/// The lines for the README: name, texels, where on the mesh.
+pub fn line_notes() -> Vec<[String; 3]> {
+    let w = LINE_WIDTH;
+    let t = TORSO.y;
+    let [x0, y0, x1, y1] = POCKET;
+    let arm = arm_region(1.0);
+    vec![
+        [
+            "cheek lines".into(),
+            format!("x 40..48 and 80..88, y {CHEEK_ROW}..{}", CHEEK_ROW + w),
+            "head: a short stroke across each cheek, between two rings and two columns of edges".into(),
+        ],
+        [
+            "collar stitch".into(),
+            format!("x 0..128, y {}..{}", t + COLLAR_LINE_ROW, t + COLLAR_LINE_ROW + w),
+            "torso: the ring just under the collar's hard rim, all the way round".into(),
+        ],
+        [
+            "belt".into(),
+            format!(
+                "x 0..128, y {}..{} and {}..{}",
+                t + BELT_ROWS[0],
+                t + BELT_ROWS[0] + w,
+                t + BELT_ROWS[1],
+                t + BELT_ROWS[1] + w
+            ),
+            "torso: the belt's top and bottom rings".into(),
+        ],
+        [
+            "chest pocket".into(),
+            format!("rect min ({x0}, {}) max ({x1}, {})", t + y0, t + y1),
+            "torso: a rectangle on the left chest; extra rings and columns of edges frame all four sides".into(),
+        ],
+        [
+            "cuffs".into(),
+            format!(
+                "x 128..192 and 192..256, y {}..{}",
+                arm.y + CUFF_LINE_ROW,
+                arm.y + CUFF_LINE_ROW + w
+            ),
+            "arms: a ring on each cuff band, below its top rim".into(),
+        ],
+    ]
+}
+
+/// Renders a line spec to one value per texel (row-major), by the rules of
+/// the spec format: a horizontal segment from (x0, y) to (x1, y) of width w
+/// inks columns x0..x1−1 of rows y..y+w−1 (vertical: axes swapped); a rect is
+/// the border of min..max (max exclusive) drawn inward with its width.
+pub fn render_lines(spec: &Value) -> Vec<f32> {
+    let size = ATLAS_USIZE;
+    let paper = spec["paper"].as_f64().unwrap_or(1.0) as f32;
+    let ink = spec["ink"].as_f64().unwrap_or(0.0) as f32;
+    let mut texels = vec![paper; size * size];
+    let mut fill = |x0: usize, y0: usize, x1: usize, y1: usize, value: f32| {
+        for y in y0..y1.min(size) {
+            for x in x0..x1.min(size) {
+                texels[y * size + x] = value;
+            }
+        }
+    };
+    let num = |v: &Value| v.as_f64().unwrap_or(0.0) as usize;
+    for s in spec["segments"].as_array().into_iter().flatten() {
+        let (from, to, w) = (&s["from"], &s["to"], num(&s["width"]));
+        let value = s["ink"].as_f64().map_or(ink, |v| v as f32);
+        let (fx, fy, tx, ty) = (num(&from[0]), num(&from[1]), num(&to[0]), num(&to[1]));
+        if fy == ty {
+            fill(fx.min(tx), fy, fx.max(tx), fy + w, value);
+        } else {
+            fill(fx, fy.min(ty), fx + w, fy.max(ty), value);
+        }
+    }
+    for r in spec["rects"].as_array().into_iter().flatten() {
+        let (min, max, w) = (&r["min"], &r["max"], num(&r["width"]));
+        let value = r["ink"].as_f64().map_or(ink, |v| v as f32);
+        let (x0, y0, x1, y1) = (num(&min[0]), num(&min[1]), num(&max[0]), num(&max[1]));
+        fill(x0, y0, x1, y0 + w, value);
+        fill(x0, y1 - w, x1, y1, value);
+        fill(x0, y0, x0 + w, y1, value);
+        fill(x1 - w, y0, x1, y1, value);
+    }
+    texels
+}
+
+const ATLAS_USIZE: usize = crate::grid::ATLAS as usize;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn horizontal_segment_inks_columns_x0_to_x1_minus_one_of_rows_y_to_y_plus_w() {
+        let spec = json!({ "paper": 1.0, "ink": 0.0,
+            "segments": [ { "from": [10, 20], "to": [14, 20], "width": 2 } ] });
+        let t = render_lines(&spec);
+        let at = |x: usize, y: usize| t[y * ATLAS_USIZE + x];
+        for y in 20..22 {
+            for x in 10..14 {
+                assert_eq!(at(x, y), 0.0);
+            }
+            assert_eq!(at(9, y), 1.0);
+            assert_eq!(at(14, y), 1.0);
+        }
+        assert_eq!(at(10, 19), 1.0);
+        assert_eq!(at(10, 22), 1.0);
+        assert_eq!(t.iter().filter(|&&v| v == 0.0).count(), 8);
+    }
+
+    #[test]
+    fn rect_border_is_drawn_inward() {
+        let spec = json!({ "rects": [ { "min": [0, 0], "max": [6, 5], "width": 2 } ] });
+        let t = render_lines(&spec);
+        let inked = t.iter().filter(|&&v| v == 0.0).count();
+        assert_eq!(inked, 6 * 5 - 2); // only the 2×1 inside stays paper
+        assert_eq!(t[2 * ATLAS_USIZE + 2], 1.0);
+        assert_eq!(t[2 * ATLAS_USIZE + 3], 1.0);
+    }
+
+    #[test]
+    fn sample_spec_has_only_axis_aligned_segments_inside_the_texture() {
+        let spec = line_spec();
+        for s in spec["segments"].as_array().unwrap() {
+            let (f, t) = (&s["from"], &s["to"]);
+            assert!(f[0] == t[0] || f[1] == t[1], "{s}");
+            for v in [&f[0], &f[1], &t[0], &t[1]] {
+                assert!((0.0..=256.0).contains(&v.as_f64().unwrap()));
+            }
+        }
+    }
+}

@@ -1,0 +1,445 @@
+//! The sample character's shapes: a stylised bust built from lathed and swept
+//! lattices (deformed ellipsoids, lathe profiles, Bézier-swept hair strands).
+//! Metres, +Y up, the character faces +Z. Every shape is a closed surface.
+//!
+//! Each piece owns a rectangle of the 256² texture atlas ([`crate::atlas`]);
+//! its lattice rows include the texel rows of the line texture that run over
+//! it, so the lines follow rings of mesh edges.
+
+use std::f32::consts::{PI, TAU};
+
+use glam::Vec3;
+
+use crate::atlas;
+use crate::grid::{build, columns, rows, Surface};
+
+/// The pieces of the character, one glTF mesh (one primitive) each.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Piece {
+    /// Face and skull.
+    Head,
+    /// The hair cap.
+    Hair,
+    /// Strands over the forehead.
+    Bangs,
+    /// Strands down the back.
+    BackHair,
+    /// Torso with the neck, a collar and a belt.
+    Torso,
+    /// The character's left arm (+X), sleeve and cuff.
+    ArmLeft,
+    /// The character's right arm (−X).
+    ArmRight,
+    /// Left fist.
+    HandLeft,
+    /// Right fist.
+    HandRight,
+}
+
+impl Piece {
+    /// Every piece, in mesh order.
+    pub const ALL: [Piece; 9] = [
+        Piece::Head,
+        Piece::Hair,
+        Piece::Bangs,
+        Piece::BackHair,
+        Piece::Torso,
+        Piece::ArmLeft,
+        Piece::ArmRight,
+        Piece::HandLeft,
+        Piece::HandRight,
+    ];
+
+    /// Mesh and node name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Piece::Head => "head",
+            Piece::Hair => "hair",
+            Piece::Bangs => "bangs",
+            Piece::BackHair => "back_hair",
+            Piece::Torso => "torso",
+            Piece::ArmLeft => "arm_left",
+            Piece::ArmRight => "arm_right",
+            Piece::HandLeft => "hand_left",
+            Piece::HandRight => "hand_right",
+        }
+    }
+
+    /// glTF mesh index.
+    pub fn mesh(self) -> usize {
+        Piece::ALL.iter().position(|&p| p == self).unwrap_or(0)
+    }
+
+    /// Material index: 0 skin, 1 hair, 2 cloth.
+    pub fn material(self) -> usize {
+        match self {
+            Piece::Head | Piece::HandLeft | Piece::HandRight => 0,
+            Piece::Hair | Piece::Bangs | Piece::BackHair => 1,
+            Piece::Torso | Piece::ArmLeft | Piece::ArmRight => 2,
+        }
+    }
+
+    /// True where the piece has hard edges (split shading normals), so it
+    /// carries `_OUTLINE_NORMAL`.
+    pub fn has_hard_edges(self) -> bool {
+        matches!(self, Piece::Torso | Piece::ArmLeft | Piece::ArmRight)
+    }
+
+    /// The lattice of the piece.
+    pub fn surface(self) -> Surface {
+        match self {
+            Piece::Head => head(),
+            Piece::Hair => hair(),
+            Piece::Bangs => strands(&bangs(), 0),
+            Piece::BackHair => strands(&back_strands(), atlas::BANGS),
+            Piece::Torso => torso(),
+            Piece::ArmLeft => arm(1.0),
+            Piece::ArmRight => arm(-1.0),
+            Piece::HandLeft => hand(1.0),
+            Piece::HandRight => hand(-1.0),
+        }
+    }
+}
+
+/// Centre of the head ellipsoid.
+pub const HEAD_CENTRE: Vec3 = Vec3::new(0.0, 0.655, 0.01);
+/// Head half-extents before the jaw narrows.
+pub const HEAD_RADII: Vec3 = Vec3::new(0.092, 0.11, 0.1);
+/// Where the armpit creases are (left; mirror x for the right).
+pub const ARMPIT: Vec3 = Vec3::new(0.15, 0.385, -0.005);
+/// The point under the nose where B is raised.
+pub const UNDER_NOSE: Vec3 = Vec3::new(0.0, 0.63, 0.112);
+
+/// Direction on the unit sphere for lattice parameters: `t` from the top pole
+/// (0) to the bottom pole (1), `s` around from the back (0) through the
+/// character's right (0.25) and front (0.5).
+pub fn sphere_dir(t: f32, s: f32) -> Vec3 {
+    let (theta, phi) = (PI * t, TAU * s);
+    let ring = if t <= 0.0 || t >= 1.0 {
+        0.0
+    } else {
+        theta.sin()
+    };
+    let y = if t <= 0.0 {
+        1.0
+    } else if t >= 1.0 {
+        -1.0
+    } else {
+        theta.cos()
+    };
+    Vec3::new(-ring * phi.sin(), y, -ring * phi.cos())
+}
+
+/// The skull and jaw offset from the head centre: an ellipsoid whose lower
+/// half narrows into a jaw and pushes the chin forward.
+pub fn skull(dir: Vec3) -> Vec3 {
+    let low = (-dir.y).max(0.0);
+    let jaw = 1.0 - 0.3 * low.powf(1.5);
+    let mut p = Vec3::new(
+        dir.x * HEAD_RADII.x * jaw,
+        dir.y * HEAD_RADII.y,
+        dir.z * HEAD_RADII.z * (1.0 - 0.1 * low),
+    );
+    p.z += 0.018 * low * dir.z.max(0.0);
+    p
+}
+
+/// Hermite smoothstep from `e0` to `e1` (either order), clamped.
+pub fn smoothstep(e0: f32, e1: f32, x: f32) -> f32 {
+    let t = ((x - e0) / (e1 - e0)).clamp(0.0, 1.0);
+    t * t * (3.0 - 2.0 * t)
+}
+
+/// Head: the skull plus a nose bump.
+fn head() -> Surface {
+    let r = atlas::HEAD;
+    let extra = [atlas::CHEEK_ROW + atlas::LINE_WIDTH];
+    build(
+        r,
+        &rows(r.h, 4.0, &extra, &[]),
+        &columns(r.w, 4.0, &[]),
+        |t, s| {
+            let dir = sphere_dir(t, s);
+            let nose_dir = Vec3::new(0.0, -0.1, 1.0).normalize();
+            let bump = 0.012 * (-(1.0 - dir.dot(nose_dir)) / 0.02).exp();
+            HEAD_CENTRE + skull(dir) + Vec3::Z * bump
+        },
+    )
+}
+
+/// How much of the hair cap lies inside the head (the face and under the jaw).
+pub fn face_mask(dir: Vec3) -> f32 {
+    let front = smoothstep(0.15, 0.4, dir.z) * (1.0 - smoothstep(0.2, 0.4, dir.y));
+    let bottom = smoothstep(-0.3, -0.5, dir.y);
+    front.max(bottom)
+}
+
+/// Hair cap: the skull scaled out, and pulled inside the head over the face.
+fn hair() -> Surface {
+    let r = atlas::HAIR;
+    build(
+        r,
+        &rows(r.h, 4.0, &[], &[]),
+        &columns(r.w, 4.0, &[]),
+        |t, s| {
+            let dir = sphere_dir(t, s);
+            HEAD_CENTRE + skull(dir) * (1.09 - 0.22 * face_mask(dir))
+        },
+    )
+}
+
+/// A hair strand: a flattened tube swept along a quadratic Bézier, closed to
+/// a point at the root (inside the cap) and at the tip.
+#[derive(Debug, Clone, Copy)]
+pub struct Strand {
+    /// Root, inside the hair cap.
+    pub root: Vec3,
+    /// Bézier control point.
+    pub control: Vec3,
+    /// Tip.
+    pub tip: Vec3,
+    /// Half-width across the strand.
+    pub width: f32,
+    /// Half-thickness.
+    pub thickness: f32,
+}
+
+impl Strand {
+    fn place(&self, t: f32, s: f32) -> Vec3 {
+        let u = 1.0 - t;
+        let p = self.root * u * u + self.control * 2.0 * u * t + self.tip * t * t;
+        let tangent = ((self.control - self.root) * u + (self.tip - self.control) * t).normalize();
+        let out = (p - HEAD_CENTRE).normalize();
+        let side = tangent.cross(out).normalize();
+        let normal = side.cross(tangent).normalize();
+        let profile = if t <= 0.0 || t >= 1.0 {
+            0.0
+        } else if t < 0.25 {
+            (t / 0.25 * PI * 0.5).sin()
+        } else {
+            (1.0 - (t - 0.25) / 0.75).powf(0.8)
+        };
+        let phi = TAU * s;
+        p + (side * (self.width * phi.cos()) + normal * (self.thickness * phi.sin())) * profile
+    }
+}
+
+fn strand_between(root_dir: Vec3, tip: Vec3, bulge: f32, width: f32, thickness: f32) -> Strand {
+    let root = HEAD_CENTRE + skull(root_dir.normalize()) * 0.97;
+    let mid = (root + tip) * 0.5 - HEAD_CENTRE;
+    Strand {
+        root,
+        control: HEAD_CENTRE + mid.normalize() * bulge,
+        tip,
+        width,
+        thickness,
+    }
+}
+
+/// The strands over the forehead.
+pub fn bangs() -> Vec<Strand> {
+    (0..atlas::BANGS)
+        .map(|i| {
+            let a = -0.6 + 0.3 * i as f32;
+            let tip = HEAD_CENTRE
+                + Vec3::new(
+                    a.sin() * 0.085,
+                    0.03 - 0.012 * (i % 2) as f32,
+                    0.112 * a.cos(),
+                );
+            strand_between(
+                Vec3::new(a.sin() * 0.5, 0.85, a.cos() * 0.5),
+                tip,
+                0.135,
+                0.03,
+                0.008,
+            )
+        })
+        .collect()
+}
+
+/// The strands down the back.
+pub fn back_strands() -> Vec<Strand> {
+    (0..atlas::BACK_STRANDS)
+        .map(|i| {
+            let a = PI - 0.6 + 0.24 * i as f32;
+            let tip = HEAD_CENTRE + Vec3::new(a.sin() * 0.1, -0.16, a.cos() * 0.12);
+            strand_between(
+                Vec3::new(a.sin() * 0.6, 0.75, a.cos() * 0.6),
+                tip,
+                0.145,
+                0.036,
+                0.011,
+            )
+        })
+        .collect()
+}
+
+fn strands(list: &[Strand], first_slot: usize) -> Surface {
+    let mut all = Surface::default();
+    for (k, strand) in list.iter().enumerate() {
+        let r = atlas::strand_region(first_slot + k);
+        all.append(build(
+            r,
+            &rows(r.h, 4.0, &[], &[]),
+            &columns(r.w, 1.0, &[]),
+            |t, s| strand.place(t, s),
+        ));
+    }
+    all
+}
+
+/// Linear interpolation in a keyed table of `(texel row, values…)`.
+fn table<const N: usize>(keys: &[(f32, [f32; N])], row: f32) -> [f32; N] {
+    let k = keys
+        .windows(2)
+        .position(|w| row <= w[1].0)
+        .unwrap_or(keys.len() - 2);
+    let ((r0, a), (r1, b)) = (keys[k], keys[k + 1]);
+    let f = ((row - r0) / (r1 - r0)).clamp(0.0, 1.0);
+    std::array::from_fn(|i| a[i] + (b[i] - a[i]) * f)
+}
+
+/// Torso lathe profile: texel row → (y, half-width x, half-depth z).
+const TORSO_PROFILE: [(f32, [f32; 3]); 13] = [
+    (0.0, [0.63, 0.0, 0.0]),
+    (4.0, [0.625, 0.036, 0.036]),
+    (28.0, [0.515, 0.04, 0.039]),
+    (atlas::COLLAR_RIM, [0.50, 0.055, 0.05]),
+    (40.0, [0.47, 0.13, 0.085]),
+    (48.0, [0.44, 0.175, 0.10]),
+    (56.0, [0.40, 0.18, 0.105]),
+    (64.0, [0.34, 0.165, 0.11]),
+    (84.0, [0.22, 0.135, 0.09]),
+    (100.0, [0.12, 0.14, 0.095]),
+    (120.0, [0.03, 0.12, 0.08]),
+    (124.0, [0.005, 0.09, 0.06]),
+    (128.0, [0.0, 0.0, 0.0]),
+];
+
+/// Torso with neck: a lathe whose collar rim is a hard edge.
+fn torso() -> Surface {
+    let r = atlas::TORSO;
+    let line_rows = atlas::torso_line_rows();
+    build(
+        r,
+        &rows(r.h, 4.0, &line_rows, &[atlas::COLLAR_RIM]),
+        &columns(r.w, 4.0, &atlas::torso_line_columns()),
+        |t, s| {
+            let [y, rx, rz] = table(&TORSO_PROFILE, t * r.h);
+            let phi = TAU * s;
+            Vec3::new(-rx * phi.sin(), y, -0.005 - rz * phi.cos())
+        },
+    )
+}
+
+/// Arm lathe profile along the arm axis: texel row → (t along the arm, radius).
+/// Rows 100, 104 and 120 are the cuff's hard rims.
+const ARM_PROFILE: [(f32, [f32; 2]); 10] = [
+    (0.0, [0.0, 0.0]),
+    (4.0, [0.015, 0.035]),
+    (12.0, [0.06, 0.048]),
+    (56.0, [0.45, 0.04]),
+    (96.0, [0.78, 0.036]),
+    (100.0, [0.80, 0.036]),
+    (104.0, [0.81, 0.046]),
+    (120.0, [0.93, 0.045]),
+    (124.0, [0.932, 0.03]),
+    (128.0, [0.934, 0.0]),
+];
+
+/// The cuff's hard rims (arm texel rows).
+pub const CUFF_RIMS: [f32; 3] = [100.0, 104.0, 120.0];
+/// Arm length, metres.
+const ARM_LENGTH: f32 = 0.42;
+
+/// Shoulder joint and arm direction for `side` = +1 (left) or −1 (right).
+pub fn arm_axis(side: f32) -> (Vec3, Vec3) {
+    (
+        Vec3::new(0.135 * side, 0.445, -0.005),
+        Vec3::new(0.3 * side, -1.0, 0.1).normalize(),
+    )
+}
+
+/// An orthonormal frame around `axis`: (front, across).
+fn frame(axis: Vec3) -> (Vec3, Vec3) {
+    let front = (Vec3::Z - axis * Vec3::Z.dot(axis)).normalize();
+    (front, axis.cross(front))
+}
+
+fn arm(side: f32) -> Surface {
+    let r = atlas::arm_region(side);
+    let (shoulder, axis) = arm_axis(side);
+    let (front, across) = frame(axis);
+    build(
+        r,
+        &rows(
+            r.h,
+            4.0,
+            &[atlas::CUFF_LINE_ROW + atlas::LINE_WIDTH],
+            &CUFF_RIMS,
+        ),
+        &columns(r.w, 4.0, &[]),
+        |t, s| {
+            let [along, radius] = table(&ARM_PROFILE, t * r.h);
+            let phi = TAU * s;
+            shoulder
+                + axis * (along * ARM_LENGTH)
+                + (across * -phi.sin() - front * phi.cos()) * radius
+        },
+    )
+}
+
+/// Centre of a fist.
+pub fn hand_centre(side: f32) -> Vec3 {
+    let (shoulder, axis) = arm_axis(side);
+    shoulder + axis * (ARM_LENGTH * 1.0)
+}
+
+/// A fist: an ellipsoid along the arm axis.
+fn hand(side: f32) -> Surface {
+    let r = atlas::hand_region(side);
+    let (_, axis) = arm_axis(side);
+    let (front, across) = frame(axis);
+    let centre = hand_centre(side);
+    build(
+        r,
+        &rows(r.h, 4.0, &[], &[]),
+        &columns(r.w, 1.0, &[]),
+        |t, s| {
+            let d = sphere_dir(t, s);
+            centre + axis * (-d.y * 0.05) + across * (d.x * 0.03) + front * (-d.z * 0.037)
+        },
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::grid::signed_volume;
+
+    #[test]
+    fn every_piece_is_closed_and_outward() {
+        for piece in Piece::ALL {
+            let s = piece.surface();
+            assert!(signed_volume(&s) > 0.0, "{}", piece.name());
+            for [a, b, c] in s.triangles() {
+                let (p, q, r) = (s.positions[a], s.positions[b], s.positions[c]);
+                assert!(
+                    (q - p).cross(r - p).length() > 1e-9,
+                    "{}: degenerate triangle {a} {b} {c}",
+                    piece.name()
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn a_few_thousand_triangles() {
+        let total: usize = Piece::ALL
+            .iter()
+            .map(|p| p.surface().indices.len() / 3)
+            .sum();
+        assert!((2000..10000).contains(&total), "{total}");
+    }
+}

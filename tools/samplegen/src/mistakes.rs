@@ -1,0 +1,227 @@
+//! The seeded-mistake copy of the character: the mistakes a technical artist
+//! or an exporter makes with cel-shading vertex data, one per lint rule, each
+//! confined to one piece so that each finding points at its own accessor.
+//! The table in samples/README.md is generated from [`MISTAKES`].
+
+use cel_profile::Profile;
+use glam::Vec3;
+
+use crate::atlas;
+use crate::body::{smoothstep, Piece};
+use crate::character::{ColorFormat, PieceData};
+use crate::paint::Controls;
+
+/// One seeded mistake.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Mistake {
+    /// The lint rule that must catch it.
+    pub code: &'static str,
+    /// The piece it is on.
+    pub piece: Piece,
+    /// The attribute the finding points at; `None` for the primitive itself.
+    pub attribute: Option<&'static str>,
+    /// What was done, and where on the body.
+    pub what: &'static str,
+}
+
+impl Mistake {
+    /// RFC 6901 pointer of the accessor (or primitive) the finding points at.
+    pub fn pointer(&self) -> String {
+        let primitive = format!("/meshes/{}/primitives/0", self.piece.mesh());
+        match self.attribute {
+            Some(name) => format!("{primitive}/attributes/{name}"),
+            None => primitive,
+        }
+    }
+}
+
+/// Every seeded mistake, in mesh order.
+pub const MISTAKES: [Mistake; 9] = [
+    Mistake {
+        code: "COLOR_RANGE",
+        piece: Piece::Head,
+        attribute: Some("COLOR_0"),
+        what: "Head: R painted up to 1.3 on both cheeks with an additive brush; float COLOR_0 outside [0, 1].",
+    },
+    Mistake {
+        code: "COLOR_SRGB_SUSPECT",
+        piece: Piece::Hair,
+        attribute: Some("COLOR_0"),
+        what: "Hair cap: R, G and B exported as sRGB colour and decoded to linear; G reads 0.216 instead of 0.5 (A untouched).",
+    },
+    Mistake {
+        code: "OUTLINE_BURIED",
+        piece: Piece::Bangs,
+        attribute: Some("COLOR_0"),
+        what: "Bangs: B raised to 0.8 along most of each strand to erase crease lines, but A left at about 0.5; the hull sinks behind the forehead.",
+    },
+    Mistake {
+        code: "COLOR_UNPAINTED",
+        piece: Piece::BackHair,
+        attribute: Some("COLOR_0"),
+        what: "Back hair strands: every vertex at the same RGBA (the standard values); nothing was painted.",
+    },
+    Mistake {
+        code: "CONTROL_SEAM",
+        piece: Piece::Torso,
+        attribute: Some("COLOR_0"),
+        what: "Torso: A is 0.15 higher on the right-hand copies of the UV seam down the back, so the outline tears along the seam.",
+    },
+    Mistake {
+        code: "HULL_CRACK",
+        piece: Piece::ArmLeft,
+        attribute: Some("NORMAL"),
+        what: "Left arm: _OUTLINE_NORMAL dropped; the cuff's hard rims split the shading normals where A > 0.",
+    },
+    Mistake {
+        code: "THICKNESS_JUMP",
+        piece: Piece::ArmRight,
+        attribute: Some("COLOR_0"),
+        what: "Right arm: A steps from 0.5 to 0.9 across one ring of edges at the elbow (a hard brush).",
+    },
+    Mistake {
+        code: "COLOR_NO_ALPHA",
+        piece: Piece::HandLeft,
+        attribute: Some("COLOR_0"),
+        what: "Left fist: COLOR_0 exported as float VEC3, so A reads 1.0 (the thickest outline).",
+    },
+    Mistake {
+        code: "COLOR_MISSING",
+        piece: Piece::HandRight,
+        attribute: None,
+        what: "Right fist: the exporter dropped COLOR_0.",
+    },
+];
+
+/// The sRGB transfer function read backwards: what an exporter does to data
+/// it thinks is colour.
+pub fn srgb_to_linear(v: f32) -> f32 {
+    if v <= 0.04045 {
+        v / 12.92
+    } else {
+        ((v + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+/// Seeds the mistake of `data`'s piece into it.
+pub fn apply(data: &mut PieceData, profile: &Profile) {
+    let vc = profile.vertex_color;
+    let (r, b, a) = (
+        vc.shadow_offset.channel.index(),
+        vc.outline_z_offset.channel.index(),
+        vc.outline_thickness.channel.index(),
+    );
+    let s = &data.surface;
+    match data.piece {
+        Piece::Head => {
+            for (c, p) in data.colors.iter_mut().zip(&s.positions) {
+                let cheek = [-1.0f32, 1.0]
+                    .map(|side| {
+                        let centre = Vec3::new(0.06 * side, 0.685, 0.075);
+                        (-(*p - centre).length_squared() / (0.025f32 * 0.025)).exp()
+                    })
+                    .into_iter()
+                    .fold(0.0f32, f32::max);
+                c[r] += 0.3 * cheek;
+            }
+        }
+        Piece::Hair => {
+            for c in &mut data.colors {
+                for k in [0, 1, 2] {
+                    c[k] = srgb_to_linear(c[k]);
+                }
+            }
+        }
+        Piece::Bangs => {
+            for (c, &t) in data.colors.iter_mut().zip(&s.t) {
+                c[b] = 0.8 * (1.0 - smoothstep(0.6, 1.0, t));
+            }
+        }
+        Piece::BackHair => {
+            let standard = Controls::standard(profile).rgba(profile);
+            data.colors.iter_mut().for_each(|c| *c = standard);
+        }
+        Piece::Torso => {
+            let seam_u = (atlas::TORSO.x + atlas::TORSO.w) / crate::grid::ATLAS as f32;
+            for (c, uv) in data.colors.iter_mut().zip(&s.uvs) {
+                if uv[0] == seam_u {
+                    c[a] += 0.15;
+                }
+            }
+        }
+        Piece::ArmLeft => data.outline = None,
+        Piece::ArmRight => {
+            let h = atlas::arm_region(-1.0).h;
+            for (c, &t) in data.colors.iter_mut().zip(&s.t) {
+                if t * h > 56.0 {
+                    c[a] += 0.4;
+                }
+            }
+        }
+        Piece::HandLeft => data.format = ColorFormat::FloatRgb,
+        Piece::HandRight => data.format = ColorFormat::Missing,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::character::clean_pieces;
+    use crate::check::{measure, stored_colors};
+
+    fn seeded() -> (Vec<PieceData>, Vec<PieceData>, Profile) {
+        let profile = Profile::ggxrd();
+        let clean = clean_pieces(&profile);
+        let mut bad = clean.clone();
+        bad.iter_mut().for_each(|d| apply(d, &profile));
+        (clean, bad, profile)
+    }
+
+    #[test]
+    fn one_mistake_per_piece_in_mesh_order() {
+        for (k, m) in MISTAKES.iter().enumerate() {
+            assert_eq!(m.piece.mesh(), k, "{}", m.code);
+        }
+    }
+
+    #[test]
+    fn each_mistake_breaks_its_own_convention() {
+        let (clean, bad, profile) = seeded();
+        let tol = profile.tolerances;
+        let f = |p: Piece| measure(&bad[p.mesh()], &profile);
+        assert!(f(Piece::Head).r_range[1] > 1.2);
+        assert!((f(Piece::Hair).g_range[1] - srgb_to_linear(128.0 / 255.0)).abs() < 0.003);
+        assert!(f(Piece::Bangs).max_b_share > 2.0 / crate::paint::BURY_MARGIN);
+        let back = stored_colors(&bad[Piece::BackHair.mesh()]).unwrap();
+        assert!(back.iter().all(|c| *c == back[0]));
+        assert!(f(Piece::Torso).max_seam >= 0.15 - 1.0 / 255.0);
+        assert!(f(Piece::Torso).max_seam > tol.seam_value);
+        assert!(f(Piece::Torso).max_jump <= tol.thickness_jump);
+        assert!(bad[Piece::ArmLeft.mesh()].outline.is_none());
+        assert!(f(Piece::ArmLeft).max_crease_deg > tol.hull_crack_angle_deg);
+        assert!(f(Piece::ArmRight).max_jump > tol.thickness_jump);
+        assert_eq!(bad[Piece::HandLeft.mesh()].format, ColorFormat::FloatRgb);
+        assert_eq!(bad[Piece::HandRight.mesh()].format, ColorFormat::Missing);
+        // Nothing else moved: the shapes and normals are the clean ones.
+        for (c, b) in clean.iter().zip(&bad) {
+            assert_eq!(c.surface.positions, b.surface.positions);
+            assert_eq!(c.normals, b.normals);
+        }
+    }
+
+    #[test]
+    fn srgb_mistake_keeps_every_outline_visible() {
+        // G at 0.216 thins far outlines; the hair's A must still show at 8 m.
+        let (_, bad, profile) = seeded();
+        let far = profile
+            .target
+            .distances
+            .iter()
+            .fold(0.0f32, |m, &d| m.max(d));
+        for c in stored_colors(&bad[Piece::Hair.mesh()]).unwrap() {
+            let k = Controls::from_rgba(c, &profile);
+            let d = profile.outline_subpixel_distance(k.thickness, k.distance, 1.0);
+            assert!(d.is_none_or(|d| d > far), "{k:?} goes sub-pixel at {d:?}");
+        }
+    }
+}
