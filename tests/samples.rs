@@ -203,8 +203,14 @@ fn readme_mistake_table_points_at_distinct_existing_places() {
         assert!(pointers.insert(pointer.clone()), "{pointer} twice");
         let mesh: usize = pointer.split('/').nth(2).unwrap().parse().unwrap();
         assert!(meshes.insert(mesh), "two mistakes on mesh {mesh}");
-        if pointer.ends_with("/primitives/0") {
-            assert!(doc.pointer(pointer).is_some(), "{pointer}");
+        if code == "COLOR_MISSING" {
+            let (attributes, name) = pointer.rsplit_once('/').unwrap();
+            assert!(
+                doc.pointer(attributes).is_some_and(Value::is_object),
+                "{pointer}"
+            );
+            assert!(doc.pointer(pointer).is_none(), "{pointer} is present");
+            assert_eq!(name, "COLOR_0");
         } else {
             let accessor = doc.pointer(pointer).and_then(Value::as_u64);
             assert!(accessor.is_some(), "{code}: {pointer} is not an accessor");

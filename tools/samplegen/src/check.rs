@@ -120,6 +120,8 @@ mod tests {
             assert!(f.r_range[0] > 0.3 && f.r_range[1] == 1.0, "{name}: {f:?}");
             assert!((f.g_range[0] - 0.5).abs() < 0.003, "{name}: {f:?}");
             assert_eq!(f.g_range[0], f.g_range[1], "{name}");
+            let colors = stored_colors(&data).unwrap();
+            assert!(colors.iter().any(|c| *c != colors[0]), "{name}: unpainted");
             if data.outline.is_none() {
                 assert!(
                     f.max_crease_deg < tol.hull_crack_angle_deg,

@@ -18,20 +18,21 @@ pub struct Mistake {
     pub code: &'static str,
     /// The piece it is on.
     pub piece: Piece,
-    /// The attribute the finding points at; `None` for the primitive itself.
-    pub attribute: Option<&'static str>,
+    /// The attribute the finding points at (for a missing attribute, where
+    /// it would be).
+    pub attribute: &'static str,
     /// What was done, and where on the body.
     pub what: &'static str,
 }
 
 impl Mistake {
-    /// RFC 6901 pointer of the accessor (or primitive) the finding points at.
+    /// RFC 6901 pointer of the accessor the finding points at.
     pub fn pointer(&self) -> String {
-        let primitive = format!("/meshes/{}/primitives/0", self.piece.mesh());
-        match self.attribute {
-            Some(name) => format!("{primitive}/attributes/{name}"),
-            None => primitive,
-        }
+        format!(
+            "/meshes/{}/primitives/0/attributes/{}",
+            self.piece.mesh(),
+            self.attribute
+        )
     }
 }
 
@@ -40,55 +41,55 @@ pub const MISTAKES: [Mistake; 9] = [
     Mistake {
         code: "COLOR_RANGE",
         piece: Piece::Head,
-        attribute: Some("COLOR_0"),
+        attribute: "COLOR_0",
         what: "Head: R painted up to 1.3 on both cheeks with an additive brush; float COLOR_0 outside [0, 1].",
     },
     Mistake {
         code: "COLOR_SRGB_SUSPECT",
         piece: Piece::Hair,
-        attribute: Some("COLOR_0"),
+        attribute: "COLOR_0",
         what: "Hair cap: R, G and B exported as sRGB colour and decoded to linear; G reads 0.216 instead of 0.5 (A untouched).",
     },
     Mistake {
         code: "OUTLINE_BURIED",
         piece: Piece::Bangs,
-        attribute: Some("COLOR_0"),
+        attribute: "COLOR_0",
         what: "Bangs: B raised to 0.8 along most of each strand to erase crease lines, but A left at about 0.5; the hull sinks behind the forehead.",
     },
     Mistake {
         code: "COLOR_UNPAINTED",
         piece: Piece::BackHair,
-        attribute: Some("COLOR_0"),
+        attribute: "COLOR_0",
         what: "Back hair strands: every vertex at the same RGBA (the standard values); nothing was painted.",
     },
     Mistake {
         code: "CONTROL_SEAM",
         piece: Piece::Torso,
-        attribute: Some("COLOR_0"),
+        attribute: "COLOR_0",
         what: "Torso: A is 0.15 higher on the right-hand copies of the UV seam down the back, so the outline tears along the seam.",
     },
     Mistake {
         code: "HULL_CRACK",
         piece: Piece::ArmLeft,
-        attribute: Some("NORMAL"),
+        attribute: "NORMAL",
         what: "Left arm: _OUTLINE_NORMAL dropped; the cuff's hard rims split the shading normals where A > 0.",
     },
     Mistake {
         code: "THICKNESS_JUMP",
         piece: Piece::ArmRight,
-        attribute: Some("COLOR_0"),
+        attribute: "COLOR_0",
         what: "Right arm: A steps from 0.5 to 0.9 across one ring of edges at the elbow (a hard brush).",
     },
     Mistake {
         code: "COLOR_NO_ALPHA",
         piece: Piece::HandLeft,
-        attribute: Some("COLOR_0"),
+        attribute: "COLOR_0",
         what: "Left fist: COLOR_0 exported as float VEC3, so A reads 1.0 (the thickest outline).",
     },
     Mistake {
         code: "COLOR_MISSING",
         piece: Piece::HandRight,
-        attribute: None,
+        attribute: "COLOR_0",
         what: "Right fist: the exporter dropped COLOR_0.",
     },
 ];
