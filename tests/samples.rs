@@ -228,3 +228,112 @@ fn readme_mistake_table_points_at_distinct_existing_places() {
         assert!(rows.iter().any(|r| r[0] == code), "{code} not seeded");
     }
 }
+
+#[test]
+fn samples_load_with_the_expected_attribute_formats() {
+    use cel_scene::{CelTexture, ComponentType, Dimensions, Scene};
+    let dir = samples_dir();
+    let clean = Scene::load(&dir.join("character.gltf")).unwrap();
+    let bad = Scene::load(&dir.join("character_mistakes.gltf")).unwrap();
+    assert_eq!(clean.meshes.len(), 9);
+    for (scene, vec3_mesh, missing_mesh) in [(&clean, None, None), (&bad, Some(7), Some(8))] {
+        for mesh in &scene.meshes {
+            let prim = &mesh.primitives[0];
+            let name = mesh.name.as_deref().unwrap_or("?");
+            assert!(
+                prim.normals.is_some() && prim.texcoord(0).is_some(),
+                "{name}"
+            );
+            if Some(mesh.index) == missing_mesh {
+                assert!(prim.color0().is_none(), "{name}");
+                continue;
+            }
+            let color = prim
+                .color0()
+                .unwrap_or_else(|| panic!("{name}: no COLOR_0"));
+            assert_eq!(color.values.len(), prim.vertex_count(), "{name}");
+            let expected = if Some(mesh.index) == vec3_mesh {
+                (ComponentType::F32, false, Dimensions::Vec3)
+            } else if name == "head" {
+                (ComponentType::F32, false, Dimensions::Vec4)
+            } else {
+                (ComponentType::U8, true, Dimensions::Vec4)
+            };
+            let f = color.format;
+            assert_eq!(
+                (f.component, f.normalized, f.dimensions),
+                expected,
+                "{name}"
+            );
+        }
+    }
+    let g: Vec<f32> = clean.meshes[4].primitives[0]
+        .color0()
+        .unwrap()
+        .values
+        .iter()
+        .map(|c| c[1])
+        .collect();
+    assert!(g.iter().all(|&v| (v - 128.0 / 255.0).abs() < 1e-6));
+    for scene in [&clean, &bad] {
+        assert_eq!(scene.materials.len(), 3);
+        for m in &scene.materials {
+            assert!(m.base_color_texture.is_some());
+            assert!(matches!(m.ilm_texture, Some(CelTexture::Extras(_))));
+            assert!(matches!(m.sss_texture, Some(CelTexture::Extras(_))));
+        }
+    }
+    let hard: Vec<bool> = clean
+        .meshes
+        .iter()
+        .map(|m| m.primitives[0].outline_normals.is_some())
+        .collect();
+    assert_eq!(
+        hard,
+        [false, false, false, false, true, true, true, false, false]
+    );
+    assert!(bad.meshes[5].primitives[0].outline_normals.is_none());
+}
+
+/// `celkit lint --format json FILE`: exit code and the (code, pointer) of
+/// every warning and error.
+fn lint(file: &Path) -> (i32, std::collections::BTreeSet<(String, String)>) {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_celkit"))
+        .args(["lint", "--format", "json"])
+        .arg(file)
+        .output()
+        .unwrap();
+    let report: Value = serde_json::from_slice(&out.stdout)
+        .unwrap_or_else(|e| panic!("{e}: {}", String::from_utf8_lossy(&out.stderr)));
+    let findings = report["issues"]["messages"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|m| m["severity"].as_u64().unwrap() <= 1)
+        .map(|m| {
+            (
+                m["code"].as_str().unwrap().to_string(),
+                m["pointer"].as_str().unwrap().to_string(),
+            )
+        })
+        .collect();
+    (out.status.code().unwrap(), findings)
+}
+
+#[test]
+fn clean_sample_lints_clean() {
+    let (code, findings) = lint(&samples_dir().join("character.gltf"));
+    assert!(findings.is_empty(), "{findings:?}");
+    assert_eq!(code, 0);
+}
+
+#[test]
+fn mistakes_sample_gives_exactly_the_readme_table() {
+    let (code, findings) = lint(&samples_dir().join("character_mistakes.gltf"));
+    let expected: std::collections::BTreeSet<(String, String)> = mistake_table()
+        .into_iter()
+        .map(|[c, p, _]| (c, p))
+        .collect();
+    assert_eq!(findings, expected);
+    assert_eq!(code, 1);
+}

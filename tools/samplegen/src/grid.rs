@@ -133,6 +133,8 @@ pub fn build(
     let mut group = 0u32;
     for row in rows {
         let t = row.texel / region.h;
+        // Adding zero turns -0.0 into 0.0, so printed positions stay tidy.
+        let place = |t: f32, s: f32| place(t, s) + Vec3::ZERO;
         let ring_positions: Vec<Vec3> = if row.pole {
             vec![place(t, 0.0); ncols]
         } else {

@@ -130,7 +130,7 @@ pub fn paint(piece: Piece, p: Vec3, t: f32, profile: &Profile) -> Controls {
         }
         Piece::Hair => {
             let dir = ((p - HEAD_CENTRE) / HEAD_RADII).normalize();
-            c.shadow = 1.0 - 0.3 * body::face_mask(dir);
+            c.shadow = 1.0 - 0.2 * body::face_mask(dir);
             c.thickness = 0.55 + 0.08 * smoothstep(0.0, 0.8, dir.y);
         }
         Piece::Bangs | Piece::BackHair => {
