@@ -34,6 +34,9 @@ pub const BACK_STRANDS: usize = 6;
 pub const LINE_WIDTH: f32 = 2.0;
 /// Head texel row of the cheek lines.
 pub const CHEEK_ROW: f32 = 72.0;
+/// Head texel column ranges of the cheek lines (the face's front is x = 64),
+/// each two 4-texel lattice columns wide.
+pub const CHEEKS: [[f32; 2]; 2] = [[44.0, 52.0], [76.0, 84.0]];
 /// Torso texel row of the collar's hard rim.
 pub const COLLAR_RIM: f32 = 32.0;
 /// Torso texel row of the collar stitch line, just under the rim.
@@ -91,8 +94,8 @@ pub fn line_spec() -> Value {
     let torso_row = |y: f32| TORSO.y + y;
     let mut segments = vec![
         // Cheek lines, one per cheek, across two head lattice columns.
-        segment([40.0, CHEEK_ROW], [48.0, CHEEK_ROW]),
-        segment([80.0, CHEEK_ROW], [88.0, CHEEK_ROW]),
+        segment([CHEEKS[0][0], CHEEK_ROW], [CHEEKS[0][1], CHEEK_ROW]),
+        segment([CHEEKS[1][0], CHEEK_ROW], [CHEEKS[1][1], CHEEK_ROW]),
         // Collar stitch, all the way round the torso.
         segment(
             [0.0, torso_row(COLLAR_LINE_ROW)],
@@ -130,7 +133,14 @@ pub fn line_notes() -> Vec<[String; 3]> {
     vec![
         [
             "cheek lines".into(),
-            format!("x 40..48 and 80..88, y {CHEEK_ROW}..{}", CHEEK_ROW + w),
+            format!(
+                "x {}..{} and {}..{}, y {CHEEK_ROW}..{}",
+                CHEEKS[0][0],
+                CHEEKS[0][1],
+                CHEEKS[1][0],
+                CHEEKS[1][1],
+                CHEEK_ROW + w
+            ),
             "head: a short stroke across each cheek, between two rings and two columns of edges".into(),
         ],
         [

@@ -41,7 +41,7 @@ pub fn curves() -> Value {
                 "name": "brow",
                 "row": atlas::CHEEK_ROW as u32,
                 "thickness": thickness,
-                "columns": [40.0, 48.0],
+                "columns": atlas::CHEEKS[0],
                 "bezier": [[-0.04, 0.0], [-0.015, 0.012], [0.015, 0.012], [0.04, 0.0]],
                 "width": [[0.0, 0.0005], [0.5, 0.002], [1.0, 0.0005]]
             },

@@ -7,7 +7,7 @@ use cel_profile::Profile;
 use glam::Vec3;
 
 use crate::atlas;
-use crate::body::{smoothstep, Piece};
+use crate::body::{smoothstep, Piece, HEAD_CENTRE};
 use crate::character::{ColorFormat, PieceData};
 use crate::paint::Controls;
 
@@ -118,12 +118,15 @@ pub fn apply(data: &mut PieceData, profile: &Profile) {
             for (c, p) in data.colors.iter_mut().zip(&s.positions) {
                 let cheek = [-1.0f32, 1.0]
                     .map(|side| {
-                        let centre = Vec3::new(0.06 * side, 0.685, 0.075);
+                        let centre = HEAD_CENTRE + Vec3::new(0.062 * side, -0.012, 0.07);
                         (-(*p - centre).length_squared() / (0.025f32 * 0.025)).exp()
                     })
                     .into_iter()
                     .fold(0.0f32, f32::max);
-                c[r] += 0.3 * cheek;
+                // Only the brush's footprint, not its far-reaching tail.
+                if cheek > 0.1 {
+                    c[r] += 0.3 * cheek;
+                }
             }
         }
         Piece::Hair => {
