@@ -1,0 +1,72 @@
+//! Rule `TEX_COLOR_TAG`: a data texture should carry no PNG colour-space
+//! chunk that makes an importer treat its channels as sRGB colour: `sRGB`,
+//! `iCCP`, or `gAMA` with a gamma other than 1 (PNG spec §11.3.3).
+
+use cel_report::{Finding, Severity};
+
+use super::codes;
+use crate::ColorTags;
+
+/// The finding, if any such chunk is present.
+pub fn check(tags: &ColorTags) -> Option<Finding> {
+    let mut found = Vec::new();
+    if tags.srgb {
+        found.push("sRGB".to_string());
+    }
+    if tags.icc {
+        found.push("iCCP (an ICC profile)".to_string());
+    }
+    if let Some(g) = tags.gamma {
+        if (g - 1.0).abs() > 1e-3 {
+            found.push(format!("gAMA {g:.5}"));
+        }
+    }
+    if found.is_empty() {
+        return None;
+    }
+    Some(
+        Finding::new(
+            codes::COLOR_TAG,
+            Severity::Warning,
+            format!(
+                "the PNG carries {}: tools that honour it read this data texture as sRGB colour",
+                found.join(", ")
+            ),
+        )
+        .with_values(serde_json::json!({
+            "srgb": tags.srgb, "iccp": tags.icc, "gamma": tags.gamma,
+        }))
+        .with_hint("re-save without colour chunks, e.g. by packing it again with celkit pack"),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn each_tag_is_found_and_linear_gamma_is_fine() {
+        assert!(check(&ColorTags::default()).is_none());
+        let linear = ColorTags {
+            gamma: Some(1.0),
+            ..ColorTags::default()
+        };
+        assert!(check(&linear).is_none());
+        for tags in [
+            ColorTags {
+                srgb: true,
+                ..ColorTags::default()
+            },
+            ColorTags {
+                icc: true,
+                ..ColorTags::default()
+            },
+            ColorTags {
+                gamma: Some(0.45455),
+                ..ColorTags::default()
+            },
+        ] {
+            assert_eq!(check(&tags).unwrap().code, codes::COLOR_TAG);
+        }
+    }
+}

@@ -1,0 +1,88 @@
+//! Rule `TEX_OUT_OF_RANGE`: every stored value of a slot within the slot's
+//! declared range, with half a sample step of slack for quantisation. One
+//! finding per channel, listing the texels.
+
+use cel_report::{Finding, Severity};
+
+use super::{codes, first_texel, texel_location, Marks};
+use crate::{Plane, Slot};
+
+/// The finding for channel `ch`, if any value is out of range.
+pub fn check(
+    ch: char,
+    slot: &Slot,
+    plane: &Plane,
+    values: &[f32],
+    marks: &mut Marks,
+) -> Option<Finding> {
+    let slack = 0.5 / f32::from(plane.depth.max());
+    let [lo, hi] = slot.range;
+    let hit: Vec<bool> = values
+        .iter()
+        .map(|&v| v < lo - slack || v > hi + slack)
+        .collect();
+    let location = texel_location(&hit, plane.width);
+    if location.count == 0 {
+        return None;
+    }
+    marks.set_where(&hit, Marks::OUT_OF_RANGE);
+    let (min, max) = values
+        .iter()
+        .zip(&hit)
+        .filter(|(_, &h)| h)
+        .fold((f32::MAX, f32::MIN), |(a, b), (&v, _)| (a.min(v), b.max(v)));
+    Some(
+        Finding::new(
+            codes::OUT_OF_RANGE,
+            Severity::Error,
+            format!(
+                "channel {} ({}): {} of {} texels outside [{lo}, {hi}], {}",
+                ch.to_ascii_uppercase(),
+                slot.name,
+                location.count,
+                location.total,
+                first_texel(&location)
+            ),
+        )
+        .with_values(serde_json::json!({
+            "channel": ch.to_string(), "slot": slot.name, "range": [lo, hi],
+            "min_seen": min, "max_seen": max,
+        }))
+        .with_hint(
+            "check that the right map is in this channel and that it was not colour-converted",
+        )
+        .with_location(location),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{Depth, Preset};
+
+    #[test]
+    fn opaque_alpha_slot_flags_only_translucent_texels() {
+        let preset = Preset::builtin("orm").unwrap();
+        let plane = Plane {
+            width: 3,
+            height: 1,
+            depth: Depth::Eight,
+            values: vec![255, 254, 255],
+        };
+        let mut marks = Marks::new(3, 1);
+        let f = check(
+            'a',
+            &preset.slots.a,
+            &plane,
+            &plane.normalized(),
+            &mut marks,
+        )
+        .unwrap();
+        let location = f.location.unwrap();
+        assert_eq!((location.count, location.total), (1, 3));
+        assert_eq!(location.first[0].texel, Some([1, 0]));
+        assert_eq!(marks.count(Marks::OUT_OF_RANGE), 1);
+        let full = Plane::filled(3, 1, Depth::Eight, 255);
+        assert!(check('a', &preset.slots.a, &full, &full.normalized(), &mut marks).is_none());
+    }
+}

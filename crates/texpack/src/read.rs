@@ -1,0 +1,269 @@
+//! Reading input images safely: the header is read first and its size
+//! checked against [`ReadLimits`] before any pixel is decoded, the decoder
+//! runs under the `image` crate's memory limits, and every failure becomes a
+//! [`TexError`] naming the file. PNG colour-space chunks (sRGB, iCCP, gAMA)
+//! are read too, for the texture check; they never change the samples.
+
+use std::io::Cursor;
+use std::path::Path;
+
+use image::{ImageError, ImageFormat, ImageReader};
+
+use crate::{Raster, TexError};
+
+/// Size limits checked on the header, before decoding.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ReadLimits {
+    /// Largest width or height.
+    pub max_side: u32,
+    /// Largest `width × height`.
+    pub max_texels: u64,
+}
+
+impl Default for ReadLimits {
+    /// 16384 per side, 8192² texels in all.
+    fn default() -> Self {
+        ReadLimits {
+            max_side: 16384,
+            max_texels: 8192 * 8192,
+        }
+    }
+}
+
+/// The colour-space tags a PNG carries. Engines and image tools read these
+/// to decide whether a texture is sRGB colour.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ColorTags {
+    /// An `sRGB` chunk is present.
+    pub srgb: bool,
+    /// An `iCCP` chunk is present (an embedded ICC profile).
+    pub icc: bool,
+    /// The `gAMA` chunk's gamma, if present (0.45455 is sRGB-like, 1.0 is linear).
+    pub gamma: Option<f32>,
+}
+
+/// A decoded input: the samples, the file's format and its colour tags.
+#[derive(Debug, Clone)]
+pub struct Decoded {
+    /// The samples.
+    pub raster: Raster,
+    /// The file format found.
+    pub format: ImageFormat,
+    /// Colour-space tags (PNG only; empty for other formats).
+    pub tags: ColorTags,
+}
+
+/// Reads and decodes an image file.
+pub fn read_image(path: &Path, limits: ReadLimits) -> Result<Decoded, TexError> {
+    let bytes = std::fs::read(path).map_err(|e| TexError::io(path, e))?;
+    decode_image(&bytes, path, limits)
+}
+
+/// Decodes image bytes; `path` names the file in errors and gives the
+/// format of files without a signature (TGA) by extension.
+pub fn decode_image(bytes: &[u8], path: &Path, limits: ReadLimits) -> Result<Decoded, TexError> {
+    let reader = || -> Result<ImageReader<Cursor<&[u8]>>, TexError> {
+        let mut reader = ImageReader::new(Cursor::new(bytes));
+        if let Ok(format) = ImageFormat::from_path(path) {
+            reader.set_format(format);
+        }
+        let reader = reader
+            .with_guessed_format()
+            .map_err(|e| TexError::io(path, e))?;
+        if reader.format().is_none() {
+            return Err(TexError::Unsupported {
+                path: path.to_path_buf(),
+                reason: "neither the file signature nor the extension names a known format".into(),
+            });
+        }
+        Ok(reader)
+    };
+    let format = reader()?.format().expect("checked above");
+    let (width, height) = reader()?
+        .into_dimensions()
+        .map_err(|e| image_error(path, e))?;
+    if width == 0 || height == 0 {
+        return Err(TexError::ZeroSize {
+            path: path.to_path_buf(),
+            width,
+            height,
+        });
+    }
+    if width > limits.max_side
+        || height > limits.max_side
+        || u64::from(width) * u64::from(height) > limits.max_texels
+    {
+        return Err(TexError::TooLarge {
+            path: path.to_path_buf(),
+            width,
+            height,
+            max_side: limits.max_side,
+            max_texels: limits.max_texels,
+        });
+    }
+    let mut decoder = reader()?;
+    let mut image_limits = image::Limits::default();
+    image_limits.max_image_width = Some(limits.max_side);
+    image_limits.max_image_height = Some(limits.max_side);
+    // RGBA, 16 bits, with room for the decoder's own buffers.
+    image_limits.max_alloc = Some(limits.max_texels * 8 * 2);
+    decoder.limits(image_limits);
+    let image = decoder.decode().map_err(|e| image_error(path, e))?;
+    if image.width() != width || image.height() != height {
+        return Err(TexError::Corrupt {
+            path: path.to_path_buf(),
+            reason: "the decoded size differs from the header".into(),
+        });
+    }
+    use image::DynamicImage as D;
+    if !matches!(
+        image,
+        D::ImageLuma8(_)
+            | D::ImageLumaA8(_)
+            | D::ImageRgb8(_)
+            | D::ImageRgba8(_)
+            | D::ImageLuma16(_)
+            | D::ImageLumaA16(_)
+            | D::ImageRgb16(_)
+            | D::ImageRgba16(_)
+    ) {
+        return Err(TexError::Unsupported {
+            path: path.to_path_buf(),
+            reason: format!(
+                "{:?} samples; only 8- and 16-bit integer images are packed",
+                image.color()
+            ),
+        });
+    }
+    let tags = if format == ImageFormat::Png {
+        png_tags(bytes)
+    } else {
+        ColorTags::default()
+    };
+    Ok(Decoded {
+        raster: Raster::new(image),
+        format,
+        tags,
+    })
+}
+
+/// The colour chunks of a PNG, read from the chunks before the image data.
+fn png_tags(bytes: &[u8]) -> ColorTags {
+    let decoder = png::Decoder::new(Cursor::new(bytes));
+    match decoder.read_info() {
+        Ok(reader) => {
+            let info = reader.info();
+            ColorTags {
+                srgb: info.srgb.is_some(),
+                icc: info.icc_profile.is_some(),
+                gamma: info.gama_chunk.map(|g| g.into_value()),
+            }
+        }
+        Err(_) => ColorTags::default(),
+    }
+}
+
+fn image_error(path: &Path, error: ImageError) -> TexError {
+    let path = path.to_path_buf();
+    match error {
+        ImageError::Limits(e) => TexError::Corrupt {
+            path,
+            reason: format!("over the memory limit ({e})"),
+        },
+        ImageError::Unsupported(e) => TexError::Unsupported {
+            path,
+            reason: e.to_string(),
+        },
+        ImageError::IoError(e) if e.kind() == std::io::ErrorKind::UnexpectedEof => {
+            TexError::Corrupt {
+                path,
+                reason: "the file ends early (truncated)".into(),
+            }
+        }
+        other => TexError::Corrupt {
+            path,
+            reason: other.to_string(),
+        },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::write::{encode_png, Compression};
+    use crate::{Depth, Layout, Pixels};
+
+    fn grey_png(width: u32, height: u32) -> Vec<u8> {
+        let px = Pixels {
+            width,
+            height,
+            depth: Depth::Eight,
+            layout: Layout::Grey,
+            bytes: (0..width * height).map(|i| i as u8).collect(),
+        };
+        encode_png(&px, Compression::Fast).unwrap()
+    }
+
+    #[test]
+    fn truncated_png_is_corrupt_not_a_panic() {
+        let bytes = grey_png(64, 64);
+        let cut = &bytes[..bytes.len() / 2];
+        let e = decode_image(cut, Path::new("cut.png"), ReadLimits::default()).unwrap_err();
+        assert!(matches!(e, TexError::Corrupt { .. }), "{e}");
+        assert!(e.to_string().starts_with("cut.png"), "{e}");
+    }
+
+    #[test]
+    fn absurd_header_size_is_refused_before_decoding() {
+        let mut bytes = grey_png(4, 4);
+        // IHDR width at bytes 16..20: claim 100000 wide, with a valid CRC.
+        bytes[16..20].copy_from_slice(&100_000u32.to_be_bytes());
+        let crc = crc32(&bytes[12..29]);
+        bytes[29..33].copy_from_slice(&crc.to_be_bytes());
+        let e = decode_image(&bytes, Path::new("big.png"), ReadLimits::default()).unwrap_err();
+        assert!(
+            matches!(e, TexError::TooLarge { width: 100_000, .. }),
+            "{e}"
+        );
+    }
+
+    /// The PNG chunk CRC (ISO 3309, bitwise).
+    fn crc32(data: &[u8]) -> u32 {
+        let mut crc = !0u32;
+        for &byte in data {
+            crc ^= u32::from(byte);
+            for _ in 0..8 {
+                crc = if crc & 1 != 0 {
+                    (crc >> 1) ^ 0xEDB8_8320
+                } else {
+                    crc >> 1
+                };
+            }
+        }
+        !crc
+    }
+
+    #[test]
+    fn small_limits_apply() {
+        let bytes = grey_png(64, 64);
+        let limits = ReadLimits {
+            max_side: 32,
+            max_texels: 1 << 20,
+        };
+        let e = decode_image(&bytes, Path::new("a.png"), limits).unwrap_err();
+        assert!(matches!(e, TexError::TooLarge { .. }), "{e}");
+    }
+
+    #[test]
+    fn garbage_is_unsupported() {
+        let e =
+            decode_image(b"hello world", Path::new("a.xyz"), ReadLimits::default()).unwrap_err();
+        assert!(matches!(e, TexError::Unsupported { .. }), "{e}");
+    }
+
+    #[test]
+    fn our_pngs_carry_no_colour_tags() {
+        let d = decode_image(&grey_png(4, 4), Path::new("a.png"), ReadLimits::default()).unwrap();
+        assert_eq!(d.tags, ColorTags::default());
+    }
+}
