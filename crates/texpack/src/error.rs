@@ -123,6 +123,16 @@ pub enum TexError {
         /// What is wrong.
         reason: String,
     },
+    /// A job-file entry that cannot be used.
+    #[error("{origin}{}: {reason}", if pointer.is_empty() { String::new() } else { format!(" at {pointer}") })]
+    Job {
+        /// The job file.
+        origin: String,
+        /// RFC 6901 pointer to the entry or key.
+        pointer: String,
+        /// What is wrong.
+        reason: String,
+    },
     /// The PNG encoder failed.
     #[error("cannot encode the PNG: {reason}")]
     Encode {

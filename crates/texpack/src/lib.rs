@@ -19,6 +19,7 @@
 
 pub mod check;
 mod error;
+mod job;
 mod pack;
 mod preset;
 mod raster;
@@ -31,6 +32,7 @@ mod write;
 
 pub use check::{check_texture, CheckInput, Marks, RULES};
 pub use error::TexError;
+pub use job::{parse_job_file, parse_slot_file, read_job_file, PackJob};
 pub use pack::{pack_files, pack_rasters, PackOptions, SlotInput, SlotValue};
 pub use preset::{Preset, Role, Slot, Slots, Source, CHANNELS};
 pub use raster::{convert_sample, Depth, Layout, Pixels, Plane, Raster};

@@ -203,6 +203,11 @@ impl Raster {
         Raster { image }
     }
 
+    /// The decoded image.
+    pub fn into_image(self) -> DynamicImage {
+        self.image
+    }
+
     /// Width in texels.
     pub fn width(&self) -> u32 {
         self.image.width()

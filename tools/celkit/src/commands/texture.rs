@@ -1,46 +1,60 @@
-//! `celkit pack`, `unpack`, `texcheck` and `sss`.
+//! `celkit pack`, `unpack`, `texcheck` and `sss derive`: glue between the
+//! flags and `cel-texpack`. One file per command under `texture/`.
 
-use std::path::PathBuf;
-use std::process::ExitCode;
+mod demo_stage;
+mod pack;
+mod sss;
+mod texcheck;
+mod unpack;
 
-use anyhow::{bail, Result};
+use std::path::Path;
 
-use super::demo::DemoContext;
+use anyhow::{anyhow, Result};
+use cel_texpack::{encode_png, Compression, Pixels};
 
-/// `celkit pack` arguments.
-#[derive(clap::Args)]
-pub struct PackArgs {}
-/// `celkit unpack` arguments.
-#[derive(clap::Args)]
-pub struct UnpackArgs {}
-/// `celkit texcheck` arguments.
-#[derive(clap::Args)]
-pub struct TexcheckArgs {}
-/// `celkit sss` subcommands.
-#[derive(clap::Subcommand)]
-pub enum SssCommand {
-    /// Placeholder.
-    Todo,
+use crate::common;
+
+pub use demo_stage::demo;
+pub use pack::{pack, PackArgs};
+pub use sss::{sss, SssCommand};
+pub use texcheck::{texcheck, TexcheckArgs};
+pub use unpack::{unpack, UnpackArgs};
+
+/// Image extensions taken from folders.
+const IMAGE_EXTENSIONS: &[&str] = &["png", "tga", "bmp", "jpg", "jpeg", "webp"];
+
+/// Encodes `pixels` and writes them to `path` atomically.
+fn write_png(path: &Path, pixels: &Pixels, compression: Compression) -> Result<()> {
+    let bytes = encode_png(pixels, compression).map_err(|e| anyhow!("{}: {e}", path.display()))?;
+    common::write_atomic(path, &bytes)
 }
 
-/// `celkit pack`.
-pub fn pack(_args: PackArgs) -> Result<ExitCode> {
-    bail!("not available yet")
-}
-/// `celkit unpack`.
-pub fn unpack(_args: UnpackArgs) -> Result<ExitCode> {
-    bail!("not available yet")
-}
-/// `celkit texcheck`.
-pub fn texcheck(_args: TexcheckArgs) -> Result<ExitCode> {
-    bail!("not available yet")
-}
-/// `celkit sss`.
-pub fn sss(_cmd: SssCommand) -> Result<ExitCode> {
-    bail!("not available yet")
+fn parse_compression(text: &str) -> Result<Compression, String> {
+    Compression::parse(text)
+        .ok_or_else(|| format!("unknown level `{text}` (fastest, fast, balanced, high)"))
 }
 
-/// The demo stage.
-pub fn demo(_ctx: &DemoContext) -> Result<Vec<PathBuf>> {
-    Ok(Vec::new())
+fn parse_depth(text: &str) -> Result<cel_texpack::Depth, String> {
+    cel_texpack::Depth::parse(text).ok_or_else(|| format!("`{text}`: the depth is 8 or 16"))
+}
+
+/// Prints a rule table (or one rule) as Markdown.
+fn explain(code: &str, rules: &[cel_report::RuleInfo]) -> Result<std::process::ExitCode> {
+    let text = if code.is_empty() {
+        rules
+            .iter()
+            .map(|r| r.to_markdown())
+            .collect::<Vec<_>>()
+            .join("\n")
+    } else {
+        match rules.iter().find(|r| r.code.eq_ignore_ascii_case(code)) {
+            Some(rule) => rule.to_markdown(),
+            None => anyhow::bail!(
+                "unknown rule code `{code}` (known: {})",
+                rules.iter().map(|r| r.code).collect::<Vec<_>>().join(", ")
+            ),
+        }
+    };
+    common::emit(None, &text)?;
+    Ok(std::process::ExitCode::SUCCESS)
 }

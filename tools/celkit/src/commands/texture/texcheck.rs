@@ -1,0 +1,157 @@
+//! `celkit texcheck`: texture findings (sizes, colour tags, ranges,
+//! shadow-threshold shares, Motomura line faults) in the lint's formats,
+//! with an optional overlay picture of where.
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::{anyhow, bail, Result};
+use cel_profile::Profile;
+use cel_report::render::{render, Format};
+use cel_report::{FilterOptions, Report};
+use cel_texpack::check::texture_overlay;
+use cel_texpack::{check_texture, read_image, CheckInput, Compression, Preset, ReadLimits, RULES};
+
+use super::IMAGE_EXTENSIONS;
+use crate::common::{self, FileStatus};
+
+/// `celkit texcheck` arguments.
+#[derive(clap::Args)]
+#[command(after_help = "Examples:
+  celkit texcheck ilm.png --preset ggxrd-ilm --overlay ilm_overlay.png
+  celkit texcheck textures/ --preset ggxrd-ilm --format sarif -o texcheck.sarif --jobs 4
+  celkit texcheck orm.png --preset orm --ignore TEX_NOT_POWER_OF_TWO --deny warnings
+  celkit texcheck --explain LINE_DIAGONAL
+
+Overlay colours: red diagonal-only line contact, magenta isolated ink, orange line thinner
+than a texel, cyan out of range, blue permanent shadow, yellow always lit.
+Exit codes: 0 no errors, 1 errors (or warnings under --deny warnings), 2 a file could not be read.")]
+pub struct TexcheckArgs {
+    /// Textures, or folders to search for images.
+    #[arg(required_unless_present = "explain")]
+    paths: Vec<PathBuf>,
+    /// Preset: a built-in name or a preset JSON file.
+    #[arg(long, value_name = "NAME|FILE", default_value = "ggxrd-ilm")]
+    preset: String,
+    /// Profile whose shade formula judges the shadow threshold.
+    #[arg(long, default_value = "ggxrd", value_name = "NAME|FILE")]
+    profile: String,
+    /// Write a PNG marking where the findings are (a folder when checking several files).
+    #[arg(long, value_name = "FILE|DIR")]
+    overlay: Option<PathBuf>,
+    /// Output format.
+    #[arg(long, default_value = "human", value_parser = |s: &str| s.parse::<Format>())]
+    format: Format,
+    /// Rule codes to drop (comma-separated).
+    #[arg(long, value_name = "CODES")]
+    ignore: Vec<String>,
+    /// Keep only these rule codes (comma-separated).
+    #[arg(long, value_name = "CODES")]
+    only: Vec<String>,
+    /// Change a rule's severity: CODE=error|warning|info|hint (repeatable, comma-separated).
+    #[arg(long, value_name = "CODE=LEVEL")]
+    severity: Vec<String>,
+    /// `--deny warnings`: warnings fail the run (exit 1) too.
+    #[arg(long, value_name = "warnings", value_parser = ["warnings"])]
+    deny: Option<String>,
+    /// Files checked at once (0: one per core).
+    #[arg(long, short = 'j', default_value_t = 0)]
+    jobs: usize,
+    /// Write the report here instead of stdout.
+    #[arg(short = 'o', long = "output", value_name = "FILE")]
+    output: Option<PathBuf>,
+    /// Print what a rule means (or every rule, without a code) and exit.
+    #[arg(long, value_name = "CODE", num_args = 0..=1, default_missing_value = "")]
+    explain: Option<String>,
+}
+
+/// Checks one texture, writing its overlay to `overlay` when given.
+pub fn check_file(
+    path: &Path,
+    preset: &Preset,
+    profile: &Profile,
+    filter: &FilterOptions,
+    overlay: Option<&Path>,
+) -> Result<Report> {
+    let decoded = read_image(path, ReadLimits::default()).map_err(|e| anyhow!(e))?;
+    let uri = path.display().to_string();
+    let (mut report, marks) = check_texture(CheckInput {
+        decoded: &decoded,
+        preset,
+        profile,
+        uri: &uri,
+    });
+    filter.apply(&mut report);
+    if let Some(out) = overlay {
+        common::check_not_input(out, &[path], false)?;
+        let pixels = texture_overlay(&decoded.raster, preset, &marks);
+        super::write_png(out, &pixels, Compression::default())?;
+    }
+    Ok(report)
+}
+
+/// `celkit texcheck`.
+pub fn texcheck(args: TexcheckArgs) -> Result<ExitCode> {
+    if let Some(code) = &args.explain {
+        return super::explain(code, RULES);
+    }
+    let preset = Preset::resolve(&args.preset).map_err(|e| anyhow!("--preset: {e}"))?;
+    let profile = Profile::resolve(&args.profile).map_err(|e| anyhow!("--profile: {e}"))?;
+    let filter = FilterOptions::parse(&args.ignore, &args.only, &args.severity, RULES)
+        .map_err(|e| anyhow!(e))?;
+    let files = common::collect_inputs(&args.paths, IMAGE_EXTENSIONS)?;
+    if let Some(out) = &args.output {
+        let inputs: Vec<&Path> = files.iter().map(PathBuf::as_path).collect();
+        common::check_not_input(out, &inputs, false)?;
+    }
+    let overlay_for = |path: &Path| -> Option<PathBuf> {
+        let overlay = args.overlay.as_ref()?;
+        if files.len() > 1 {
+            let stem = path.file_stem().unwrap_or_default().to_string_lossy();
+            Some(overlay.join(format!("{stem}.overlay.png")))
+        } else {
+            Some(overlay.clone())
+        }
+    };
+    if files.len() > 1 && args.overlay.as_ref().is_some_and(|o| o.is_file()) {
+        bail!("--overlay: checking several files needs a folder, not a file");
+    }
+    let results = common::run_parallel(&files, args.jobs, |path| {
+        check_file(
+            path,
+            &preset,
+            &profile,
+            &filter,
+            overlay_for(path).as_deref(),
+        )
+    });
+    let deny_warnings = args.deny.is_some();
+    let mut reports = Vec::new();
+    let mut statuses = Vec::new();
+    for (path, result) in files.iter().zip(results) {
+        match result {
+            Ok(report) => {
+                let failed = report.fails(deny_warnings);
+                statuses.push((
+                    path.clone(),
+                    if failed {
+                        FileStatus::Failed
+                    } else {
+                        FileStatus::Ok
+                    },
+                ));
+                reports.push(report);
+            }
+            Err(error) => {
+                eprintln!("celkit: error: {error:#}");
+                statuses.push((path.clone(), FileStatus::Unreadable));
+            }
+        }
+    }
+    if !reports.is_empty() || args.format != Format::Human {
+        let color = args.output.is_none() && common::use_color_stdout();
+        let text = render(args.format, &reports, RULES, "celkit texcheck", color);
+        common::emit(args.output.as_deref(), &text)?;
+    }
+    Ok(common::summarise(&statuses))
+}

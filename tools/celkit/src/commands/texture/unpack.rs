@@ -1,0 +1,111 @@
+//! `celkit unpack`: a channel-packed texture into one greyscale PNG per
+//! channel, named by the preset's slots.
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::{anyhow, Result};
+use cel_texpack::{read_image, unpack as split, Compression, Depth, Preset, ReadLimits};
+
+use super::IMAGE_EXTENSIONS;
+use crate::common::{self, FileStatus};
+
+/// `celkit unpack` arguments.
+#[derive(clap::Args)]
+#[command(after_help = "Examples:
+  celkit unpack ilm.png --preset ggxrd-ilm -o maps/
+      writes maps/specular.png, shadow.png, ease.png, lines.png
+  celkit unpack textures/ --preset orm -o maps/ --jobs 4
+      several inputs: maps/<input name>/<slot>.png
+
+Inverted slots are inverted back (unity-mask writes roughness.png), so unpacking a pack
+returns its inputs' samples bit for bit. Exit codes: 0 written, 2 an input could not be read.")]
+pub struct UnpackArgs {
+    /// Packed textures, or folders of them.
+    #[arg(required = true)]
+    paths: Vec<PathBuf>,
+    /// Preset: a built-in name or a preset JSON file.
+    #[arg(long, value_name = "NAME|FILE")]
+    preset: String,
+    /// Output folder.
+    #[arg(short = 'o', long = "output", value_name = "DIR")]
+    output: PathBuf,
+    /// Bit depth of the maps, 8 or 16 (default: the packed texture's).
+    #[arg(long, value_parser = super::parse_depth)]
+    depth: Option<Depth>,
+    /// PNG compression: fastest, fast, balanced, high.
+    #[arg(long, default_value = "fast", value_parser = super::parse_compression)]
+    compression: Compression,
+    /// Files unpacked at once (0: one per core).
+    #[arg(long, short = 'j', default_value_t = 0)]
+    jobs: usize,
+    /// Allow an output to replace one of the inputs.
+    #[arg(long)]
+    overwrite: bool,
+}
+
+/// `celkit unpack`.
+pub fn unpack(args: UnpackArgs) -> Result<ExitCode> {
+    let preset = Preset::resolve(&args.preset).map_err(|e| anyhow!("--preset: {e}"))?;
+    let files = common::collect_inputs(&args.paths, IMAGE_EXTENSIONS)?;
+    let several = files.len() > 1;
+    let results = common::run_parallel(&files, args.jobs, |path| {
+        let dir = if several {
+            args.output.join(path.file_stem().unwrap_or_default())
+        } else {
+            args.output.clone()
+        };
+        unpack_file(
+            path,
+            &dir,
+            &preset,
+            args.depth,
+            args.compression,
+            args.overwrite,
+        )
+    });
+    let mut statuses = Vec::new();
+    for (path, result) in files.iter().zip(results) {
+        match result {
+            Ok(written) => {
+                for file in written {
+                    eprintln!("celkit: wrote {}", file.display());
+                }
+                statuses.push((path.clone(), FileStatus::Ok));
+            }
+            Err(error) => {
+                eprintln!("celkit: error: {error:#}");
+                statuses.push((path.clone(), FileStatus::Unreadable));
+            }
+        }
+    }
+    Ok(common::summarise(&statuses))
+}
+
+/// Unpacks `path` by `preset` into `dir`/`<slot>.png`.
+pub fn unpack_file(
+    path: &Path,
+    dir: &Path,
+    preset: &Preset,
+    depth: Option<Depth>,
+    compression: Compression,
+    overwrite: bool,
+) -> Result<Vec<PathBuf>> {
+    let decoded = read_image(path, ReadLimits::default()).map_err(|e| anyhow!(e))?;
+    let maps = split(&decoded.raster, preset, depth, path).map_err(|e| anyhow!(e))?;
+    // Encode everything first, so a failure writes nothing.
+    let mut outputs = Vec::new();
+    for map in &maps {
+        let out = dir.join(format!("{}.png", map.name));
+        common::check_not_input(&out, &[path], overwrite)?;
+        let bytes = cel_texpack::encode_png(&map.pixels, compression)
+            .map_err(|e| anyhow!("{}: {e}", out.display()))?;
+        outputs.push((out, bytes));
+    }
+    let mut written = Vec::new();
+    for (out, bytes) in outputs {
+        common::write_atomic(&out, &bytes)?;
+        written.push(out);
+    }
+    Ok(written)
+}
