@@ -41,4 +41,4 @@ pub use resize::{resize_plane, ResizeFilter};
 pub use srgb::{linear_to_srgb, parse_hex_colour, srgb_to_linear};
 pub use sss::{derive_sss, SssResult, SSS_RULES};
 pub use unpack::{unpack, UnpackedMap};
-pub use write::{encode_png, Compression};
+pub use write::{encode_png, png_chunk_types, Compression};

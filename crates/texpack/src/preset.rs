@@ -16,6 +16,7 @@ const BUILTINS: &[(&str, &str)] = &[
     ("unity-mask", include_str!("../presets/unity-mask.json")),
     ("mra", include_str!("../presets/mra.json")),
     ("rma", include_str!("../presets/rma.json")),
+    ("line-mask", include_str!("../presets/line-mask.json")),
 ];
 
 /// Which channel of an input image a slot reads. Always explicit: there is

@@ -215,32 +215,18 @@ mod tests {
 
     #[test]
     fn absurd_header_size_is_refused_before_decoding() {
-        let mut bytes = grey_png(4, 4);
-        // IHDR width at bytes 16..20: claim 100000 wide, with a valid CRC.
-        bytes[16..20].copy_from_slice(&100_000u32.to_be_bytes());
-        let crc = crc32(&bytes[12..29]);
-        bytes[29..33].copy_from_slice(&crc.to_be_bytes());
+        // A valid 100000×4 grey PNG: over the per-side limit.
+        let mut bytes = Vec::new();
+        let mut writer = png::Encoder::new(&mut bytes, 100_000, 4)
+            .write_header()
+            .unwrap();
+        writer.write_image_data(&vec![0; 400_000]).unwrap();
+        writer.finish().unwrap();
         let e = decode_image(&bytes, Path::new("big.png"), ReadLimits::default()).unwrap_err();
         assert!(
             matches!(e, TexError::TooLarge { width: 100_000, .. }),
             "{e}"
         );
-    }
-
-    /// The PNG chunk CRC (ISO 3309, bitwise).
-    fn crc32(data: &[u8]) -> u32 {
-        let mut crc = !0u32;
-        for &byte in data {
-            crc ^= u32::from(byte);
-            for _ in 0..8 {
-                crc = if crc & 1 != 0 {
-                    (crc >> 1) ^ 0xEDB8_8320
-                } else {
-                    crc >> 1
-                };
-            }
-        }
-        !crc
     }
 
     #[test]

@@ -93,21 +93,29 @@ pub fn encode_png(pixels: &Pixels, compression: Compression) -> Result<Vec<u8>, 
     Ok(out)
 }
 
+/// The chunk types of a PNG file, in order (`IHDR`, `IDAT`, …), for
+/// checking what a file carries besides its samples.
+///
+/// ```
+/// use cel_texpack::{encode_png, png_chunk_types, Compression, Depth, Layout, Pixels};
+/// let px = Pixels { width: 1, height: 1, depth: Depth::Eight, layout: Layout::Grey, bytes: vec![0] };
+/// let png = encode_png(&px, Compression::default()).unwrap();
+/// assert_eq!(png_chunk_types(&png), ["IHDR", "IDAT", "IEND"]);
+/// ```
+pub fn png_chunk_types(png: &[u8]) -> Vec<String> {
+    let mut types = Vec::new();
+    let mut at = 8;
+    while at + 8 <= png.len() {
+        let len = u32::from_be_bytes([png[at], png[at + 1], png[at + 2], png[at + 3]]) as usize;
+        types.push(String::from_utf8_lossy(&png[at + 4..at + 8]).into_owned());
+        at = at.saturating_add(12).saturating_add(len);
+    }
+    types
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// The chunk types of a PNG file, in order.
-    pub(crate) fn chunk_types(png: &[u8]) -> Vec<String> {
-        let mut types = Vec::new();
-        let mut at = 8;
-        while at + 8 <= png.len() {
-            let len = u32::from_be_bytes(png[at..at + 4].try_into().unwrap()) as usize;
-            types.push(String::from_utf8_lossy(&png[at + 4..at + 8]).into_owned());
-            at += 12 + len;
-        }
-        types
-    }
 
     fn pixels(layout: Layout, depth: Depth) -> Pixels {
         let n = 3 * 2 * layout.channels() * usize::from(depth.bits() / 8);
@@ -124,7 +132,7 @@ mod tests {
     fn only_ihdr_idat_iend_at_every_level() {
         for level in Compression::ALL {
             let png = encode_png(&pixels(Layout::Rgba, Depth::Eight), level).unwrap();
-            let types = chunk_types(&png);
+            let types = png_chunk_types(&png);
             assert_eq!(types.first().map(String::as_str), Some("IHDR"));
             assert_eq!(types.last().map(String::as_str), Some("IEND"));
             assert!(
