@@ -1,0 +1,154 @@
+//! `LINE_SEAM_CUT`: UV seams that cut a line. Corners closer than the
+//! profile's `seam_position` tolerance (a fraction of the bounding-box
+//! diagonal) are one place on the model; an edge between two such places
+//! that appears in two triangles with different UVs is a seam. The seam
+//! cuts a line when either side's UV edge passes over ink (sampled every
+//! quarter texel): bilinear filtering then reads different texels on each
+//! side, and the line breaks or jumps.
+
+use std::collections::BTreeMap;
+
+use cel_report::{Finding, Location, LocationKind, Sample, Severity};
+
+use super::{rules, Layout};
+
+fn uv_edge_ink(layout: &Layout, a: [f64; 2], b: [f64; 2]) -> Option<[u32; 2]> {
+    let length = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt();
+    let steps = (length * 4.0).ceil().max(1.0) as usize;
+    let (w, h) = (layout.runs.width as i64, layout.runs.height as i64);
+    (0..=steps).find_map(|k| {
+        let f = k as f64 / steps as f64;
+        let (x, y) = (a[0] + (b[0] - a[0]) * f, a[1] + (b[1] - a[1]) * f);
+        let (tx, ty) = (
+            (x.floor() as i64).rem_euclid(w) as u32,
+            (y.floor() as i64).rem_euclid(h) as u32,
+        );
+        layout.runs.is_ink(tx, ty).then_some([tx, ty])
+    })
+}
+
+/// Runs the rule.
+pub fn check(layout: &Layout) -> Option<Finding> {
+    let p = layout.primitive;
+    let (min, max) = p.bounds()?;
+    let diagonal =
+        ((max[0] - min[0]).powi(2) + (max[1] - min[1]).powi(2) + (max[2] - min[2]).powi(2)).sqrt();
+    let cell = (layout.profile.tolerances.seam_position * diagonal).max(f32::MIN_POSITIVE) as f64;
+    let place = |v: u32| p.positions[v as usize].map(|c| (c as f64 / cell).round() as i64);
+    // Edge between two places → (triangle, vertex pair, texel ends) in place order.
+    type Side = (usize, [u32; 2], [[f64; 2]; 2]);
+    let mut edges: BTreeMap<([i64; 3], [i64; 3]), Vec<Side>> = BTreeMap::new();
+    for t in &layout.triangles {
+        for k in 0..3 {
+            let (i, j) = (k, (k + 1) % 3);
+            let (pa, pb) = (place(t.vertices[i]), place(t.vertices[j]));
+            if pa == pb {
+                continue;
+            }
+            let side = if pa < pb {
+                (
+                    (pa, pb),
+                    (
+                        t.index,
+                        [t.vertices[i], t.vertices[j]],
+                        [t.texel[i], t.texel[j]],
+                    ),
+                )
+            } else {
+                (
+                    (pb, pa),
+                    (
+                        t.index,
+                        [t.vertices[j], t.vertices[i]],
+                        [t.texel[j], t.texel[i]],
+                    ),
+                )
+            };
+            edges.entry(side.0).or_default().push(side.1);
+        }
+    }
+    let mut location = Location::new(LocationKind::Edge, edges.len() as u64);
+    let mut first = None;
+    for sides in edges.values() {
+        if sides.len() != 2 {
+            continue;
+        }
+        let (a, b) = (&sides[0], &sides[1]);
+        let differs = (0..2)
+            .any(|e| (a.2[e][0] - b.2[e][0]).abs() > 0.01 || (a.2[e][1] - b.2[e][1]).abs() > 0.01);
+        if !differs {
+            continue;
+        }
+        let ink =
+            uv_edge_ink(layout, a.2[0], a.2[1]).or_else(|| uv_edge_ink(layout, b.2[0], b.2[1]));
+        if let Some(texel) = ink {
+            let vertex = a.1[0];
+            first.get_or_insert((a.0, texel));
+            location.add(Sample {
+                index: Some(vertex as u64),
+                position: Some(p.positions[vertex as usize]),
+                texel: Some(texel),
+            });
+        }
+    }
+    let (triangle, texel) = first?;
+    Some(
+        Finding::new(
+            rules::SEAM,
+            Severity::Warning,
+            format!(
+                "{} UV seam edge(s) cut a line (first in triangle {triangle}, over texel {texel:?}): \
+                 the line breaks or jumps there",
+                location.count
+            ),
+        )
+        .at_pointer(&layout.pointer)
+        .with_values(serde_json::json!({ "edges": location.count }))
+        .with_location(location)
+        .with_hint("move the seam off the line, or continue the line across the seam in the texture at matching texels"),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::testmesh;
+    use super::super::*;
+
+    fn run(p: &cel_scene::Primitive) -> Vec<Finding> {
+        testmesh::run(p, |l: &Layout| super::check(l).into_iter().collect())
+    }
+
+    /// Splits the strip's vertices at station `at` and moves the second half's UVs by `shift`.
+    fn split(at: usize, shift: [f32; 2]) -> cel_scene::Primitive {
+        let mut p = testmesh::strip(8, 1.0, 0.01);
+        let uvs = &mut p.texcoords[0];
+        let base = p.positions.len() as u32;
+        p.positions.extend_from_within(2 * at..2 * at + 2);
+        uvs.extend_from_within(2 * at..2 * at + 2);
+        for uv in uvs[2 * at + 2..].iter_mut() {
+            uv[0] += shift[0];
+            uv[1] += shift[1];
+        }
+        // Triangles of the cell after station `at` use the copies.
+        let indices = p.indices.as_mut().unwrap();
+        for i in indices[6 * at..6 * at + 6].iter_mut() {
+            if *i == 2 * at as u32 {
+                *i = base;
+            } else if *i == 2 * at as u32 + 1 {
+                *i = base + 1;
+            }
+        }
+        p
+    }
+
+    #[test]
+    fn a_seam_across_the_line_is_found_and_a_welded_twin_is_clean() {
+        assert!(run(&testmesh::strip(8, 1.0, 0.01)).is_empty());
+        // A split with identical UVs is no seam.
+        assert!(run(&split(4, [0.0, 0.0])).is_empty());
+        let f = run(&split(4, [0.0, 0.1]));
+        assert_eq!(f.len(), 1);
+        assert_eq!(f[0].code, "LINE_SEAM_CUT");
+        assert_eq!(f[0].location.as_ref().unwrap().count, 1);
+    }
+}

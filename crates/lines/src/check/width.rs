@@ -1,0 +1,159 @@
+//! `LINE_WIDTH`: each line's width on the model. For every triangle with
+//! ink centres of a line inside it, the line's thickness in texels (the
+//! run across its direction) times the model length of one texel step
+//! across the line (from the triangle's UV-to-model Jacobian) is the width
+//! there. One finding per line: min, max and variation `(max − min) / max`,
+//! in world units and in pixels at the profile's target view (nearest and
+//! farthest target distance, via `cel_profile::formulas::world_to_pixels`).
+
+use std::collections::BTreeMap;
+
+use cel_profile::formulas::world_to_pixels;
+use cel_report::{Finding, Severity};
+
+use super::footprint::TriangleInk;
+use super::{rules, Layout};
+use crate::runs::Orientation;
+
+struct LineWidths<'a> {
+    first_texel: [u32; 2],
+    samples: Vec<(&'a TriangleInk, [u32; 2], f64)>,
+}
+
+/// The width of line `line` where triangle `t` carries it, and a texel of it there.
+fn width_in(t: &TriangleInk, layout: &Layout, line: u32) -> Option<([u32; 2], f64)> {
+    let (lx, ly) = t.texel_lengths()?;
+    let mut h = Vec::new();
+    let mut v = Vec::new();
+    let mut texel = None;
+    for &[x, y] in &t.inside {
+        if layout.runs.line_at(x, y) != Some(line) {
+            continue;
+        }
+        texel.get_or_insert([x, y]);
+        match layout.runs.orientation(x, y)? {
+            (Orientation::Horizontal, th) => h.push(th),
+            (Orientation::Vertical, th) => v.push(th),
+        }
+    }
+    let (thick, step) = if h.len() >= v.len() { (h, ly) } else { (v, lx) };
+    let mut thick = thick;
+    thick.sort_unstable();
+    let median = *thick.get(thick.len() / 2)?;
+    Some((texel?, median as f64 * step))
+}
+
+/// Runs the rule: one finding per line that lies on the primitive.
+pub fn check(layout: &Layout) -> Vec<Finding> {
+    let mut lines: BTreeMap<u32, LineWidths> = BTreeMap::new();
+    for t in &layout.triangles {
+        let mut seen: Vec<u32> = t
+            .inside
+            .iter()
+            .filter_map(|&[x, y]| layout.runs.line_at(x, y))
+            .collect();
+        seen.sort_unstable();
+        seen.dedup();
+        for line in seen {
+            if let Some((texel, w)) = width_in(t, layout, line) {
+                let entry = lines.entry(line).or_insert(LineWidths {
+                    first_texel: texel,
+                    samples: Vec::new(),
+                });
+                entry.first_texel = entry.first_texel.min(texel);
+                entry.samples.push((t, texel, w));
+            }
+        }
+    }
+    let target = &layout.profile.target;
+    let fov = target.fov_deg.to_radians();
+    let height = target.resolution[1] as f32;
+    let near = target
+        .distances
+        .iter()
+        .copied()
+        .fold(f32::INFINITY, f32::min);
+    let far = target.distances.iter().copied().fold(0.0, f32::max);
+    let mut out = Vec::new();
+    for (line, widths) in lines {
+        let min = widths
+            .samples
+            .iter()
+            .map(|s| s.2)
+            .fold(f64::INFINITY, f64::min);
+        let max = widths.samples.iter().map(|s| s.2).fold(0.0, f64::max);
+        let variation = if max > 0.0 { (max - min) / max } else { 0.0 };
+        let px = |w: f64, d: f32| world_to_pixels(w as f32, d, fov, height) as f64;
+        let [x, y] = widths.first_texel;
+        out.push(
+            Finding::new(
+                rules::WIDTH,
+                Severity::Info,
+                format!(
+                    "line at texel ({x}, {y}): width on the model {min:.4}–{max:.4} (variation {:.0}%), \
+                     {:.2}–{:.2} px at {near} and {:.2}–{:.2} px at {far} (target view)",
+                    variation * 100.0,
+                    px(min, near),
+                    px(max, near),
+                    px(min, far),
+                    px(max, far)
+                ),
+            )
+            .at_pointer(&layout.pointer)
+            .with_location(layout.location(widths.samples.iter().map(|s| (s.0, s.1))))
+            .with_values(serde_json::json!({
+                "line": line,
+                "texel": [x, y],
+                "world_min": min,
+                "world_max": max,
+                "variation": variation,
+                "pixels": [
+                    { "distance": near, "min": px(min, near), "max": px(max, near) },
+                    { "distance": far, "min": px(min, far), "max": px(max, far) },
+                ],
+            })),
+        );
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::testmesh;
+    use super::super::*;
+
+    fn widths(p: &cel_scene::Primitive) -> Vec<Finding> {
+        testmesh::run(p, |l: &Layout| super::check(l).into_iter().collect())
+    }
+
+    #[test]
+    fn width_follows_the_uv_allocation() {
+        // 0.01 world units per texel across, 2 ink rows: 0.02 everywhere.
+        let f = widths(&testmesh::strip(8, 1.0, 0.01));
+        assert_eq!(f.len(), 1);
+        let v = f[0].values.as_ref().unwrap();
+        assert!(
+            (v["world_min"].as_f64().unwrap() - 0.02).abs() < 1e-6,
+            "{v}"
+        );
+        assert!(v["variation"].as_f64().unwrap() < 1e-3);
+        // Widen the far half of the strip: the variation shows it.
+        let mut tapered = testmesh::strip(8, 1.0, 0.01);
+        for p in tapered.positions.iter_mut().filter(|p| p[0] > 0.5) {
+            p[1] *= 2.0;
+        }
+        let f = widths(&tapered);
+        let v = f[0].values.as_ref().unwrap();
+        assert!(
+            (v["world_max"].as_f64().unwrap() - 0.04).abs() < 1e-6,
+            "{v}"
+        );
+        assert!(v["variation"].as_f64().unwrap() > 0.4);
+        // No line on the mesh, no finding.
+        let mut off = testmesh::strip(8, 1.0, 0.01);
+        for uv in &mut off.texcoords[0] {
+            uv[1] += 0.3;
+        }
+        assert!(widths(&off).is_empty());
+    }
+}

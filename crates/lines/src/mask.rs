@@ -1,0 +1,134 @@
+//! A single-channel line mask (1 = paper, 0 = ink), as read from one channel
+//! of a texture or made by the generator, and its exact 8-bit greyscale PNG
+//! encoding (no gamma, ICC or time chunks, so the same mask gives the same bytes).
+
+use std::path::Path;
+
+use crate::LinesError;
+
+/// A line mask: row-major values in [0, 1], row 0 at the top (glTF `v = 0`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct LineMask {
+    /// Width in texels.
+    pub width: u32,
+    /// Height in texels.
+    pub height: u32,
+    /// Row-major values.
+    pub values: Vec<f32>,
+}
+
+impl LineMask {
+    /// A mask of `width × height` texels, all `value`.
+    pub fn filled(width: u32, height: u32, value: f32) -> Self {
+        LineMask {
+            width,
+            height,
+            values: vec![value; width as usize * height as usize],
+        }
+    }
+
+    /// The value at texel `(x, y)`, both in range.
+    pub fn get(&self, x: u32, y: u32) -> f32 {
+        self.values[y as usize * self.width as usize + x as usize]
+    }
+
+    /// Sets the value at texel `(x, y)`, both in range.
+    pub fn set(&mut self, x: u32, y: u32, value: f32) {
+        self.values[y as usize * self.width as usize + x as usize] = value;
+    }
+
+    /// True where the texel carries ink (is darker than halfway between paper 1 and ink 0).
+    pub fn is_ink(&self, x: i64, y: i64) -> bool {
+        x >= 0
+            && y >= 0
+            && (x as u32) < self.width
+            && (y as u32) < self.height
+            && self.get(x as u32, y as u32) < 0.5
+    }
+
+    /// Number of texels.
+    pub fn len(&self) -> usize {
+        self.values.len()
+    }
+
+    /// True for a mask without texels.
+    pub fn is_empty(&self) -> bool {
+        self.values.is_empty()
+    }
+
+    /// Takes channel `channel` (0 R … 3 A) of a decoded image as the mask.
+    /// Greyscale images give their grey value for R, G and B.
+    pub fn from_image(image: &image::DynamicImage, channel: usize) -> Self {
+        let rgba = image.to_rgba32f();
+        LineMask {
+            width: rgba.width(),
+            height: rgba.height(),
+            values: rgba.pixels().map(|p| p.0[channel.min(3)]).collect(),
+        }
+    }
+
+    /// Reads channel `channel` of the image file at `path`.
+    pub fn read(path: &Path, channel: usize) -> Result<Self, LinesError> {
+        let image = image::open(path).map_err(|e| LinesError::Image {
+            path: path.to_path_buf(),
+            reason: e.to_string(),
+        })?;
+        Ok(Self::from_image(&image, channel))
+    }
+
+    /// The mask as 8-bit greyscale (`round(value · 255)`).
+    pub fn to_grey8(&self) -> image::GrayImage {
+        let bytes = self
+            .values
+            .iter()
+            .map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8)
+            .collect();
+        image::GrayImage::from_raw(self.width, self.height, bytes)
+            .expect("mask sizes match its values")
+    }
+
+    /// The 8-bit greyscale PNG bytes of the mask.
+    ///
+    /// ```
+    /// let mask = cel_lines::LineMask::filled(4, 2, 1.0);
+    /// let png = mask.png_bytes();
+    /// assert_eq!(&png[1..4], b"PNG");
+    /// ```
+    pub fn png_bytes(&self) -> Vec<u8> {
+        encode_png(&image::DynamicImage::ImageLuma8(self.to_grey8()))
+    }
+}
+
+/// PNG bytes of `image` with only the chunks the pixels need.
+pub fn encode_png(image: &image::DynamicImage) -> Vec<u8> {
+    let mut bytes = Vec::new();
+    image
+        .write_to(
+            &mut std::io::Cursor::new(&mut bytes),
+            image::ImageFormat::Png,
+        )
+        .expect("encoding a PNG into memory cannot fail");
+    bytes
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn png_round_trip_is_exact_and_has_no_gamma_chunk() {
+        let mut mask = LineMask::filled(5, 3, 1.0);
+        mask.set(2, 1, 0.0);
+        mask.set(3, 1, 0.25);
+        let png = mask.png_bytes();
+        assert!(!png
+            .windows(4)
+            .any(|w| w == b"gAMA" || w == b"tIME" || w == b"iCCP"));
+        let back = LineMask::from_image(&image::load_from_memory(&png).unwrap(), 0);
+        assert_eq!(back.get(2, 1), 0.0);
+        assert_eq!(back.get(3, 1), 64.0 / 255.0);
+        assert_eq!(back.get(0, 0), 1.0);
+        assert!(back.is_ink(2, 1) && back.is_ink(3, 1) && !back.is_ink(0, 0));
+        assert!(!back.is_ink(-1, 0) && !back.is_ink(5, 0));
+    }
+}
