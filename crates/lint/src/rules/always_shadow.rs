@@ -1,0 +1,45 @@
+//! `ALWAYS_SHADOW` (info): the share of surface (vertex-area weighted) that no
+//! light direction can light, by the profile's shade formula with neutral
+//! ilm.G ([`Profile::is_permanent_shadow`]); R = 0 is always such a place.
+
+use cel_profile::Profile;
+use cel_report::Finding;
+
+use super::share_finding;
+use crate::PrimitiveView;
+
+/// ilm.G that neither helps nor hinders the light (CONVENTIONS.md §2).
+const NEUTRAL_ILM_G: f32 = 0.5;
+
+/// The rule.
+pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
+    view.painted()?;
+    let r = profile.vertex_color.shadow_offset;
+    let dark = |i: usize| profile.is_permanent_shadow(view.control(i, r), NEUTRAL_ILM_G);
+    share_finding(view, "ALWAYS_SHADOW", dark, |percent, count, total| {
+        format!(
+            "{percent:.1}% of the surface ({count} of {total} vertices) is always in shadow by {} (with neutral ilm.G)",
+            r.channel.letter()
+        )
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::rules::testing::{clean_grid, run};
+
+    #[test]
+    fn r_zero_gives_its_share_standard_r_gives_none() {
+        let mut prim = clean_grid(2);
+        assert!(run(super::check, &prim).is_none());
+        for i in [0, 1, 3, 4] {
+            prim.colors[0].values[i][0] = 0.0;
+        }
+        let f = run(super::check, &prim).expect("finding");
+        let share = f.values.unwrap()["surfaceShare"].as_f64().unwrap();
+        // Corner 0 (area 1/6 of a quad's two triangles …) to centre 4: a quarter
+        // of the grid's vertex area belongs to those four vertices and more.
+        assert!(share > 0.2 && share < 0.6, "{share}");
+        assert_eq!(f.severity, cel_report::Severity::Info);
+    }
+}
