@@ -57,8 +57,11 @@ impl LineMask {
     }
 
     /// Takes channel `channel` (0 R … 3 A) of a decoded image as the mask.
-    /// Greyscale images give their grey value for R, G and B.
+    /// A greyscale image without alpha (what `celkit lines texture` writes)
+    /// is a mask in every channel, A included.
     pub fn from_image(image: &image::DynamicImage, channel: usize) -> Self {
+        let grey = !image.color().has_alpha() && !image.color().has_color();
+        let channel = if grey { 0 } else { channel };
         let rgba = image.to_rgba32f();
         LineMask {
             width: rgba.width(),
@@ -124,7 +127,7 @@ mod tests {
         assert!(!png
             .windows(4)
             .any(|w| w == b"gAMA" || w == b"tIME" || w == b"iCCP"));
-        let back = LineMask::from_image(&image::load_from_memory(&png).unwrap(), 0);
+        let back = LineMask::from_image(&image::load_from_memory(&png).unwrap(), 3);
         assert_eq!(back.get(2, 1), 0.0);
         assert_eq!(back.get(3, 1), 64.0 / 255.0);
         assert_eq!(back.get(0, 0), 1.0);

@@ -15,6 +15,9 @@ pub enum Orientation {
     Horizontal,
     /// Along `v` (a texel column).
     Vertical,
+    /// Where a horizontal and a vertical run meet (a corner or crossing):
+    /// both runs are longer than the line is thick.
+    Junction,
 }
 
 /// Per-texel runs and line labels of a mask.
@@ -32,6 +35,8 @@ pub struct Runs {
     pub line: Vec<u32>,
     /// Number of lines.
     pub lines: u32,
+    /// Each line's thickness in texels: the median over its texels of the shorter run.
+    pub thickness: Vec<u32>,
 }
 
 impl Runs {
@@ -98,6 +103,19 @@ impl Runs {
             }
             lines += 1;
         }
+        let mut shorter: Vec<Vec<u32>> = vec![Vec::new(); lines as usize];
+        for i in 0..w * h {
+            if line[i] != u32::MAX {
+                shorter[line[i] as usize].push(h_run[i].min(v_run[i]));
+            }
+        }
+        let thickness = shorter
+            .into_iter()
+            .map(|mut s| {
+                s.sort_unstable();
+                s[s.len() / 2]
+            })
+            .collect();
         Runs {
             width: mask.width,
             height: mask.height,
@@ -105,6 +123,7 @@ impl Runs {
             v_run,
             line,
             lines,
+            thickness,
         }
     }
 
@@ -123,12 +142,16 @@ impl Runs {
         (l != u32::MAX).then_some(l)
     }
 
-    /// How the line runs through an ink texel (the longer run; horizontal on a tie),
-    /// and its thickness across that direction in texels.
+    /// How the line runs through an ink texel (the longer run; horizontal on
+    /// a tie), and its thickness across that direction in texels. Where both
+    /// runs are longer than the line's thickness, the texel is a junction,
+    /// with the line's thickness.
     pub fn orientation(&self, x: u32, y: u32) -> Option<(Orientation, u32)> {
         let i = self.index(x, y);
-        if self.line[i] == u32::MAX {
-            return None;
+        let line = *self.line.get(i).filter(|&&l| l != u32::MAX)?;
+        let thickness = self.thickness[line as usize];
+        if self.h_run[i].min(self.v_run[i]) > thickness {
+            return Some((Orientation::Junction, thickness));
         }
         Some(if self.h_run[i] >= self.v_run[i] {
             (Orientation::Horizontal, self.v_run[i])
@@ -158,5 +181,24 @@ mod tests {
         assert_eq!(runs.orientation(4, 7), Some((Orientation::Vertical, 1)));
         assert_eq!(runs.orientation(0, 0), None);
         assert_ne!(runs.line_at(3, 2), runs.line_at(4, 7));
+        assert_eq!(runs.thickness, vec![2, 1]);
+    }
+
+    #[test]
+    fn corners_of_a_box_border_are_junctions() {
+        let mut mask = LineMask::filled(20, 20, 1.0);
+        for i in 2..18 {
+            for t in 0..2 {
+                mask.set(i, 2 + t, 0.0);
+                mask.set(i, 16 + t, 0.0);
+                mask.set(2 + t, i, 0.0);
+                mask.set(16 + t, i, 0.0);
+            }
+        }
+        let runs = Runs::analyse(&mask);
+        assert_eq!(runs.lines, 1);
+        assert_eq!(runs.orientation(2, 2), Some((Orientation::Junction, 2)));
+        assert_eq!(runs.orientation(9, 3), Some((Orientation::Horizontal, 2)));
+        assert_eq!(runs.orientation(17, 9), Some((Orientation::Vertical, 2)));
     }
 }

@@ -93,16 +93,17 @@ pub(crate) fn parse(
                 .get("values")
                 .ok_or_else(|| f.invalid(vat.clone(), "required field is missing"))?;
             let icode = f.u64(indices, "componentType", &iat)?;
-            let indices_component =
-                match ComponentType::from_code(icode) {
-                    Some(c @ (ComponentType::U8 | ComponentType::U16 | ComponentType::U32)) => c,
-                    _ => return Err(f.invalid(
+            let indices_component = match ComponentType::from_code(icode) {
+                Some(c @ (ComponentType::U8 | ComponentType::U16 | ComponentType::U32)) => c,
+                _ => {
+                    return Err(f.invalid(
                         format!("{iat}/componentType"),
                         format!(
                             "sparse indices must be unsigned integers, found componentType {icode}"
                         ),
-                    )),
-                };
+                    ))
+                }
+            };
             let sparse_count = f.u64(s, "count", &sat)?;
             if sparse_count > count {
                 return Err(f.invalid(

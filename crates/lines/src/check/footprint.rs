@@ -39,9 +39,12 @@ impl TriangleInk {
         norm(crate::curve::cross(sub(b, a), sub(c, a)))
     }
 
-    /// Model-space length of one texel step along x and along y: `(|∂P/∂x|, |∂P/∂y|)`,
-    /// or `None` for a degenerate UV triangle.
-    pub fn texel_lengths(&self) -> Option<(f64, f64)> {
+    /// Model-space distance between neighbouring texel columns and between
+    /// neighbouring texel rows on this triangle, `(column spacing, row
+    /// spacing)`: the reciprocal gradients `1/|∇x|`, `1/|∇y|` of the texel
+    /// coordinates, so shear does not inflate them. `None` for a degenerate
+    /// UV or model triangle.
+    pub fn texel_spacing(&self) -> Option<(f64, f64)> {
         let [a, b, c] = self.texel;
         let (t1, t2) = ([b[0] - a[0], b[1] - a[1]], [c[0] - a[0], c[1] - a[1]]);
         let det = t1[0] * t2[1] - t2[0] * t1[1];
@@ -53,7 +56,14 @@ impl TriangleInk {
         // [e1 e2] = J [t1 t2]  =>  J = [e1 e2] · inv([t1 t2]).
         let inv = [[t2[1] / det, -t2[0] / det], [-t1[1] / det, t1[0] / det]];
         let col = |j: usize| [0, 1, 2].map(|k| e1[k] * inv[0][j] + e2[k] * inv[1][j]);
-        Some((norm(col(0)), norm(col(1))))
+        let (px, py) = (col(0), col(1));
+        let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+        let (gxx, gyy, gxy) = (dot(px, px), dot(py, py), dot(px, py));
+        let det = gxx * gyy - gxy * gxy;
+        if det <= 0.0 || gxx <= 0.0 || gyy <= 0.0 {
+            return None;
+        }
+        Some(((det / gyy).sqrt(), (det / gxx).sqrt()))
     }
 
     /// The centroid on the model, as `f32` for findings.

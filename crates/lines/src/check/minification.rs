@@ -1,7 +1,7 @@
 //! `LINE_MINIFIED`: where one texel under a line covers less than one pixel
 //! at the profile's target view, minified bilinear lines flicker under
-//! sub-pixel motion (CONVENTIONS.md §6, known limit). A texel's smaller
-//! side on the model is `s` (from the triangle's Jacobian); it covers
+//! sub-pixel motion (CONVENTIONS.md §6, known limit). The smaller of the
+//! row and column spacings on the model is `s` (from the triangle's Jacobian); it covers
 //! `world_to_pixels(s, d)` pixels at distance `d`, which falls under one
 //! pixel beyond `d* = world_to_pixels(s, 1)`. Triangles whose `d*` is
 //! nearer than the farthest target distance are reported, with the nearest `d*`.
@@ -21,7 +21,7 @@ pub fn check(layout: &Layout) -> Option<Finding> {
     let mut bad: Vec<(&TriangleInk, f64)> = Vec::new();
     let mut under = 0;
     for t in layout.triangles.iter().filter(|t| !t.inside.is_empty()) {
-        let Some((lx, ly)) = t.texel_lengths() else {
+        let Some((lx, ly)) = t.texel_spacing() else {
             continue;
         };
         under += 1;

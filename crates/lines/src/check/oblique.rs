@@ -18,8 +18,11 @@ fn follows(t: &TriangleInk, layout: &Layout) -> bool {
     let tan = ANGLE_TOLERANCE_DEG.to_radians().tan();
     let mut present = [false; 2];
     for &[x, y] in &t.inside {
-        if let Some((o, _)) = layout.runs.orientation(x, y) {
-            present[(o == Orientation::Vertical) as usize] = true;
+        match layout.runs.orientation(x, y) {
+            Some((Orientation::Horizontal, _)) => present[0] = true,
+            Some((Orientation::Vertical, _)) => present[1] = true,
+            Some((Orientation::Junction, _)) => present = [true, true],
+            None => {}
         }
     }
     (0..3).any(|k| {

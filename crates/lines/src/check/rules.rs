@@ -18,6 +18,9 @@ pub const FLIPPED: &str = "LINE_UV_FLIPPED";
 /// Zero-area UV or world triangles under a line.
 pub const DEGENERATE: &str = "LINE_UV_DEGENERATE";
 
+/// A primitive with a line texture but without the UV set that samples it.
+pub const NO_TEXCOORD: &str = "LINE_NO_TEXCOORD";
+
 /// Every rule of the layout check.
 pub const RULES: &[RuleInfo] = &[
     RuleInfo {
@@ -72,5 +75,13 @@ pub const RULES: &[RuleInfo] = &[
         summary: "triangles under a line with zero area in UV or on the model",
         explanation: "A zero-area UV triangle smears one texel over a face; a zero-area face \
                       hides the line. Both break the line's weight.",
+    },
+    RuleInfo {
+        code: NO_TEXCOORD,
+        default_severity: Severity::Error,
+        summary: "a primitive whose material has a line texture but no UV set to sample it",
+        explanation: "The line mask is sampled with TEXCOORD_n (the profile's `lines.texcoord`, or \
+                      --texcoord). Without it the lines cannot appear; add the UV set or point the \
+                      check at the one that carries the lines.",
     },
 ];

@@ -1,10 +1,12 @@
 //! `LINE_WIDTH`: each line's width on the model. For every triangle with
 //! ink centres of a line inside it, the line's thickness in texels (the
-//! run across its direction) times the model length of one texel step
-//! across the line (from the triangle's UV-to-model Jacobian) is the width
+//! run across its direction) times the model distance between neighbouring
+//! texel rows (or columns) on the triangle, from its UV-to-model Jacobian, is the width
 //! there. One finding per line: min, max and variation `(max − min) / max`,
 //! in world units and in pixels at the profile's target view (nearest and
 //! farthest target distance, via `cel_profile::formulas::world_to_pixels`).
+//! Junction texels (box corners, crossings) have no single direction across
+//! and are left out.
 
 use std::collections::BTreeMap;
 
@@ -22,7 +24,7 @@ struct LineWidths<'a> {
 
 /// The width of line `line` where triangle `t` carries it, and a texel of it there.
 fn width_in(t: &TriangleInk, layout: &Layout, line: u32) -> Option<([u32; 2], f64)> {
-    let (lx, ly) = t.texel_lengths()?;
+    let (lx, ly) = t.texel_spacing()?;
     let mut h = Vec::new();
     let mut v = Vec::new();
     let mut texel = None;
@@ -30,11 +32,12 @@ fn width_in(t: &TriangleInk, layout: &Layout, line: u32) -> Option<([u32; 2], f6
         if layout.runs.line_at(x, y) != Some(line) {
             continue;
         }
-        texel.get_or_insert([x, y]);
         match layout.runs.orientation(x, y)? {
             (Orientation::Horizontal, th) => h.push(th),
             (Orientation::Vertical, th) => v.push(th),
+            (Orientation::Junction, _) => continue,
         }
+        texel.get_or_insert([x, y]);
     }
     let (thick, step) = if h.len() >= v.len() { (h, ly) } else { (v, lx) };
     let mut thick = thick;
