@@ -51,6 +51,16 @@ By default the line mask is the material's ilm texture (extras.celkit.ilmTexture
 TEXCOORD_0, or what the profile's `lines` section names.
 Exit codes: 0 no errors, 1 errors (or warnings under --deny warnings), 2 a file could not be read.")]
     Check(CheckArgs),
+    /// Run only the `celkit demo` stage of `lines` on a samples folder.
+    #[command(hide = true)]
+    DemoStage {
+        /// Folder holding the samples.
+        #[arg(long)]
+        samples: PathBuf,
+        /// Output folder.
+        #[arg(long)]
+        out: PathBuf,
+    },
 }
 
 /// `celkit lines texture` arguments.
@@ -138,6 +148,14 @@ pub fn run(cmd: Command) -> Result<ExitCode> {
         Command::Texture(args) => texture(args),
         Command::Strip(args) => strip(args),
         Command::Check(args) => check(args),
+        Command::DemoStage { samples, out } => {
+            std::fs::create_dir_all(&out)
+                .with_context(|| format!("{}: cannot create", out.display()))?;
+            for file in demo(&DemoContext { samples, out })? {
+                println!("{}", file.display());
+            }
+            Ok(ExitCode::SUCCESS)
+        }
     }
 }
 

@@ -1,0 +1,498 @@
+//! `celkit lines` driven as a user would: texture, strip and check on files
+//! made in each test's own temporary folder.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use cel_scene::{NewAsset, NewColor, NewMaterial, NewMesh, NewTexture, Scene};
+use serde_json::Value;
+
+fn celkit(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_celkit"))
+        .args(args)
+        .env("NO_COLOR", "1")
+        .output()
+        .expect("celkit runs")
+}
+
+fn path(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+const SPEC: &str = r#"{ "size": [256, 256], "paper": 1.0, "ink": 0.0,
+  "segments": [ { "from": [16, 64], "to": [240, 64], "width": 2 },
+                { "from": [80, 8],  "to": [80, 120], "width": 3, "ink": 0.25 } ],
+  "rects":    [ { "min": [32, 140], "max": [96, 200], "width": 2 } ] }"#;
+
+const CURVES: &str = r#"{ "texture_size": [256, 256], "tolerance": { "pixels": 0.5 }, "texture": "lines.png",
+  "curves": [ { "name": "brow", "row": 64, "thickness": 2, "columns": [16, 240],
+                "bezier": [[0,0],[0.3,0.2],[0.7,0.2],[1,0]], "width": 0.02 } ],
+  "patches": [ { "name": "bulge", "rect": { "min": [32,140], "max": [96,200], "width": 2 },
+                 "ellipse": { "center": [0,-0.5], "radii": [0.4,0.25] }, "width": 0.02 } ] }"#;
+
+/// Runs `celkit lines SUB INPUT -o OUTPUT` and expects success.
+fn make(sub: &str, input: &Path, output: &Path) {
+    let o = celkit(&["lines", sub, path(input), "-o", path(output)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+/// Writes the spec and curves, runs `texture` and `strip`, returns the folder.
+fn textured_strips() -> (tempfile::TempDir, PathBuf) {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("lines.json"), SPEC).unwrap();
+    std::fs::write(dir.path().join("curves.json"), CURVES).unwrap();
+    make(
+        "texture",
+        &dir.path().join("lines.json"),
+        &dir.path().join("lines.png"),
+    );
+    let gltf = dir.path().join("strips.gltf");
+    make("strip", &dir.path().join("curves.json"), &gltf);
+    (dir, gltf)
+}
+
+#[test]
+fn texture_is_exact_greyscale_paper_or_ink() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("spec.json"), SPEC).unwrap();
+    let png = dir.path().join("out.png");
+    let o = celkit(&[
+        "lines",
+        "texture",
+        path(&dir.path().join("spec.json")),
+        "-o",
+        path(&png),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let image = image::open(&png).unwrap();
+    assert_eq!(image.color(), image::ColorType::L8);
+    let grey = image.to_luma8();
+    let expected = |x: u32, y: u32| -> u8 {
+        let rect = (32..96).contains(&x)
+            && (140..200).contains(&y)
+            && !((34..94).contains(&x) && (142..198).contains(&y));
+        // Later items draw over earlier ones: the vertical segment crosses the horizontal one.
+        if rect {
+            0
+        } else if (80..83).contains(&x) && (8..120).contains(&y) {
+            64
+        } else if (16..240).contains(&x) && (64..66).contains(&y) {
+            0
+        } else {
+            255
+        }
+    };
+    for (x, y, p) in grey.enumerate_pixels() {
+        assert_eq!(p.0[0], expected(x, y), "texel ({x}, {y})");
+    }
+    // Same spec, same bytes.
+    let again = dir.path().join("again.png");
+    celkit(&[
+        "lines",
+        "texture",
+        path(&dir.path().join("spec.json")),
+        "-o",
+        path(&again),
+    ]);
+    assert_eq!(std::fs::read(&png).unwrap(), std::fs::read(&again).unwrap());
+}
+
+#[test]
+fn refused_specs_exit_2_with_the_reason_and_write_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    for (name, spec, words) in [
+        (
+            "diagonal",
+            r#"{ "size": [64, 64], "segments": [ { "from": [0, 0], "to": [20, 10], "width": 1 } ] }"#,
+            &["segments[0]", "diagonal", "UV layout"][..],
+        ),
+        (
+            "outside",
+            r#"{ "size": [64, 64], "segments": [ { "from": [0, 63], "to": [20, 63], "width": 2 } ] }"#,
+            &["outside the 64×64 texture"],
+        ),
+        (
+            "zero",
+            r#"{ "size": [64, 64], "rects": [ { "min": [0, 0], "max": [20, 20], "width": 0 } ] }"#,
+            &["rects[0].width", "at least 1"],
+        ),
+        (
+            "broken",
+            r#"{ "size": [64, 64], "segments": [ "#,
+            &["broken.json"],
+        ),
+    ] {
+        let spec_path = dir.path().join(format!("{name}.json"));
+        std::fs::write(&spec_path, spec).unwrap();
+        let out = dir.path().join(format!("{name}.png"));
+        let o = celkit(&["lines", "texture", path(&spec_path), "-o", path(&out)]);
+        assert_eq!(o.status.code(), Some(2), "{name}");
+        let e = stderr(&o);
+        for w in words {
+            assert!(e.contains(w), "{name}: `{w}` not in {e}");
+        }
+        assert!(!e.contains("panicked"), "{e}");
+        assert!(!out.exists(), "{name}: output written");
+    }
+}
+
+fn area2(p: &[[f32; 3]], t: &[u32; 3]) -> f32 {
+    let (a, b, c) = (p[t[0] as usize], p[t[1] as usize], p[t[2] as usize]);
+    (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1])
+}
+
+#[test]
+fn strip_output_is_structurally_valid_gltf_with_standard_colour() {
+    let (_dir, gltf) = textured_strips();
+    let scene = Scene::load(&gltf).expect("the strip file loads");
+    assert_eq!(scene.meshes.len(), 2);
+    let doc = &scene.document;
+    for prim in scene.primitives() {
+        let uv = prim.texcoord(0).expect("TEXCOORD_0");
+        assert_eq!(uv.len(), prim.positions.len());
+        let color = prim.color0().expect("COLOR_0");
+        assert!(
+            color.values.iter().all(|c| *c == [1.0, 0.5, 0.0, 0.5]),
+            "standard ggxrd COLOR_0"
+        );
+        // POSITION bounds in the accessor match the data.
+        let accessor = &doc["accessors"][prim
+            .attributes
+            .iter()
+            .find(|a| a.name == "POSITION")
+            .unwrap()
+            .accessor];
+        let (min, max) = prim.bounds().unwrap();
+        for k in 0..3 {
+            assert!((accessor["min"][k].as_f64().unwrap() as f32 - min[k]).abs() < 1e-6);
+            assert!((accessor["max"][k].as_f64().unwrap() as f32 - max[k]).abs() < 1e-6);
+        }
+        // Flat curves face +Z: every triangle counter-clockwise, none degenerate.
+        for t in prim.triangles() {
+            assert!(
+                area2(&prim.positions, &t) > 0.0,
+                "{}: flipped or degenerate {t:?}",
+                prim.pointer
+            );
+        }
+    }
+}
+
+fn summary(curves: &str, dir: &Path) -> Value {
+    let file = dir.join("c.json");
+    std::fs::write(&file, curves).unwrap();
+    let o = celkit(&[
+        "lines",
+        "strip",
+        path(&file),
+        "-o",
+        path(&dir.join("s.glb")),
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    serde_json::from_slice(&o.stdout).unwrap()
+}
+
+#[test]
+fn segment_count_falls_as_the_tolerance_grows() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut last = u64::MAX;
+    for px in ["0.1", "0.5", "2", "8"] {
+        let s = summary(
+            &CURVES.replace("\"pixels\": 0.5", &format!("\"pixels\": {px}")),
+            dir.path(),
+        );
+        let n = s["meshes"][0]["segments"].as_u64().unwrap();
+        assert!(n < last, "{px} px: {n} segments, not fewer than {last}");
+        assert!(
+            s["meshes"][0]["chord_error"].as_f64().unwrap()
+                <= s["tolerance_world"].as_f64().unwrap()
+        );
+        last = n;
+    }
+}
+
+#[test]
+fn strips_carrying_their_texture_check_without_errors() {
+    let (dir, gltf) = textured_strips();
+    let overlay = dir.path().join("overlay.png");
+    let o = celkit(&[
+        "lines",
+        "check",
+        path(&gltf),
+        "--format",
+        "json",
+        "--overlay",
+        path(&overlay),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let report: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let messages = report["issues"]["messages"].as_array().unwrap();
+    let codes: Vec<&str> = messages
+        .iter()
+        .map(|m| m["code"].as_str().unwrap())
+        .collect();
+    assert!(
+        !codes.iter().any(|c| [
+            "LINE_OBLIQUE_TOPOLOGY",
+            "LINE_SEAM_CUT",
+            "LINE_UV_FLIPPED",
+            "LINE_UV_DEGENERATE"
+        ]
+        .contains(c)),
+        "{codes:?}"
+    );
+    // One width finding per line on each mesh: the row on the strip, the box border on the patch.
+    assert_eq!(
+        codes.iter().filter(|c| **c == "LINE_WIDTH").count(),
+        2,
+        "{codes:?}"
+    );
+    assert!(image::open(&overlay).is_ok());
+    // The stray vertical segment of the spec is on no mesh, and the texture has no diagonal.
+    assert!(!codes.contains(&"LINE_TEXEL_DIAGONAL"));
+}
+
+/// A one-mesh asset with an RGBA ilm whose A carries `ink` texels, written into `dir`.
+fn asset_with_ilm(dir: &Path, mesh: NewMesh, ink: &[(u32, u32)]) -> PathBuf {
+    let mut ilm = image::RgbaImage::from_pixel(64, 64, image::Rgba([128, 128, 128, 255]));
+    for &(x, y) in ink {
+        ilm.get_pixel_mut(x, y).0[3] = 0;
+    }
+    ilm.save(dir.join("ilm.png")).unwrap();
+    let asset = NewAsset {
+        generator: "test".into(),
+        meshes: vec![NewMesh {
+            material: Some(0),
+            ..mesh
+        }],
+        materials: vec![NewMaterial {
+            name: "skin".into(),
+            base_color_factor: [1.0; 4],
+            ilm: Some(NewTexture {
+                uri: "ilm.png".into(),
+                texcoord: 0,
+                nearest: false,
+            }),
+            ..Default::default()
+        }],
+    };
+    let file = dir.join("model.gltf");
+    cel_scene::write_new_asset(&asset, &file).unwrap();
+    file
+}
+
+/// A strip of quads over texel rows 29..33, columns 4..60, of a 64² texture.
+fn strip_mesh(fold: bool) -> NewMesh {
+    let mut positions = Vec::new();
+    let mut uvs = Vec::new();
+    for i in 0..=8 {
+        let f = i as f32 / 8.0;
+        let mut u = (4.0 + 56.0 * f) / 64.0;
+        if fold && i == 4 {
+            u -= 10.0 / 64.0;
+        }
+        positions.push([f, 0.02, 0.0]);
+        positions.push([f, -0.02, 0.0]);
+        uvs.push([u, 29.0 / 64.0]);
+        uvs.push([u, 33.0 / 64.0]);
+    }
+    let mut indices = Vec::new();
+    for i in 0..8u32 {
+        let (l0, r0, l1, r1) = (2 * i, 2 * i + 1, 2 * i + 2, 2 * i + 3);
+        indices.extend([r0, r1, l0, l0, r1, l1]);
+    }
+    NewMesh {
+        name: "strip".into(),
+        color: Some(NewColor::F32(vec![[1.0, 0.5, 0.0, 0.5]; positions.len()])),
+        positions,
+        texcoords: vec![uvs],
+        indices,
+        ..Default::default()
+    }
+}
+
+fn line_texels() -> Vec<(u32, u32)> {
+    (8..56).flat_map(|x| [(x, 30), (x, 31)]).collect()
+}
+
+#[test]
+fn folded_layout_fails_and_its_clean_twin_passes() {
+    let dir = tempfile::tempdir().unwrap();
+    let clean = asset_with_ilm(dir.path(), strip_mesh(false), &line_texels());
+    let o = celkit(&["lines", "check", path(&clean), "--deny", "warnings"]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}{}",
+        String::from_utf8_lossy(&o.stdout),
+        stderr(&o)
+    );
+    let folded_dir = tempfile::tempdir().unwrap();
+    let folded = asset_with_ilm(folded_dir.path(), strip_mesh(true), &line_texels());
+    for format in ["human", "json", "sarif"] {
+        let o = celkit(&["lines", "check", path(&folded), "--format", format]);
+        assert_eq!(o.status.code(), Some(1), "{format}: {}", stderr(&o));
+        let out = String::from_utf8_lossy(&o.stdout);
+        assert!(out.contains("LINE_UV_FLIPPED"), "{format}: {out}");
+        assert!(
+            out.contains("/meshes/0/primitives/0/attributes/TEXCOORD_0"),
+            "{format}: {out}"
+        );
+    }
+    let o = celkit(&[
+        "lines",
+        "check",
+        path(&folded),
+        "--ignore",
+        "LINE_UV_FLIPPED,LINE_OBLIQUE_TOPOLOGY,LINE_UV_DEGENERATE",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+}
+
+#[test]
+fn diagonal_texels_in_the_material_texture_are_an_error_at_the_texture() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut ink = line_texels();
+    ink.extend((0..6).map(|i| (40 + i, 10 + i)));
+    let file = asset_with_ilm(dir.path(), strip_mesh(false), &ink);
+    let o = celkit(&["lines", "check", path(&file), "--format", "json"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let report: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let diag = report["issues"]["messages"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|m| m["code"] == "LINE_TEXEL_DIAGONAL")
+        .expect("diagonal finding");
+    assert_eq!(diag["pointer"], "/textures/0");
+}
+
+#[test]
+fn texture_flag_and_separate_profile_choose_the_mask() {
+    let dir = tempfile::tempdir().unwrap();
+    // The ilm's A has no line; a separate file's red channel does.
+    let file = asset_with_ilm(dir.path(), strip_mesh(false), &[]);
+    let mut lines = image::RgbImage::from_pixel(64, 64, image::Rgb([255, 255, 255]));
+    for (x, y) in line_texels() {
+        lines.put_pixel(x, y, image::Rgb([0, 255, 255]));
+    }
+    let lines_png = dir.path().join("mask.png");
+    lines.save(&lines_png).unwrap();
+    let widths = |args: &[&str]| -> usize {
+        let mut all = vec!["lines", "check", path(&file), "--format", "json"];
+        all.extend_from_slice(args);
+        let o = celkit(&all);
+        assert!(o.status.code() == Some(0), "{}", stderr(&o));
+        let r: Value = serde_json::from_slice(&o.stdout).unwrap();
+        r["issues"]["messages"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|m| m["code"] == "LINE_WIDTH")
+            .count()
+    };
+    assert_eq!(widths(&[]), 0);
+    assert_eq!(
+        widths(&["--texture", path(&lines_png), "--channel", "r"]),
+        1
+    );
+    assert_eq!(
+        widths(&["--texture", path(&lines_png), "--channel", "g"]),
+        0
+    );
+    // A profile that moves the mask to a separate texture the material does not have: exit 2.
+    let mut profile: Value = serde_json::from_str(
+        &std::fs::read_to_string("crates/profile/profiles/ggxrd.json").unwrap(),
+    )
+    .unwrap();
+    profile["lines"] = serde_json::json!({ "texture": "separate", "channel": "r", "texcoord": 1 });
+    let profile_path = dir.path().join("p.json");
+    std::fs::write(&profile_path, profile.to_string()).unwrap();
+    let o = celkit(&[
+        "lines",
+        "check",
+        path(&file),
+        "--profile",
+        path(&profile_path),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("lineTexture"), "{}", stderr(&o));
+}
+
+#[test]
+fn unreadable_input_exits_2_and_the_batch_goes_on() {
+    let dir = tempfile::tempdir().unwrap();
+    let good = asset_with_ilm(dir.path(), strip_mesh(false), &line_texels());
+    let bad = dir.path().join("broken.gltf");
+    std::fs::write(&bad, "{ not json").unwrap();
+    let o = celkit(&["lines", "check", path(dir.path()), "--format", "json"]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert!(e.contains("broken.gltf") && !e.contains("panicked"), "{e}");
+    let report: Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(report["uri"], path(&good));
+}
+
+#[test]
+fn demo_stage_generates_texture_strips_and_checks_the_layout() {
+    let samples = tempfile::tempdir().unwrap();
+    let s = samples.path();
+    std::fs::write(s.join("lines.json"), SPEC).unwrap();
+    std::fs::write(s.join("curves.json"), CURVES).unwrap();
+    std::fs::create_dir_all(s.join("textures")).unwrap();
+    make(
+        "texture",
+        &s.join("lines.json"),
+        &s.join("textures/ilm_lines.png"),
+    );
+    let file = asset_with_ilm(s, strip_mesh(false), &line_texels());
+    std::fs::rename(&file, s.join("character.gltf")).unwrap();
+    std::fs::rename(s.join("model.bin"), s.join("character.bin")).unwrap();
+    let text = std::fs::read_to_string(s.join("character.gltf"))
+        .unwrap()
+        .replace("model.bin", "character.bin");
+    std::fs::write(s.join("character.gltf"), text).unwrap();
+    let out = tempfile::tempdir().unwrap();
+    let o = celkit(&[
+        "lines",
+        "demo-stage",
+        "--samples",
+        path(s),
+        "--out",
+        path(out.path()),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("matches"), "{}", stderr(&o));
+    for name in [
+        "ilm_lines.png",
+        "strips.gltf",
+        "strips.bin",
+        "character.lines.json",
+        "character.lines-overlay.png",
+    ] {
+        assert!(out.path().join(name).exists(), "{name} missing");
+    }
+    let report: Value = serde_json::from_str(
+        &std::fs::read_to_string(out.path().join("character.lines.json")).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(report["issues"]["numErrors"], 0);
+    // Missing samples: a clear message, exit 2.
+    std::fs::remove_file(s.join("curves.json")).unwrap();
+    let o = celkit(&[
+        "lines",
+        "demo-stage",
+        "--samples",
+        path(s),
+        "--out",
+        path(out.path()),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("curves.json"), "{}", stderr(&o));
+}
