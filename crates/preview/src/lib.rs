@@ -1,1 +1,45 @@
-//! CPU preview renderer: toon shading, SSS tint, specular, inverted-hull outlines, inner lines, debug views.
+//! CPU preview renderer for cel-shaded models: a tiled, multi-threaded
+//! rasterizer (perspective-correct, near-plane clipped, depth-buffered,
+//! culled, top-left fill rule, 1/4/16× supersampling) with the toon shader,
+//! SSS tint, specular, inverted-hull and post-effect outlines, Motomura inner
+//! lines, debug views and findings painted on the model. Every formula comes
+//! from `cel_profile`, the same code the lint uses. The output bytes are the
+//! same for any thread count.
+//!
+//! ```
+//! use cel_preview::{render, Model, RenderOptions, OutlineMode};
+//! let sphere = cel_preview::shapes::uv_sphere(24, 12, 1.0);
+//! let profile = cel_profile::Profile::ggxrd();
+//! let model = Model::from_geometry(cel_preview::geometry::Geometry::from_primitives(&[sphere], &profile));
+//! let options = RenderOptions { width: 48, height: 48, ssaa: 1, outline: OutlineMode::Hull, ..RenderOptions::default() };
+//! let image = render(&model, &profile, &options).unwrap();
+//! assert_eq!((image.width, image.height), (48, 48));
+//! ```
+
+pub mod camera;
+pub mod clip;
+pub mod debug_views;
+mod error;
+pub mod findings;
+mod frame;
+pub mod geometry;
+pub mod hull;
+mod image_out;
+pub mod inner_lines;
+pub mod materials;
+mod model;
+pub mod post_outline;
+pub mod raster;
+pub mod shade;
+pub mod shapes;
+
+pub use camera::{Camera, CameraOptions, View};
+pub use debug_views::DebugView;
+pub use error::PreviewError;
+pub use frame::{
+    bounding_sphere, frame_camera, render, render_sheet, OutlineMode, RenderOptions, MAX_SIZE,
+};
+pub use image_out::Image;
+pub use inner_lines::LineFilter;
+pub use model::Model;
+pub use shade::Lighting;

@@ -11,6 +11,10 @@
 //! assert_eq!(t.bilinear([0.5, 0.5], Wrap::Clamp, Wrap::Clamp)[0], 0.5);
 //! ```
 
+mod srgb;
+
+pub use srgb::{linear_to_srgb, srgb_to_linear};
+
 /// How coordinates outside [0, 1] map back into the texture.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Wrap {

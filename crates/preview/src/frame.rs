@@ -1,0 +1,543 @@
+//! One frame, start to end: frame the camera on the bounds, transform the
+//! vertices (and the hull's), clip, cull and set up triangles in parallel,
+//! rasterize the visibility buffer, then shade every covered sample (toon,
+//! hull colour, post-effect edges or a debug view) and resolve each pixel as
+//! the box-filtered mean of its samples in linear light, encoded to sRGB.
+//! Supersampling uses an ordered grid: 1, 2×2 or 4×4 samples per pixel.
+
+use cel_profile::Profile;
+use cel_sampling::linear_to_srgb;
+use glam::{Vec3, Vec4};
+use rayon::prelude::*;
+
+use crate::camera::{Camera, CameraOptions};
+use crate::debug_views::{heat, vector_colour, DebugView, OUTLINE_WIDTH_SCALE_PX};
+use crate::findings::level_colour;
+use crate::hull::{hull_clip_positions, outline_controls};
+use crate::image_out::Image;
+use crate::inner_lines::{line_mask, sample, LineFilter};
+use crate::materials::{ShadingMaterial, DEFAULT_ILM, DEFAULT_OUTLINE, DEFAULT_SSS};
+use crate::model::Model;
+use crate::post_outline::{detect_edges, PostOutline};
+use crate::raster::{rasterize, setup_triangle, Cull, Grid, ScreenTriangle, Visibility, EMPTY};
+use crate::shade::{toon, Lighting, SurfaceSample};
+use crate::PreviewError;
+
+/// Which outline to draw.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum OutlineMode {
+    /// The inverted hull driven by `COLOR_0` (CONVENTIONS.md §4).
+    #[default]
+    Hull,
+    /// Edge detection on depth and normals.
+    Post,
+    /// No outline.
+    None,
+}
+
+impl OutlineMode {
+    /// Parses `hull`, `post`, `none`.
+    pub fn parse(text: &str) -> Option<OutlineMode> {
+        match text {
+            "hull" => Some(OutlineMode::Hull),
+            "post" => Some(OutlineMode::Post),
+            "none" => Some(OutlineMode::None),
+            _ => None,
+        }
+    }
+}
+
+/// Everything a frame depends on besides the model and profile.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RenderOptions {
+    /// Output width, pixels.
+    pub width: u32,
+    /// Output height, pixels.
+    pub height: u32,
+    /// Samples per pixel: 1, 4 or 16.
+    pub ssaa: u32,
+    /// Outline method.
+    pub outline: OutlineMode,
+    /// Post-effect thresholds (for [`OutlineMode::Post`]).
+    pub post: PostOutline,
+    /// Filter for the line mask.
+    pub line_filter: LineFilter,
+    /// Ink colour of inner lines, linear RGB.
+    pub line_colour: [f32; 3],
+    /// Camera placement.
+    pub camera: CameraOptions,
+    /// Light and ambient.
+    pub lighting: Lighting,
+    /// Background, linear RGBA.
+    pub background: [f32; 4],
+    /// A debug view instead of the shaded colour.
+    pub debug: Option<DebugView>,
+}
+
+impl Default for RenderOptions {
+    fn default() -> Self {
+        RenderOptions {
+            width: 1024,
+            height: 1024,
+            ssaa: 4,
+            outline: OutlineMode::Hull,
+            post: PostOutline::default(),
+            line_filter: LineFilter::Bilinear,
+            line_colour: [DEFAULT_OUTLINE[0], DEFAULT_OUTLINE[1], DEFAULT_OUTLINE[2]],
+            camera: CameraOptions::default(),
+            lighting: Lighting::default(),
+            background: [0.6, 0.6, 0.62, 1.0],
+            debug: None,
+        }
+    }
+}
+
+/// Largest side accepted, pixels.
+pub const MAX_SIZE: u32 = 8192;
+
+impl RenderOptions {
+    /// Checks every field once; errors name the field.
+    pub fn validate(&self) -> Result<(), PreviewError> {
+        let bad = |field, reason: String| Err(PreviewError::Option { field, reason });
+        if self.width == 0 || self.height == 0 || self.width > MAX_SIZE || self.height > MAX_SIZE {
+            return bad(
+                "width/height",
+                format!("{}×{} is outside 1..={MAX_SIZE}", self.width, self.height),
+            );
+        }
+        if ![1, 4, 16].contains(&self.ssaa) {
+            return bad("ssaa", format!("{} is not 1, 4 or 16", self.ssaa));
+        }
+        let c = &self.camera;
+        if !(c.fov_deg > 0.5 && c.fov_deg < 170.0) {
+            return bad(
+                "camera.fov_deg",
+                format!("{} is outside (0.5, 170)", c.fov_deg),
+            );
+        }
+        if !c.yaw_deg.is_finite() || !c.pitch_deg.is_finite() {
+            return bad("camera.yaw_deg/pitch_deg", "must be finite".into());
+        }
+        if let Some(d) = c.distance {
+            if !(d.is_finite() && d > 0.0) {
+                return bad("camera.distance", format!("{d} must be a positive number"));
+            }
+        }
+        let l = &self.lighting;
+        if !l.direction.is_finite() || l.direction.length() < 1e-6 {
+            return bad(
+                "lighting.direction",
+                "must be a non-zero finite vector".into(),
+            );
+        }
+        let finite = |v: &[f32]| v.iter().all(|c| c.is_finite());
+        if !finite(&l.colour)
+            || !finite(&l.ambient)
+            || !finite(&self.background)
+            || !finite(&self.line_colour)
+        {
+            return bad(
+                "lighting/background/line_colour",
+                "colours must be finite".into(),
+            );
+        }
+        if !(self.post.width_px > 0.0 && self.post.width_px <= 64.0) {
+            return bad(
+                "post.width_px",
+                format!("{} is outside (0, 64]", self.post.width_px),
+            );
+        }
+        Ok(())
+    }
+
+    /// Samples per pixel side.
+    pub fn samples_per_side(&self) -> u32 {
+        match self.ssaa {
+            16 => 4,
+            4 => 2,
+            _ => 1,
+        }
+    }
+}
+
+/// The bounding sphere the camera frames: box centre, farthest vertex.
+pub fn bounding_sphere(model: &Model) -> Option<(Vec3, f32)> {
+    let (lo, hi) = model.geometry.bounds()?;
+    let centre = (lo + hi) * 0.5;
+    let radius = model
+        .geometry
+        .positions
+        .iter()
+        .map(|p| p.distance_squared(centre))
+        .fold(0.0f32, f32::max)
+        .sqrt();
+    Some((centre, radius))
+}
+
+/// The camera a frame of `model` uses.
+pub fn frame_camera(model: &Model, options: &RenderOptions) -> Option<Camera> {
+    let (centre, radius) = bounding_sphere(model)?;
+    Some(Camera::frame(
+        centre,
+        radius,
+        &options.camera,
+        options.width as f32 / options.height as f32,
+    ))
+}
+
+/// Interpolated surface attributes at one sample.
+struct Surface {
+    position: Vec3,
+    normal: Vec3,
+    outline_normal: Vec3,
+    controls: [f32; 4],
+    uvs: [[f32; 2]; 2],
+    item: usize,
+    mark: f32,
+    mark_level: u8,
+}
+
+struct Frame<'a> {
+    model: &'a Model,
+    profile: &'a Profile,
+    options: &'a RenderOptions,
+    camera: Camera,
+    grid: Grid,
+    triangles: Vec<ScreenTriangle>,
+    visibility: Visibility,
+    model_triangles: u32,
+    light: Lighting,
+}
+
+/// 14-bit linear → 8-bit sRGB table.
+fn srgb_lut() -> Vec<u8> {
+    (0..16384)
+        .map(|i| (linear_to_srgb(i as f32 / 16383.0) * 255.0).round() as u8)
+        .collect()
+}
+
+fn tex(
+    bound: &Option<crate::materials::BoundTexture>,
+    uvs: &[[f32; 2]; 2],
+    filter: LineFilter,
+    default: [f32; 4],
+) -> [f32; 4] {
+    match bound {
+        Some(b) => sample(b, uvs, filter),
+        None => default,
+    }
+}
+
+impl Frame<'_> {
+    fn surface(&self, t: &ScreenTriangle, x: u32, y: u32) -> Surface {
+        let b = t.barycentrics(x, y);
+        let g = &self.model.geometry;
+        let [i0, i1, i2] = g.triangles[t.source as usize].map(|i| i as usize);
+        let mix3 = |v: &[Vec3]| v[i0] * b[0] + v[i1] * b[1] + v[i2] * b[2];
+        let mix4 = |v: &[[f32; 4]]| {
+            [0, 1, 2, 3].map(|c| v[i0][c] * b[0] + v[i1][c] * b[1] + v[i2][c] * b[2])
+        };
+        let mix_uv = |s: usize| {
+            [0, 1].map(|c| g.uvs[i0][s][c] * b[0] + g.uvs[i1][s][c] * b[1] + g.uvs[i2][s][c] * b[2])
+        };
+        let mut normal = mix3(&g.normals).normalize_or_zero();
+        if !t.front {
+            normal = -normal;
+        }
+        let (mark, mark_level) = match &self.model.marks {
+            Some(m) => {
+                let lv = [m.vertex[i0], m.vertex[i1], m.vertex[i2]];
+                let on = |k: usize| if lv[k] > 0 { b[k] } else { 0.0 };
+                (
+                    on(0) + on(1) + on(2),
+                    lv.into_iter()
+                        .max()
+                        .unwrap_or(0)
+                        .max(m.item[g.vertex_item[i0] as usize]),
+                )
+            }
+            None => (0.0, 0),
+        };
+        Surface {
+            position: mix3(&g.positions),
+            normal,
+            outline_normal: mix3(&g.outline_normals).normalize_or_zero(),
+            controls: mix4(&g.controls),
+            uvs: [mix_uv(0), mix_uv(1)],
+            item: g.vertex_item[i0] as usize,
+            mark,
+            mark_level,
+        }
+    }
+
+    fn material(&self, item: usize) -> &ShadingMaterial {
+        self.model.material(item)
+    }
+
+    /// Linear RGB of a covered sample.
+    fn shade_sample(&self, id: u32, x: u32, y: u32, edge: bool) -> [f32; 3] {
+        let t = &self.triangles[id as usize];
+        if t.source >= self.model_triangles {
+            let source = t.source - self.model_triangles;
+            let v = self.model.geometry.triangles[source as usize][0];
+            let item = self.model.geometry.vertex_item[v as usize] as usize;
+            let c = self.material(item).outline_color;
+            return [c[0], c[1], c[2]];
+        }
+        let s = self.surface(t, x, y);
+        let material = self.material(s.item);
+        let filter = self.options.line_filter;
+        let ilm = tex(&material.ilm, &s.uvs, LineFilter::Bilinear, DEFAULT_ILM);
+        if edge {
+            let c = material.outline_color;
+            return [c[0], c[1], c[2]];
+        }
+        if let Some(view) = self.options.debug {
+            return self.debug_colour(view, &s, ilm);
+        }
+        let base_tex = tex(&material.base, &s.uvs, LineFilter::Bilinear, [1.0; 4]);
+        let base = [0, 1, 2, 3].map(|c| base_tex[c] * material.base_factor[c]);
+        let sample = SurfaceSample {
+            normal: s.normal,
+            to_eye: (self.camera.eye - s.position).normalize_or_zero(),
+            controls: s.controls,
+            base,
+            ilm,
+            sss: tex(&material.sss, &s.uvs, LineFilter::Bilinear, DEFAULT_SSS),
+            line_mask: line_mask(self.profile, material, &s.uvs, ilm, filter),
+        };
+        toon(self.profile, &self.light, &sample, self.options.line_colour).colour
+    }
+
+    fn debug_colour(&self, view: DebugView, s: &Surface, ilm: [f32; 4]) -> [f32; 3] {
+        match view {
+            DebugView::VertexColor(c) => heat(s.controls[c.index()]),
+            DebugView::Ilm(c) => heat(ilm[c.index()]),
+            DebugView::Normals => vector_colour(s.normal),
+            DebugView::OutlineNormals => vector_colour(s.outline_normal),
+            DebugView::OutlineWidth => {
+                let (a, g, _) = outline_controls(self.profile, s.controls);
+                let depth = self.camera.view_depth(s.position).max(self.camera.near);
+                let px = self.profile.outline_width_pixels(
+                    a,
+                    g,
+                    depth,
+                    self.camera.fov,
+                    self.options.height as f32,
+                );
+                heat(px / OUTLINE_WIDTH_SCALE_PX)
+            }
+            DebugView::LitMask | DebugView::Findings => {
+                let r_vc = s.controls[self.profile.vertex_color.shadow_offset.channel.index()];
+                let ilm_g = ilm[self.profile.ilm.shadow_threshold.index()];
+                let lit = self
+                    .profile
+                    .is_lit(r_vc, s.normal.dot(self.light.direction), ilm_g);
+                if view == DebugView::LitMask {
+                    return if lit {
+                        [0.95, 0.95, 0.92]
+                    } else {
+                        [0.03, 0.05, 0.25]
+                    };
+                }
+                let grey = if lit { 0.55 } else { 0.3 };
+                if s.mark_level == 0 {
+                    return [grey; 3];
+                }
+                let colour = level_colour(s.mark_level);
+                let amount = if s.mark > 0.25 { 1.0 } else { 0.3 };
+                [0, 1, 2].map(|c| grey + (colour[c] - grey) * amount)
+            }
+        }
+    }
+
+    fn view_depth_and_normal(&self) -> (Vec<f32>, Vec<Vec3>) {
+        let w = self.grid.width;
+        let ids = &self.visibility.ids;
+        (0..ids.len())
+            .into_par_iter()
+            .map(|i| {
+                let id = ids[i];
+                if id == EMPTY {
+                    return (f32::INFINITY, Vec3::ZERO);
+                }
+                let t = &self.triangles[id as usize];
+                let (x, y) = ((i as u32) % w, (i as u32) / w);
+                if t.source >= self.model_triangles {
+                    return (f32::INFINITY, Vec3::ZERO);
+                }
+                let s = self.surface(t, x, y);
+                (self.camera.view_depth(s.position), s.normal)
+            })
+            .unzip()
+    }
+
+    fn resolve(&self, edges: Option<&[bool]>) -> Image {
+        let f = self.options.samples_per_side();
+        let (width, height) = (self.options.width, self.options.height);
+        let lut = srgb_lut();
+        let encode = |v: f32| lut[((v.clamp(0.0, 1.0) * 16383.0) + 0.5) as usize];
+        let bg = self.options.background;
+        let inv = 1.0 / (f * f) as f32;
+        let mut rgba = vec![0u8; width as usize * height as usize * 4];
+        rgba.par_chunks_mut(width as usize * 4)
+            .enumerate()
+            .for_each(|(py, row)| {
+                for px in 0..width {
+                    let mut acc = [0.0f32; 4];
+                    for sy in 0..f {
+                        for sx in 0..f {
+                            let (x, y) = (px * f + sx, py as u32 * f + sy);
+                            let i = (y * self.grid.width + x) as usize;
+                            let id = self.visibility.ids[i];
+                            if id == EMPTY {
+                                for c in 0..3 {
+                                    acc[c] += bg[c] * bg[3];
+                                }
+                                acc[3] += bg[3];
+                            } else {
+                                let edge = edges.is_some_and(|e| e[i]);
+                                let c = self.shade_sample(id, x, y, edge);
+                                acc[0] += c[0];
+                                acc[1] += c[1];
+                                acc[2] += c[2];
+                                acc[3] += 1.0;
+                            }
+                        }
+                    }
+                    let alpha = acc[3] * inv;
+                    let o = px as usize * 4;
+                    for c in 0..3 {
+                        let premultiplied = acc[c] * inv;
+                        row[o + c] = encode(if alpha > 0.0 {
+                            premultiplied / alpha
+                        } else {
+                            0.0
+                        });
+                    }
+                    row[o + 3] = (alpha.clamp(0.0, 1.0) * 255.0).round() as u8;
+                }
+            });
+        Image {
+            width,
+            height,
+            rgba,
+        }
+    }
+}
+
+/// Renders one frame of `model`.
+///
+/// ```
+/// use cel_preview::{render, Model, RenderOptions, geometry::Geometry};
+/// let mut square = cel_scene::Primitive::from_positions(vec![
+///     [-1.0, -1.0, 0.0], [1.0, -1.0, 0.0], [1.0, 1.0, 0.0], [-1.0, 1.0, 0.0]]);
+/// square.indices = Some(vec![0, 1, 2, 0, 2, 3]);
+/// square.normals = Some(vec![[0.0, 0.0, 1.0]; 4]);
+/// let profile = cel_profile::Profile::ggxrd();
+/// let model = Model::from_geometry(Geometry::from_primitives(&[square], &profile));
+/// let options = RenderOptions { width: 32, height: 32, ..RenderOptions::default() };
+/// let image = render(&model, &profile, &options).unwrap();
+/// // The centre is lit white; the corner is background.
+/// assert_eq!(image.pixel(16, 16), [255, 255, 255, 255]);
+/// assert_ne!(image.pixel(0, 0), image.pixel(16, 16));
+/// ```
+pub fn render(
+    model: &Model,
+    profile: &Profile,
+    options: &RenderOptions,
+) -> Result<Image, PreviewError> {
+    options.validate()?;
+    let geometry = &model.geometry;
+    let camera = frame_camera(model, options)
+        .filter(|_| !geometry.triangles.is_empty())
+        .ok_or_else(|| PreviewError::Empty {
+            path: "<model>".into(),
+            reason: "no triangles".into(),
+        })?;
+    let f = options.samples_per_side();
+    let grid = Grid {
+        width: options.width * f,
+        height: options.height * f,
+    };
+    let clip: Vec<Vec4> = geometry
+        .positions
+        .par_iter()
+        .map(|p| camera.view_projection * p.extend(1.0))
+        .collect();
+    let hull = (options.outline == OutlineMode::Hull)
+        .then(|| hull_clip_positions(profile, &camera, geometry));
+    let model_triangles = geometry.triangles.len() as u32;
+    let passes = if hull.is_some() { 2 } else { 1 };
+    let total = model_triangles as usize * passes;
+    const CHUNK: usize = 2048;
+    let triangles: Vec<ScreenTriangle> = (0..total.div_ceil(CHUNK))
+        .into_par_iter()
+        .flat_map_iter(|chunk| {
+            let mut out = Vec::with_capacity(CHUNK);
+            for source in chunk * CHUNK..((chunk + 1) * CHUNK).min(total) {
+                let is_hull = source >= model_triangles as usize;
+                let tri = geometry.triangles[source % model_triangles as usize];
+                let positions = if is_hull {
+                    hull.as_ref().expect("hull pass")
+                } else {
+                    &clip
+                };
+                let corners = tri.map(|i| positions[i as usize]);
+                let item = geometry.vertex_item[tri[0] as usize] as usize;
+                let cull = if is_hull {
+                    Cull::Front
+                } else if model.material(item).double_sided {
+                    Cull::None
+                } else {
+                    Cull::Back
+                };
+                setup_triangle(grid, corners, cull, source as u32, &mut out);
+            }
+            out
+        })
+        .collect();
+    let visibility = rasterize(grid, &triangles);
+    let mut light = options.lighting;
+    light.direction = light.direction.normalize();
+    let frame = Frame {
+        model,
+        profile,
+        options,
+        camera,
+        grid,
+        triangles,
+        visibility,
+        model_triangles,
+        light,
+    };
+    let edges = (options.outline == OutlineMode::Post).then(|| {
+        let (depth, normals) = frame.view_depth_and_normal();
+        detect_edges(grid, &depth, &normals, &options.post, f)
+    });
+    Ok(frame.resolve(edges.as_deref()))
+}
+
+/// Renders `views` turntable frames (yaw steps of 360°/N from the options'
+/// view) and lays them out on a contact sheet, `ceil(√N)` across.
+pub fn render_sheet(
+    model: &Model,
+    profile: &Profile,
+    options: &RenderOptions,
+    views: u32,
+) -> Result<Image, PreviewError> {
+    if views == 0 || views > 64 {
+        return Err(PreviewError::Option {
+            field: "sheet",
+            reason: format!("{views} views is outside 1..=64"),
+        });
+    }
+    let mut frames = Vec::with_capacity(views as usize);
+    for k in 0..views {
+        let mut o = options.clone();
+        o.camera.yaw_deg += 360.0 * k as f32 / views as f32;
+        frames.push(render(model, profile, &o)?);
+    }
+    let columns = (views as f32).sqrt().ceil() as u32;
+    Ok(Image::sheet(&frames, columns, [0, 0, 0, 0]))
+}

@@ -1,0 +1,163 @@
+//! Materials as the shader reads them: each celkit texture decoded once to
+//! linear `f32` (base colour and SSS through the sRGB curve, ilm and line
+//! masks as data), with the glTF sampler's wrap modes, and the documented
+//! defaults where a material has no such texture:
+//!
+//! | input | default |
+//! |-------|---------|
+//! | base colour | `baseColorFactor` (glTF default white) |
+//! | ilm | (0, 0.5, 0, 1): no specular, neutral threshold, no lines |
+//! | SSS | 0.7 grey: shadows are the base colour × 0.7 × ambient |
+//! | line texture | none (paper everywhere) |
+//! | outline colour | `extras.celkit.outlineColor`, else (0.03, 0.02, 0.02) |
+
+use std::path::Path;
+use std::sync::Arc;
+
+use cel_sampling::{Texture, Wrap};
+use cel_scene::{CelTexture, Material, Scene, TextureRef};
+
+use crate::PreviewError;
+
+/// ilm value of a material without an ilm texture.
+pub const DEFAULT_ILM: [f32; 4] = [0.0, 0.5, 0.0, 1.0];
+/// SSS value of a material without an SSS texture.
+pub const DEFAULT_SSS: [f32; 4] = [0.7, 0.7, 0.7, 1.0];
+/// Outline colour of a material without `extras.celkit.outlineColor`, linear.
+pub const DEFAULT_OUTLINE: [f32; 4] = [0.03, 0.02, 0.02, 1.0];
+
+/// A decoded texture and how to address it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BoundTexture {
+    /// Linear texels.
+    pub texture: Arc<Texture>,
+    /// `TEXCOORD_n` set (0 or 1 are interpolated).
+    pub texcoord: u32,
+    /// Horizontal wrap.
+    pub wrap_s: Wrap,
+    /// Vertical wrap.
+    pub wrap_t: Wrap,
+}
+
+/// A material ready for the shader.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ShadingMaterial {
+    /// `baseColorFactor`, linear RGBA.
+    pub base_factor: [f32; 4],
+    /// Base colour texture.
+    pub base: Option<BoundTexture>,
+    /// ilm texture.
+    pub ilm: Option<BoundTexture>,
+    /// SSS texture.
+    pub sss: Option<BoundTexture>,
+    /// Separate line texture.
+    pub line: Option<BoundTexture>,
+    /// Hull colour, linear RGBA.
+    pub outline_color: [f32; 4],
+    /// Draw both faces.
+    pub double_sided: bool,
+}
+
+impl Default for ShadingMaterial {
+    fn default() -> Self {
+        ShadingMaterial {
+            base_factor: [1.0; 4],
+            base: None,
+            ilm: None,
+            sss: None,
+            line: None,
+            outline_color: DEFAULT_OUTLINE,
+            double_sided: false,
+        }
+    }
+}
+
+fn wrap(w: cel_scene::Wrap) -> Wrap {
+    match w {
+        cel_scene::Wrap::Repeat => Wrap::Repeat,
+        cel_scene::Wrap::ClampToEdge => Wrap::Clamp,
+        cel_scene::Wrap::MirroredRepeat => Wrap::Mirror,
+    }
+}
+
+fn to_texture(image: image::DynamicImage, srgb: bool) -> Option<Texture> {
+    let rgba = image.to_rgba8();
+    Texture::from_rgba8(rgba.width(), rgba.height(), rgba.as_raw(), srgb)
+}
+
+fn texture_error(path: &Path, pointer: &str, reason: impl ToString) -> PreviewError {
+    PreviewError::Texture {
+        path: path.to_path_buf(),
+        pointer: pointer.to_string(),
+        reason: reason.to_string(),
+    }
+}
+
+fn bind_ref(scene: &Scene, r: &TextureRef, srgb: bool) -> Result<BoundTexture, PreviewError> {
+    let image = scene
+        .decode_texture(r.texture)
+        .map_err(|e| texture_error(&scene.path, &r.pointer, e))?;
+    let texture = to_texture(image, srgb)
+        .ok_or_else(|| texture_error(&scene.path, &r.pointer, "empty image"))?;
+    let sampler = scene.textures.get(r.texture);
+    Ok(BoundTexture {
+        texture: Arc::new(texture),
+        texcoord: r.texcoord,
+        wrap_s: sampler.map(|s| wrap(s.wrap_s)).unwrap_or_default(),
+        wrap_t: sampler.map(|s| wrap(s.wrap_t)).unwrap_or_default(),
+    })
+}
+
+fn bind_cel(
+    scene: &Scene,
+    cel: &CelTexture,
+    srgb: bool,
+    texcoord: u32,
+    pointer: &str,
+) -> Result<BoundTexture, PreviewError> {
+    match cel {
+        CelTexture::Extras(r) => bind_ref(scene, r, srgb),
+        CelTexture::Sidecar(path) => {
+            let image = image::open(path).map_err(|e| texture_error(path, pointer, e))?;
+            let texture = to_texture(image, srgb)
+                .ok_or_else(|| texture_error(path, pointer, "empty image"))?;
+            Ok(BoundTexture {
+                texture: Arc::new(texture),
+                texcoord,
+                wrap_s: Wrap::Repeat,
+                wrap_t: Wrap::Repeat,
+            })
+        }
+    }
+}
+
+impl ShadingMaterial {
+    /// Decodes the textures of `material`. `line_texcoord` is the UV set the
+    /// profile names for the line mask (used for sidecar files, which carry none).
+    pub fn from_scene(
+        scene: &Scene,
+        material: &Material,
+        line_texcoord: u32,
+    ) -> Result<ShadingMaterial, PreviewError> {
+        let pointer = &material.pointer;
+        let base = material
+            .base_color_texture
+            .as_ref()
+            .map(|r| bind_ref(scene, r, true))
+            .transpose()?;
+        let cel = |t: &Option<CelTexture>, srgb: bool, uv: u32| {
+            t.as_ref()
+                .map(|c| bind_cel(scene, c, srgb, uv, pointer))
+                .transpose()
+        };
+        Ok(ShadingMaterial {
+            base_factor: material.base_color_factor,
+            base,
+            ilm: cel(&material.ilm_texture, false, 0)?,
+            sss: cel(&material.sss_texture, true, 0)?,
+            line: cel(&material.line_texture, false, line_texcoord)?,
+            outline_color: material.outline_color.unwrap_or(DEFAULT_OUTLINE),
+            double_sided: material.double_sided,
+        })
+    }
+}

@@ -1,0 +1,68 @@
+//! A model ready to render: the flattened geometry, one shading material
+//! per glTF material (plus glTF's default material), and optional finding
+//! marks. Building it is the only step that reads texture files.
+
+use std::path::Path;
+
+use cel_profile::Profile;
+use cel_scene::Scene;
+
+use crate::findings::FindingMarks;
+use crate::geometry::Geometry;
+use crate::materials::ShadingMaterial;
+use crate::PreviewError;
+
+/// Geometry, materials and marks.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Model {
+    /// World-space triangles.
+    pub geometry: Geometry,
+    /// Index i is glTF material i.
+    pub materials: Vec<ShadingMaterial>,
+    /// For primitives without a material.
+    pub default_material: ShadingMaterial,
+    /// Findings to paint in the `findings` debug view.
+    pub marks: Option<FindingMarks>,
+}
+
+impl Model {
+    /// Flattens `scene` and decodes its textures.
+    pub fn from_scene(scene: &Scene, profile: &Profile) -> Result<Model, PreviewError> {
+        let geometry = Geometry::from_scene(scene, profile)?;
+        let materials = scene
+            .materials
+            .iter()
+            .map(|m| ShadingMaterial::from_scene(scene, m, profile.lines.texcoord))
+            .collect::<Result<_, _>>()?;
+        Ok(Model {
+            geometry,
+            materials,
+            ..Model::default()
+        })
+    }
+
+    /// A model of geometry built in code, every item on the default material.
+    pub fn from_geometry(geometry: Geometry) -> Model {
+        Model {
+            geometry,
+            ..Model::default()
+        }
+    }
+
+    /// The shading material of draw item `item`.
+    pub fn material(&self, item: usize) -> &ShadingMaterial {
+        self.geometry
+            .items
+            .get(item)
+            .and_then(|i| i.material)
+            .and_then(|m| self.materials.get(m))
+            .unwrap_or(&self.default_material)
+    }
+
+    /// Reads a lint report and marks its findings on the model.
+    pub fn load_findings(&mut self, report: &Path) -> Result<&FindingMarks, PreviewError> {
+        let materials: Vec<_> = self.geometry.items.iter().map(|i| i.material).collect();
+        let marks = FindingMarks::from_file(report, &self.geometry, &materials)?;
+        Ok(self.marks.insert(marks))
+    }
+}

@@ -1,0 +1,482 @@
+//! Triangle rasterization into a visibility buffer (depth + triangle id per
+//! sample), after Pineda, "A parallel algorithm for polygon rasterization"
+//! (SIGGRAPH 1988) and the Direct3D rules as Fabian Giesen describes them in
+//! "Triangle rasterization in practice" (2013):
+//!
+//! - vertices snapped to 1/256 of a sample, edge functions in exact integers;
+//! - the top-left fill rule, so a sample on an edge shared by two triangles
+//!   belongs to exactly one of them (watertight, never twice);
+//! - depth is NDC z, affine in screen space, compared strictly-less, so of
+//!   two equal depths the earlier triangle wins whatever the thread count;
+//! - the frame is cut into bands of rows rasterized in parallel; each band
+//!   draws its triangles in submission order, so the bytes never depend on
+//!   scheduling.
+//!
+//! Perspective-correct barycentrics for shading come from the same integer
+//! edge functions ([`ScreenTriangle::barycentrics`]).
+
+use glam::Vec4;
+use rayon::prelude::*;
+
+use crate::clip::{clip_triangle, inside, ClipVertex};
+
+/// Sub-sample precision: 8 bits.
+const SUBPIXEL: i64 = 256;
+/// Rows per band.
+pub const BAND_ROWS: usize = 32;
+/// No triangle covers the sample.
+pub const EMPTY: u32 = u32::MAX;
+
+/// Which faces a triangle drops.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Cull {
+    /// Keep both sides.
+    None,
+    /// Drop back faces (clockwise on screen).
+    Back,
+    /// Drop front faces (the inverted hull).
+    Front,
+}
+
+/// A triangle set up for rasterization, in sample space (x right, y down).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ScreenTriangle {
+    /// Fixed-point x of the corners (1/256 sample).
+    fx: [i64; 3],
+    /// Fixed-point y of the corners.
+    fy: [i64; 3],
+    /// Sample bounds `[x0, y0, x1, y1)`, clamped to the frame.
+    bounds: [i32; 4],
+    /// Depth plane: `z = z0 + dzdx·(x − x0) + dzdy·(y − y0)` in sample units from corner 0.
+    depth: [f32; 3],
+    /// Fill-rule bias per edge (0 inclusive, −1 exclusive).
+    bias: [i64; 3],
+    /// Twice the signed area, fixed point squared (always positive).
+    area: i64,
+    /// 1/w of each corner.
+    inv_w: [f32; 3],
+    /// Source-triangle barycentrics of each corner.
+    weights: [[f32; 3]; 3],
+    /// Index of the source triangle.
+    pub source: u32,
+    /// The source triangle faces the camera.
+    pub front: bool,
+}
+
+/// Orientation of `p` against the edge `a → b` (twice the signed area).
+fn orient(ax: i64, ay: i64, bx: i64, by: i64, px: i64, py: i64) -> i64 {
+    (bx - ax) * (py - ay) - (by - ay) * (px - ax)
+}
+
+/// The sample grid a frame is rasterized on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Grid {
+    /// Samples across.
+    pub width: u32,
+    /// Samples down.
+    pub height: u32,
+}
+
+impl Grid {
+    /// Guard-band factor: screen coordinates stay within 16384 samples of the frame.
+    pub fn guard(&self) -> f32 {
+        1.0 + 2.0 * 16384.0 / self.width.max(self.height) as f32
+    }
+}
+
+/// Clips, culls and sets up one source triangle; pushes 0 or more pieces.
+pub fn setup_triangle(
+    grid: Grid,
+    corners: [Vec4; 3],
+    cull: Cull,
+    source: u32,
+    out: &mut Vec<ScreenTriangle>,
+) {
+    let guard = grid.guard();
+    if inside(&corners, guard) {
+        let identity = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+        let vertices = [0, 1, 2].map(|i| ClipVertex {
+            clip: corners[i],
+            weights: identity[i],
+        });
+        setup_piece(grid, vertices, cull, source, out);
+        return;
+    }
+    let polygon = clip_triangle(&corners, guard);
+    for i in 1..polygon.len().saturating_sub(1) {
+        setup_piece(
+            grid,
+            [polygon[0], polygon[i], polygon[i + 1]],
+            cull,
+            source,
+            out,
+        );
+    }
+}
+
+fn setup_piece(
+    grid: Grid,
+    mut v: [ClipVertex; 3],
+    cull: Cull,
+    source: u32,
+    out: &mut Vec<ScreenTriangle>,
+) {
+    let (w, h) = (grid.width as f32, grid.height as f32);
+    let snap = |c: Vec4| {
+        let inv = 1.0 / c.w;
+        let x = (c.x * inv + 1.0) * 0.5 * w;
+        let y = (1.0 - c.y * inv) * 0.5 * h;
+        (
+            (x * SUBPIXEL as f32).round() as i64,
+            (y * SUBPIXEL as f32).round() as i64,
+            c.z * inv,
+            inv,
+        )
+    };
+    let mut s = v.map(|c| snap(c.clip));
+    let mut area = orient(s[0].0, s[0].1, s[1].0, s[1].1, s[2].0, s[2].1);
+    if area == 0 {
+        return;
+    }
+    // y points down, so a counter-clockwise (front) triangle has negative area here.
+    let front = area < 0;
+    if (cull == Cull::Back && !front) || (cull == Cull::Front && front) {
+        return;
+    }
+    if area < 0 {
+        s.swap(1, 2);
+        v.swap(1, 2);
+        area = -area;
+    }
+    let fx = [s[0].0, s[1].0, s[2].0];
+    let fy = [s[0].1, s[1].1, s[2].1];
+    let lo = |a: i64, b: i64, c: i64| a.min(b).min(c);
+    let hi = |a: i64, b: i64, c: i64| a.max(b).max(c);
+    // Samples whose centre (k + 0.5) may lie inside.
+    let first = |m: i64| ((m - SUBPIXEL / 2 + SUBPIXEL - 1).div_euclid(SUBPIXEL)) as i32;
+    let last = |m: i64| ((m - SUBPIXEL / 2).div_euclid(SUBPIXEL) + 1) as i32;
+    let bounds = [
+        first(lo(fx[0], fx[1], fx[2])).max(0),
+        first(lo(fy[0], fy[1], fy[2])).max(0),
+        last(hi(fx[0], fx[1], fx[2])).min(grid.width as i32),
+        last(hi(fy[0], fy[1], fy[2])).min(grid.height as i32),
+    ];
+    if bounds[0] >= bounds[2] || bounds[1] >= bounds[3] {
+        return;
+    }
+    // Edge i is opposite corner i: from corner i+1 to corner i+2.
+    let mut bias = [0i64; 3];
+    for (i, b) in bias.iter_mut().enumerate() {
+        let (a, c) = ((i + 1) % 3, (i + 2) % 3);
+        let (dx, dy) = (fx[c] - fx[a], fy[c] - fy[a]);
+        let top_left = dy < 0 || (dy == 0 && dx > 0);
+        *b = if top_left { 0 } else { -1 };
+    }
+    // Depth plane from the snapped corners.
+    let p = |i: usize| {
+        (
+            fx[i] as f32 / SUBPIXEL as f32,
+            fy[i] as f32 / SUBPIXEL as f32,
+        )
+    };
+    let (p0, p1, p2) = (p(0), p(1), p(2));
+    let (e1x, e1y, e1z) = (p1.0 - p0.0, p1.1 - p0.1, s[1].2 - s[0].2);
+    let (e2x, e2y, e2z) = (p2.0 - p0.0, p2.1 - p0.1, s[2].2 - s[0].2);
+    let det = e1x * e2y - e2x * e1y;
+    let dzdx = (e1z * e2y - e2z * e1y) / det;
+    let dzdy = (e2z * e1x - e1z * e2x) / det;
+    out.push(ScreenTriangle {
+        fx,
+        fy,
+        bounds,
+        depth: [s[0].2, dzdx, dzdy],
+        bias,
+        area,
+        inv_w: [s[0].3, s[1].3, s[2].3],
+        weights: [v[0].weights, v[1].weights, v[2].weights],
+        source,
+        front,
+    });
+}
+
+impl ScreenTriangle {
+    /// Sample bounds `[x0, y0, x1, y1)`.
+    pub fn bounds(&self) -> [i32; 4] {
+        self.bounds
+    }
+
+    fn edges_at(&self, x: i64, y: i64) -> [i64; 3] {
+        let (fx, fy) = (&self.fx, &self.fy);
+        [
+            orient(fx[1], fy[1], fx[2], fy[2], x, y),
+            orient(fx[2], fy[2], fx[0], fy[0], x, y),
+            orient(fx[0], fy[0], fx[1], fy[1], x, y),
+        ]
+    }
+
+    /// Perspective-correct barycentrics of the source triangle at sample `(x, y)`.
+    pub fn barycentrics(&self, x: u32, y: u32) -> [f32; 3] {
+        let px = x as i64 * SUBPIXEL + SUBPIXEL / 2;
+        let py = y as i64 * SUBPIXEL + SUBPIXEL / 2;
+        let e = self.edges_at(px, py);
+        let inv_area = 1.0 / self.area as f64;
+        let mut b = [0f32; 3];
+        let mut sum = 0.0;
+        for (i, bi) in b.iter_mut().enumerate() {
+            *bi = (e[i] as f64 * inv_area) as f32 * self.inv_w[i];
+            sum += *bi;
+        }
+        let mut out = [0f32; 3];
+        for (bi, weights) in b.iter().zip(&self.weights) {
+            let bi = bi / sum;
+            for (o, w) in out.iter_mut().zip(weights) {
+                *o += bi * w;
+            }
+        }
+        out
+    }
+
+    /// NDC depth at sample `(x, y)`.
+    pub fn depth_at(&self, x: u32, y: u32) -> f32 {
+        let x0 = self.fx[0] as f32 / SUBPIXEL as f32;
+        let y0 = self.fy[0] as f32 / SUBPIXEL as f32;
+        self.depth[0]
+            + self.depth[1] * (x as f32 + 0.5 - x0)
+            + self.depth[2] * (y as f32 + 0.5 - y0)
+    }
+
+    /// Draws the triangle's samples in rows `[row0, row0 + rows)` of the
+    /// band buffers (`width` samples a row), id `id`, depth test strictly-less.
+    fn draw(
+        &self,
+        id: u32,
+        width: usize,
+        row0: i32,
+        rows: i32,
+        depth: &mut [f32],
+        ids: &mut [u32],
+    ) {
+        let y_start = self.bounds[1].max(row0);
+        let y_end = self.bounds[3].min(row0 + rows);
+        if y_start >= y_end {
+            return;
+        }
+        let (x_start, x_end) = (self.bounds[0], self.bounds[2]);
+        let px = x_start as i64 * SUBPIXEL + SUBPIXEL / 2;
+        let py = y_start as i64 * SUBPIXEL + SUBPIXEL / 2;
+        let e = self.edges_at(px, py);
+        let mut row = [
+            e[0] + self.bias[0],
+            e[1] + self.bias[1],
+            e[2] + self.bias[2],
+        ];
+        // Steps of one sample in x and y for each edge.
+        let step_x = [0, 1, 2].map(|i| {
+            let (a, c) = ((i + 1) % 3, (i + 2) % 3);
+            -(self.fy[c] - self.fy[a]) * SUBPIXEL
+        });
+        let step_y = [0, 1, 2].map(|i| {
+            let (a, c) = ((i + 1) % 3, (i + 2) % 3);
+            (self.fx[c] - self.fx[a]) * SUBPIXEL
+        });
+        let x0 = self.fx[0] as f32 / SUBPIXEL as f32;
+        let y0 = self.fy[0] as f32 / SUBPIXEL as f32;
+        let [z0, dzdx, dzdy] = self.depth;
+        for y in y_start..y_end {
+            let mut e = row;
+            let line = (y - row0) as usize * width;
+            let zy = z0 + dzdy * (y as f32 + 0.5 - y0);
+            for x in x_start..x_end {
+                if (e[0] | e[1] | e[2]) >= 0 {
+                    let z = zy + dzdx * (x as f32 + 0.5 - x0);
+                    let i = line + x as usize;
+                    if z < depth[i] {
+                        depth[i] = z;
+                        ids[i] = id;
+                    }
+                }
+                e[0] += step_x[0];
+                e[1] += step_x[1];
+                e[2] += step_x[2];
+            }
+            row[0] += step_y[0];
+            row[1] += step_y[1];
+            row[2] += step_y[2];
+        }
+    }
+}
+
+/// The visibility buffer: per sample, NDC depth and the id of the covering
+/// [`ScreenTriangle`] (or [`EMPTY`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Visibility {
+    /// The grid.
+    pub grid: Grid,
+    /// Row-major depth.
+    pub depth: Vec<f32>,
+    /// Row-major triangle ids.
+    pub ids: Vec<u32>,
+}
+
+/// Rasterizes `triangles` (in order) onto `grid`, bands in parallel.
+pub fn rasterize(grid: Grid, triangles: &[ScreenTriangle]) -> Visibility {
+    let width = grid.width as usize;
+    let bands = (grid.height as usize).div_ceil(BAND_ROWS);
+    // Bin each triangle into the bands its bounds touch, keeping order.
+    let mut bins: Vec<Vec<u32>> = vec![Vec::new(); bands];
+    for (id, t) in triangles.iter().enumerate() {
+        let first = t.bounds[1] as usize / BAND_ROWS;
+        let last = (t.bounds[3] as usize - 1) / BAND_ROWS;
+        for bin in &mut bins[first..=last] {
+            bin.push(id as u32);
+        }
+    }
+    let samples = width * grid.height as usize;
+    let mut depth = vec![f32::INFINITY; samples];
+    let mut ids = vec![EMPTY; samples];
+    depth
+        .par_chunks_mut(BAND_ROWS * width)
+        .zip(ids.par_chunks_mut(BAND_ROWS * width))
+        .zip(bins.par_iter())
+        .enumerate()
+        .for_each(|(band, ((depth, ids), bin))| {
+            let row0 = (band * BAND_ROWS) as i32;
+            let rows = (depth.len() / width) as i32;
+            for &id in bin {
+                triangles[id as usize].draw(id, width, row0, rows, depth, ids);
+            }
+        });
+    Visibility { grid, depth, ids }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ndc(x: f32, y: f32) -> Vec4 {
+        Vec4::new(x, y, 0.0, 1.0)
+    }
+
+    #[test]
+    fn a_square_of_many_triangles_covers_every_sample_exactly_once() {
+        // A 7×5 grid of quads with irregular inner vertices, split both ways.
+        let grid = Grid {
+            width: 61,
+            height: 47,
+        };
+        let (nx, ny) = (7, 5);
+        let point = |i: usize, j: usize| {
+            let jitter = |k: usize| {
+                if k == 0 || k == nx.max(ny) {
+                    0.0
+                } else {
+                    0.037 * ((k * 7919) % 13) as f32 / 13.0
+                }
+            };
+            let x = if i == 0 || i == nx {
+                i as f32 / nx as f32
+            } else {
+                i as f32 / nx as f32 + jitter(i + j)
+            };
+            let y = if j == 0 || j == ny {
+                j as f32 / ny as f32
+            } else {
+                j as f32 / ny as f32 + jitter(i * 3 + j)
+            };
+            ndc(x * 1.6 - 0.8, y * 1.6 - 0.8)
+        };
+        let mut triangles = Vec::new();
+        let mut source = 0;
+        for j in 0..ny {
+            for i in 0..nx {
+                let (a, b, c, d) = (
+                    point(i, j),
+                    point(i + 1, j),
+                    point(i + 1, j + 1),
+                    point(i, j + 1),
+                );
+                let pair = if (i + j) % 2 == 0 {
+                    [[a, b, c], [a, c, d]]
+                } else {
+                    [[a, b, d], [b, c, d]]
+                };
+                for t in pair {
+                    setup_triangle(grid, t, Cull::Back, source, &mut triangles);
+                    source += 1;
+                }
+            }
+        }
+        let mut count = vec![0u32; (grid.width * grid.height) as usize];
+        for (id, t) in triangles.iter().enumerate() {
+            let mut depth = vec![f32::INFINITY; count.len()];
+            let mut ids = vec![EMPTY; count.len()];
+            t.draw(
+                id as u32,
+                grid.width as usize,
+                0,
+                grid.height as i32,
+                &mut depth,
+                &mut ids,
+            );
+            for (c, i) in count.iter_mut().zip(&ids) {
+                *c += (*i != EMPTY) as u32;
+            }
+        }
+        // Samples whose centre is strictly inside the square: exactly once each.
+        let mut inside = 0;
+        for y in 0..grid.height {
+            for x in 0..grid.width {
+                let sx = (x as f32 + 0.5) / grid.width as f32 * 2.0 - 1.0;
+                let sy = 1.0 - (y as f32 + 0.5) / grid.height as f32 * 2.0;
+                let c = count[(y * grid.width + x) as usize];
+                if sx.abs() < 0.79 && sy.abs() < 0.79 {
+                    assert_eq!(c, 1, "sample ({x}, {y}) covered {c} times");
+                    inside += 1;
+                } else if sx.abs() > 0.81 || sy.abs() > 0.81 {
+                    assert_eq!(c, 0, "sample ({x}, {y}) outside covered");
+                }
+            }
+        }
+        assert!(inside > 1500);
+    }
+
+    #[test]
+    fn back_faces_are_culled_and_front_faces_kept() {
+        let grid = Grid {
+            width: 8,
+            height: 8,
+        };
+        let ccw = [ndc(-1.0, -1.0), ndc(1.0, -1.0), ndc(-1.0, 1.0)];
+        let cw = [ccw[0], ccw[2], ccw[1]];
+        let mut out = Vec::new();
+        setup_triangle(grid, ccw, Cull::Back, 0, &mut out);
+        assert_eq!(out.len(), 1);
+        assert!(out[0].front);
+        setup_triangle(grid, cw, Cull::Back, 1, &mut out);
+        assert_eq!(out.len(), 1);
+        setup_triangle(grid, cw, Cull::Front, 2, &mut out);
+        assert_eq!(out.len(), 2);
+    }
+
+    #[test]
+    fn barycentrics_are_perspective_correct() {
+        // Corner 2 is twice as far (w = 2): halfway on screen is 1/3 of the way in attribute.
+        let grid = Grid {
+            width: 64,
+            height: 64,
+        };
+        let tri = [
+            Vec4::new(-1.0, -1.0, 0.0, 1.0),
+            Vec4::new(1.0, -1.0, 0.0, 1.0),
+            Vec4::new(-2.0, 2.0, 0.0, 2.0),
+        ];
+        let mut out = Vec::new();
+        setup_triangle(grid, tri, Cull::None, 0, &mut out);
+        // Screen midpoint of the edge corner0 → corner2 is x = -1, y = 0: sample (0, 31.5).
+        let b = out[0].barycentrics(0, 32);
+        let expected_c2 =
+            (0.5 - 0.5 / 64.0) / 2.0 / ((0.5 + 0.5 / 64.0) + (0.5 - 0.5 / 64.0) / 2.0);
+        assert!((b[2] - expected_c2).abs() < 0.02, "{b:?} vs {expected_c2}");
+        assert!((b.iter().sum::<f32>() - 1.0).abs() < 1e-5);
+    }
+}
