@@ -12,6 +12,9 @@
 //! ```
 
 pub mod line_filter;
+mod srgb;
+
+pub use srgb::{linear_to_srgb, srgb_to_linear};
 
 /// How coordinates outside [0, 1] map back into the texture.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
