@@ -4,8 +4,8 @@
 //!
 //! Based on a uniform grid with sorting instead of a hash table (as in
 //! sort-based spatial hashing for particle neighbour search): positions are
-//! bucketed into cells at least four tolerances wide, each cell's coordinates
-//! packed into one 63-bit key, and the vertices sorted by key, so that one
+//! bucketed into cells at least 32 tolerances wide, each cell's coordinates
+//! packed with the vertex index into one 64-bit sort key, and the vertices sorted, so that one
 //! cell's vertices are contiguous. Each vertex is compared with the later
 //! vertices of its own cell and, only when it lies within a tolerance of a
 //! cell face, with the vertices of the neighbouring cells whose key is larger
@@ -25,14 +25,21 @@ pub struct Corners {
 }
 
 /// Smallest cell width in tolerances: wide enough that most vertices need only their own cell.
-const CELL_IN_TOLERANCES: f32 = 8.0;
+const CELL_IN_TOLERANCES: f32 = 32.0;
 
-/// Bits per axis in a packed cell key.
-const AXIS_BITS: u32 = 21;
+/// Bits per axis in a packed cell key: three axes and a 32-bit vertex index
+/// make one `u64` sort key.
+const AXIS_BITS: u32 = 10;
 const AXIS_MAX: i64 = (1 << AXIS_BITS) - 1;
 
+/// The cell key, in the upper 30 bits of a sort entry.
 fn pack(cell: [i64; 3]) -> u64 {
-    ((cell[0] as u64) << (2 * AXIS_BITS)) | ((cell[1] as u64) << AXIS_BITS) | cell[2] as u64
+    (((cell[0] as u64) << (2 * AXIS_BITS)) | ((cell[1] as u64) << AXIS_BITS) | cell[2] as u64) << 32
+}
+
+/// The cell key of a sort entry.
+fn key_of(entry: u64) -> u64 {
+    entry & !0xffff_ffff
 }
 
 impl Corners {
@@ -50,11 +57,11 @@ impl Corners {
         let cell_of = |p: &[f32; 3]| -> [i64; 3] {
             std::array::from_fn(|k| (((p[k] - min[k]) / cell_size) as i64).clamp(0, AXIS_MAX))
         };
-        let mut order: Vec<(u64, u32)> = positions
+        let mut order: Vec<u64> = positions
             .iter()
             .enumerate()
             .filter(|(_, p)| p.iter().all(|c| c.is_finite()))
-            .map(|(i, p)| (pack(cell_of(p)), i as u32))
+            .map(|(i, p)| pack(cell_of(p)) | i as u64)
             .collect();
         // Keys are unique (vertex index last), so the parallel sort is deterministic.
         order.par_sort_unstable();
@@ -64,11 +71,13 @@ impl Corners {
         let close = |a: &[f32; 3], b: &[f32; 3]| {
             (a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2) <= tol2
         };
-        for (at, &(key, i)) in order.iter().enumerate() {
+        for (at, &entry) in order.iter().enumerate() {
+            let (key, i) = (key_of(entry), entry as u32);
             let p = &positions[i as usize];
             // The rest of this cell.
-            for &(other, j) in &order[at + 1..] {
-                if other != key {
+            for &other in &order[at + 1..] {
+                let j = other as u32;
+                if key_of(other) != key {
                     break;
                 }
                 if close(p, &positions[j as usize]) {
@@ -97,9 +106,10 @@ impl Corners {
                         if neighbour <= key {
                             continue;
                         }
-                        let from = order.partition_point(|e| e.0 < neighbour);
-                        for &(other, j) in &order[from..] {
-                            if other != neighbour {
+                        let from = at + order[at..].partition_point(|&e| e < neighbour);
+                        for &other in &order[from..] {
+                            let j = other as u32;
+                            if key_of(other) != neighbour {
                                 break;
                             }
                             if close(p, &positions[j as usize]) {
