@@ -11,8 +11,9 @@ use crate::PrimitiveView;
 /// Histogram bins over [0, 1].
 pub const BINS: usize = 10;
 
-/// A value counts as standard within half an 8-bit step.
-const AT_STANDARD: f32 = 0.5 / 255.0;
+/// A value counts as standard within half an 8-bit step (inclusive, with
+/// float slack: 128/255 is the byte encoding of 0.5).
+const AT_STANDARD: f32 = 0.5 / 255.0 + 1e-6;
 
 /// Statistics of one channel.
 #[derive(Debug, Clone, PartialEq)]
@@ -140,6 +141,14 @@ mod tests {
         assert_eq!(s.histogram[5], 2);
         assert_eq!(s.histogram[9], 1);
         assert_eq!(s.at_standard, 0.5);
+    }
+
+    #[test]
+    fn byte_encoded_half_counts_as_the_standard_half() {
+        // Regression: 128/255 in a UNSIGNED_BYTE accessor missed 0.5 by float rounding.
+        let values = vec![[0.0, 128.0 / 255.0, 0.0, 127.0 / 255.0]];
+        assert_eq!(channel_stats(&values, Channel::G, 0.5).at_standard, 1.0);
+        assert_eq!(channel_stats(&values, Channel::A, 0.5).at_standard, 1.0);
     }
 
     #[test]
