@@ -106,7 +106,7 @@ impl Corners {
                         if neighbour <= key {
                             continue;
                         }
-                        let from = at + order[at..].partition_point(|&e| e < neighbour);
+                        let from = at + gallop(&order[at..], neighbour);
                         for &other in &order[from..] {
                             let j = other as u32;
                             if key_of(other) != neighbour {
@@ -153,6 +153,19 @@ impl Corners {
     }
 }
 
+/// The first position in sorted `entries` whose entry is not below `target`,
+/// searched outwards from the start: neighbour cells along z are a few
+/// entries away, along y a few hundred, so this beats a plain binary search.
+fn gallop(entries: &[u64], target: u64) -> usize {
+    let mut high = 1;
+    while high < entries.len() && entries[high] < target {
+        high *= 2;
+    }
+    let low = high / 2;
+    let high = high.min(entries.len());
+    low + entries[low..high].partition_point(|&e| e < target)
+}
+
 fn find(parent: &mut [u32], mut i: u32) -> u32 {
     while parent[i as usize] != i {
         let grand = parent[parent[i as usize] as usize];
@@ -195,6 +208,19 @@ mod tests {
         let positions = vec![[-0.00002, 0.3, 0.3], [0.00002, 0.3, 0.3]];
         let corners = Corners::build(&positions, 0.0001);
         assert_eq!(corners.groups, vec![vec![0, 1]]);
+    }
+
+    #[test]
+    fn gallop_finds_the_first_entry_not_below_the_target() {
+        let entries: Vec<u64> = (0..100).map(|i| i * 2).collect();
+        for target in 0..210 {
+            assert_eq!(
+                gallop(&entries, target),
+                entries.partition_point(|&e| e < target),
+                "{target}"
+            );
+        }
+        assert_eq!(gallop(&[], 5), 0);
     }
 
     #[test]

@@ -1,10 +1,12 @@
 //! `cel-bench lint`: `celkit lint` (load plus every rule, as a process)
 //! against the Khronos glTF-Validator (npm `gltf-validator` in Node) on the
 //! same generated assets of several sizes, up to a million vertices. Both run
-//! as they would in a pipeline; the validator's time is its own measurement
-//! of `validateBytes` without Node start-up (the rival's best case). Peak
-//! memory is the maximum resident set size from `/usr/bin/time`. Writes
-//! `target/bench/lint/lint.csv` and draws the charts from it.
+//! as processes, as they would in a pipeline, under `/usr/bin/time`: wall
+//! time, CPU time (user + system, steadier on a shared machine) and peak
+//! resident memory. The validator's own measurement of `validateBytes`
+//! without Node start-up is kept too (the rival's best case). Medians of
+//! several runs. Writes `target/bench/lint/lint.csv` and draws the charts
+//! from it.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -88,28 +90,48 @@ fn asset(vertices: usize) -> NewAsset {
     }
 }
 
-/// Runs `command` under `/usr/bin/time -f %M`, returning (wall ms, peak KiB, stdout).
-fn timed(program: &Path, args: &[&str]) -> Result<(f64, u64, String)> {
+/// One timed process run.
+struct Run {
+    /// Wall time, ms.
+    wall_ms: f64,
+    /// User + system CPU time, ms.
+    cpu_ms: f64,
+    /// Peak resident set, KiB.
+    peak_kib: u64,
+    /// What it printed on stdout.
+    stdout: String,
+}
+
+/// Runs `program args` under `/usr/bin/time`.
+fn timed(program: &Path, args: &[&str]) -> Result<Run> {
     let start = Instant::now();
     let out = Command::new("/usr/bin/time")
         .arg("-f")
-        .arg("peak_kib=%M")
+        .arg("celbench %M %U %S")
         .arg(program)
         .args(args)
         .output()
         .with_context(|| format!("cannot run {}", program.display()))?;
-    let ms = start.elapsed().as_secs_f64() * 1e3;
+    let wall_ms = start.elapsed().as_secs_f64() * 1e3;
     let stderr = String::from_utf8_lossy(&out.stderr);
-    let peak = stderr
+    let fields: Vec<f64> = stderr
         .lines()
         .rev()
-        .find_map(|l| l.strip_prefix("peak_kib="))
-        .and_then(|v| v.trim().parse().ok())
-        .with_context(|| format!("no peak memory from /usr/bin/time: {stderr}"))?;
+        .find_map(|l| l.strip_prefix("celbench "))
+        .map(|l| l.split_whitespace().filter_map(|v| v.parse().ok()).collect())
+        .unwrap_or_default();
+    let [peak, user, system] = fields[..] else {
+        bail!("no figures from /usr/bin/time: {stderr}");
+    };
     if !matches!(out.status.code(), Some(0 | 1)) {
         bail!("{} failed: {stderr}", program.display());
     }
-    Ok((ms, peak, String::from_utf8_lossy(&out.stdout).into_owned()))
+    Ok(Run {
+        wall_ms,
+        cpu_ms: (user + system) * 1e3,
+        peak_kib: peak as u64,
+        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
+    })
 }
 
 /// Runs the suite.
@@ -133,10 +155,11 @@ pub fn run(args: LintArgs) -> Result<()> {
         );
     }
     let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("node/validate.js");
+    let script = std::fs::canonicalize(script)?;
     let node = Path::new("/usr/bin/env");
     let validator_path = std::fs::canonicalize(&node_modules)?;
 
-    let mut csv = String::from("vertices,method,ms,peak_mib,file_mib\n");
+    let mut csv = String::from("vertices,method,wall_ms,cpu_ms,peak_mib,file_mib\n");
     let mut summary = Vec::new();
     let mut sizes = vec![];
     let mut n = 62_500;
@@ -145,6 +168,11 @@ pub fn run(args: LintArgs) -> Result<()> {
         n *= 4;
     }
     sizes.push(args.max_vertices);
+    let validator_env = format!(
+        "GLTF_VALIDATOR={}",
+        validator_path.to_str().context("path")?
+    );
+    let script = script.to_str().context("path")?;
     for &vertices in &sizes {
         let file = out_dir.join(format!("grid_{vertices}.glb"));
         let asset = asset(vertices);
@@ -152,43 +180,48 @@ pub fn run(args: LintArgs) -> Result<()> {
         write_new_asset(&asset, &file)?;
         let file_mib = std::fs::metadata(&file)?.len() as f64 / (1024.0 * 1024.0);
         let file_str = file.to_str().context("path")?;
-        let mut celkit_ms = Vec::new();
-        let mut celkit_peak = 0;
-        let mut validator_ms = Vec::new();
-        let mut validator_peak = 0;
+        let (mut c_wall, mut c_cpu, mut c_peak) = (Vec::new(), Vec::new(), 0);
+        let (mut v_wall, mut v_cpu, mut v_own, mut v_peak) = (Vec::new(), Vec::new(), Vec::new(), 0);
         for _ in 0..args.runs.max(1) {
-            let (ms, peak, _) = timed(&celkit, &["lint", file_str, "--format", "json"])?;
-            celkit_ms.push(ms);
-            celkit_peak = celkit_peak.max(peak);
-            let (_, peak, stdout) = timed(
-                node,
-                &[
-                    "GLTF_VALIDATOR=".to_string() + validator_path.to_str().context("path")?,
-                    "node".into(),
-                    script.to_str().context("path")?.into(),
-                    file_str.into(),
-                ]
-                .iter()
-                .map(String::as_str)
-                .collect::<Vec<_>>(),
-            )?;
-            let report: serde_json::Value = serde_json::from_str(stdout.trim())
-                .with_context(|| format!("validator output: {stdout}"))?;
-            validator_ms.push(report["ms"].as_f64().context("validator ms")?);
-            validator_peak = validator_peak.max(peak);
+            let run = timed(&celkit, &["lint", file_str, "--format", "json"])?;
+            c_wall.push(run.wall_ms);
+            c_cpu.push(run.cpu_ms);
+            c_peak = c_peak.max(run.peak_kib);
+            let run = timed(node, &[&validator_env, "node", script, file_str])?;
+            let report: serde_json::Value = serde_json::from_str(run.stdout.trim())
+                .with_context(|| format!("validator output: {}", run.stdout))?;
+            v_own.push(report["ms"].as_f64().context("validator ms")?);
+            v_wall.push(run.wall_ms);
+            v_cpu.push(run.cpu_ms);
+            v_peak = v_peak.max(run.peak_kib);
         }
-        let (c, v) = (median(&celkit_ms), median(&validator_ms));
-        let (cp, vp) = (celkit_peak as f64 / 1024.0, validator_peak as f64 / 1024.0);
+        let mib = |kib: u64| kib as f64 / 1024.0;
+        let (cw, cc, vw, vc, vo) = (
+            median(&c_wall),
+            median(&c_cpu),
+            median(&v_wall),
+            median(&v_cpu),
+            median(&v_own),
+        );
         csv.push_str(&format!(
-            "{real_vertices},celkit lint,{c:.1},{cp:.1},{file_mib:.2}\n"
+            "{real_vertices},celkit lint,{cw:.1},{cc:.1},{:.1},{file_mib:.2}\n",
+            mib(c_peak)
         ));
         csv.push_str(&format!(
-            "{real_vertices},gltf-validator,{v:.1},{vp:.1},{file_mib:.2}\n"
+            "{real_vertices},gltf-validator,{vw:.1},{vc:.1},{:.1},{file_mib:.2}\n",
+            mib(v_peak)
+        ));
+        csv.push_str(&format!(
+            "{real_vertices},gltf-validator validateBytes only,{vo:.1},,,{file_mib:.2}\n"
         ));
         summary.push(format!(
-            "{real_vertices} vertices ({file_mib:.1} MiB): celkit {c:.0} ms, validator {v:.0} ms, ratio {:.1}×; celkit peak {cp:.0} MiB = {:.2}× file",
-            v / c,
-            cp / file_mib
+            "{real_vertices} vertices ({file_mib:.1} MiB): wall celkit {cw:.0} ms vs validator {vw:.0} ms ({:.1}×; {:.1}× against validateBytes alone, {vo:.0} ms); CPU {cc:.0} vs {vc:.0} ms ({:.1}×); celkit peak {:.0} MiB = {:.2}× the file, validator {:.0} MiB",
+            vw / cw,
+            vo / cw,
+            vc / cc,
+            mib(c_peak),
+            mib(c_peak) / file_mib,
+            mib(v_peak)
         ));
     }
     let csv_path = out_dir.join("lint.csv");
