@@ -22,8 +22,9 @@ pub struct PrimitiveView<'a> {
     pub triangles: Cow<'a, [[u32; 3]]>,
     /// Coincident corners (same position within the profile's tolerance).
     pub corners: Corners,
-    /// A third of the area of every triangle touching each vertex.
-    pub vertex_area: Vec<f32>,
+    /// A third of the area of every triangle touching each vertex, computed
+    /// on first use (only the surface-share rules need it).
+    vertex_area: std::sync::OnceLock<Vec<f32>>,
     /// `COLOR_0` values when usable (see [`PrimitiveView::painted`]).
     painted: Option<&'a [[f32; 4]]>,
 }
@@ -34,26 +35,14 @@ const DEFAULT_RGBA: [f32; 4] = [1.0; 4];
 impl<'a> PrimitiveView<'a> {
     /// Prepares `prim` under `profile`'s tolerances.
     pub fn new(prim: &'a Primitive, profile: &Profile) -> Self {
-        // The corner index and the triangle areas are independent: build both at once.
-        let (corners, (triangles, vertex_area)) = rayon::join(
+        // The corner index and the triangle list are independent: build both at once.
+        let (corners, triangles) = rayon::join(
             || match relative_tolerance(prim, profile) {
                 Some(tolerance) => Corners::build(&prim.positions, tolerance),
                 // A primitive without extent (every position the same) has no seams to speak of.
                 None => Corners::default(),
             },
-            || {
-                let triangles = triangles_of(prim);
-                let mut vertex_area = vec![0.0f32; prim.positions.len()];
-                for t in triangles.iter() {
-                    let area = triangle_area(prim, t);
-                    if area.is_finite() {
-                        for &v in t {
-                            vertex_area[v as usize] += area / 3.0;
-                        }
-                    }
-                }
-                (triangles, vertex_area)
-            },
+            || triangles_of(prim),
         );
         let color = prim.color0();
         let painted = color
@@ -64,7 +53,7 @@ impl<'a> PrimitiveView<'a> {
             color,
             triangles,
             corners,
-            vertex_area,
+            vertex_area: std::sync::OnceLock::new(),
             painted,
         }
     }
@@ -121,14 +110,31 @@ impl<'a> PrimitiveView<'a> {
         location
     }
 
+    /// A third of the area of every triangle touching each vertex.
+    pub fn vertex_area(&self) -> &[f32] {
+        self.vertex_area.get_or_init(|| {
+            let mut area_of = vec![0.0f32; self.len()];
+            for t in self.triangles.iter() {
+                let area = triangle_area(self.prim, t);
+                if area.is_finite() {
+                    for &v in t {
+                        area_of[v as usize] += area / 3.0;
+                    }
+                }
+            }
+            area_of
+        })
+    }
+
     /// Surface share (by area, or by vertex count for a mesh without area)
     /// of the vertices where `pick` holds.
     pub fn surface_share(&self, pick: impl Fn(usize) -> bool) -> f64 {
-        let total: f64 = self.vertex_area.iter().map(|&a| a as f64).sum();
+        let vertex_area = self.vertex_area();
+        let total: f64 = vertex_area.iter().map(|&a| a as f64).sum();
         if total > 0.0 {
             let picked: f64 = (0..self.len())
                 .filter(|&i| pick(i))
-                .map(|i| self.vertex_area[i] as f64)
+                .map(|i| vertex_area[i] as f64)
                 .sum();
             picked / total
         } else if self.is_empty() {

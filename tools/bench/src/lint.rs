@@ -118,7 +118,11 @@ fn timed(program: &Path, args: &[&str]) -> Result<Run> {
         .lines()
         .rev()
         .find_map(|l| l.strip_prefix("celbench "))
-        .map(|l| l.split_whitespace().filter_map(|v| v.parse().ok()).collect())
+        .map(|l| {
+            l.split_whitespace()
+                .filter_map(|v| v.parse().ok())
+                .collect()
+        })
         .unwrap_or_default();
     let [peak, user, system] = fields[..] else {
         bail!("no figures from /usr/bin/time: {stderr}");
@@ -181,7 +185,8 @@ pub fn run(args: LintArgs) -> Result<()> {
         let file_mib = std::fs::metadata(&file)?.len() as f64 / (1024.0 * 1024.0);
         let file_str = file.to_str().context("path")?;
         let (mut c_wall, mut c_cpu, mut c_peak) = (Vec::new(), Vec::new(), 0);
-        let (mut v_wall, mut v_cpu, mut v_own, mut v_peak) = (Vec::new(), Vec::new(), Vec::new(), 0);
+        let (mut v_wall, mut v_cpu, mut v_own, mut v_peak) =
+            (Vec::new(), Vec::new(), Vec::new(), 0);
         for _ in 0..args.runs.max(1) {
             let run = timed(&celkit, &["lint", file_str, "--format", "json"])?;
             c_wall.push(run.wall_ms);
@@ -228,9 +233,14 @@ pub fn run(args: LintArgs) -> Result<()> {
     std::fs::write(&csv_path, &csv)?;
     for (y, title, name) in [
         (
-            "ms",
-            "celkit lint vs glTF-Validator: time (median)",
+            "wall_ms",
+            "celkit lint vs glTF-Validator: wall time (median)",
             "lint_time.svg",
+        ),
+        (
+            "cpu_ms",
+            "celkit lint vs glTF-Validator: CPU time (median)",
+            "lint_cpu.svg",
         ),
         (
             "peak_mib",
