@@ -23,27 +23,36 @@ fn bake(args: &[&str]) -> std::process::Output {
     celkit(&all)
 }
 
+/// Bakes `input` with `bake` into `out` and checks, by linting before and
+/// after, that exactly the findings of `gone` disappeared and no other
+/// (code, pointer) changed. Returns the bake's stderr and the new report.
+fn bake_removes(
+    bake_command: &str,
+    input: &Path,
+    out: &Path,
+    gone: &str,
+) -> (String, serde_json::Value) {
+    let (_, before) = lint_json(input, &[]);
+    let result = bake(&[
+        bake_command,
+        input.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&result.stderr).into_owned();
+    assert!(result.status.success(), "{stderr}");
+    let (_, after) = lint_json(out, &[]);
+    let before = problems(&before);
+    assert!(before.iter().any(|(c, _)| c == gone), "{before:?}");
+    assert_eq!(problems(&after), without(&before, gone));
+    (stderr, after)
+}
+
 #[test]
 fn outline_normals_remove_hull_crack_and_nothing_else_changes() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("outlined.gltf");
-    let (_, before) = lint_json(&mistakes(), &[]);
-    let result = bake(&[
-        "outline-normals",
-        mistakes().to_str().unwrap(),
-        "-o",
-        out.to_str().unwrap(),
-    ]);
-    assert!(
-        result.status.success(),
-        "{}",
-        String::from_utf8_lossy(&result.stderr)
-    );
-    let (_, after) = lint_json(&out, &[]);
-    let before = problems(&before);
-    assert!(before.iter().any(|(c, _)| c == "HULL_CRACK"));
-    assert_eq!(problems(&after), without(&before, "HULL_CRACK"));
-
+    bake_removes("outline-normals", &mistakes(), &out, "HULL_CRACK");
     let original = Scene::load(&mistakes()).unwrap();
     let baked = Scene::load(&out).unwrap();
     for (a, b) in original.primitives().zip(baked.primitives()) {
@@ -65,23 +74,8 @@ fn outline_normals_remove_hull_crack_and_nothing_else_changes() {
 fn fix_srgb_removes_the_suspect_finding_and_restores_the_standard_value() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("fixed.gltf");
-    let (_, before) = lint_json(&mistakes(), &[]);
-    let result = bake(&[
-        "fix-srgb",
-        mistakes().to_str().unwrap(),
-        "-o",
-        out.to_str().unwrap(),
-    ]);
-    assert!(
-        result.status.success(),
-        "{}",
-        String::from_utf8_lossy(&result.stderr)
-    );
-    assert!(String::from_utf8_lossy(&result.stderr).contains("COLOR_0 channels G"));
-    let (_, after) = lint_json(&out, &[]);
-    let before = problems(&before);
-    assert!(before.iter().any(|(c, _)| c == "COLOR_SRGB_SUSPECT"));
-    assert_eq!(problems(&after), without(&before, "COLOR_SRGB_SUSPECT"));
+    let (stderr, after) = bake_removes("fix-srgb", &mistakes(), &out, "COLOR_SRGB_SUSPECT");
+    assert!(stderr.contains("COLOR_0 channels G"), "{stderr}");
     // The hair cap's G reads the standard 0.5 again (one 8-bit step of slack).
     let g = &after["info"]["primitives"][1]["color"]["channels"]["G"];
     assert!(g["atStandard"].as_f64().unwrap() > 0.9, "{g:#}");
@@ -196,17 +190,10 @@ fn flat_shaded_monkey_stops_cracking_after_the_bake() {
     let assets = cel_testassets::assets_or_skip!("flat_shaded_monkey_bake");
     let dir = tempfile::tempdir().unwrap();
     let input = assets.join("models/Trimesh_Monkey_FlatShaded/monkey.glb");
-    let out = dir.path().join("monkey.glb");
-    assert!(bake(&[
+    bake_removes(
         "outline-normals",
-        input.to_str().unwrap(),
-        "-o",
-        out.to_str().unwrap()
-    ])
-    .status
-    .success());
-    let (_, before) = lint_json(&input, &[]);
-    let (_, after) = lint_json(&out, &[]);
-    assert_eq!(problems(&after), without(&problems(&before), "HULL_CRACK"));
-    assert!(problems(&before).iter().any(|(c, _)| c == "HULL_CRACK"));
+        &input,
+        &dir.path().join("monkey.glb"),
+        "HULL_CRACK",
+    );
 }
