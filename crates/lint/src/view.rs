@@ -126,6 +126,33 @@ impl<'a> PrimitiveView<'a> {
         })
     }
 
+    /// Like [`PrimitiveView::vertex_location`], for vertices that come in
+    /// coincident groups: the count is every vertex, the first places are
+    /// the lowest-indexed vertex of each distinct position, so the samples
+    /// show different corners rather than copies of one.
+    pub fn corner_location(&self, mut indices: Vec<u32>) -> Location {
+        indices.sort_unstable();
+        indices.dedup();
+        let mut location = Location::new(LocationKind::Vertex, self.len() as u64);
+        location.count = indices.len() as u64;
+        let mut seen: Vec<[f32; 3]> = Vec::new();
+        for i in indices {
+            let position = self.prim.positions[i as usize];
+            if !seen.contains(&position) {
+                seen.push(position);
+                location.first.push(cel_report::Sample {
+                    index: Some(i as u64),
+                    position: Some(position),
+                    texel: None,
+                });
+                if location.first.len() == Location::MAX_SAMPLES {
+                    break;
+                }
+            }
+        }
+        location
+    }
+
     /// Surface share (by area, or by vertex count for a mesh without area)
     /// of the vertices where `pick` holds.
     pub fn surface_share(&self, pick: impl Fn(usize) -> bool) -> f64 {

@@ -81,7 +81,7 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
     )
     .at_pointer(&view.color?.pointer)
     .with_values(serde_json::json!({ "channels": channels, "tolerance": f(tolerance) }))
-    .with_location(view.vertex_location(vertices))
+    .with_location(view.corner_location(vertices))
     .with_hint("weld the vertex colours across the UV seam / hard edge so every copy of a corner carries the same value");
     if !outline_torn {
         f.severity = Severity::Warning;
@@ -107,6 +107,10 @@ mod tests {
         assert_eq!(f.severity, Severity::Error);
         let loc = f.location.unwrap();
         assert_eq!(loc.count, 2 * copies.len() as u64);
+        // One sample per torn corner, not the two copies of the first one.
+        let positions: Vec<_> = loc.first.iter().map(|s| s.position).collect();
+        assert_eq!(positions.len(), 7);
+        assert!(positions.windows(2).all(|w| w[0] != w[1]));
         assert!(f.message.contains("A at 7 corner(s)"), "{}", f.message);
     }
 

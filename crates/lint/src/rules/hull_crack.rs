@@ -36,7 +36,7 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
         )
         .at_pointer(view.prim.attribute_pointer("NORMAL"))
         .with_values(serde_json::json!({ "corners": corners, "maxAngleDeg": f(worst), "limitDeg": f(limit) }))
-        .with_location(view.vertex_location(split.vertices))
+        .with_location(view.corner_location(split.vertices))
         .with_hint("bake averaged outline normals: `celkit bake outline-normals IN -o OUT` (shading normals stay as they are)"),
     )
 }

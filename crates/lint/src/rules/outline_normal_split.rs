@@ -38,7 +38,7 @@ pub fn check(view: &PrimitiveView, _profile: &Profile) -> Option<Finding> {
         )
         .at_pointer(view.prim.attribute_pointer("_OUTLINE_NORMAL"))
         .with_values(serde_json::json!({ "unusable": unusable, "splitCorners": split, "maxAngleDeg": f(worst) }))
-        .with_location(view.vertex_location(vertices))
+        .with_location(view.corner_location(vertices))
         .with_hint("re-bake with `celkit bake outline-normals IN -o OUT`"),
     )
 }
