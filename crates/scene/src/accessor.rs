@@ -180,31 +180,32 @@ fn span(count: u64, offset: u64, stride: u64, elem: u64, len: u64) -> Option<(us
 }
 
 /// Decodes `acc` into `N`-wide elements of `T`: the first `min(N, components)`
-/// components are read with `read` (given each component's bytes), the rest
-/// come from `fill`. `size` is the component size in bytes.
-fn decode_with<T: Copy, const N: usize>(
+/// components (each `S` bytes) are read with `read`, the rest come from `fill`.
+fn decode_with<T: Copy, const N: usize, const S: usize>(
     f: Fields<'_>,
     bufs: &Buffers,
     acc: &Accessor,
     fill: [T; N],
     zero: T,
-    read: impl Fn(&[u8]) -> T,
+    read: impl Fn(&[u8; S]) -> T,
 ) -> Result<Vec<[T; N]>, SceneError> {
     let (offsets, elem) = layout(&acc.format);
-    let size = acc.format.component.size();
     let take = acc.format.dimensions.components().min(N);
     let mut zeroed = fill;
     zeroed[..take].fill(zero);
+    // Ranges were checked by `span`, so every element has its `elem` bytes.
+    let element = |e: &[u8]| {
+        let mut v = fill;
+        for (slot, &o) in v.iter_mut().zip(&offsets).take(take) {
+            if let Some(c) = e.get(o..).and_then(<[u8]>::first_chunk::<S>) {
+                *slot = read(c);
+            }
+        }
+        v
+    };
     let gather =
         |bytes: &[u8], start: usize, stride: usize, count: usize, out: &mut Vec<[T; N]>| {
-            for i in 0..count {
-                let e = &bytes[start + i * stride..start + i * stride + elem];
-                let mut v = fill;
-                for (k, slot) in v.iter_mut().enumerate().take(take) {
-                    *slot = read(&e[offsets[k]..offsets[k] + size]);
-                }
-                out.push(v);
-            }
+            out.extend(bytes[start..].chunks(stride).take(count).map(element));
         };
     let mut out: Vec<[T; N]> = match acc.view {
         None => vec![zeroed; acc.count],
@@ -290,16 +291,20 @@ fn decode_with<T: Copy, const N: usize>(
     Ok(out)
 }
 
-fn f32_le(b: &[u8]) -> f32 {
-    f32::from_le_bytes([b[0], b[1], b[2], b[3]])
+fn f32_le(b: &[u8; 4]) -> f32 {
+    f32::from_le_bytes(*b)
 }
 
-fn u16_le(b: &[u8]) -> u16 {
-    u16::from_le_bytes([b[0], b[1]])
+fn u16_le(b: &[u8; 2]) -> u16 {
+    u16::from_le_bytes(*b)
 }
 
-fn u32_le(b: &[u8]) -> u32 {
-    u32::from_le_bytes([b[0], b[1], b[2], b[3]])
+fn u32_le(b: &[u8; 4]) -> u32 {
+    u32::from_le_bytes(*b)
+}
+
+fn u8_of(b: &[u8; 1]) -> u8 {
+    b[0]
 }
 
 /// Decodes `acc` to floats. Integer components are mapped to [0, 1] / [−1, 1]
@@ -315,9 +320,9 @@ pub(crate) fn decode_f32<const N: usize>(
     use ComponentType as C;
     match (acc.format.component, normalized) {
         (C::F32, _) => decode_with(f, bufs, acc, fill, 0.0, f32_le),
-        (C::U8, true) => decode_with(f, bufs, acc, fill, 0.0, |b| f32::from(b[0]) / 255.0),
+        (C::U8, true) => decode_with(f, bufs, acc, fill, 0.0, |b| f32::from(u8_of(b)) / 255.0),
         (C::I8, true) => decode_with(f, bufs, acc, fill, 0.0, |b| {
-            (f32::from(b[0] as i8) / 127.0).max(-1.0)
+            (f32::from(u8_of(b) as i8) / 127.0).max(-1.0)
         }),
         (C::U16, true) => decode_with(f, bufs, acc, fill, 0.0, |b| f32::from(u16_le(b)) / 65535.0),
         (C::I16, true) => decode_with(f, bufs, acc, fill, 0.0, |b| {
@@ -326,8 +331,8 @@ pub(crate) fn decode_f32<const N: usize>(
         (C::U32, true) => decode_with(f, bufs, acc, fill, 0.0, |b| {
             (f64::from(u32_le(b)) / f64::from(u32::MAX)) as f32
         }),
-        (C::U8, false) => decode_with(f, bufs, acc, fill, 0.0, |b| f32::from(b[0])),
-        (C::I8, false) => decode_with(f, bufs, acc, fill, 0.0, |b| f32::from(b[0] as i8)),
+        (C::U8, false) => decode_with(f, bufs, acc, fill, 0.0, |b| f32::from(u8_of(b))),
+        (C::I8, false) => decode_with(f, bufs, acc, fill, 0.0, |b| f32::from(u8_of(b) as i8)),
         (C::U16, false) => decode_with(f, bufs, acc, fill, 0.0, |b| f32::from(u16_le(b))),
         (C::I16, false) => decode_with(f, bufs, acc, fill, 0.0, |b| f32::from(u16_le(b) as i16)),
         (C::U32, false) => decode_with(f, bufs, acc, fill, 0.0, |b| u32_le(b) as f32),
@@ -344,7 +349,7 @@ pub(crate) fn decode_u32<const N: usize>(
     use ComponentType as C;
     let fill = [0u32; N];
     match acc.format.component {
-        C::U8 | C::I8 => decode_with(f, bufs, acc, fill, 0, |b| u32::from(b[0])),
+        C::U8 | C::I8 => decode_with(f, bufs, acc, fill, 0, |b| u32::from(u8_of(b))),
         C::U16 | C::I16 => decode_with(f, bufs, acc, fill, 0, |b| u32::from(u16_le(b))),
         C::U32 => decode_with(f, bufs, acc, fill, 0, u32_le),
         C::F32 => decode_with(f, bufs, acc, fill, 0, |b| f32_le(b) as u32),

@@ -1,9 +1,10 @@
 //! The GLB container (glTF 2.0 spec §4.4 "Binary glTF Layout"): a 12-byte
 //! header (`glTF`, version 2, total length), a JSON chunk, and an optional
 //! BIN chunk. Every length is checked against the bytes actually present
-//! before anything is sliced; the BIN chunk is moved to the front of the
-//! file's own allocation instead of being copied.
+//! before anything is read or allocated; from a file, each chunk is read
+//! straight into its own buffer, so the BIN chunk is copied only once.
 
+use std::io::{Read, Seek, SeekFrom};
 use std::path::Path;
 
 use crate::SceneError;
@@ -20,6 +21,41 @@ pub(crate) struct Glb {
     pub bin: Option<Vec<u8>>,
 }
 
+/// Random access to the container's bytes.
+pub(crate) trait Source {
+    /// Total length in bytes.
+    fn total(&self) -> u64;
+    /// `len` bytes from `offset`; the caller has checked they exist.
+    fn read_range(&mut self, offset: u64, len: usize) -> std::io::Result<Vec<u8>>;
+}
+
+impl Source for &[u8] {
+    fn total(&self) -> u64 {
+        self.len() as u64
+    }
+
+    fn read_range(&mut self, offset: u64, len: usize) -> std::io::Result<Vec<u8>> {
+        let start = offset as usize;
+        Ok(self[start..start + len].to_vec())
+    }
+}
+
+/// A file and its length.
+pub(crate) struct FileSource(pub std::fs::File, pub u64);
+
+impl Source for FileSource {
+    fn total(&self) -> u64 {
+        self.1
+    }
+
+    fn read_range(&mut self, offset: u64, len: usize) -> std::io::Result<Vec<u8>> {
+        self.0.seek(SeekFrom::Start(offset))?;
+        let mut out = vec![0u8; len];
+        self.0.read_exact(&mut out)?;
+        Ok(out)
+    }
+}
+
 fn u32_at(bytes: &[u8], offset: usize) -> Option<u32> {
     let b = bytes.get(offset..offset.checked_add(4)?)?;
     Some(u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
@@ -30,71 +66,76 @@ pub(crate) fn is_glb(bytes: &[u8]) -> bool {
     bytes.starts_with(MAGIC)
 }
 
-/// Splits GLB `bytes` (the whole file) into its chunks.
-pub(crate) fn split(path: &Path, mut bytes: Vec<u8>) -> Result<Glb, SceneError> {
-    let err = |offset: usize, reason: String| SceneError::Glb {
+/// Splits a GLB container into its chunks, reading only what the checked
+/// headers say is there.
+pub(crate) fn split(path: &Path, mut src: impl Source) -> Result<Glb, SceneError> {
+    let err = |offset: u64, reason: String| SceneError::Glb {
         path: path.to_path_buf(),
-        offset: offset as u64,
+        offset,
         reason,
     };
-    if bytes.len() < 12 {
+    let io = |source| SceneError::Io {
+        path: path.to_path_buf(),
+        source,
+    };
+    let total = src.total();
+    if total < 12 {
         return Err(err(
             0,
-            format!(
-                "file is {} bytes, shorter than the 12-byte GLB header",
-                bytes.len()
-            ),
+            format!("file is {total} bytes, shorter than the 12-byte GLB header"),
         ));
     }
-    if !is_glb(&bytes) {
+    let header = src.read_range(0, 12).map_err(io)?;
+    if !is_glb(&header) {
         return Err(err(0, "does not start with the GLB magic `glTF`".into()));
     }
-    let version = u32_at(&bytes, 4).unwrap_or(0);
+    let version = u32_at(&header, 4).unwrap_or(0);
     if version != 2 {
         return Err(err(
             4,
             format!("GLB version {version}, only version 2 is supported"),
         ));
     }
-    let declared = u32_at(&bytes, 8).unwrap_or(0) as usize;
-    if declared != bytes.len() {
+    let declared = u64::from(u32_at(&header, 8).unwrap_or(0));
+    if declared != total {
         return Err(err(
             8,
-            format!(
-                "header says the file is {declared} bytes but it is {} bytes",
-                bytes.len()
-            ),
+            format!("header says the file is {declared} bytes but it is {total} bytes"),
         ));
     }
-    let mut offset = 12usize;
-    let mut json: Option<(usize, usize)> = None;
-    let mut bin: Option<(usize, usize)> = None;
-    while offset < bytes.len() {
-        let (Some(length), Some(kind)) = (u32_at(&bytes, offset), u32_at(&bytes, offset + 4))
-        else {
+    let mut offset = 12u64;
+    let mut json: Option<Vec<u8>> = None;
+    let mut bin: Option<Vec<u8>> = None;
+    while offset < total {
+        if total - offset < 8 {
             return Err(err(offset, "truncated chunk header".into()));
-        };
+        }
+        let chunk = src.read_range(offset, 8).map_err(io)?;
+        let (length, kind) = (
+            u32_at(&chunk, 0).unwrap_or(0),
+            u32_at(&chunk, 4).unwrap_or(0),
+        );
         let start = offset + 8;
-        let end = start
-            .checked_add(length as usize)
-            .filter(|&end| end <= bytes.len())
-            .ok_or_else(|| {
-                err(
-                    offset,
-                    format!(
-                        "chunk declares {length} bytes but only {} remain",
-                        bytes.len().saturating_sub(start)
-                    ),
-                )
-            })?;
+        let end = start + u64::from(length);
+        if end > total {
+            return Err(err(
+                offset,
+                format!(
+                    "chunk declares {length} bytes but only {} remain",
+                    total - start
+                ),
+            ));
+        }
         match kind {
-            CHUNK_JSON if json.is_none() && offset == 12 => json = Some((start, end)),
+            CHUNK_JSON if json.is_none() && offset == 12 => {
+                json = Some(src.read_range(start, length as usize).map_err(io)?)
+            }
             CHUNK_JSON => return Err(err(offset, "a second or misplaced JSON chunk".into())),
             CHUNK_BIN if json.is_none() => {
                 return Err(err(offset, "BIN chunk before the JSON chunk".into()))
             }
             CHUNK_BIN if bin.is_some() => return Err(err(offset, "a second BIN chunk".into())),
-            CHUNK_BIN => bin = Some((start, end)),
+            CHUNK_BIN => bin = Some(src.read_range(start, length as usize).map_err(io)?),
             _ if json.is_none() => {
                 return Err(err(
                     offset,
@@ -106,19 +147,8 @@ pub(crate) fn split(path: &Path, mut bytes: Vec<u8>) -> Result<Glb, SceneError> 
         // Chunks are 4-byte aligned; a misaligned length is tolerated.
         offset = end;
     }
-    let Some((json_start, json_end)) = json else {
-        return Err(err(12, "no JSON chunk".into()));
-    };
-    let json_bytes = bytes[json_start..json_end].to_vec();
-    let bin = bin.map(|(start, end)| {
-        bytes.truncate(end);
-        bytes.drain(..start);
-        bytes
-    });
-    Ok(Glb {
-        json: json_bytes,
-        bin,
-    })
+    let json = json.ok_or_else(|| err(12, "no JSON chunk".into()))?;
+    Ok(Glb { json, bin })
 }
 
 #[cfg(test)]
@@ -132,7 +162,7 @@ mod tests {
             &serde_json::json!({"asset": {"version": "2.0"}}),
             &[1, 2, 3],
         );
-        let split = split(Path::new("t.glb"), glb).unwrap();
+        let split = split(Path::new("t.glb"), glb.as_slice()).unwrap();
         assert!(split.json.starts_with(b"{"));
         assert_eq!(split.bin.unwrap(), vec![1, 2, 3, 0]);
     }
@@ -143,7 +173,10 @@ mod tests {
         let n = glb.len() - 4;
         glb.truncate(n);
         glb[8..12].copy_from_slice(&(n as u32).to_le_bytes());
-        let e = split(Path::new("t.glb"), glb).err().unwrap().to_string();
+        let e = split(Path::new("t.glb"), glb.as_slice())
+            .err()
+            .unwrap()
+            .to_string();
         assert!(
             e.contains("chunk declares 8 bytes but only 4 remain"),
             "{e}"
@@ -152,7 +185,7 @@ mod tests {
 
     #[test]
     fn short_and_wrong_files_are_errors() {
-        assert!(split(Path::new("t.glb"), vec![]).is_err());
-        assert!(split(Path::new("t.glb"), b"glTF\x01\0\0\0\x0c\0\0\0".to_vec()).is_err());
+        assert!(split(Path::new("t.glb"), &[][..]).is_err());
+        assert!(split(Path::new("t.glb"), &b"glTF\x01\0\0\0\x0c\0\0\0"[..]).is_err());
     }
 }

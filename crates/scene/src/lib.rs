@@ -22,6 +22,7 @@ mod model;
 mod new_asset;
 mod nodes;
 mod relative_uri;
+mod synthetic;
 mod uri;
 mod write;
 
@@ -31,3 +32,4 @@ pub use images::{decode_image_bytes, MAX_IMAGE_SIDE};
 pub use load::SUPPORTED_EXTENSIONS;
 pub use model::*;
 pub use new_asset::*;
+pub use synthetic::synthetic_grid;

@@ -76,18 +76,24 @@ impl Scene {
     /// assert_eq!(scene.triangle_count(), 1);
     /// ```
     pub fn load(path: &Path) -> Result<Scene, SceneError> {
-        let bytes = std::fs::read(path).map_err(|source| SceneError::Io {
+        let io = |source| SceneError::Io {
             path: path.to_path_buf(),
             source,
-        })?;
-        let binary = glb::is_glb(&bytes)
+        };
+        let mut file = std::fs::File::open(path).map_err(io)?;
+        let total = file.metadata().map_err(io)?.len();
+        let mut magic = [0u8; 4];
+        let sniffed = std::io::Read::read(&mut file, &mut magic).map_err(io)?;
+        let binary = glb::is_glb(&magic[..sniffed])
             || path
                 .extension()
                 .is_some_and(|e| e.eq_ignore_ascii_case("glb"));
         let (doc, bin) = if binary {
-            let split = glb::split(path, bytes)?;
+            let split = glb::split(path, glb::FileSource(file, total))?;
             (parse_json(path, &split.json)?, split.bin)
         } else {
+            let mut bytes = magic[..sniffed].to_vec();
+            std::io::Read::read_to_end(&mut file, &mut bytes).map_err(io)?;
             if bytes.is_empty() {
                 return Err(SceneError::Json {
                     path: path.to_path_buf(),

@@ -5,6 +5,7 @@
 //! `cargo run --release -p cel-bench -- <area>`; `--help` lists the areas.
 
 mod chart;
+mod load;
 mod stats;
 
 use clap::{Parser, Subcommand};
@@ -20,10 +21,13 @@ struct Cli {
 enum Area {
     /// Draw a chart from an existing CSV (see `chart --help`).
     Chart(chart::ChartArgs),
+    /// glTF load + decode throughput and peak memory against the gltf crate.
+    Load(load::LoadArgs),
 }
 
 fn main() -> anyhow::Result<()> {
     match Cli::parse().area {
         Area::Chart(args) => chart::run(args),
+        Area::Load(args) => load::run(args),
     }
 }
