@@ -6,6 +6,7 @@
 
 mod chart;
 mod lint;
+mod load;
 mod stats;
 
 use clap::{Parser, Subcommand};
@@ -23,11 +24,14 @@ enum Area {
     Chart(chart::ChartArgs),
     /// `celkit lint` against the Khronos glTF-Validator on generated assets up to 1M vertices.
     Lint(lint::LintArgs),
+    /// glTF load + decode throughput and peak memory against the gltf crate.
+    Load(load::LoadArgs),
 }
 
 fn main() -> anyhow::Result<()> {
     match Cli::parse().area {
         Area::Chart(args) => chart::run(args),
         Area::Lint(args) => lint::run(args),
+        Area::Load(args) => load::run(args),
     }
 }
