@@ -8,7 +8,7 @@
 use cel_profile::Profile;
 use cel_report::Finding;
 
-use super::{f, finding, num};
+use super::{f, finding, num, Memo};
 use crate::PrimitiveView;
 
 /// The narrowest outline width (world units) over the profile's target
@@ -27,9 +27,18 @@ fn narrowest_width(profile: &Profile, a: f32, g: f32) -> f32 {
         .fold(f32::INFINITY, f32::min)
 }
 
-/// True when the hull at a vertex with these controls is buried at some target distance.
-pub fn is_buried(profile: &Profile, a: f32, g: f32, b: f32) -> bool {
-    a > crate::view::ZERO && profile.outline_z_offset(b) > narrowest_width(profile, a, g)
+/// True when the hull at a vertex with these controls is buried at some
+/// target distance. The width is linear in A (`W·(2·A)·…`), so `unit`
+/// gives it for A = 1, once per value of G.
+fn is_buried(
+    profile: &Profile,
+    unit: &mut Memo<impl Fn(f32) -> f32>,
+    a: f32,
+    g: f32,
+    b: f32,
+) -> bool {
+    let z = profile.outline_z_offset(b);
+    a > crate::view::ZERO && z > 0.0 && z > a * unit.get(g)
 }
 
 /// The rule.
@@ -38,11 +47,12 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
     let vc = &profile.vertex_color;
     let mut buried = Vec::new();
     let mut worst_b = 0f32;
+    let mut unit = Memo::new(|g| narrowest_width(profile, 1.0, g));
     for i in 0..view.len() {
         let a = view.control(i, vc.outline_thickness);
         let g = view.control(i, vc.outline_distance);
         let b = view.control(i, vc.outline_z_offset);
-        if is_buried(profile, a, g, b) {
+        if is_buried(profile, &mut unit, a, g, b) {
             buried.push(i as u32);
             worst_b = worst_b.max(b);
         }
@@ -85,10 +95,11 @@ mod tests {
     #[test]
     fn buried_means_deeper_than_wide_at_the_nearest_target_distance() {
         let p = cel_profile::Profile::ggxrd();
+        let mut unit = super::Memo::new(|g| super::narrowest_width(&p, 1.0, g));
         // ggxrd: A 0.5, G 0.5 at 1 m is 2/3 of W = 0.002 wide; B·z_max = B·0.01.
-        assert!(!super::is_buried(&p, 0.5, 0.5, 0.19));
-        assert!(super::is_buried(&p, 0.5, 0.5, 0.21));
-        assert!(!super::is_buried(&p, 0.0, 0.5, 1.0));
+        assert!(!super::is_buried(&p, &mut unit, 0.5, 0.5, 0.19));
+        assert!(super::is_buried(&p, &mut unit, 0.5, 0.5, 0.21));
+        assert!(!super::is_buried(&p, &mut unit, 0.0, 0.5, 1.0));
     }
 
     #[test]
