@@ -89,6 +89,21 @@ fn segment(from: [f32; 2], to: [f32; 2]) -> Value {
     json!({ "from": texel(from), "to": texel(to), "width": LINE_WIDTH as u32 })
 }
 
+/// How far a ring line stops short of its region's edges, texels: the
+/// region's left and right edges are the UV seam at the back, and a seam
+/// edge over ink would break the line there (bilinear filtering reads
+/// different texels on each side).
+pub const SEAM_GAP: f32 = 1.0;
+
+/// A line round a lathed piece at atlas row `y`, stopping [`SEAM_GAP`] short
+/// of the UV seam.
+fn ring(region: Region, y: f32) -> Value {
+    segment(
+        [region.x + SEAM_GAP, y],
+        [region.x + region.w - SEAM_GAP, y],
+    )
+}
+
 /// The line-texture spec: every line in atlas texels.
 pub fn line_spec() -> Value {
     let torso_row = |y: f32| TORSO.y + y;
@@ -96,19 +111,15 @@ pub fn line_spec() -> Value {
         // Cheek lines, one per cheek, across two head lattice columns.
         segment([CHEEKS[0][0], CHEEK_ROW], [CHEEKS[0][1], CHEEK_ROW]),
         segment([CHEEKS[1][0], CHEEK_ROW], [CHEEKS[1][1], CHEEK_ROW]),
-        // Collar stitch, all the way round the torso.
-        segment(
-            [0.0, torso_row(COLLAR_LINE_ROW)],
-            [TORSO.w, torso_row(COLLAR_LINE_ROW)],
-        ),
+        // Collar stitch, round the torso.
+        ring(TORSO, torso_row(COLLAR_LINE_ROW)),
     ];
     for y in BELT_ROWS {
-        segments.push(segment([0.0, torso_row(y)], [TORSO.w, torso_row(y)]));
+        segments.push(ring(TORSO, torso_row(y)));
     }
     for side in [1.0, -1.0] {
         let r = arm_region(side);
-        let y = r.y + CUFF_LINE_ROW;
-        segments.push(segment([r.x, y], [r.x + r.w, y]));
+        segments.push(ring(r, r.y + CUFF_LINE_ROW));
     }
     let [x0, y0, x1, y1] = POCKET;
     json!({
@@ -145,13 +156,13 @@ pub fn line_notes() -> Vec<[String; 3]> {
         ],
         [
             "collar stitch".into(),
-            format!("x 0..128, y {}..{}", t + COLLAR_LINE_ROW, t + COLLAR_LINE_ROW + w),
-            "torso: the ring just under the collar's hard rim, all the way round".into(),
+            format!("x 1..127, y {}..{}", t + COLLAR_LINE_ROW, t + COLLAR_LINE_ROW + w),
+            "torso: the ring just under the collar's hard rim".into(),
         ],
         [
             "belt".into(),
             format!(
-                "x 0..128, y {}..{} and {}..{}",
+                "x 1..127, y {}..{} and {}..{}",
                 t + BELT_ROWS[0],
                 t + BELT_ROWS[0] + w,
                 t + BELT_ROWS[1],
@@ -167,7 +178,7 @@ pub fn line_notes() -> Vec<[String; 3]> {
         [
             "cuffs".into(),
             format!(
-                "x 128..192 and 192..256, y {}..{}",
+                "x 129..191 and 193..255, y {}..{}",
                 arm.y + CUFF_LINE_ROW,
                 arm.y + CUFF_LINE_ROW + w
             ),

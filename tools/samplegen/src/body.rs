@@ -150,16 +150,31 @@ pub fn smoothstep(e0: f32, e1: f32, x: f32) -> f32 {
     t * t * (3.0 - 2.0 * t)
 }
 
+/// Head latitude (degrees from the top) at head texel rows. The rows around
+/// the cheek line are spread wider on the model than the rest, so one texel
+/// of the line still covers a pixel at the farthest target distance.
+const HEAD_LATITUDE: [(f32, [f32; 1]); 4] = [
+    (0.0, [0.0]),
+    (68.0, [90.0]),
+    (78.0, [118.0]),
+    (128.0, [180.0]),
+];
+
 /// Head: the skull plus a nose bump.
 fn head() -> Surface {
     let r = atlas::HEAD;
-    let extra = [atlas::CHEEK_ROW + atlas::LINE_WIDTH];
+    let extra = [
+        atlas::CHEEK_ROW + atlas::LINE_WIDTH,
+        HEAD_LATITUDE[1].0,
+        HEAD_LATITUDE[2].0,
+    ];
     build(
         r,
         &rows(r.h, 4.0, &extra, &[]),
         &columns(r.w, 4.0, &[]),
         |t, s| {
-            let dir = sphere_dir(t, s);
+            let [latitude] = table(&HEAD_LATITUDE, t * r.h);
+            let dir = sphere_dir(latitude / 180.0, s);
             let nose_dir = Vec3::new(0.0, -0.1, 1.0).normalize();
             let bump = 0.012 * (-(1.0 - dir.dot(nose_dir)) / 0.02).exp();
             HEAD_CENTRE + skull(dir) + Vec3::Z * bump
@@ -334,7 +349,6 @@ fn torso() -> Surface {
 }
 
 /// Arm lathe profile along the arm axis: texel row → (t along the arm, radius).
-/// Rows 100, 104 and 120 are the cuff's hard rims.
 const ARM_PROFILE: [(f32, [f32; 2]); 10] = [
     (0.0, [0.0, 0.0]),
     (4.0, [0.015, 0.035]),
@@ -342,14 +356,16 @@ const ARM_PROFILE: [(f32, [f32; 2]); 10] = [
     (56.0, [0.45, 0.04]),
     (96.0, [0.78, 0.036]),
     (100.0, [0.80, 0.036]),
-    (104.0, [0.81, 0.046]),
-    (120.0, [0.93, 0.045]),
-    (124.0, [0.932, 0.03]),
+    (104.0, [0.81, 0.05]),
+    (114.0, [0.93, 0.049]),
+    (120.0, [0.932, 0.03]),
     (128.0, [0.934, 0.0]),
 ];
 
-/// The cuff's hard rims (arm texel rows).
-pub const CUFF_RIMS: [f32; 3] = [100.0, 104.0, 120.0];
+/// The cuff's hard rims (arm texel rows): the sleeve's end, the cuff band's
+/// top and bottom. The band spans few rows so that its texels stay at least
+/// a pixel wide at the farthest target distance.
+pub const CUFF_RIMS: [f32; 3] = [100.0, 104.0, 114.0];
 /// Arm length, metres.
 const ARM_LENGTH: f32 = 0.42;
 

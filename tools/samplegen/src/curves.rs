@@ -29,7 +29,7 @@ pub fn curves() -> Value {
                 "name": "sleeve_seam",
                 "row": cuff,
                 "thickness": thickness,
-                "columns": [128.0, 192.0],
+                "columns": [129.0, 191.0],
                 "polyline": [
                     [0.19, 0.43, 0.0], [0.205, 0.36, 0.01], [0.225, 0.28, 0.02],
                     [0.245, 0.2, 0.025], [0.26, 0.12, 0.03]
@@ -49,7 +49,7 @@ pub fn curves() -> Value {
                 "name": "s_curve",
                 "row": collar,
                 "thickness": thickness,
-                "columns": [0.0, 128.0],
+                "columns": [1.0, 127.0],
                 "bezier": [
                     [0.0, 0.0], [0.05, 0.05], [0.1, 0.05], [0.15, 0.0],
                     [0.2, -0.05], [0.25, -0.05], [0.3, 0.0]

@@ -72,10 +72,10 @@ pub fn stuff_at(x: u32, y: u32) -> Stuff {
     if x < 128 && y < 128 {
         let eye = [54.0f32, 74.0]
             .iter()
-            .any(|&cx| ((fx - cx) / 3.0).powi(2) + ((fy - 60.0) / 4.0).powi(2) <= 1.0);
+            .any(|&cx| ((fx - cx) / 3.0).powi(2) + ((fy - 62.0) / 4.0).powi(2) <= 1.0);
         if eye {
             Stuff::Eye
-        } else if (60..68).contains(&x) && (86..88).contains(&y) {
+        } else if (60..68).contains(&x) && (82..84).contains(&y) {
             Stuff::Mouth
         } else {
             Stuff::Skin
