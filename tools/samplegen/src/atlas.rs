@@ -12,7 +12,7 @@
 //! | 128, 0, 128, 96       | hair cap |
 //! | 128, 96, 8·11, 32     | hair strands, 8 texels each (5 bangs, 6 back) |
 //! | 216, 96, 16, 32 (×2)  | fists, left then right |
-//! | 0, 128, 128, 128      | torso and neck |
+//! | 0, 128, 128, 128      | torso; the neck and collar rows use the middle 64 texels |
 //! | 128, 128, 64, 128     | left arm; 192, 128 the right arm |
 
 use serde_json::{json, Value};
@@ -39,6 +39,30 @@ pub const CHEEK_ROW: f32 = 72.0;
 pub const CHEEKS: [[f32; 2]; 2] = [[44.0, 52.0], [76.0, 84.0]];
 /// Torso texel row of the collar's hard rim.
 pub const COLLAR_RIM: f32 = 32.0;
+/// Width of the torso region the neck and collar rows are unwrapped onto.
+pub const NECK_SPAN: f32 = 64.0;
+/// Torso rows down to which the narrow span holds, and where the full width
+/// is reached.
+pub const NECK_SPAN_ROWS: [f32; 2] = [40.0, 48.0];
+
+/// Width of the torso region that torso row `row` is unwrapped onto: the
+/// narrow neck span, widening linearly to the full region below the collar.
+pub fn torso_span(row: f32) -> f32 {
+    let [narrow, full] = NECK_SPAN_ROWS;
+    let f = ((row - narrow) / (full - narrow)).clamp(0.0, 1.0);
+    NECK_SPAN + (TORSO.w - NECK_SPAN) * f
+}
+
+/// The neck and collar part of the torso region.
+pub fn neck_region() -> Region {
+    Region::new(
+        TORSO.x + (TORSO.w - NECK_SPAN) * 0.5,
+        TORSO.y,
+        NECK_SPAN,
+        TORSO.h,
+    )
+}
+
 /// Torso texel row of the collar stitch line, just under the rim.
 pub const COLLAR_LINE_ROW: f32 = 34.0;
 /// Torso texel rows of the belt's top and bottom lines.
@@ -112,7 +136,7 @@ pub fn line_spec() -> Value {
         segment([CHEEKS[0][0], CHEEK_ROW], [CHEEKS[0][1], CHEEK_ROW]),
         segment([CHEEKS[1][0], CHEEK_ROW], [CHEEKS[1][1], CHEEK_ROW]),
         // Collar stitch, round the torso.
-        ring(TORSO, torso_row(COLLAR_LINE_ROW)),
+        ring(neck_region(), torso_row(COLLAR_LINE_ROW)),
     ];
     for y in BELT_ROWS {
         segments.push(ring(TORSO, torso_row(y)));
@@ -156,8 +180,14 @@ pub fn line_notes() -> Vec<[String; 3]> {
         ],
         [
             "collar stitch".into(),
-            format!("x 1..127, y {}..{}", t + COLLAR_LINE_ROW, t + COLLAR_LINE_ROW + w),
-            "torso: the ring just under the collar's hard rim".into(),
+            format!(
+                "x {}..{}, y {}..{}",
+                neck_region().x + SEAM_GAP,
+                neck_region().x + NECK_SPAN - SEAM_GAP,
+                t + COLLAR_LINE_ROW,
+                t + COLLAR_LINE_ROW + w
+            ),
+            "torso: the ring just under the collar's hard rim (the neck and collar rows are unwrapped onto the middle 64 texels)".into(),
         ],
         [
             "belt".into(),

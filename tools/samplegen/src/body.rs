@@ -332,11 +332,14 @@ const TORSO_PROFILE: [(f32, [f32; 3]); 13] = [
     (128.0, [0.0, 0.0, 0.0]),
 ];
 
-/// Torso with neck: a lathe whose collar rim is a hard edge.
+/// Torso with neck: a lathe whose collar rim is a hard edge. The neck and
+/// collar rows are unwrapped onto a narrower span of the region
+/// ([`atlas::torso_span`]), so a texel there covers as much of the small
+/// ring as it does further down.
 fn torso() -> Surface {
     let r = atlas::TORSO;
     let line_rows = atlas::torso_line_rows();
-    build(
+    let mut surface = build(
         r,
         &rows(r.h, 4.0, &line_rows, &[atlas::COLLAR_RIM]),
         &columns(r.w, 4.0, &atlas::torso_line_columns()),
@@ -345,7 +348,14 @@ fn torso() -> Surface {
             let phi = TAU * s;
             Vec3::new(-rx * phi.sin(), y, -0.005 - rz * phi.cos())
         },
-    )
+    );
+    let atlas_size = crate::grid::ATLAS as f32;
+    let centre = (r.x + r.w * 0.5) / atlas_size;
+    for uv in &mut surface.uvs {
+        let row = uv[1] * atlas_size - r.y;
+        uv[0] = centre + (uv[0] - centre) * atlas::torso_span(row) / r.w;
+    }
+    surface
 }
 
 /// Arm lathe profile along the arm axis: texel row → (t along the arm, radius).

@@ -49,7 +49,7 @@ pub fn curves() -> Value {
                 "name": "s_curve",
                 "row": collar,
                 "thickness": thickness,
-                "columns": [1.0, 127.0],
+                "columns": [33.0, 95.0],
                 "bezier": [
                     [0.0, 0.0], [0.05, 0.05], [0.1, 0.05], [0.15, 0.0],
                     [0.2, -0.05], [0.25, -0.05], [0.3, 0.0]
