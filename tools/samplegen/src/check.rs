@@ -158,3 +158,175 @@ mod tests {
         assert_eq!(torso.max_b, 0.0);
     }
 }
+
+/// Ink test of the sample's line texture at atlas texel `(x, y)` (wrapping).
+fn inked(lines: &[f32], x: f32, y: f32) -> bool {
+    let size = crate::grid::ATLAS as i64;
+    let (tx, ty) = (
+        (x.floor() as i64).rem_euclid(size),
+        (y.floor() as i64).rem_euclid(size),
+    );
+    lines[(ty * size + tx) as usize] < 0.5
+}
+
+/// The smallest world distance between neighbouring texel rows or columns
+/// over the triangles whose centroid lies on line ink (from each triangle's
+/// texel-to-model Jacobian), or `None` when no triangle carries a line.
+pub fn line_texel_spacing(surface: &crate::grid::Surface, lines: &[f32]) -> Option<f32> {
+    let size = crate::grid::ATLAS as f32;
+    let mut smallest: Option<f32> = None;
+    for [a, b, c] in surface.triangles() {
+        let t = [a, b, c].map(|i| glam::Vec2::from(surface.uvs[i]) * size);
+        let centre = (t[0] + t[1] + t[2]) / 3.0;
+        if !inked(lines, centre.x, centre.y) {
+            continue;
+        }
+        let p = [a, b, c].map(|i| surface.positions[i]);
+        let (e1, e2) = (t[1] - t[0], t[2] - t[0]);
+        let det = e1.x * e2.y - e2.x * e1.y;
+        if det.abs() < 1e-9 {
+            continue;
+        }
+        let (q1, q2) = (p[1] - p[0], p[2] - p[0]);
+        // Columns of the Jacobian: model offset per texel along x and along y.
+        let along_x = (q1 * e2.y - q2 * e1.y) / det;
+        let along_y = (q2 * e1.x - q1 * e2.x) / det;
+        let spacing = along_x.length().min(along_y.length());
+        smallest = Some(smallest.map_or(spacing, |s| s.min(spacing)));
+    }
+    smallest
+}
+
+/// Texels of line ink under UV-seam edges: edges between two vertices that
+/// each have a coincident copy with other UVs, sampled every quarter texel.
+pub fn seam_ink(surface: &crate::grid::Surface, lines: &[f32]) -> Vec<[f32; 2]> {
+    let size = crate::grid::ATLAS as f32;
+    let mut uvs_at: HashMap<[u32; 3], Vec<[f32; 2]>> = HashMap::new();
+    for (p, uv) in surface.positions.iter().zip(&surface.uvs) {
+        uvs_at.entry(position_key(*p)).or_default().push(*uv);
+    }
+    let on_seam = |i: usize| {
+        uvs_at[&position_key(surface.positions[i])]
+            .iter()
+            .any(|uv| *uv != surface.uvs[i])
+    };
+    let mut hits = Vec::new();
+    for tri in surface.triangles() {
+        for k in 0..3 {
+            let (i, j) = (tri[k], tri[(k + 1) % 3]);
+            if surface.positions[i] == surface.positions[j] || !on_seam(i) || !on_seam(j) {
+                continue;
+            }
+            let (a, b) = (
+                glam::Vec2::from(surface.uvs[i]) * size,
+                glam::Vec2::from(surface.uvs[j]) * size,
+            );
+            let steps = ((b - a).length() * 4.0).ceil().max(1.0) as usize;
+            for s in 0..=steps {
+                let q = a + (b - a) * (s as f32 / steps as f32);
+                if inked(lines, q.x, q.y) {
+                    hits.push(q.to_array());
+                }
+            }
+        }
+    }
+    hits
+}
+
+#[cfg(test)]
+mod line_tests {
+    use super::*;
+    use crate::body::Piece;
+    use crate::character::clean_pieces;
+
+    fn lines() -> Vec<f32> {
+        crate::atlas::render_lines(&crate::atlas::line_spec())
+    }
+
+    #[test]
+    fn line_texels_cover_a_pixel_at_the_farthest_target_distance() {
+        let profile = Profile::ggxrd();
+        let t = &profile.target;
+        let far = t.distances.iter().fold(0.0f32, |m, &d| m.max(d));
+        let pixel = 1.0
+            / cel_profile::formulas::world_to_pixels(
+                1.0,
+                far,
+                t.fov_deg.to_radians(),
+                t.resolution[1] as f32,
+            );
+        let lines = lines();
+        let mut carrying = Vec::new();
+        for data in clean_pieces(&profile) {
+            if let Some(spacing) = line_texel_spacing(&data.surface, &lines) {
+                carrying.push(data.piece);
+                assert!(
+                    spacing > pixel * 1.05,
+                    "{}: texel spacing {spacing} under a line, pixel {pixel}",
+                    data.piece.name()
+                );
+            }
+        }
+        assert_eq!(
+            carrying,
+            [Piece::Head, Piece::Torso, Piece::ArmLeft, Piece::ArmRight]
+        );
+    }
+
+    #[test]
+    fn texel_spacing_of_a_known_quad() {
+        // 0.5 m × 0.2 m mapped onto 10 × 4 inked texels: 5 cm per texel both ways,
+        // then stretched to 2.5 cm per texel across.
+        let mut lines = vec![1.0; 256 * 256];
+        for y in 0..4 {
+            for x in 0..10 {
+                lines[y * 256 + x] = 0.0;
+            }
+        }
+        let uv = |x: f32, y: f32| [x / 256.0, y / 256.0];
+        let mut surface = crate::grid::Surface {
+            positions: vec![
+                glam::Vec3::ZERO,
+                glam::Vec3::new(0.5, 0.0, 0.0),
+                glam::Vec3::new(0.0, 0.2, 0.0),
+            ],
+            uvs: vec![uv(0.0, 0.0), uv(10.0, 0.0), uv(0.0, 4.0)],
+            groups: vec![0; 3],
+            t: vec![0.0; 3],
+            indices: vec![0, 1, 2],
+        };
+        assert!((line_texel_spacing(&surface, &lines).unwrap() - 0.05).abs() < 1e-6);
+        surface.uvs[2] = uv(0.0, 8.0);
+        assert!((line_texel_spacing(&surface, &lines).unwrap() - 0.025).abs() < 1e-6);
+    }
+
+    #[test]
+    fn ring_lines_stop_short_of_the_uv_seam() {
+        let profile = Profile::ggxrd();
+        let lines = lines();
+        for data in clean_pieces(&profile) {
+            let hits = seam_ink(&data.surface, &lines);
+            assert!(
+                hits.is_empty(),
+                "{}: seam over ink at {:?}",
+                data.piece.name(),
+                &hits[..1]
+            );
+        }
+    }
+
+    #[test]
+    fn seam_ink_finds_a_line_drawn_across_the_seam() {
+        // The twin that fails: the belt drawn over the full width of the torso region.
+        let profile = Profile::ggxrd();
+        let mut spec = crate::atlas::line_spec();
+        let y = crate::atlas::TORSO.y + crate::atlas::BELT_ROWS[0];
+        spec["segments"]
+            .as_array_mut()
+            .unwrap()
+            .push(serde_json::json!({ "from": [0, y as u32], "to": [128, y as u32], "width": 2 }));
+        let lines = crate::atlas::render_lines(&spec);
+        let torso = &clean_pieces(&profile)[Piece::Torso.mesh()];
+        assert!(!seam_ink(&torso.surface, &lines).is_empty());
+    }
+}
