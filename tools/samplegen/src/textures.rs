@@ -81,7 +81,7 @@ pub fn stuff_at(x: u32, y: u32) -> Stuff {
             Stuff::Skin
         }
     } else if y < 96 {
-        if (28..36).contains(&y) {
+        if (14..20).contains(&y) {
             Stuff::HairShine
         } else {
             Stuff::Hair
