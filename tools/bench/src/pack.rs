@@ -71,8 +71,11 @@ fn map(size: u32, seed: u32) -> Pixels {
             } else {
                 let fx = x as f32 / size as f32;
                 let fy = y as f32 / size as f32;
-                let wave =
-                    ((fx * (3 + seed) as f32 * 6.28).sin() * (fy * 5.0).cos() * 0.5 + 0.5) * 200.0;
+                let wave = ((fx * (3 + seed) as f32 * std::f32::consts::TAU).sin()
+                    * (fy * 5.0).cos()
+                    * 0.5
+                    + 0.5)
+                    * 200.0;
                 (wave as u32 + hash + seed * 20).min(255)
             };
             bytes.push(v as u8);
