@@ -118,6 +118,22 @@ pub fn demo(ctx: &DemoContext) -> Result<Vec<PathBuf>> {
     )
     .map_err(|e| anyhow!(e))?;
     super::write_png(&sss_path, &result.pixels, Compression::default())?;
+    let bundled = ctx.samples.join("textures").join("sss.png");
+    if bundled.is_file() {
+        let theirs = read_image(&bundled, ReadLimits::default()).map_err(|e| anyhow!(e))?;
+        let theirs = super::sss::design_rgb8(&theirs.raster);
+        let worst = theirs
+            .iter()
+            .flatten()
+            .zip(&result.pixels.bytes)
+            .map(|(a, b)| a.abs_diff(*b))
+            .max()
+            .unwrap_or(0);
+        eprintln!(
+            "pack: derived SSS is within {worst} level(s) of {}",
+            bundled.display()
+        );
+    }
     written.push(sss_path);
     let sss_overlay = ctx.output("sss_overlay.png");
     let background = super::sss::design_rgb8(&design_image.raster);
