@@ -39,7 +39,13 @@ fn bench(c: &mut Criterion) {
             b.iter(|| pack_rasters(&preset, &inputs, &PackOptions::default()).expect("packs"))
         });
         let packed = pack_rasters(&preset, &inputs, &PackOptions::default()).expect("packs");
-        for level in Compression::ALL {
+        // zlib levels are one to two orders of magnitude slower: smallest size only.
+        let levels: &[Compression] = if size == 256 {
+            &Compression::ALL
+        } else {
+            &[Compression::Fastest, Compression::Fast]
+        };
+        for &level in levels {
             group.bench_with_input(
                 BenchmarkId::new(format!("encode-{}", level.name()), size),
                 &size,

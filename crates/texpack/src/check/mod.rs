@@ -225,8 +225,8 @@ pub fn check_texture(input: CheckInput) -> (Report, Marks) {
     let sources = [Source::R, Source::G, Source::B, Source::A];
     for (i, (ch, slot)) in input.preset.slots().into_iter().enumerate() {
         let plane: Plane = match raster.plane(sources[i]) {
-            Some(p) if sources[i] != Source::A || raster.has_alpha() => p,
-            _ => {
+            Some(p) => p,
+            None => {
                 if slot.constant.is_none() {
                     report.push(missing_channel(ch, &slot.name, raster.channel_count()));
                 }
