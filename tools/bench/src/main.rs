@@ -7,6 +7,7 @@
 mod chart;
 mod lint;
 mod load;
+mod pack;
 mod stats;
 
 use clap::{Parser, Subcommand};
@@ -26,6 +27,8 @@ enum Area {
     Lint(lint::LintArgs),
     /// glTF load + decode throughput and peak memory against the gltf crate.
     Load(load::LoadArgs),
+    /// Channel packing against ImageMagick: four greyscale PNGs into one RGBA PNG.
+    Pack(pack::PackArgs),
 }
 
 fn main() -> anyhow::Result<()> {
@@ -33,5 +36,6 @@ fn main() -> anyhow::Result<()> {
         Area::Chart(args) => chart::run(args),
         Area::Lint(args) => lint::run(args),
         Area::Load(args) => load::run(args),
+        Area::Pack(args) => pack::run(args),
     }
 }
