@@ -5,6 +5,7 @@
 //! `cargo run --release -p cel-bench -- <area>`; `--help` lists the areas.
 
 mod chart;
+mod lines;
 mod stats;
 
 use clap::{Parser, Subcommand};
@@ -20,10 +21,13 @@ struct Cli {
 enum Area {
     /// Draw a chart from an existing CSV (see `chart --help`).
     Chart(chart::ChartArgs),
+    /// Motomura strips against painted line textures: staircase, width, flicker, minification remedies.
+    Lines(lines::LinesArgs),
 }
 
 fn main() -> anyhow::Result<()> {
     match Cli::parse().area {
         Area::Chart(args) => chart::run(args),
+        Area::Lines(args) => lines::run(args),
     }
 }

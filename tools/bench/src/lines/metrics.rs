@@ -1,0 +1,129 @@
+//! What a viewer sees of a rendered line, measured against the coverage
+//! reference: at stations one pixel apart along the true curve, the ink
+//! profile across the line is read from the image (bilinear between pixel
+//! centres, every quarter pixel); its integral is the line's width there
+//! and its centroid the line's centre. From those:
+//! - staircase: RMS offset of the centre from the reference's centre (px);
+//! - width error: mean absolute width difference from the reference (px);
+//! - width variation: standard deviation of the width along the line (px);
+//! - flicker: per station, the standard deviation of the width across
+//!   sub-pixel camera shifts, averaged over the line (px).
+
+use super::curves::TestCurve;
+
+/// Centre offset and width at each station.
+pub struct Profile {
+    /// Signed centre offset along the normal, px.
+    pub centre: Vec<f64>,
+    /// Integrated ink, px.
+    pub width: Vec<f64>,
+}
+
+/// Stations along `curve` (shifted): point and unit normal, one pixel apart,
+/// skipping four pixels at the ends of open curves.
+pub fn stations(curve: &TestCurve, shift: [f64; 2]) -> Vec<([f64; 2], [f64; 2])> {
+    let p = &curve.points;
+    let mut out = Vec::new();
+    let mut travelled = 0.0;
+    let mut next = if curve.closed { 0.0 } else { 4.0 };
+    let total: f64 = p
+        .windows(2)
+        .map(|w| ((w[1][0] - w[0][0]).powi(2) + (w[1][1] - w[0][1]).powi(2)).sqrt())
+        .sum();
+    let end = if curve.closed { total } else { total - 4.0 };
+    for i in 1..p.len() - 1 {
+        let step = ((p[i][0] - p[i - 1][0]).powi(2) + (p[i][1] - p[i - 1][1]).powi(2)).sqrt();
+        travelled += step;
+        if travelled >= next && travelled <= end {
+            let t = [p[i + 1][0] - p[i - 1][0], p[i + 1][1] - p[i - 1][1]];
+            let l = (t[0] * t[0] + t[1] * t[1]).sqrt();
+            out.push((
+                [p[i][0] + shift[0], p[i][1] + shift[1]],
+                [-t[1] / l, t[0] / l],
+            ));
+            next += 1.0;
+        }
+    }
+    out
+}
+
+fn sample(image: &[f32], size: usize, p: [f64; 2]) -> f64 {
+    let (fx, fy) = (p[0] - 0.5, p[1] - 0.5);
+    let (x0, y0) = (fx.floor(), fy.floor());
+    let (tx, ty) = (fx - x0, fy - y0);
+    let at = |x: f64, y: f64| -> f64 {
+        if x < 0.0 || y < 0.0 || x as usize >= size || y as usize >= size {
+            0.0
+        } else {
+            image[y as usize * size + x as usize] as f64
+        }
+    };
+    at(x0, y0) * (1.0 - tx) * (1.0 - ty)
+        + at(x0 + 1.0, y0) * tx * (1.0 - ty)
+        + at(x0, y0 + 1.0) * (1.0 - tx) * ty
+        + at(x0 + 1.0, y0 + 1.0) * tx * ty
+}
+
+/// The profile of the ink image `image` (`size`², 1 = ink) at `stations`, reading `reach` px to each side.
+pub fn profile(
+    image: &[f32],
+    size: usize,
+    stations: &[([f64; 2], [f64; 2])],
+    reach: f64,
+) -> Profile {
+    let steps = (reach * 4.0).ceil() as i64;
+    let mut centre = Vec::with_capacity(stations.len());
+    let mut width = Vec::with_capacity(stations.len());
+    for (p, n) in stations {
+        let (mut sum, mut moment) = (0.0, 0.0);
+        for k in -steps..=steps {
+            let t = k as f64 / 4.0;
+            let v = sample(image, size, [p[0] + n[0] * t, p[1] + n[1] * t]) * 0.25;
+            sum += v;
+            moment += v * t;
+        }
+        width.push(sum);
+        centre.push(if sum > 1e-9 { moment / sum } else { 0.0 });
+    }
+    Profile { centre, width }
+}
+
+/// Staircase, width error and width variation of `m` against `reference`.
+pub fn compare(m: &Profile, reference: &Profile) -> [f64; 3] {
+    let n = m.width.len().max(1) as f64;
+    let staircase = (m
+        .centre
+        .iter()
+        .zip(&reference.centre)
+        .map(|(a, b)| (a - b).powi(2))
+        .sum::<f64>()
+        / n)
+        .sqrt();
+    let width_error = m
+        .width
+        .iter()
+        .zip(&reference.width)
+        .map(|(a, b)| (a - b).abs())
+        .sum::<f64>()
+        / n;
+    let mean = m.width.iter().sum::<f64>() / n;
+    let variation = (m.width.iter().map(|w| (w - mean).powi(2)).sum::<f64>() / n).sqrt();
+    [staircase, width_error, variation]
+}
+
+/// Mean over stations of the standard deviation of the width across shifts.
+pub fn flicker(per_shift: &[Profile]) -> f64 {
+    let stations = per_shift[0].width.len();
+    let k = per_shift.len() as f64;
+    let mut total = 0.0;
+    for s in 0..stations {
+        let mean = per_shift.iter().map(|p| p.width[s]).sum::<f64>() / k;
+        total += (per_shift
+            .iter()
+            .map(|p| (p.width[s] - mean).powi(2))
+            .sum::<f64>()
+            / k)
+            .sqrt();
+    }
+    total / stations.max(1) as f64
+}

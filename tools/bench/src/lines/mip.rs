@@ -1,0 +1,59 @@
+//! Box-filtered mipmaps with trilinear lookup, the GPU's usual answer to
+//! minification and the rival of the area line filter: each level halves
+//! the previous one by averaging 2×2 texels; the level of detail is
+//! `log2` of the larger screen derivative in texels, as OpenGL specifies.
+
+use cel_sampling::{Texture, Wrap};
+
+/// A mip chain, level 0 first.
+pub struct MipChain {
+    levels: Vec<Texture>,
+}
+
+impl MipChain {
+    /// Builds the chain of `base` down to 1×1.
+    pub fn new(base: &Texture) -> Self {
+        let mut levels = vec![base.clone()];
+        while levels
+            .last()
+            .is_some_and(|t| t.width() > 1 || t.height() > 1)
+        {
+            let prev = levels.last().expect("at least one level");
+            let (w, h) = ((prev.width() / 2).max(1), (prev.height() / 2).max(1));
+            let next = Texture::from_fn(w, h, |x, y| {
+                let mut sum = [0.0; 4];
+                for (dx, dy) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
+                    let t = prev.texel(
+                        (2 * x + dx).min(prev.width() - 1),
+                        (2 * y + dy).min(prev.height() - 1),
+                    );
+                    for c in 0..4 {
+                        sum[c] += t[c] / 4.0;
+                    }
+                }
+                sum
+            });
+            levels.push(next);
+        }
+        MipChain { levels }
+    }
+
+    /// Trilinear lookup with screen derivatives `[∂u/∂x, ∂u/∂y, ∂v/∂x, ∂v/∂y]`.
+    pub fn sample(&self, uv: [f32; 2], d: [f32; 4], wrap_s: Wrap, wrap_t: Wrap) -> [f32; 4] {
+        let base = &self.levels[0];
+        let (w, h) = (base.width() as f32, base.height() as f32);
+        let rho_x = ((d[0] * w).powi(2) + (d[2] * h).powi(2)).sqrt();
+        let rho_y = ((d[1] * w).powi(2) + (d[3] * h).powi(2)).sqrt();
+        let lod = rho_x
+            .max(rho_y)
+            .max(1e-8)
+            .log2()
+            .clamp(0.0, (self.levels.len() - 1) as f32);
+        let l0 = lod.floor() as usize;
+        let l1 = (l0 + 1).min(self.levels.len() - 1);
+        let f = lod - l0 as f32;
+        let a = self.levels[l0].bilinear(uv, wrap_s, wrap_t);
+        let b = self.levels[l1].bilinear(uv, wrap_s, wrap_t);
+        [0, 1, 2, 3].map(|c| a[c] * (1.0 - f) + b[c] * f)
+    }
+}
