@@ -127,3 +127,26 @@ pub fn flicker(per_shift: &[Profile]) -> f64 {
     }
     total / stations.max(1) as f64
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::curves;
+    use super::*;
+
+    #[test]
+    fn the_reference_measures_its_own_width_and_centre() {
+        let all = curves::all(64.0);
+        let line = all.iter().find(|c| c.name == "line-30").unwrap();
+        let stations = stations(line, [0.0, 0.0]);
+        let image = curves::reference(line, [0.0, 0.0], 64, 2.5);
+        let p = profile(&image, 64, &stations, 4.25);
+        let mean = p.width.iter().sum::<f64>() / p.width.len() as f64;
+        assert!((mean - 2.5).abs() < 0.05, "{mean}");
+        assert!(p.centre.iter().all(|c| c.abs() < 0.1));
+        assert_eq!(compare(&p, &p), [0.0, 0.0, compare(&p, &p)[2]]);
+        // A shifted copy of the reference flickers less than a pixel's worth.
+        let moved = curves::reference(line, [0.5, 0.25], 64, 2.5);
+        let q = profile(&moved, 64, &super::stations(line, [0.5, 0.25]), 4.25);
+        assert!(flicker(&[p, q]) < 0.05);
+    }
+}

@@ -63,3 +63,25 @@ pub fn rasterize(
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_square_covers_its_pixels_once_with_constant_derivatives() {
+        let positions = [[2.0, 2.0], [12.0, 2.0], [12.0, 12.0], [2.0, 12.0]];
+        let uvs = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+        let mut hits = vec![0; 16 * 16];
+        let mut derivatives = Vec::new();
+        rasterize(&positions, &uvs, &[0, 1, 2, 0, 2, 3], 16, |f| {
+            hits[f.pixel] += 1;
+            derivatives.push(f.derivatives);
+        });
+        let covered = hits.iter().filter(|&&h| h > 0).count();
+        assert_eq!(covered, 100);
+        assert!(derivatives
+            .iter()
+            .all(|d| (d[0] - 0.1).abs() < 1e-6 && d[1].abs() < 1e-6 && (d[3] - 0.1).abs() < 1e-6));
+    }
+}
