@@ -216,29 +216,46 @@ fn shifts(quick: bool) -> Vec<[f64; 2]> {
         .collect()
 }
 
-/// Measures `render(shift)` on `curve` with line `width` against the reference.
-fn measure(
-    curve: &TestCurve,
+/// The reference of one curve at one line width, for every camera shift:
+/// the shift, its stations, and the reference profile there.
+struct Reference<'a> {
+    curve: &'a TestCurve,
     width: f64,
-    shifts: &[[f64; 2]],
-    runs: usize,
-    render: &dyn Fn([f64; 2]) -> Vec<f32>,
-) -> Row {
-    let reach = width / 2.0 + 3.0;
+    shifts: Vec<Shifted>,
+}
+
+type Shifted = ([f64; 2], Vec<([f64; 2], [f64; 2])>, metrics::Profile);
+
+impl<'a> Reference<'a> {
+    fn new(curve: &'a TestCurve, width: f64, shifts: &[[f64; 2]]) -> Self {
+        let shifts = shifts
+            .iter()
+            .map(|&shift| {
+                let stations = metrics::stations(curve, shift);
+                let image = curves::reference(curve, shift, SCREEN, width);
+                let profile = metrics::profile(&image, SCREEN, &stations, width / 2.0 + 3.0);
+                (shift, stations, profile)
+            })
+            .collect();
+        Reference {
+            curve,
+            width,
+            shifts,
+        }
+    }
+}
+
+/// Measures `render(shift)` against the reference at every shift.
+fn measure(reference: &Reference, runs: usize, render: &dyn Fn([f64; 2]) -> Vec<f32>) -> Row {
+    let reach = reference.width / 2.0 + 3.0;
     let mut per_shift = Vec::new();
     let mut sums = [0.0; 3];
-    for &shift in shifts {
-        let stations = metrics::stations(curve, shift);
-        let reference = metrics::profile(
-            &curves::reference(curve, shift, SCREEN, width),
-            SCREEN,
-            &stations,
-            reach,
-        );
-        let got = metrics::profile(&render(shift), SCREEN, &stations, reach);
-        let c = metrics::compare(&got, &reference);
+    let count = reference.shifts.len() as f64;
+    for (shift, stations, expected) in &reference.shifts {
+        let got = metrics::profile(&render(*shift), SCREEN, stations, reach);
+        let c = metrics::compare(&got, expected);
         for k in 0..3 {
-            sums[k] += c[k] / shifts.len() as f64;
+            sums[k] += c[k] / count;
         }
         per_shift.push(got);
     }
@@ -293,6 +310,10 @@ fn sweep_sizes(args: &LinesArgs, curves: &[TestCurve], csv: &mut String) -> Resu
         &[64, 128, 256, 512, 1024, 2048]
     };
     let shifts = shifts(args.quick);
+    let references: Vec<Reference> = curves
+        .iter()
+        .map(|c| Reference::new(c, SWEEP_WIDTH, &shifts))
+        .collect();
     for &n in sizes {
         for method in [
             Method::StripBilinear,
@@ -301,17 +322,16 @@ fn sweep_sizes(args: &LinesArgs, curves: &[TestCurve], csv: &mut String) -> Resu
             Method::PaintedAa,
         ] {
             let mut rows = Vec::new();
-            for curve in curves {
+            for reference in &references {
+                let curve = reference.curve;
                 let row = match method {
                     Method::PaintedAliased | Method::PaintedAa => {
                         let t = painted_texture(curve, n, SWEEP_WIDTH, method == Method::PaintedAa);
-                        measure(curve, SWEEP_WIDTH, &shifts, 3, &|s| render_painted(&t, s))
+                        measure(reference, 3, &|s| render_painted(&t, s))
                     }
                     _ => {
                         let frame = strip_frame(curve, n, 2, SWEEP_WIDTH, false)?;
-                        measure(curve, SWEEP_WIDTH, &shifts, 3, &|s| {
-                            render_strip(&frame, method, s)
-                        })
+                        measure(reference, 3, &|s| render_strip(&frame, method, s))
                     }
                 };
                 rows.push(row);
@@ -337,6 +357,10 @@ fn sweep_minification(args: &LinesArgs, curves: &[TestCurve], csv: &mut String) 
     let thickness = 4;
     for &r in ratios {
         let width = thickness as f64 * r;
+        let references: Vec<Reference> = curves
+            .iter()
+            .map(|c| Reference::new(c, width, &shifts))
+            .collect();
         for method in [
             Method::StripBilinear,
             Method::StripNearest,
@@ -346,17 +370,16 @@ fn sweep_minification(args: &LinesArgs, curves: &[TestCurve], csv: &mut String) 
         ] {
             let mut rows = Vec::new();
             let mut n = 256;
-            for curve in curves {
+            for reference in &references {
+                let curve = reference.curve;
                 let row = if method == Method::PaintedAa {
                     n = (SCREEN as f64 / r).round() as u32;
                     let t = painted_texture(curve, n, width, true);
-                    measure(curve, width, &shifts, 3, &|s| render_painted(&t, s))
+                    measure(reference, 3, &|s| render_painted(&t, s))
                 } else {
                     let frame =
                         strip_frame(curve, 256, thickness, width, method == Method::StripMip)?;
-                    measure(curve, width, &shifts, 3, &|s| {
-                        render_strip(&frame, method, s)
-                    })
+                    measure(reference, 3, &|s| render_strip(&frame, method, s))
                 };
                 rows.push(row);
             }
