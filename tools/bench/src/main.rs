@@ -6,6 +6,7 @@
 
 mod chart;
 mod lines;
+mod lint;
 mod stats;
 
 use clap::{Parser, Subcommand};
@@ -23,11 +24,14 @@ enum Area {
     Chart(chart::ChartArgs),
     /// Motomura strips against painted line textures: staircase, width, flicker, minification remedies.
     Lines(lines::LinesArgs),
+    /// `celkit lint` against the Khronos glTF-Validator on generated assets up to 1M vertices.
+    Lint(lint::LintArgs),
 }
 
 fn main() -> anyhow::Result<()> {
     match Cli::parse().area {
         Area::Chart(args) => chart::run(args),
         Area::Lines(args) => lines::run(args),
+        Area::Lint(args) => lint::run(args),
     }
 }
