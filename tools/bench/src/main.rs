@@ -5,6 +5,7 @@
 //! `cargo run --release -p cel-bench -- <area>`; `--help` lists the areas.
 
 mod chart;
+mod lines;
 mod lint;
 mod load;
 mod pack;
@@ -23,6 +24,8 @@ struct Cli {
 enum Area {
     /// Draw a chart from an existing CSV (see `chart --help`).
     Chart(chart::ChartArgs),
+    /// Motomura strips against painted line textures: staircase, width, flicker, minification remedies.
+    Lines(lines::LinesArgs),
     /// `celkit lint` against the Khronos glTF-Validator on generated assets up to 1M vertices.
     Lint(lint::LintArgs),
     /// glTF load + decode throughput and peak memory against the gltf crate.
@@ -34,6 +37,7 @@ enum Area {
 fn main() -> anyhow::Result<()> {
     match Cli::parse().area {
         Area::Chart(args) => chart::run(args),
+        Area::Lines(args) => lines::run(args),
         Area::Lint(args) => lint::run(args),
         Area::Load(args) => load::run(args),
         Area::Pack(args) => pack::run(args),
