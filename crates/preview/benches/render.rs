@@ -1,3 +1,4 @@
+#![allow(missing_docs)] // criterion_group! generates an undocumented function
 //! Criterion benchmark of one frame: the benchmark sphere at several sizes
 //! (triangle counts) and resolutions, 4× supersampling, hull and post outlines.
 

@@ -7,7 +7,7 @@
 
 use cel_profile::Profile;
 use cel_sampling::linear_to_srgb;
-use glam::{Vec3, Vec4};
+use glam::{Vec2, Vec3, Vec4};
 use rayon::prelude::*;
 
 use crate::camera::{Camera, CameraOptions};
@@ -185,16 +185,71 @@ pub fn frame_camera(model: &Model, options: &RenderOptions) -> Option<Camera> {
     ))
 }
 
-/// Interpolated surface attributes at one sample.
-struct Surface {
-    position: Vec3,
-    normal: Vec3,
-    outline_normal: Vec3,
-    controls: [f32; 4],
-    uvs: [[f32; 2]; 2],
-    item: usize,
-    mark: f32,
-    mark_level: u8,
+/// One sample on a model triangle: its corners and perspective-correct
+/// weights; attributes are interpolated on demand, only those a shader needs.
+struct Surface<'g> {
+    geometry: &'g crate::geometry::Geometry,
+    corners: [usize; 3],
+    weights: [f32; 3],
+    front: bool,
+}
+
+impl Surface<'_> {
+    fn mix3(&self, v: &[Vec3]) -> Vec3 {
+        let [i0, i1, i2] = self.corners;
+        let [b0, b1, b2] = self.weights;
+        v[i0] * b0 + v[i1] * b1 + v[i2] * b2
+    }
+
+    fn item(&self) -> usize {
+        self.geometry.vertex_item[self.corners[0]] as usize
+    }
+
+    fn position(&self) -> Vec3 {
+        self.mix3(&self.geometry.positions)
+    }
+
+    fn normal(&self) -> Vec3 {
+        let n = self.mix3(&self.geometry.normals).normalize_or_zero();
+        if self.front {
+            n
+        } else {
+            -n
+        }
+    }
+
+    fn outline_normal(&self) -> Vec3 {
+        self.mix3(&self.geometry.outline_normals)
+            .normalize_or_zero()
+    }
+
+    fn controls(&self) -> [f32; 4] {
+        let [i0, i1, i2] = self.corners;
+        let [b0, b1, b2] = self.weights;
+        let c = |i: usize| Vec4::from_array(self.geometry.controls[i]);
+        (c(i0) * b0 + c(i1) * b1 + c(i2) * b2).to_array()
+    }
+
+    fn uvs(&self) -> [[f32; 2]; 2] {
+        let [i0, i1, i2] = self.corners;
+        let [b0, b1, b2] = self.weights;
+        let uv = |i: usize, k: usize| Vec2::from_array(self.geometry.uvs[i][k]);
+        let mix = |k: usize| (uv(i0, k) * b0 + uv(i1, k) * b1 + uv(i2, k) * b2).to_array();
+        [mix(0), mix(1)]
+    }
+
+    /// Interpolated "marked" weight and the highest level around.
+    fn mark(&self, marks: &crate::findings::FindingMarks) -> (f32, u8) {
+        let lv = self.corners.map(|i| marks.vertex[i]);
+        let mut weight = 0.0;
+        for (l, b) in lv.iter().zip(self.weights) {
+            if *l > 0 {
+                weight += b;
+            }
+        }
+        let top = lv[0].max(lv[1]).max(lv[2]).max(marks.item[self.item()]);
+        (weight, top)
+    }
 }
 
 struct Frame<'a> {
@@ -229,44 +284,13 @@ fn tex(
 }
 
 impl Frame<'_> {
-    fn surface(&self, t: &ScreenTriangle, x: u32, y: u32) -> Surface {
-        let b = t.barycentrics(x, y);
-        let g = &self.model.geometry;
-        let [i0, i1, i2] = g.triangles[t.source as usize].map(|i| i as usize);
-        let mix3 = |v: &[Vec3]| v[i0] * b[0] + v[i1] * b[1] + v[i2] * b[2];
-        let mix4 = |v: &[[f32; 4]]| {
-            [0, 1, 2, 3].map(|c| v[i0][c] * b[0] + v[i1][c] * b[1] + v[i2][c] * b[2])
-        };
-        let mix_uv = |s: usize| {
-            [0, 1].map(|c| g.uvs[i0][s][c] * b[0] + g.uvs[i1][s][c] * b[1] + g.uvs[i2][s][c] * b[2])
-        };
-        let mut normal = mix3(&g.normals).normalize_or_zero();
-        if !t.front {
-            normal = -normal;
-        }
-        let (mark, mark_level) = match &self.model.marks {
-            Some(m) => {
-                let lv = [m.vertex[i0], m.vertex[i1], m.vertex[i2]];
-                let on = |k: usize| if lv[k] > 0 { b[k] } else { 0.0 };
-                (
-                    on(0) + on(1) + on(2),
-                    lv.into_iter()
-                        .max()
-                        .unwrap_or(0)
-                        .max(m.item[g.vertex_item[i0] as usize]),
-                )
-            }
-            None => (0.0, 0),
-        };
+    fn surface(&self, t: &ScreenTriangle, x: u32, y: u32) -> Surface<'_> {
+        let [i0, i1, i2] = self.model.geometry.triangles[t.source as usize];
         Surface {
-            position: mix3(&g.positions),
-            normal,
-            outline_normal: mix3(&g.outline_normals).normalize_or_zero(),
-            controls: mix4(&g.controls),
-            uvs: [mix_uv(0), mix_uv(1)],
-            item: g.vertex_item[i0] as usize,
-            mark,
-            mark_level,
+            geometry: &self.model.geometry,
+            corners: [i0 as usize, i1 as usize, i2 as usize],
+            weights: t.barycentrics(x, y),
+            front: t.front,
         }
     }
 
@@ -285,39 +309,75 @@ impl Frame<'_> {
             return [c[0], c[1], c[2]];
         }
         let s = self.surface(t, x, y);
-        let material = self.material(s.item);
-        let filter = self.options.line_filter;
-        let ilm = tex(&material.ilm, &s.uvs, LineFilter::Bilinear, DEFAULT_ILM);
+        let material = self.material(s.item());
         if edge {
             let c = material.outline_color;
             return [c[0], c[1], c[2]];
         }
+        let textured = material.base.is_some()
+            || material.ilm.is_some()
+            || material.sss.is_some()
+            || material.line.is_some();
+        let uvs = if textured { s.uvs() } else { [[0.0; 2]; 2] };
+        let ilm = tex(&material.ilm, &uvs, LineFilter::Bilinear, DEFAULT_ILM);
         if let Some(view) = self.options.debug {
-            return self.debug_colour(view, &s, ilm);
+            return self.debug_colour(view, &s, &uvs, ilm);
         }
-        let base_tex = tex(&material.base, &s.uvs, LineFilter::Bilinear, [1.0; 4]);
-        let base = [0, 1, 2, 3].map(|c| base_tex[c] * material.base_factor[c]);
+        let base = match &material.base {
+            Some(b) => (Vec4::from_array(sample(b, &uvs, LineFilter::Bilinear))
+                * Vec4::from_array(material.base_factor))
+            .to_array(),
+            None => material.base_factor,
+        };
+        let needs_eye = ilm[self.profile.ilm.specular_intensity.index()] != 0.0;
         let sample = SurfaceSample {
-            normal: s.normal,
-            to_eye: (self.camera.eye - s.position).normalize_or_zero(),
-            controls: s.controls,
+            normal: s.normal(),
+            to_eye: if needs_eye {
+                (self.camera.eye - s.position()).normalize_or_zero()
+            } else {
+                Vec3::Z
+            },
+            controls: s.controls(),
             base,
             ilm,
-            sss: tex(&material.sss, &s.uvs, LineFilter::Bilinear, DEFAULT_SSS),
-            line_mask: line_mask(self.profile, material, &s.uvs, ilm, filter),
+            sss: tex(&material.sss, &uvs, LineFilter::Bilinear, DEFAULT_SSS),
+            line_mask: if textured {
+                line_mask(self.profile, material, &uvs, ilm, self.options.line_filter)
+            } else {
+                1.0
+            },
         };
         toon(self.profile, &self.light, &sample, self.options.line_colour).colour
     }
 
-    fn debug_colour(&self, view: DebugView, s: &Surface, ilm: [f32; 4]) -> [f32; 3] {
+    fn debug_colour(
+        &self,
+        view: DebugView,
+        s: &Surface,
+        uvs: &[[f32; 2]; 2],
+        ilm: [f32; 4],
+    ) -> [f32; 3] {
+        let material = self.material(s.item());
         match view {
-            DebugView::VertexColor(c) => heat(s.controls[c.index()]),
-            DebugView::Ilm(c) => heat(ilm[c.index()]),
-            DebugView::Normals => vector_colour(s.normal),
-            DebugView::OutlineNormals => vector_colour(s.outline_normal),
+            DebugView::VertexColor(c) => heat(s.controls()[c.index()]),
+            DebugView::Ilm(c) => {
+                if c == self.profile.lines.channel {
+                    heat(line_mask(
+                        self.profile,
+                        material,
+                        uvs,
+                        ilm,
+                        self.options.line_filter,
+                    ))
+                } else {
+                    heat(ilm[c.index()])
+                }
+            }
+            DebugView::Normals => vector_colour(s.normal()),
+            DebugView::OutlineNormals => vector_colour(s.outline_normal()),
             DebugView::OutlineWidth => {
-                let (a, g, _) = outline_controls(self.profile, s.controls);
-                let depth = self.camera.view_depth(s.position).max(self.camera.near);
+                let (a, g, _) = outline_controls(self.profile, s.controls());
+                let depth = self.camera.view_depth(s.position()).max(self.camera.near);
                 let px = self.profile.outline_width_pixels(
                     a,
                     g,
@@ -328,11 +388,12 @@ impl Frame<'_> {
                 heat(px / OUTLINE_WIDTH_SCALE_PX)
             }
             DebugView::LitMask | DebugView::Findings => {
-                let r_vc = s.controls[self.profile.vertex_color.shadow_offset.channel.index()];
+                let controls = s.controls();
+                let r_vc = controls[self.profile.vertex_color.shadow_offset.channel.index()];
                 let ilm_g = ilm[self.profile.ilm.shadow_threshold.index()];
                 let lit = self
                     .profile
-                    .is_lit(r_vc, s.normal.dot(self.light.direction), ilm_g);
+                    .is_lit(r_vc, s.normal().dot(self.light.direction), ilm_g);
                 if view == DebugView::LitMask {
                     return if lit {
                         [0.95, 0.95, 0.92]
@@ -341,11 +402,15 @@ impl Frame<'_> {
                     };
                 }
                 let grey = if lit { 0.55 } else { 0.3 };
-                if s.mark_level == 0 {
+                let (mark, level) = match &self.model.marks {
+                    Some(m) => s.mark(m),
+                    None => (0.0, 0),
+                };
+                if level == 0 {
                     return [grey; 3];
                 }
-                let colour = level_colour(s.mark_level);
-                let amount = if s.mark > 0.25 { 1.0 } else { 0.3 };
+                let colour = level_colour(level);
+                let amount = if mark > 0.25 { 1.0 } else { 0.3 };
                 [0, 1, 2].map(|c| grey + (colour[c] - grey) * amount)
             }
         }
@@ -367,7 +432,7 @@ impl Frame<'_> {
                     return (f32::INFINITY, Vec3::ZERO);
                 }
                 let s = self.surface(t, x, y);
-                (self.camera.view_depth(s.position), s.normal)
+                (self.camera.view_depth(s.position()), s.normal())
             })
             .unzip()
     }

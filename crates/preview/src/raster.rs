@@ -51,12 +51,15 @@ pub struct ScreenTriangle {
     depth: [f32; 3],
     /// Fill-rule bias per edge (0 inclusive, −1 exclusive).
     bias: [i64; 3],
-    /// Twice the signed area, fixed point squared (always positive).
-    area: i64,
-    /// 1/w of each corner.
-    inv_w: [f32; 3],
-    /// Source-triangle barycentrics of each corner.
+    /// Per corner, the plane `c + dx·u + dy·v` of its screen barycentric
+    /// divided by w, with `(u, v)` the sample centre relative to corner 0.
+    planes: [[f32; 3]; 3],
+    /// Corner 0 in samples.
+    origin: [f32; 2],
+    /// Source-triangle barycentrics of each corner (identity when not clipped).
     weights: [[f32; 3]; 3],
+    /// The piece is part of a clipped triangle (weights are not the identity).
+    clipped: bool,
     /// Index of the source triangle.
     pub source: u32,
     /// The source triangle faces the camera.
@@ -185,15 +188,39 @@ fn setup_piece(
     let det = e1x * e2y - e2x * e1y;
     let dzdx = (e1z * e2y - e2z * e1y) / det;
     let dzdy = (e2z * e1x - e1z * e2x) / det;
+    // Barycentric planes: corner i's weight is edge i's function over the area.
+    let area_f = area as f64 / (SUBPIXEL * SUBPIXEL) as f64;
+    let mut planes = [[0f32; 3]; 3];
+    for (i, plane) in planes.iter_mut().enumerate() {
+        let (a, c) = ((i + 1) % 3, (i + 2) % 3);
+        let q = |k: usize| {
+            (
+                fx[k] as f64 / SUBPIXEL as f64,
+                fy[k] as f64 / SUBPIXEL as f64,
+            )
+        };
+        let (pa, pc, p0) = (q(a), q(c), q(0));
+        // E(p) = (c.x − a.x)(p.y − a.y) − (c.y − a.y)(p.x − a.x), with p = p0 + (u, v).
+        let dx = -(pc.1 - pa.1);
+        let dy = pc.0 - pa.0;
+        let c0 = (pc.0 - pa.0) * (p0.1 - pa.1) - (pc.1 - pa.1) * (p0.0 - pa.0);
+        let inv_w = s[i].3 as f64 / area_f;
+        *plane = [
+            (c0 * inv_w) as f32,
+            (dx * inv_w) as f32,
+            (dy * inv_w) as f32,
+        ];
+    }
     out.push(ScreenTriangle {
         fx,
         fy,
         bounds,
         depth: [s[0].2, dzdx, dzdy],
         bias,
-        area,
-        inv_w: [s[0].3, s[1].3, s[2].3],
+        planes,
+        origin: [p0.0, p0.1],
         weights: [v[0].weights, v[1].weights, v[2].weights],
+        clipped: v[0].weights != [1.0, 0.0, 0.0] || v[1].weights != [0.0, 1.0, 0.0],
         source,
         front,
     });
@@ -215,20 +242,23 @@ impl ScreenTriangle {
     }
 
     /// Perspective-correct barycentrics of the source triangle at sample `(x, y)`.
+    #[inline]
     pub fn barycentrics(&self, x: u32, y: u32) -> [f32; 3] {
-        let px = x as i64 * SUBPIXEL + SUBPIXEL / 2;
-        let py = y as i64 * SUBPIXEL + SUBPIXEL / 2;
-        let e = self.edges_at(px, py);
-        let inv_area = 1.0 / self.area as f64;
-        let mut b = [0f32; 3];
-        let mut sum = 0.0;
-        for (i, bi) in b.iter_mut().enumerate() {
-            *bi = (e[i] as f64 * inv_area) as f32 * self.inv_w[i];
-            sum += *bi;
+        let u = x as f32 + 0.5 - self.origin[0];
+        let v = y as f32 + 0.5 - self.origin[1];
+        let p = &self.planes;
+        let b = [
+            p[0][0] + p[0][1] * u + p[0][2] * v,
+            p[1][0] + p[1][1] * u + p[1][2] * v,
+            p[2][0] + p[2][1] * u + p[2][2] * v,
+        ];
+        let inv = 1.0 / (b[0] + b[1] + b[2]);
+        let b = [b[0] * inv, b[1] * inv, b[2] * inv];
+        if !self.clipped {
+            return b;
         }
         let mut out = [0f32; 3];
         for (bi, weights) in b.iter().zip(&self.weights) {
-            let bi = bi / sum;
             for (o, w) in out.iter_mut().zip(weights) {
                 *o += bi * w;
             }

@@ -73,12 +73,18 @@ pub fn toon(
     let lit = profile.is_lit(r_vc, n_dot_l, ilm_g);
     let mut colour = [0.0; 3];
     if lit {
-        let half = (light.direction + s.to_eye).normalize_or_zero();
-        let spec = profile.specular(
-            s.ilm[profile.ilm.specular_intensity.index()],
-            s.ilm[profile.ilm.specular_ease.index()],
-            s.normal.dot(half),
-        );
+        let ilm_r = s.ilm[profile.ilm.specular_intensity.index()];
+        // With ilm.R = 0 the specular term is 0 whatever N·H is: skip the power.
+        let spec = if ilm_r == 0.0 {
+            0.0
+        } else {
+            let half = (light.direction + s.to_eye).normalize_or_zero();
+            profile.specular(
+                ilm_r,
+                s.ilm[profile.ilm.specular_ease.index()],
+                s.normal.dot(half),
+            )
+        };
         for (c, out) in colour.iter_mut().enumerate() {
             *out = s.base[c] * light.colour[c] + spec * light.colour[c];
         }
@@ -87,8 +93,10 @@ pub fn toon(
             *out = s.base[c] * s.sss[c] * light.ambient[c];
         }
     }
-    for c in 0..3 {
-        colour[c] *= profile.line_factor(s.line_mask, line_colour[c]);
+    if s.line_mask < 1.0 {
+        for (out, ink) in colour.iter_mut().zip(line_colour) {
+            *out *= profile.line_factor(s.line_mask, ink);
+        }
     }
     Shaded { colour, lit }
 }

@@ -43,7 +43,7 @@ enum Command {
     #[command(subcommand)]
     Lines(commands::lines::Command),
     /// Render a preview on the CPU: toon shading, outlines, inner lines, debug views.
-    Render(commands::render::Args),
+    Render(Box<commands::render::Args>),
 }
 
 fn main() -> ExitCode {
@@ -58,7 +58,7 @@ fn main() -> ExitCode {
         Command::Texcheck(args) => commands::texture::texcheck(args),
         Command::Sss(cmd) => commands::texture::sss(cmd),
         Command::Lines(cmd) => commands::lines::run(cmd),
-        Command::Render(args) => commands::render::run(args),
+        Command::Render(args) => commands::render::run(*args),
     };
     match result {
         Ok(code) => code,

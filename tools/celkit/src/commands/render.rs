@@ -1,26 +1,383 @@
-//! `celkit render`.
+//! `celkit render`: the CPU preview. Glue only: flags into
+//! `cel_preview::RenderOptions`, models loaded with `cel_scene`, PNGs written
+//! atomically, one summary for a batch.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use anyhow::{bail, Result};
+use anyhow::{anyhow, bail, Context, Result};
+use cel_preview::{
+    render, render_sheet, CameraOptions, DebugView, Image, Lighting, LineFilter, Model,
+    OutlineMode, PreviewError, RenderOptions, View,
+};
+use cel_profile::Profile;
+use cel_scene::Scene;
+use glam::Vec3;
 
 use super::demo::DemoContext;
+use crate::common::{check_not_input, collect_inputs, summarise, write_atomic, FileStatus};
 
 /// `celkit render` arguments.
 #[derive(clap::Args)]
+#[command(after_help = "Examples:
+  celkit render samples/character.gltf -o character.png
+  celkit render samples/character.gltf -o sheet.png --sheet 8 --size 256x256
+  celkit render model.glb -o views.png --debug all --findings lint.json
+  celkit render models/ -o renders/ --ssaa 16 --outline post
+
+Exit codes: 0 every model rendered, 2 a model or option could not be used.")]
 pub struct Args {
-    /// Input files.
+    /// Models (.gltf/.glb) or folders of them.
+    #[arg(required = true)]
     paths: Vec<PathBuf>,
+    /// Output PNG; a folder when several models are given (one <name>.png each).
+    #[arg(short, long)]
+    output: PathBuf,
+    /// Output size, WIDTHxHEIGHT (per view with --sheet).
+    #[arg(long, default_value = "1024x1024")]
+    size: String,
+    /// Samples per pixel: 1, 4 or 16.
+    #[arg(long, default_value_t = 4)]
+    ssaa: u32,
+    /// Outline method: hull (inverted hull, per-vertex control), post (edge detection), none.
+    #[arg(long, default_value = "hull")]
+    outline: String,
+    /// Line-mask filter: nearest or bilinear.
+    #[arg(long, default_value = "bilinear")]
+    line_filter: String,
+    /// Camera direction: front, side, back, three-quarter.
+    #[arg(long, default_value = "front")]
+    view: String,
+    /// Extra yaw about +Y, degrees.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    yaw: f32,
+    /// Elevation, degrees.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pitch: f32,
+    /// Vertical field of view, degrees.
+    #[arg(long, default_value_t = 30.0)]
+    fov: f32,
+    /// Camera distance from the centre of the bounds (default: frame the model).
+    #[arg(long)]
+    distance: Option<f32>,
+    /// Light direction towards the light, world space, and optional colour: X,Y,Z[,R,G,B].
+    #[arg(long, default_value = "0.3,0.6,0.7", allow_hyphen_values = true)]
+    light: String,
+    /// Ambient colour R,G,B (multiplies the SSS tint in shadow).
+    #[arg(long, default_value = "1,1,1")]
+    ambient: String,
+    /// Background R,G,B,A, linear.
+    #[arg(long, default_value = "0.6,0.6,0.62,1")]
+    background: String,
+    /// A turntable of N views on one contact sheet.
+    #[arg(long)]
+    sheet: Option<u32>,
+    /// Debug view (vc-r|vc-g|vc-b|vc-a|ilm-r|ilm-g|ilm-b|ilm-a|normals|outline-normals|outline-width|lit|findings),
+    /// or `all` for every view as OUTPUT-<view>.png.
+    #[arg(long)]
+    debug: Option<String>,
+    /// A lint JSON report whose findings the `findings` view paints.
+    #[arg(long)]
+    findings: Option<PathBuf>,
+    /// Profile: a built-in name or a JSON file.
+    #[arg(long, default_value = "ggxrd")]
+    profile: String,
+    /// Threads (0 = one per core).
+    #[arg(long, default_value_t = 0)]
+    jobs: usize,
+    /// Allow writing over an input file.
+    #[arg(long)]
+    overwrite: bool,
+}
+
+fn numbers(flag: &str, text: &str, counts: &[usize]) -> Result<Vec<f32>> {
+    let values: Vec<f32> = text
+        .split(',')
+        .map(|v| v.trim().parse::<f32>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| anyhow!("--{flag} {text}: expected comma-separated numbers"))?;
+    if !counts.contains(&values.len()) || values.iter().any(|v| !v.is_finite()) {
+        bail!("--{flag} {text}: expected {counts:?} finite numbers");
+    }
+    Ok(values)
+}
+
+fn parse_size(text: &str) -> Result<(u32, u32)> {
+    let (w, h) = text
+        .split_once(['x', 'X'])
+        .ok_or_else(|| anyhow!("--size {text}: expected WIDTHxHEIGHT, e.g. 1024x1024"))?;
+    let parse = |v: &str| {
+        v.trim()
+            .parse::<u32>()
+            .map_err(|_| anyhow!("--size {text}: expected WIDTHxHEIGHT"))
+    };
+    Ok((parse(w)?, parse(h)?))
+}
+
+/// Flags → options (checked again as a whole by `RenderOptions::validate`).
+fn options(args: &Args) -> Result<RenderOptions> {
+    let (width, height) = parse_size(&args.size)?;
+    let light = numbers("light", &args.light, &[3, 6])?;
+    let ambient = numbers("ambient", &args.ambient, &[3])?;
+    let background = numbers("background", &args.background, &[4])?;
+    let options = RenderOptions {
+        width,
+        height,
+        ssaa: args.ssaa,
+        outline: OutlineMode::parse(&args.outline)
+            .ok_or_else(|| anyhow!("--outline {}: expected hull, post or none", args.outline))?,
+        line_filter: LineFilter::parse(&args.line_filter).ok_or_else(|| {
+            anyhow!(
+                "--line-filter {}: expected nearest or bilinear",
+                args.line_filter
+            )
+        })?,
+        camera: CameraOptions {
+            view: View::parse(&args.view).ok_or_else(|| {
+                anyhow!(
+                    "--view {}: expected front, side, back or three-quarter",
+                    args.view
+                )
+            })?,
+            yaw_deg: args.yaw,
+            pitch_deg: args.pitch,
+            fov_deg: args.fov,
+            distance: args.distance,
+        },
+        lighting: Lighting {
+            direction: Vec3::new(light[0], light[1], light[2]),
+            colour: if light.len() == 6 {
+                [light[3], light[4], light[5]]
+            } else {
+                [1.0; 3]
+            },
+            ambient: [ambient[0], ambient[1], ambient[2]],
+        },
+        background: [background[0], background[1], background[2], background[3]],
+        ..RenderOptions::default()
+    };
+    options.validate().map_err(flag_error)?;
+    Ok(options)
+}
+
+/// Names the flag behind an option error.
+fn flag_error(error: PreviewError) -> anyhow::Error {
+    if let PreviewError::Option { field, reason } = &error {
+        let flag = match *field {
+            "width/height" => "--size",
+            "ssaa" => "--ssaa",
+            "camera.fov_deg" => "--fov",
+            "camera.yaw_deg/pitch_deg" => "--yaw/--pitch",
+            "camera.distance" => "--distance",
+            "lighting.direction" => "--light",
+            "sheet" => "--sheet",
+            _ => "--light/--ambient/--background",
+        };
+        return anyhow!("{flag}: {reason}");
+    }
+    anyhow!(error)
+}
+
+fn debug_views(args: &Args) -> Result<Vec<Option<DebugView>>> {
+    Ok(match args.debug.as_deref() {
+        None => vec![None],
+        Some("all") => DebugView::ALL.into_iter().map(Some).collect(),
+        Some(name) => vec![Some(DebugView::parse(name).ok_or_else(|| {
+            anyhow!("--debug {name}: unknown view (see --help for the names, or `all`)")
+        })?)],
+    })
+}
+
+/// `out.png` + `normals` → `out-normals.png`.
+fn with_suffix(path: &Path, suffix: &str) -> PathBuf {
+    let stem = path
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .unwrap_or("render");
+    path.with_file_name(format!("{stem}-{suffix}.png"))
+}
+
+/// Renders one model into the PNG(s) under `output`; returns what it wrote.
+fn render_one(
+    path: &Path,
+    output: &Path,
+    profile: &Profile,
+    options: &RenderOptions,
+    views: &[Option<DebugView>],
+    sheet: Option<u32>,
+    findings: Option<&Path>,
+) -> Result<Vec<PathBuf>> {
+    let scene = Scene::load(path)?;
+    let mut model = Model::from_scene(&scene, profile)?;
+    for note in scene.notes.iter().chain(&model.geometry.notes) {
+        eprintln!("{}: note: {note}", path.display());
+    }
+    if let Some(report) = findings {
+        let marks = model.load_findings(report)?;
+        eprintln!(
+            "{}: {} finding(s) read from {}, {} not on a drawn primitive",
+            path.display(),
+            marks.messages,
+            report.display(),
+            marks.unplaced
+        );
+    }
+    let mut written = Vec::new();
+    for view in views {
+        let o = RenderOptions {
+            debug: *view,
+            ..options.clone()
+        };
+        let image: Image = match sheet {
+            Some(n) => render_sheet(&model, profile, &o, n),
+            None => render(&model, profile, &o),
+        }
+        .map_err(|e| match e {
+            PreviewError::Empty { reason, .. } => {
+                anyhow!("{}: nothing to render: {reason}", path.display())
+            }
+            other => flag_error(other),
+        })?;
+        let target = match (views.len(), view) {
+            (1, _) | (_, None) => output.to_path_buf(),
+            (_, Some(v)) => with_suffix(output, &v.name()),
+        };
+        write_atomic(&target, &image.to_png()?)?;
+        written.push(target);
+    }
+    Ok(written)
 }
 
 /// Runs the command.
 pub fn run(args: Args) -> Result<ExitCode> {
-    let _ = args.paths;
-    bail!("`celkit render` is not available yet")
+    let options = options(&args)?;
+    let views = debug_views(&args)?;
+    let profile =
+        Profile::resolve(&args.profile).with_context(|| format!("--profile {}", args.profile))?;
+    if let Some(report) = &args.findings {
+        if !report.is_file() {
+            bail!("--findings {}: no such file", report.display());
+        }
+    }
+    let inputs = collect_inputs(&args.paths, &["gltf", "glb"])?;
+    let batch = inputs.len() > 1 || args.paths.iter().any(|p| p.is_dir());
+    if batch && args.output.exists() && !args.output.is_dir() {
+        bail!(
+            "-o {}: several models need an output folder",
+            args.output.display()
+        );
+    }
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.jobs)
+        .build()
+        .context("cannot start the worker threads")?;
+    let mut results = Vec::new();
+    for input in &inputs {
+        let output = if batch {
+            let stem = input
+                .file_stem()
+                .and_then(|s| s.to_str())
+                .unwrap_or("model");
+            args.output.join(format!("{stem}.png"))
+        } else {
+            args.output.clone()
+        };
+        let outcome = check_not_input(&output, &[input.as_path()], args.overwrite).and_then(|_| {
+            pool.install(|| {
+                render_one(
+                    input,
+                    &output,
+                    &profile,
+                    &options,
+                    &views,
+                    args.sheet,
+                    args.findings.as_deref(),
+                )
+            })
+        });
+        match outcome {
+            Ok(files) => {
+                for f in files {
+                    eprintln!("{}: wrote {}", input.display(), f.display());
+                }
+                results.push((input.clone(), FileStatus::Ok));
+            }
+            Err(error) => {
+                eprintln!("celkit: error: {error:#}");
+                results.push((input.clone(), FileStatus::Unreadable));
+            }
+        }
+    }
+    Ok(summarise(&results))
 }
 
-/// The demo stage.
-pub fn demo(_ctx: &DemoContext) -> Result<Vec<PathBuf>> {
-    Ok(Vec::new())
+/// The lint's JSON report for the mistakes sample, if the lint stage wrote one.
+fn demo_report(ctx: &DemoContext) -> Option<PathBuf> {
+    let mut candidates: Vec<PathBuf> = std::fs::read_dir(&ctx.out)
+        .ok()?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| {
+            let name = p.file_name().and_then(|n| n.to_str()).unwrap_or("");
+            name.ends_with(".json") && name.contains("mistakes") && !name.contains("sarif")
+        })
+        .collect();
+    candidates.sort();
+    candidates.into_iter().next()
+}
+
+/// The demo stage: the clean sample shaded and as an 8-view sheet, and
+/// every debug view of the mistakes sample with the lint's findings.
+pub fn demo(ctx: &DemoContext) -> Result<Vec<PathBuf>> {
+    let profile = Profile::ggxrd();
+    let options = RenderOptions {
+        width: 512,
+        height: 512,
+        ..RenderOptions::default()
+    };
+    let mut written = render_one(
+        &ctx.clean_sample(),
+        &ctx.output("render_character.png"),
+        &profile,
+        &options,
+        &[None],
+        None,
+        None,
+    )?;
+    let small = RenderOptions {
+        width: 256,
+        height: 256,
+        ..options.clone()
+    };
+    written.extend(render_one(
+        &ctx.clean_sample(),
+        &ctx.output("render_character_sheet.png"),
+        &profile,
+        &small,
+        &[None],
+        Some(8),
+        None,
+    )?);
+    let report = demo_report(ctx);
+    match &report {
+        Some(r) => eprintln!("render: painting the findings of {}", r.display()),
+        None => eprintln!(
+            "render: no lint report in {}; debug views without findings",
+            ctx.out.display()
+        ),
+    }
+    let views: Vec<_> = DebugView::ALL
+        .into_iter()
+        .filter(|v| report.is_some() || *v != DebugView::Findings)
+        .map(Some)
+        .collect();
+    written.extend(render_one(
+        &ctx.mistakes_sample(),
+        &ctx.output("render_mistakes.png"),
+        &profile,
+        &options,
+        &views,
+        None,
+        report.as_deref(),
+    )?);
+    Ok(written)
 }

@@ -1,0 +1,185 @@
+//! `cel-bench render`: one frame of the 100k-triangle benchmark sphere
+//! (built in code with the layout of `../shared/peers/make_big_mesh.py`),
+//! 1024×1024, 4× supersampling, on a 2-thread pool, timed for celkit's
+//! renderer with hull, post and no outlines, against the llvmpipe peer
+//! (`../shared/peers/llvmpipe_render.py --samples 4 --per-sample`,
+//! `LP_NUM_THREADS=2`) on the sphere GLB the peer's script writes, in the
+//! same run. Both frame the bounding sphere at `R / sin(fov/2)`, fov 30°.
+//! Writes `target/bench/render/render.csv` and a chart of ms per method.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use anyhow::{bail, Context, Result};
+use cel_preview::geometry::Geometry;
+use cel_preview::shapes::bumpy_sphere;
+use cel_preview::{bounding_sphere, render, Model, OutlineMode, RenderOptions};
+
+use crate::{chart, stats};
+
+/// `cel-bench render` arguments.
+#[derive(clap::Args)]
+pub struct RenderArgs {
+    /// Timed frames per method (the median is reported).
+    #[arg(long, default_value_t = 9)]
+    runs: usize,
+    /// Output size (square).
+    #[arg(long, default_value_t = 1024)]
+    size: u32,
+    /// Threads for both renderers.
+    #[arg(long, default_value_t = 2)]
+    threads: usize,
+    /// Folder of the peer scripts.
+    #[arg(long, default_value = "../shared/peers")]
+    peers: PathBuf,
+    /// Skip the llvmpipe peer (celkit only).
+    #[arg(long)]
+    no_peer: bool,
+}
+
+struct Row {
+    method: String,
+    outline: &'static str,
+    ms: f64,
+}
+
+fn peer_ms(args: &RenderArgs, glb: &Path, outline: &str) -> Result<f64> {
+    let output = Command::new("python3")
+        .arg(args.peers.join("llvmpipe_render.py"))
+        .arg(glb)
+        .args([
+            "--size",
+            &args.size.to_string(),
+            "--samples",
+            "4",
+            "--per-sample",
+        ])
+        .args([
+            "--frames",
+            &args.runs.max(3).to_string(),
+            "--outline",
+            outline,
+        ])
+        .env("LP_NUM_THREADS", args.threads.to_string())
+        .output()
+        .context("cannot run python3 for the llvmpipe peer")?;
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    let line = stdout.lines().last().unwrap_or("");
+    let ms = line
+        .split_whitespace()
+        .find_map(|f| f.strip_prefix("ms_per_frame_median="))
+        .and_then(|v| v.parse().ok());
+    match ms {
+        Some(ms) => Ok(ms),
+        None => bail!(
+            "llvmpipe peer gave no timing (see its README for the install steps): {}",
+            String::from_utf8_lossy(&output.stderr)
+                .lines()
+                .last()
+                .unwrap_or("")
+        ),
+    }
+}
+
+/// Runs the render benchmark.
+pub fn run(args: RenderArgs) -> Result<()> {
+    let out = Path::new("target/bench/render");
+    std::fs::create_dir_all(out)?;
+    let profile = cel_profile::Profile::ggxrd();
+    let sphere = bumpy_sphere(250, 201, 0.04);
+    let triangles = sphere.triangles().len() as f64;
+    let model = Model::from_geometry(Geometry::from_primitives(&[sphere], &profile));
+    let (_, radius) = bounding_sphere(&model).context("empty sphere")?;
+    let mut options = RenderOptions {
+        width: args.size,
+        height: args.size,
+        ssaa: 4,
+        ..RenderOptions::default()
+    };
+    options.camera.distance = Some(radius / (options.camera.fov_deg.to_radians() * 0.5).sin());
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.threads)
+        .build()?;
+    let mut rows = Vec::new();
+    for (outline, name) in [
+        (OutlineMode::Hull, "hull"),
+        (OutlineMode::Post, "post"),
+        (OutlineMode::None, "none"),
+    ] {
+        let o = RenderOptions {
+            outline,
+            ..options.clone()
+        };
+        pool.install(|| render(&model, &profile, &o))?; // warm-up
+        let ms = stats::time_ms(args.runs, || {
+            pool.install(|| render(&model, &profile, &o).expect("renders"));
+        });
+        rows.push(Row {
+            method: "celkit".into(),
+            outline: name,
+            ms,
+        });
+        eprintln!("celkit {name}: {ms:.1} ms");
+    }
+    if !args.no_peer {
+        let glb = Path::new("target/peers/sphere_100k.glb");
+        if !glb.exists() {
+            let status = Command::new("python3")
+                .arg(args.peers.join("make_big_mesh.py"))
+                .args(["--out-dir", "target/peers", "--only", "100k"])
+                .status()
+                .context("cannot run make_big_mesh.py")?;
+            if !status.success() {
+                bail!("make_big_mesh.py failed");
+            }
+        }
+        for name in ["hull", "none"] {
+            let ms = peer_ms(&args, glb, if name == "hull" { "hull" } else { "none" })?;
+            rows.push(Row {
+                method: "llvmpipe".into(),
+                outline: name,
+                ms,
+            });
+            eprintln!("llvmpipe {name}: {ms:.1} ms");
+        }
+    }
+    let samples = (args.size as f64).powi(2) * 4.0;
+    let mut csv = String::from(
+        "method,outline,threads,size,samples_per_pixel,ms,triangles_per_s,samples_per_s,x\n",
+    );
+    for (k, r) in rows.iter().enumerate() {
+        csv += &format!(
+            "{},{},{},{},4,{:.2},{:.0},{:.0},{}\n",
+            r.method,
+            r.outline,
+            args.threads,
+            args.size,
+            r.ms,
+            triangles / (r.ms / 1e3),
+            samples / (r.ms / 1e3),
+            k
+        );
+    }
+    let csv_path = out.join("render.csv");
+    std::fs::write(&csv_path, &csv)?;
+    print!("{csv}");
+    let hull = |m: &str| {
+        rows.iter()
+            .find(|r| r.method == m && r.outline == "hull")
+            .map(|r| r.ms)
+    };
+    if let (Some(c), Some(l)) = (hull("celkit"), hull("llvmpipe")) {
+        println!("ratio celkit/llvmpipe (hull, 4x) = {:.3}", c / l);
+    }
+    println!("machine: {}", stats::machine());
+    let chart = chart::Chart {
+        title: "render: ms per 1024² 4× frame, 100k-triangle sphere",
+        x: "x",
+        y: "ms",
+        series: "method",
+        log_x: false,
+        log_y: false,
+    };
+    chart::draw(&csv_path, &chart, &out.join("render.svg"))?;
+    Ok(())
+}
