@@ -11,6 +11,7 @@
 //! assert_eq!(t.bilinear([0.5, 0.5], Wrap::Clamp, Wrap::Clamp)[0], 0.5);
 //! ```
 
+pub mod line_filter;
 mod srgb;
 
 pub use srgb::{linear_to_srgb, srgb_to_linear};

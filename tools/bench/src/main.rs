@@ -5,6 +5,7 @@
 //! `cargo run --release -p cel-bench -- <area>`; `--help` lists the areas.
 
 mod chart;
+mod lint;
 mod render;
 mod stats;
 
@@ -21,6 +22,8 @@ struct Cli {
 enum Area {
     /// Draw a chart from an existing CSV (see `chart --help`).
     Chart(chart::ChartArgs),
+    /// `celkit lint` against the Khronos glTF-Validator on generated assets up to 1M vertices.
+    Lint(lint::LintArgs),
     /// Time a preview frame against the llvmpipe peer.
     Render(render::RenderArgs),
 }
@@ -28,6 +31,7 @@ enum Area {
 fn main() -> anyhow::Result<()> {
     match Cli::parse().area {
         Area::Chart(args) => chart::run(args),
+        Area::Lint(args) => lint::run(args),
         Area::Render(args) => render::run(args),
     }
 }
