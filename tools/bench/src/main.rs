@@ -9,6 +9,7 @@ mod lines;
 mod lint;
 mod load;
 mod pack;
+mod render;
 mod stats;
 
 use clap::{Parser, Subcommand};
@@ -32,6 +33,8 @@ enum Area {
     Load(load::LoadArgs),
     /// Channel packing against ImageMagick: four greyscale PNGs into one RGBA PNG.
     Pack(pack::PackArgs),
+    /// Time a preview frame against the llvmpipe peer.
+    Render(render::RenderArgs),
 }
 
 fn main() -> anyhow::Result<()> {
@@ -41,5 +44,6 @@ fn main() -> anyhow::Result<()> {
         Area::Lint(args) => lint::run(args),
         Area::Load(args) => load::run(args),
         Area::Pack(args) => pack::run(args),
+        Area::Render(args) => render::run(args),
     }
 }
