@@ -5,6 +5,7 @@
 //! `cargo run --release -p cel-bench -- <area>`; `--help` lists the areas.
 
 mod chart;
+mod lint;
 mod load;
 mod stats;
 
@@ -23,11 +24,14 @@ enum Area {
     Chart(chart::ChartArgs),
     /// glTF load + decode throughput and peak memory against the gltf crate.
     Load(load::LoadArgs),
+    /// `celkit lint` against the Khronos glTF-Validator on generated assets up to 1M vertices.
+    Lint(lint::LintArgs),
 }
 
 fn main() -> anyhow::Result<()> {
     match Cli::parse().area {
         Area::Chart(args) => chart::run(args),
         Area::Load(args) => load::run(args),
+        Area::Lint(args) => lint::run(args),
     }
 }
