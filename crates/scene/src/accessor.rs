@@ -142,6 +142,19 @@ pub(crate) fn parse(
     })
 }
 
+impl Accessor {
+    /// True when the accessor has no buffer view: its values are zeros
+    /// (plus any sparse substitution).
+    pub fn zero_filled(&self) -> bool {
+        self.view.is_none()
+    }
+
+    /// True when sparse values replace some elements.
+    pub fn has_sparse(&self) -> bool {
+        self.sparse.is_some()
+    }
+}
+
 /// Byte offsets of the components within one element, with matrix columns
 /// padded to 4 bytes (spec §3.6.2.4), and the element's size.
 fn layout(format: &AccessorFormat) -> ([usize; 16], usize) {

@@ -156,3 +156,62 @@ impl Scene {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    #[test]
+    fn an_unsupported_required_extension_is_named() {
+        let doc = json!({"asset": {"version": "2.0"}, "extensionsRequired": ["KHR_draco_mesh_compression"]});
+        let e = Scene::from_document(Path::new("d.gltf"), false, doc, None)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("d.gltf: /extensionsRequired: extension `KHR_draco_mesh_compression`"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn zero_filled_sparse_positions_load_with_a_note() {
+        let mut bin = 1u32.to_le_bytes().to_vec();
+        for v in [1.0f32, 2.0, 3.0] {
+            bin.extend_from_slice(&v.to_le_bytes());
+        }
+        let doc = json!({
+            "asset": {"version": "2.0"},
+            "buffers": [{"byteLength": 16}],
+            "bufferViews": [{"buffer": 0, "byteLength": 4}, {"buffer": 0, "byteOffset": 4, "byteLength": 12}],
+            "accessors": [{"componentType": 5126, "count": 3, "type": "VEC3",
+                "sparse": {"count": 1, "indices": {"bufferView": 0, "componentType": 5125}, "values": {"bufferView": 1}}}],
+            "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}]
+        });
+        let scene = Scene::from_document(Path::new("z.glb"), true, doc, Some(bin)).unwrap();
+        assert_eq!(
+            scene.meshes[0].primitives[0].positions,
+            vec![[0.0; 3], [1.0, 2.0, 3.0], [0.0; 3]]
+        );
+        assert!(
+            scene.notes[0].contains("no buffer view; read as zeros with its sparse values"),
+            "{:?}",
+            scene.notes
+        );
+        assert_eq!(scene.triangle_count(), 1);
+    }
+
+    #[test]
+    fn regression_float_fields_round_trip_exactly() {
+        // serde_json without `float_roundtrip` re-read 0.009999999091912123 as …124,
+        // so a saved document differed from its input in node scales.
+        let text = r#"{"asset":{"version":"2.0"},"nodes":[{"scale":[0.009999999091912123,1,1]}]}"#;
+        let doc = parse_json(Path::new("f.gltf"), text.as_bytes()).unwrap();
+        let again = parse_json(
+            Path::new("f.gltf"),
+            serde_json::to_string(&doc).unwrap().as_bytes(),
+        )
+        .unwrap();
+        assert_eq!(doc, again);
+    }
+}

@@ -124,6 +124,17 @@ fn read_primitive(
                 ),
             ));
         }
+        if acc.zero_filled() {
+            notes.push(format!(
+                "{pointer}: accessor {} has no buffer view; read as zeros{}",
+                acc.index,
+                if acc.has_sparse() {
+                    " with its sparse values"
+                } else {
+                    ""
+                }
+            ));
+        }
         read_attribute(ctx, &mut p, name, acc, pointer, notes)?;
     }
     if let Some(i) = f.opt_u64(prim, "indices", &at)? {
