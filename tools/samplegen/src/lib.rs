@@ -32,7 +32,7 @@ use cel_profile::Profile;
 #[derive(Debug, thiserror::Error)]
 pub enum SampleError {
     /// A file or folder could not be written.
-    #[error("{path}: {source}")]
+    #[error("{}: cannot write", path.display())]
     Io {
         /// The path.
         path: PathBuf,
@@ -40,7 +40,7 @@ pub enum SampleError {
         source: std::io::Error,
     },
     /// A PNG could not be encoded.
-    #[error("{path}: PNG encoding failed: {source}")]
+    #[error("{}: PNG encoding failed", path.display())]
     Png {
         /// The image path.
         path: PathBuf,
@@ -123,4 +123,16 @@ pub fn generate(out: &Path) -> Result<Vec<PathBuf>, SampleError> {
     written.push(path);
     written.sort();
     Ok(written)
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn unwritable_folder_is_an_error_naming_it() {
+        let file = tempfile::NamedTempFile::new().unwrap();
+        let out = file.path().join("samples");
+        let err = super::generate(&out).unwrap_err();
+        assert!(matches!(err, super::SampleError::Io { .. }), "{err:?}");
+        assert!(err.to_string().contains("samples"), "{err}");
+    }
 }
