@@ -66,7 +66,7 @@ pub const MISTAKES: [Mistake; 9] = [
         code: "CONTROL_SEAM",
         piece: Piece::Torso,
         attribute: "COLOR_0",
-        what: "Torso: A is 0.15 higher on the right-hand copies of the UV seam down the back, so the outline tears along the seam.",
+        what: "Torso: A is 0.15 higher on the right-hand copies of the UV seam down the back (below the collar), so the outline tears along the seam.",
     },
     Mistake {
         code: "HULL_CRACK",
