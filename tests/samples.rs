@@ -93,7 +93,7 @@ const UBYTE: u64 = 5121;
 fn clean_sample_has_vec4_colours_normals_uvs_and_outline_normals_on_hard_edged_meshes() {
     let (doc, _) = document("character.gltf");
     let meshes = doc["meshes"].as_array().unwrap();
-    assert_eq!(meshes.len(), 9);
+    assert_eq!(meshes.len(), 10);
     for (m, mesh) in meshes.iter().enumerate() {
         let name = mesh["name"].as_str().unwrap();
         let color = format(&doc, m, "COLOR_0").unwrap_or_else(|| panic!("{name}: no COLOR_0"));
@@ -235,7 +235,7 @@ fn samples_load_with_the_expected_attribute_formats() {
     let dir = samples_dir();
     let clean = Scene::load(&dir.join("character.gltf")).unwrap();
     let bad = Scene::load(&dir.join("character_mistakes.gltf")).unwrap();
-    assert_eq!(clean.meshes.len(), 9);
+    assert_eq!(clean.meshes.len(), 10);
     for (scene, vec3_mesh, missing_mesh) in [(&clean, None, None), (&bad, Some(7), Some(8))] {
         for mesh in &scene.meshes {
             let prim = &mesh.primitives[0];
@@ -290,7 +290,7 @@ fn samples_load_with_the_expected_attribute_formats() {
         .collect();
     assert_eq!(
         hard,
-        [false, false, false, false, true, true, true, false, false]
+        [false, false, false, false, true, true, true, false, false, false]
     );
     assert!(bad.meshes[5].primitives[0].outline_normals.is_none());
 }

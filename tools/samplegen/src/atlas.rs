@@ -12,6 +12,7 @@
 //! | 128, 0, 128, 96       | hair cap |
 //! | 128, 96, 8·11, 32     | hair strands, 8 texels each (5 bangs, 6 back) |
 //! | 216, 96, 16, 32 (×2)  | fists, left then right |
+//! | 248, 96, 8, 32        | the hair tuft (strand slot 15) |
 //! | 0, 128, 128, 128      | torso; the neck and collar rows use the middle 64 texels |
 //! | 128, 128, 64, 128     | left arm; 192, 128 the right arm |
 
@@ -29,6 +30,9 @@ pub const TORSO: Region = Region::new(0.0, 128.0, 128.0, 128.0);
 pub const BANGS: usize = 5;
 /// Number of strands down the back.
 pub const BACK_STRANDS: usize = 6;
+
+/// Strand slot of the hair tuft (the atlas's last 8 texels of the strand row).
+pub const TUFT_SLOT: usize = 15;
 
 /// Width of every texture line, texels (Motomura: texture lines have one width).
 pub const LINE_WIDTH: f32 = 2.0;

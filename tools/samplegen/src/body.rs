@@ -34,11 +34,13 @@ pub enum Piece {
     HandLeft,
     /// Right fist.
     HandRight,
+    /// A single tuft of hair standing up from the crown.
+    HairTuft,
 }
 
 impl Piece {
     /// Every piece, in mesh order.
-    pub const ALL: [Piece; 9] = [
+    pub const ALL: [Piece; 10] = [
         Piece::Head,
         Piece::Hair,
         Piece::Bangs,
@@ -48,6 +50,7 @@ impl Piece {
         Piece::ArmRight,
         Piece::HandLeft,
         Piece::HandRight,
+        Piece::HairTuft,
     ];
 
     /// Mesh and node name.
@@ -62,6 +65,7 @@ impl Piece {
             Piece::ArmRight => "arm_right",
             Piece::HandLeft => "hand_left",
             Piece::HandRight => "hand_right",
+            Piece::HairTuft => "hair_tuft",
         }
     }
 
@@ -74,7 +78,7 @@ impl Piece {
     pub fn material(self) -> usize {
         match self {
             Piece::Head | Piece::HandLeft | Piece::HandRight => 0,
-            Piece::Hair | Piece::Bangs | Piece::BackHair => 1,
+            Piece::Hair | Piece::Bangs | Piece::BackHair | Piece::HairTuft => 1,
             Piece::Torso | Piece::ArmLeft | Piece::ArmRight => 2,
         }
     }
@@ -97,6 +101,7 @@ impl Piece {
             Piece::ArmRight => arm(-1.0),
             Piece::HandLeft => hand(1.0),
             Piece::HandRight => hand(-1.0),
+            Piece::HairTuft => strands(&[tuft()], atlas::TUFT_SLOT),
         }
     }
 }
@@ -288,6 +293,17 @@ pub fn back_strands() -> Vec<Strand> {
             )
         })
         .collect()
+}
+
+/// The tuft standing up from the crown, curling forward.
+pub fn tuft() -> Strand {
+    strand_between(
+        Vec3::new(0.05, 1.0, 0.1),
+        HEAD_CENTRE + Vec3::new(0.012, 0.165, 0.07),
+        0.175,
+        0.012,
+        0.004,
+    )
 }
 
 fn strands(list: &[Strand], first_slot: usize) -> Surface {

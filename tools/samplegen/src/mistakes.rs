@@ -37,7 +37,7 @@ impl Mistake {
 }
 
 /// Every seeded mistake, in mesh order.
-pub const MISTAKES: [Mistake; 9] = [
+pub const MISTAKES: [Mistake; 10] = [
     Mistake {
         code: "COLOR_RANGE",
         piece: Piece::Head,
@@ -91,6 +91,12 @@ pub const MISTAKES: [Mistake; 9] = [
         piece: Piece::HandRight,
         attribute: "COLOR_0",
         what: "Right fist: the exporter dropped COLOR_0.",
+    },
+    Mistake {
+        code: "OUTLINE_SUBPIXEL",
+        piece: Piece::HairTuft,
+        attribute: "COLOR_0",
+        what: "Hair tuft on the crown: A painted at 0.25 along the whole strand, so its outline falls under one pixel at the far camera distance and flickers.",
     },
 ];
 
@@ -164,6 +170,7 @@ pub fn apply(data: &mut PieceData, profile: &Profile) {
         }
         Piece::HandLeft => data.format = ColorFormat::FloatRgb,
         Piece::HandRight => data.format = ColorFormat::Missing,
+        Piece::HairTuft => data.colors.iter_mut().for_each(|c| c[a] = 0.25),
     }
 }
 
@@ -206,6 +213,17 @@ mod tests {
         assert!(f(Piece::ArmRight).max_jump > tol.thickness_jump);
         assert_eq!(bad[Piece::HandLeft.mesh()].format, ColorFormat::FloatRgb);
         assert_eq!(bad[Piece::HandRight.mesh()].format, ColorFormat::Missing);
+        let far = profile
+            .target
+            .distances
+            .iter()
+            .fold(0.0f32, |m, &d| m.max(d));
+        let tuft = f(Piece::HairTuft);
+        assert!(profile.outline_width_target_pixels(tuft.min_a, 0.5, far) < 1.0);
+        assert!(
+            tuft.max_b_share * crate::paint::BURY_MARGIN < 1.0,
+            "tuft buried too"
+        );
         // Nothing else moved: the shapes and normals are the clean ones.
         for (c, b) in clean.iter().zip(&bad) {
             assert_eq!(c.surface.positions, b.surface.positions);

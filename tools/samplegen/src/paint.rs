@@ -133,11 +133,14 @@ pub fn paint(piece: Piece, p: Vec3, t: f32, profile: &Profile) -> Controls {
             c.shadow = 1.0 - 0.2 * body::face_mask(dir);
             c.thickness = 0.55 + 0.08 * smoothstep(0.0, 0.8, dir.y);
         }
-        Piece::Bangs | Piece::BackHair => {
+        Piece::Bangs | Piece::BackHair | Piece::HairTuft => {
             c.shadow = 1.0 - 0.25 * (1.0 - smoothstep(0.0, 0.3, t));
             c.thickness = lerp(0.56, 0.42, t);
-            // Erase the crease lines where the strands leave the cap.
-            c.z_offset = 0.3 * (1.0 - smoothstep(0.05, 0.55, t));
+            // Erase the crease lines where the strands leave the cap (the
+            // tuft stands clear of the cap and keeps its line).
+            if piece != Piece::HairTuft {
+                c.z_offset = 0.3 * (1.0 - smoothstep(0.05, 0.55, t));
+            }
         }
         Piece::Torso => {
             c.shadow = 1.0 - 0.4 * bump(Vec3::Y * p.y, Vec3::Y * 0.51, 0.015) - 0.45 * armpit(p);

@@ -34,8 +34,6 @@ pub enum Stuff {
     Belt,
     /// Metal-trimmed cuffs.
     Cuff,
-    /// Atlas space no piece uses.
-    Unused,
 }
 
 /// Per-material texture values.
@@ -62,7 +60,6 @@ fn swatch(stuff: Stuff) -> Swatch {
         Stuff::Cloth => s([80, 110, 190], [150, 150, 215], 0.1, 0.2),
         Stuff::Belt => s([125, 88, 58], [195, 150, 130], 0.3, 0.4),
         Stuff::Cuff => s([232, 232, 240], [175, 175, 215], 0.7, 0.5),
-        Stuff::Unused => s([128, 128, 128], [240, 240, 240], 0.0, 0.0),
     }
 }
 
@@ -88,9 +85,8 @@ pub fn stuff_at(x: u32, y: u32) -> Stuff {
         }
     } else if y < 128 {
         match x {
-            0..216 => Stuff::Hair,
             216..248 => Stuff::Skin,
-            _ => Stuff::Unused,
+            _ => Stuff::Hair,
         }
     } else if x < 128 {
         let row = y as f32 - atlas::TORSO.y;
