@@ -5,7 +5,11 @@
 //! `cargo run --release -p cel-bench -- <area>`; `--help` lists the areas.
 
 mod chart;
+mod lines;
 mod lint;
+mod load;
+mod pack;
+mod render;
 mod stats;
 
 use clap::{Parser, Subcommand};
@@ -21,13 +25,25 @@ struct Cli {
 enum Area {
     /// Draw a chart from an existing CSV (see `chart --help`).
     Chart(chart::ChartArgs),
+    /// Motomura strips against painted line textures: staircase, width, flicker, minification remedies.
+    Lines(lines::LinesArgs),
     /// `celkit lint` against the Khronos glTF-Validator on generated assets up to 1M vertices.
     Lint(lint::LintArgs),
+    /// glTF load + decode throughput and peak memory against the gltf crate.
+    Load(load::LoadArgs),
+    /// Channel packing against ImageMagick: four greyscale PNGs into one RGBA PNG.
+    Pack(pack::PackArgs),
+    /// Time a preview frame against the llvmpipe peer.
+    Render(render::RenderArgs),
 }
 
 fn main() -> anyhow::Result<()> {
     match Cli::parse().area {
         Area::Chart(args) => chart::run(args),
+        Area::Lines(args) => lines::run(args),
         Area::Lint(args) => lint::run(args),
+        Area::Load(args) => load::run(args),
+        Area::Pack(args) => pack::run(args),
+        Area::Render(args) => render::run(args),
     }
 }
