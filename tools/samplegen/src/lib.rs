@@ -22,6 +22,7 @@ pub mod normals;
 pub mod paint;
 pub mod png_out;
 pub mod readme;
+pub mod strand;
 pub mod textures;
 
 use std::path::{Path, PathBuf};
