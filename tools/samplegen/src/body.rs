@@ -12,6 +12,7 @@ use std::f32::consts::{PI, TAU};
 use glam::Vec3;
 
 use crate::atlas;
+use crate::det;
 use crate::grid::{build, columns, rows, Surface};
 use crate::strand::{back_strands, bangs, strands, tuft};
 
@@ -125,23 +126,23 @@ pub fn sphere_dir(t: f32, s: f32) -> Vec3 {
     let ring = if t <= 0.0 || t >= 1.0 {
         0.0
     } else {
-        theta.sin()
+        det::sin(theta)
     };
     let y = if t <= 0.0 {
         1.0
     } else if t >= 1.0 {
         -1.0
     } else {
-        theta.cos()
+        det::cos(theta)
     };
-    Vec3::new(-ring * phi.sin(), y, -ring * phi.cos())
+    Vec3::new(-ring * det::sin(phi), y, -ring * det::cos(phi))
 }
 
 /// The skull and jaw offset from the head centre: an ellipsoid whose lower
 /// half narrows into a jaw and pushes the chin forward.
 pub fn skull(dir: Vec3) -> Vec3 {
     let low = (-dir.y).max(0.0);
-    let jaw = 1.0 - 0.3 * low.powf(1.5);
+    let jaw = 1.0 - 0.3 * det::powf(low, 1.5);
     let mut p = Vec3::new(
         dir.x * HEAD_RADII.x * jaw,
         dir.y * HEAD_RADII.y,
@@ -183,7 +184,7 @@ fn head() -> Surface {
             let [latitude] = table(&HEAD_LATITUDE, t * r.h);
             let dir = sphere_dir(latitude / 180.0, s);
             let nose_dir = Vec3::new(0.0, -0.1, 1.0).normalize();
-            let bump = 0.012 * (-(1.0 - dir.dot(nose_dir)) / 0.02).exp();
+            let bump = 0.012 * det::exp(-(1.0 - dir.dot(nose_dir)) / 0.02);
             HEAD_CENTRE + skull(dir) + Vec3::Z * bump
         },
     )
@@ -252,7 +253,7 @@ fn torso() -> Surface {
         |t, s| {
             let [y, rx, rz] = table(&TORSO_PROFILE, t * r.h);
             let phi = TAU * s;
-            Vec3::new(-rx * phi.sin(), y, -0.005 - rz * phi.cos())
+            Vec3::new(-rx * det::sin(phi), y, -0.005 - rz * det::cos(phi))
         },
     );
     let atlas_size = crate::grid::ATLAS as f32;
@@ -317,7 +318,7 @@ fn arm(side: f32) -> Surface {
             let phi = TAU * s;
             shoulder
                 + axis * (along * ARM_LENGTH)
-                + (across * -phi.sin() - front * phi.cos()) * radius
+                + (across * -det::sin(phi) - front * det::cos(phi)) * radius
         },
     )
 }

@@ -16,6 +16,7 @@ pub mod body;
 pub mod character;
 pub mod check;
 pub mod curves;
+pub mod det;
 pub mod grid;
 pub mod mistakes;
 pub mod normals;

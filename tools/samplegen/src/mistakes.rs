@@ -106,7 +106,7 @@ pub fn srgb_to_linear(v: f32) -> f32 {
     if v <= 0.04045 {
         v / 12.92
     } else {
-        ((v + 0.055) / 1.055).powf(2.4)
+        crate::det::powf((v + 0.055) / 1.055, 2.4)
     }
 }
 
@@ -125,7 +125,7 @@ pub fn apply(data: &mut PieceData, profile: &Profile) {
                 let cheek = [-1.0f32, 1.0]
                     .map(|side| {
                         let centre = HEAD_CENTRE + Vec3::new(0.062 * side, -0.012, 0.07);
-                        (-(*p - centre).length_squared() / (0.025f32 * 0.025)).exp()
+                        crate::det::exp(-(*p - centre).length_squared() / (0.025f32 * 0.025))
                     })
                     .into_iter()
                     .fold(0.0f32, f32::max);

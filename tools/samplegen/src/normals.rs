@@ -30,7 +30,7 @@ fn averaged<K: std::hash::Hash + Eq>(surface: &Surface, key: impl Fn(usize) -> K
         for k in 0..3 {
             let e1 = (p[(k + 1) % 3] - p[k]).normalize_or_zero();
             let e2 = (p[(k + 2) % 3] - p[k]).normalize_or_zero();
-            let angle = e1.dot(e2).clamp(-1.0, 1.0).acos();
+            let angle = crate::det::acos(e1.dot(e2).clamp(-1.0, 1.0));
             *sums.entry(key(tri[k])).or_insert(Vec3::ZERO) += face * angle;
         }
     }

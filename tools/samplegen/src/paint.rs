@@ -13,6 +13,7 @@ use cel_profile::Profile;
 use glam::Vec3;
 
 use crate::body::{self, smoothstep, Piece, ARMPIT, HEAD_CENTRE, HEAD_RADII, UNDER_NOSE};
+use crate::det;
 
 /// The share of the outline's width that the hull's depth offset may use.
 pub const BURY_MARGIN: f32 = 0.5;
@@ -101,7 +102,7 @@ fn lerp(a: f32, b: f32, t: f32) -> f32 {
 }
 
 fn bump(p: Vec3, centre: Vec3, radius: f32) -> f32 {
-    (-(p - centre).length_squared() / (radius * radius)).exp()
+    det::exp(-(p - centre).length_squared() / (radius * radius))
 }
 
 /// Armpit crease weight (either side).
@@ -149,7 +150,7 @@ pub fn paint(piece: Piece, p: Vec3, t: f32, profile: &Profile) -> Controls {
         Piece::ArmLeft | Piece::ArmRight => {
             c.shadow = 1.0 - 0.45 * armpit(p);
             let row = t * crate::atlas::arm_region(1.0).h;
-            c.thickness = 0.5 + 0.08 * (-((row - body::CUFF_RIMS[1]) / 6.0).powi(2)).exp();
+            c.thickness = 0.5 + 0.08 * det::exp(-((row - body::CUFF_RIMS[1]) / 6.0).powi(2));
         }
         Piece::HandLeft | Piece::HandRight => {
             let side = if piece == Piece::HandLeft { 1.0 } else { -1.0 };

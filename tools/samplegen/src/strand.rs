@@ -9,6 +9,7 @@ use glam::Vec3;
 
 use crate::atlas;
 use crate::body::{skull, HEAD_CENTRE};
+use crate::det;
 use crate::grid::{build, columns, rows, Surface};
 
 /// A hair strand: a flattened tube swept along a quadratic Bézier, closed to
@@ -38,12 +39,13 @@ impl Strand {
         let profile = if t <= 0.0 || t >= 1.0 {
             0.0
         } else if t < 0.25 {
-            (t / 0.25 * PI * 0.5).sin()
+            det::sin(t / 0.25 * PI * 0.5)
         } else {
-            (1.0 - (t - 0.25) / 0.75).powf(0.8)
+            det::powf(1.0 - (t - 0.25) / 0.75, 0.8)
         };
         let phi = TAU * s;
-        p + (side * (self.width * phi.cos()) + normal * (self.thickness * phi.sin())) * profile
+        p + (side * (self.width * det::cos(phi)) + normal * (self.thickness * det::sin(phi)))
+            * profile
     }
 }
 
@@ -66,12 +68,12 @@ pub fn bangs() -> Vec<Strand> {
             let a = -0.6 + 0.3 * i as f32;
             let tip = HEAD_CENTRE
                 + Vec3::new(
-                    a.sin() * 0.085,
+                    det::sin(a) * 0.085,
                     0.03 - 0.012 * (i % 2) as f32,
-                    0.112 * a.cos(),
+                    0.112 * det::cos(a),
                 );
             strand_between(
-                Vec3::new(a.sin() * 0.5, 0.85, a.cos() * 0.5),
+                Vec3::new(det::sin(a) * 0.5, 0.85, det::cos(a) * 0.5),
                 tip,
                 0.135,
                 0.03,
@@ -86,9 +88,9 @@ pub fn back_strands() -> Vec<Strand> {
     (0..atlas::BACK_STRANDS)
         .map(|i| {
             let a = PI - 0.6 + 0.24 * i as f32;
-            let tip = HEAD_CENTRE + Vec3::new(a.sin() * 0.1, -0.16, a.cos() * 0.12);
+            let tip = HEAD_CENTRE + Vec3::new(det::sin(a) * 0.1, -0.16, det::cos(a) * 0.12);
             strand_between(
-                Vec3::new(a.sin() * 0.6, 0.75, a.cos() * 0.6),
+                Vec3::new(det::sin(a) * 0.6, 0.75, det::cos(a) * 0.6),
                 tip,
                 0.145,
                 0.036,

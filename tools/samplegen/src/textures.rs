@@ -128,7 +128,7 @@ pub fn encode(v: f32) -> u8 {
     let s = if v <= 0.003_130_8 {
         v * 12.92
     } else {
-        1.055 * v.powf(1.0 / 2.4) - 0.055
+        1.055 * crate::det::powf(v, 1.0 / 2.4) - 0.055
     };
     to_byte(s)
 }
