@@ -1,5 +1,6 @@
 //! The sample character's shapes: a stylised bust built from lathed and swept
-//! lattices (deformed ellipsoids, lathe profiles, Bézier-swept hair strands).
+//! lattices (deformed ellipsoids, lathe profiles; the hair strands are in
+//! [`crate::strand`]).
 //! Metres, +Y up, the character faces +Z. Every shape is a closed surface.
 //!
 //! Each piece owns a rectangle of the 256² texture atlas ([`crate::atlas`]);
@@ -11,7 +12,9 @@ use std::f32::consts::{PI, TAU};
 use glam::Vec3;
 
 use crate::atlas;
+use crate::det;
 use crate::grid::{build, columns, rows, Surface};
+use crate::strand::{back_strands, bangs, strands, tuft};
 
 /// The pieces of the character, one glTF mesh (one primitive) each.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -34,11 +37,13 @@ pub enum Piece {
     HandLeft,
     /// Right fist.
     HandRight,
+    /// A single tuft of hair standing up from the crown.
+    HairTuft,
 }
 
 impl Piece {
     /// Every piece, in mesh order.
-    pub const ALL: [Piece; 9] = [
+    pub const ALL: [Piece; 10] = [
         Piece::Head,
         Piece::Hair,
         Piece::Bangs,
@@ -48,6 +53,7 @@ impl Piece {
         Piece::ArmRight,
         Piece::HandLeft,
         Piece::HandRight,
+        Piece::HairTuft,
     ];
 
     /// Mesh and node name.
@@ -62,6 +68,7 @@ impl Piece {
             Piece::ArmRight => "arm_right",
             Piece::HandLeft => "hand_left",
             Piece::HandRight => "hand_right",
+            Piece::HairTuft => "hair_tuft",
         }
     }
 
@@ -74,7 +81,7 @@ impl Piece {
     pub fn material(self) -> usize {
         match self {
             Piece::Head | Piece::HandLeft | Piece::HandRight => 0,
-            Piece::Hair | Piece::Bangs | Piece::BackHair => 1,
+            Piece::Hair | Piece::Bangs | Piece::BackHair | Piece::HairTuft => 1,
             Piece::Torso | Piece::ArmLeft | Piece::ArmRight => 2,
         }
     }
@@ -97,6 +104,7 @@ impl Piece {
             Piece::ArmRight => arm(-1.0),
             Piece::HandLeft => hand(1.0),
             Piece::HandRight => hand(-1.0),
+            Piece::HairTuft => strands(&[tuft()], atlas::TUFT_SLOT),
         }
     }
 }
@@ -118,23 +126,23 @@ pub fn sphere_dir(t: f32, s: f32) -> Vec3 {
     let ring = if t <= 0.0 || t >= 1.0 {
         0.0
     } else {
-        theta.sin()
+        det::sin(theta)
     };
     let y = if t <= 0.0 {
         1.0
     } else if t >= 1.0 {
         -1.0
     } else {
-        theta.cos()
+        det::cos(theta)
     };
-    Vec3::new(-ring * phi.sin(), y, -ring * phi.cos())
+    Vec3::new(-ring * det::sin(phi), y, -ring * det::cos(phi))
 }
 
 /// The skull and jaw offset from the head centre: an ellipsoid whose lower
 /// half narrows into a jaw and pushes the chin forward.
 pub fn skull(dir: Vec3) -> Vec3 {
     let low = (-dir.y).max(0.0);
-    let jaw = 1.0 - 0.3 * low.powf(1.5);
+    let jaw = 1.0 - 0.3 * det::powf(low, 1.5);
     let mut p = Vec3::new(
         dir.x * HEAD_RADII.x * jaw,
         dir.y * HEAD_RADII.y,
@@ -176,7 +184,7 @@ fn head() -> Surface {
             let [latitude] = table(&HEAD_LATITUDE, t * r.h);
             let dir = sphere_dir(latitude / 180.0, s);
             let nose_dir = Vec3::new(0.0, -0.1, 1.0).normalize();
-            let bump = 0.012 * (-(1.0 - dir.dot(nose_dir)) / 0.02).exp();
+            let bump = 0.012 * det::exp(-(1.0 - dir.dot(nose_dir)) / 0.02);
             HEAD_CENTRE + skull(dir) + Vec3::Z * bump
         },
     )
@@ -201,107 +209,6 @@ fn hair() -> Surface {
             HEAD_CENTRE + skull(dir) * (1.09 - 0.22 * face_mask(dir))
         },
     )
-}
-
-/// A hair strand: a flattened tube swept along a quadratic Bézier, closed to
-/// a point at the root (inside the cap) and at the tip.
-#[derive(Debug, Clone, Copy)]
-pub struct Strand {
-    /// Root, inside the hair cap.
-    pub root: Vec3,
-    /// Bézier control point.
-    pub control: Vec3,
-    /// Tip.
-    pub tip: Vec3,
-    /// Half-width across the strand.
-    pub width: f32,
-    /// Half-thickness.
-    pub thickness: f32,
-}
-
-impl Strand {
-    fn place(&self, t: f32, s: f32) -> Vec3 {
-        let u = 1.0 - t;
-        let p = self.root * u * u + self.control * 2.0 * u * t + self.tip * t * t;
-        let tangent = ((self.control - self.root) * u + (self.tip - self.control) * t).normalize();
-        let out = (p - HEAD_CENTRE).normalize();
-        let side = tangent.cross(out).normalize();
-        let normal = side.cross(tangent).normalize();
-        let profile = if t <= 0.0 || t >= 1.0 {
-            0.0
-        } else if t < 0.25 {
-            (t / 0.25 * PI * 0.5).sin()
-        } else {
-            (1.0 - (t - 0.25) / 0.75).powf(0.8)
-        };
-        let phi = TAU * s;
-        p + (side * (self.width * phi.cos()) + normal * (self.thickness * phi.sin())) * profile
-    }
-}
-
-fn strand_between(root_dir: Vec3, tip: Vec3, bulge: f32, width: f32, thickness: f32) -> Strand {
-    let root = HEAD_CENTRE + skull(root_dir.normalize()) * 0.97;
-    let mid = (root + tip) * 0.5 - HEAD_CENTRE;
-    Strand {
-        root,
-        control: HEAD_CENTRE + mid.normalize() * bulge,
-        tip,
-        width,
-        thickness,
-    }
-}
-
-/// The strands over the forehead.
-pub fn bangs() -> Vec<Strand> {
-    (0..atlas::BANGS)
-        .map(|i| {
-            let a = -0.6 + 0.3 * i as f32;
-            let tip = HEAD_CENTRE
-                + Vec3::new(
-                    a.sin() * 0.085,
-                    0.03 - 0.012 * (i % 2) as f32,
-                    0.112 * a.cos(),
-                );
-            strand_between(
-                Vec3::new(a.sin() * 0.5, 0.85, a.cos() * 0.5),
-                tip,
-                0.135,
-                0.03,
-                0.008,
-            )
-        })
-        .collect()
-}
-
-/// The strands down the back.
-pub fn back_strands() -> Vec<Strand> {
-    (0..atlas::BACK_STRANDS)
-        .map(|i| {
-            let a = PI - 0.6 + 0.24 * i as f32;
-            let tip = HEAD_CENTRE + Vec3::new(a.sin() * 0.1, -0.16, a.cos() * 0.12);
-            strand_between(
-                Vec3::new(a.sin() * 0.6, 0.75, a.cos() * 0.6),
-                tip,
-                0.145,
-                0.036,
-                0.011,
-            )
-        })
-        .collect()
-}
-
-fn strands(list: &[Strand], first_slot: usize) -> Surface {
-    let mut all = Surface::default();
-    for (k, strand) in list.iter().enumerate() {
-        let r = atlas::strand_region(first_slot + k);
-        all.append(build(
-            r,
-            &rows(r.h, 4.0, &[], &[]),
-            &columns(r.w, 1.0, &[]),
-            |t, s| strand.place(t, s),
-        ));
-    }
-    all
 }
 
 /// Linear interpolation in a keyed table of `(texel row, values…)`.
@@ -346,7 +253,7 @@ fn torso() -> Surface {
         |t, s| {
             let [y, rx, rz] = table(&TORSO_PROFILE, t * r.h);
             let phi = TAU * s;
-            Vec3::new(-rx * phi.sin(), y, -0.005 - rz * phi.cos())
+            Vec3::new(-rx * det::sin(phi), y, -0.005 - rz * det::cos(phi))
         },
     );
     let atlas_size = crate::grid::ATLAS as f32;
@@ -411,7 +318,7 @@ fn arm(side: f32) -> Surface {
             let phi = TAU * s;
             shoulder
                 + axis * (along * ARM_LENGTH)
-                + (across * -phi.sin() - front * phi.cos()) * radius
+                + (across * -det::sin(phi) - front * det::cos(phi)) * radius
         },
     )
 }
@@ -419,7 +326,7 @@ fn arm(side: f32) -> Surface {
 /// Centre of a fist.
 pub fn hand_centre(side: f32) -> Vec3 {
     let (shoulder, axis) = arm_axis(side);
-    shoulder + axis * (ARM_LENGTH * 1.0)
+    shoulder + axis * ARM_LENGTH
 }
 
 /// A fist: an ellipsoid along the arm axis.
