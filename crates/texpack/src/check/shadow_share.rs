@@ -67,7 +67,7 @@ mod tests {
     #[test]
     fn thresholds_follow_the_profile_formula() {
         let profile = Profile::ggxrd();
-        // ggxrd: G ≤ 0.25 permanent shadow, G ≥ 0.75 always lit.
+        // ggxrd: G < 0.25 permanent shadow, G ≥ 0.75 always lit.
         let values = [0.1, 0.5, 0.5, 0.9];
         let mut marks = Marks::new(4, 1);
         let (f, stats) = check('g', &values, 4, &profile, &mut marks);
@@ -81,6 +81,13 @@ mod tests {
         );
         let (none, _) = check('g', &[0.4, 0.6], 2, &profile, &mut Marks::new(2, 1));
         assert!(none.is_none());
+    }
+
+    #[test]
+    fn g_of_exactly_a_quarter_is_lit_by_a_head_on_light() {
+        // t = 2·G under ggxrd with N·L = 1, lit at t ≥ 0.5: the boundary is lit.
+        let (f, _) = check('g', &[0.25], 1, &Profile::ggxrd(), &mut Marks::new(1, 1));
+        assert!(f.is_none());
     }
 
     #[test]
