@@ -50,6 +50,16 @@ pub enum TexError {
         /// The total texel limit.
         max_texels: u64,
     },
+    /// The file is larger than any image within the limits could be.
+    #[error("{}: the file is {bytes} bytes, more than an image within the size limits can take ({max_bytes})", path.display())]
+    FileTooLarge {
+        /// The file.
+        path: PathBuf,
+        /// Its size.
+        bytes: u64,
+        /// The largest size accepted.
+        max_bytes: u64,
+    },
     /// The pixel data is truncated or corrupt.
     #[error("{}: cannot decode the image: {reason}", path.display())]
     Corrupt {

@@ -55,6 +55,19 @@ pub struct Decoded {
 
 /// Reads and decodes an image file.
 pub fn read_image(path: &Path, limits: ReadLimits) -> Result<Decoded, TexError> {
+    // No image within the limits is stored larger than its raw RGBA16 samples
+    // plus container overhead; refuse bigger files before reading them.
+    let max_bytes = limits.max_texels * 8 + (1 << 20);
+    let size = std::fs::metadata(path)
+        .map_err(|e| TexError::io(path, e))?
+        .len();
+    if size > max_bytes {
+        return Err(TexError::FileTooLarge {
+            path: path.to_path_buf(),
+            bytes: size,
+            max_bytes,
+        });
+    }
     let bytes = std::fs::read(path).map_err(|e| TexError::io(path, e))?;
     decode_image(&bytes, path, limits)
 }
@@ -238,6 +251,19 @@ mod tests {
         };
         let e = decode_image(&bytes, Path::new("a.png"), limits).unwrap_err();
         assert!(matches!(e, TexError::TooLarge { .. }), "{e}");
+    }
+
+    #[test]
+    fn file_larger_than_any_allowed_image_is_refused_unread() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("big.png");
+        std::fs::write(&path, vec![0u8; 2 << 20]).unwrap();
+        let limits = ReadLimits {
+            max_side: 16,
+            max_texels: 16,
+        };
+        let e = read_image(&path, limits).unwrap_err();
+        assert!(matches!(e, TexError::FileTooLarge { .. }), "{e}");
     }
 
     #[test]
