@@ -198,8 +198,22 @@ pub struct Raster {
 }
 
 impl Raster {
-    /// Wraps a decoded image; floating-point images are refused by the reader before this.
+    /// Wraps a decoded image. The reader refuses floating-point images; one
+    /// given here directly is quantised to 16-bit RGBA so that every channel
+    /// query has integer samples.
     pub fn new(image: DynamicImage) -> Raster {
+        use DynamicImage as D;
+        let image = match image {
+            D::ImageLuma8(_)
+            | D::ImageLumaA8(_)
+            | D::ImageRgb8(_)
+            | D::ImageRgba8(_)
+            | D::ImageLuma16(_)
+            | D::ImageLumaA16(_)
+            | D::ImageRgb16(_)
+            | D::ImageRgba16(_) => image,
+            other => D::ImageRgba16(other.to_rgba16()),
+        };
         Raster { image }
     }
 
@@ -354,6 +368,15 @@ mod tests {
         let r = Raster::new(DynamicImage::ImageRgba8(img));
         assert_eq!(r.plane(Source::B).unwrap().values, vec![3]);
         assert_eq!(r.plane(Source::A).unwrap().values, vec![4]);
+    }
+
+    #[test]
+    fn float_images_are_quantised_not_a_panic() {
+        let img = image::Rgb32FImage::from_pixel(1, 1, Rgb([1.0, 0.0, 0.5]));
+        let r = Raster::new(DynamicImage::ImageRgb32F(img));
+        assert_eq!(r.depth(), Depth::Sixteen);
+        assert_eq!(r.plane(Source::R).unwrap().values, vec![65535]);
+        assert_eq!(r.plane(Source::A).unwrap().values, vec![65535]);
     }
 
     #[test]
