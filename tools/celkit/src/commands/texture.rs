@@ -3,6 +3,7 @@
 
 mod demo_stage;
 mod pack;
+mod progress;
 mod sss;
 mod texcheck;
 mod unpack;

@@ -116,15 +116,14 @@ pub fn texcheck(args: TexcheckArgs) -> Result<ExitCode> {
     if files.len() > 1 && args.overlay.as_ref().is_some_and(|o| o.is_file()) {
         bail!("--overlay: checking several files needs a folder, not a file");
     }
+    let progress = super::progress::Progress::new("texcheck", files.len());
     let results = common::run_parallel(&files, args.jobs, |path| {
-        check_file(
-            path,
-            &preset,
-            &profile,
-            &filter,
-            overlay_for(path).as_deref(),
-        )
+        let overlay = overlay_for(path);
+        let result = check_file(path, &preset, &profile, &filter, overlay.as_deref());
+        progress.tick();
+        result
     });
+    progress.finish();
     let deny_warnings = args.deny.is_some();
     let mut reports = Vec::new();
     let mut statuses = Vec::new();
