@@ -143,7 +143,7 @@ pub struct PatchSpec {
     /// An ellipse…
     #[serde(default)]
     pub ellipse: Option<EllipseSpec>,
-    /// …or a closed cubic Bézier chain of `[x, y]` points.
+    /// …or a closed cubic Bézier chain of `[x, y]` points (3n + 1 ending on the first, or 3n wrapping to it).
     #[serde(default)]
     pub bezier: Option<Vec<[f64; 2]>>,
     /// Line weight in world units.

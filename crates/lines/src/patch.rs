@@ -27,7 +27,8 @@ pub enum ClosedShape {
         /// Rotation, radians counter-clockwise.
         rotation: f64,
     },
-    /// A closed cubic Bézier chain: 3n + 1 points, the last equal to the first.
+    /// A closed cubic Bézier chain: 3n + 1 points with the last equal to the
+    /// first, or 3n points whose last segment wraps back to the first point.
     Bezier(Vec<[f64; 2]>),
 }
 
@@ -69,12 +70,22 @@ fn shape_points(shape: &ClosedShape, place: &str) -> Result<Vec<[f64; 3]>, Lines
                 })
                 .collect::<Vec<_>>()
         }
-        ClosedShape::Bezier(p) => {
+        ClosedShape::Bezier(given) => {
+            // 3n + 1 points ending on the first, or 3n points that wrap back to it.
+            let mut p = given.clone();
+            let closed = p.len() >= 4 && p[0] == p[p.len() - 1] && (p.len() - 1).is_multiple_of(3);
+            if !closed && p.len() >= 3 && p.len().is_multiple_of(3) {
+                p.push(p[0]);
+            }
             let n = p.len();
             if n < 4 || !(n - 1).is_multiple_of(3) || p[0] != p[n - 1] {
                 return Err(LinesError::spec(
                     format!("{place}.bezier"),
-                    "a closed cubic Bézier chain needs 3n + 1 points with the last equal to the first",
+                    format!(
+                        "{} points: a closed cubic Bézier chain needs 3n + 1 points with the last \
+                         equal to the first, or 3n points that wrap back to the first",
+                        given.len()
+                    ),
                 ));
             }
             let mut out = Vec::new();
@@ -170,6 +181,10 @@ impl RectTarget {
             _ => [x0, y1 - f * (y1 - y0)],
         }
     }
+}
+
+fn t_m_texels(rect: &RectTarget) -> u32 {
+    rect.thickness + 2 * rect.margin
 }
 
 fn inside(polygon: &[[f64; 2]], p: [f64; 2]) -> bool {
@@ -282,15 +297,23 @@ pub fn build_patch(
             }
         }
     }
-    let flipped = mesh.indices.chunks_exact(3).any(|t| {
+    let folded = mesh.indices.chunks_exact(3).find(|t| {
         let [a, b, c] = [0, 1, 2].map(|k| mesh.positions[t[k] as usize]);
         (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]) <= 0.0
     });
-    if flipped {
+    if let Some(t) = folded {
+        let p = mesh.positions[t[0] as usize];
         return Err(LinesError::Triangulation {
             place: place.to_string(),
-            reason: "the rings fold over: the border is wider than the curve's inner radius allows"
-                .into(),
+            reason: format!(
+                "the rings fold over near ({:.4}, {:.4}): the border and its margins ({} texels, {:.4} \
+                 world units) are wider than the curve's radius of curvature there (a kink in the \
+                 curve has none)",
+                p[0],
+                p[1],
+                t_m_texels(rect),
+                reach
+            ),
         });
     }
     // Interior: paper only. Its own vertices on the innermost ring, with UVs
@@ -475,6 +498,51 @@ mod tests {
             )
             .unwrap(),
         );
+    }
+
+    #[test]
+    fn a_chain_of_3n_points_wraps_to_the_first() {
+        let k = 0.55;
+        let shape = ClosedShape::Bezier(vec![
+            [1.0, 0.0],
+            [1.0, k],
+            [k, 1.0],
+            [0.0, 1.0],
+            [-k, 1.0],
+            [-1.0, k],
+            [-1.0, 0.0],
+            [-1.0, -k],
+            [-k, -1.0],
+            [0.0, -1.0],
+            [k, -1.0],
+            [1.0, -k],
+        ]);
+        check_valid(
+            &build_patch(
+                &shape,
+                &rect(),
+                0.05,
+                Tolerance {
+                    chord: 1e-3,
+                    width: 1.0,
+                },
+                "p",
+            )
+            .unwrap(),
+        );
+        let Err(e) = build_patch(
+            &ClosedShape::Bezier(vec![[0.0, 0.0]; 5]),
+            &rect(),
+            0.05,
+            Tolerance {
+                chord: 1e-3,
+                width: 1.0,
+            },
+            "p",
+        ) else {
+            panic!("5 points accepted");
+        };
+        assert!(e.to_string().contains("5 points"), "{e}");
     }
 
     #[test]

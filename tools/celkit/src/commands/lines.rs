@@ -526,14 +526,19 @@ pub fn demo(ctx: &DemoContext) -> Result<Vec<PathBuf>> {
     }
     let profile = Profile::ggxrd();
     let strips = ctx.output("strips.gltf");
-    let built = build_strips(&need(ctx.samples.join("curves.json"))?, &strips, &profile)?;
-    eprintln!(
-        "lines strip: {} mesh(es), {} segment(s) in all",
-        built.summary.len(),
-        built.summary.iter().map(|s| s.segments).sum::<usize>()
-    );
-    written.push(strips.clone());
-    written.push(strips.with_extension("bin"));
+    // A refused curve file is reported and the stage goes on to the layout check.
+    match build_strips(&need(ctx.samples.join("curves.json"))?, &strips, &profile) {
+        Ok(built) => {
+            eprintln!(
+                "lines strip: {} mesh(es), {} segment(s) in all",
+                built.summary.len(),
+                built.summary.iter().map(|s| s.segments).sum::<usize>()
+            );
+            written.push(strips.clone());
+            written.push(strips.with_extension("bin"));
+        }
+        Err(error) => eprintln!("lines strip: refused: {error:#}"),
+    }
     let sample = need(ctx.clean_sample())?;
     let choice = MaskChoice {
         file: None,
