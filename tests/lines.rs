@@ -496,3 +496,26 @@ fn demo_stage_generates_texture_strips_and_checks_the_layout() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("curves.json"), "{}", stderr(&o));
 }
+
+#[test]
+fn demo_stage_on_the_bundled_samples_matches_the_committed_texture_and_checks_clean() {
+    let samples = Path::new(env!("CARGO_MANIFEST_DIR")).join("samples");
+    let out = tempfile::tempdir().unwrap();
+    let o = celkit(&[
+        "lines",
+        "demo-stage",
+        "--samples",
+        path(&samples),
+        "--out",
+        path(out.path()),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("matches"), "{}", stderr(&o));
+    let report: Value = serde_json::from_str(
+        &std::fs::read_to_string(out.path().join("character.lines.json")).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(report["issues"]["numErrors"], 0, "{report}");
+    assert!(report["info"]["primitives_checked"].as_u64().unwrap() > 0);
+    assert!(out.path().join("character.lines-overlay.png").exists());
+}

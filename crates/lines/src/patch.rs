@@ -183,10 +183,6 @@ impl RectTarget {
     }
 }
 
-fn t_m_texels(rect: &RectTarget) -> u32 {
-    rect.thickness + 2 * rect.margin
-}
-
 fn inside(polygon: &[[f64; 2]], p: [f64; 2]) -> bool {
     let mut inside = false;
     let n = polygon.len();
@@ -306,12 +302,12 @@ pub fn build_patch(
         return Err(LinesError::Triangulation {
             place: place.to_string(),
             reason: format!(
-                "the rings fold over near ({:.4}, {:.4}): the border and its margins ({} texels, {:.4} \
+                "the rings fold over near ({:.4}, {:.4}): the border and its inner margin ({} texels, {:.4} \
                  world units) are wider than the curve's radius of curvature there (a kink in the \
                  curve has none)",
                 p[0],
                 p[1],
-                t_m_texels(rect),
+                rect.thickness + rect.margin,
                 reach
             ),
         });
