@@ -55,6 +55,12 @@ fn shape_points(shape: &ClosedShape, place: &str) -> Result<Vec<[f64; 3]>, Lines
             radii,
             rotation,
         } => {
+            if !center.iter().chain([rotation]).all(|c| c.is_finite()) {
+                return Err(LinesError::spec(
+                    format!("{place}.ellipse"),
+                    "centre and rotation must be finite",
+                ));
+            }
             if !(radii[0] > 0.0 && radii[1] > 0.0 && radii.iter().all(|r| r.is_finite())) {
                 return Err(LinesError::spec(
                     format!("{place}.ellipse.radii"),
@@ -71,6 +77,12 @@ fn shape_points(shape: &ClosedShape, place: &str) -> Result<Vec<[f64; 3]>, Lines
                 .collect::<Vec<_>>()
         }
         ClosedShape::Bezier(given) => {
+            if given.iter().flatten().any(|c| !c.is_finite()) {
+                return Err(LinesError::spec(
+                    format!("{place}.bezier"),
+                    "every point must be finite",
+                ));
+            }
             // 3n + 1 points ending on the first, or 3n points that wrap back to it.
             let mut p = given.clone();
             let closed = p.len() >= 4 && p[0] == p[p.len() - 1] && (p.len() - 1).is_multiple_of(3);

@@ -8,7 +8,7 @@ use serde::Deserialize;
 use crate::LinesError;
 
 /// The largest texture side the generator accepts.
-pub const MAX_SIZE: u32 = 16384;
+pub const MAX_SIZE: u32 = 8192;
 
 /// A horizontal or vertical segment. Horizontal from `(x0, y)` to `(x1, y)`
 /// inks columns `x0..x1` (end exclusive) of rows `y..y+width`; vertical the same with axes swapped.

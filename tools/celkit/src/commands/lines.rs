@@ -346,6 +346,8 @@ fn check_file(
             continue;
         }
         checked += 1;
+        let placed = in_world(&scene, primitive);
+        let primitive = &placed;
         report.findings.extend(check_primitive(
             primitive,
             choice.texcoord as usize,
@@ -392,6 +394,19 @@ fn check_file(
         .and_then(|k| masks.remove(&k))
         .map(|m| (m.mask, overlay));
     Ok(Checked { report, overlay })
+}
+
+/// The primitive with its positions in world space, placed by the first node
+/// that instances its mesh (widths and pixel sizes are then in world units);
+/// unchanged when no node instances it.
+fn in_world(scene: &Scene, primitive: &cel_scene::Primitive) -> cel_scene::Primitive {
+    let mut placed = primitive.clone();
+    if let Some(node) = scene.instances_of(primitive.mesh).next() {
+        for p in &mut placed.positions {
+            *p = node.world.transform_point3(glam::Vec3::from(*p)).to_array();
+        }
+    }
+    placed
 }
 
 fn explain(code: &str) -> Result<ExitCode> {
