@@ -55,10 +55,10 @@ pub struct Args {
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     pitch: f32,
     /// Vertical field of view, degrees.
-    #[arg(long, default_value_t = 30.0)]
+    #[arg(long, default_value_t = 30.0, allow_negative_numbers = true)]
     fov: f32,
     /// Camera distance from the centre of the bounds (default: frame the model).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     distance: Option<f32>,
     /// Light direction towards the light, world space, and optional colour: X,Y,Z[,R,G,B].
     #[arg(long, default_value = "0.3,0.6,0.7", allow_hyphen_values = true)]
@@ -197,6 +197,22 @@ fn with_suffix(path: &Path, suffix: &str) -> PathBuf {
     path.with_file_name(format!("{stem}-{suffix}.png"))
 }
 
+/// The output name of `input` in a batch: its path under the folder it was
+/// found in (or its file name), folders joined by `_`, plus `.png`, so
+/// `Box/glTF-Binary/Box.glb` and `Box/glTF/Box.gltf` do not collide.
+fn batch_name(input: &Path, roots: &[PathBuf]) -> String {
+    let relative = roots
+        .iter()
+        .filter(|r| r.is_dir())
+        .find_map(|r| input.strip_prefix(r).ok())
+        .unwrap_or_else(|| Path::new(input.file_name().unwrap_or_default()));
+    let parts: Vec<String> = relative
+        .iter()
+        .map(|c| c.to_string_lossy().into_owned())
+        .collect();
+    format!("{}.png", parts.join("_"))
+}
+
 /// Renders one model into the PNG(s) under `output`; returns what it wrote.
 fn render_one(
     path: &Path,
@@ -274,11 +290,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
     let mut results = Vec::new();
     for input in &inputs {
         let output = if batch {
-            let stem = input
-                .file_stem()
-                .and_then(|s| s.to_str())
-                .unwrap_or("model");
-            args.output.join(format!("{stem}.png"))
+            args.output.join(batch_name(input, &args.paths))
         } else {
             args.output.clone()
         };

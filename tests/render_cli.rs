@@ -1,0 +1,396 @@
+//! `celkit render` through the real binary: samples, generated models, every
+//! real model in the shared assets, batches, debug views, findings, the
+//! contact sheet, determinism across `--jobs`, and bad input.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use cel_scene::{write_new_asset, NewAsset, NewColor, NewMesh};
+use cel_testassets::assets_or_skip;
+
+fn celkit(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_celkit"))
+        .args(args)
+        .env("NO_COLOR", "1")
+        .output()
+        .expect("runs celkit")
+}
+
+fn sample(name: &str) -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("samples")
+        .join(name)
+        .to_string_lossy()
+        .into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn decode(path: &Path) -> image::RgbaImage {
+    image::open(path)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+        .to_rgba8()
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+/// A UV sphere written as a glTF, with `COLOR_0` A = `a` everywhere.
+fn sphere_file(dir: &Path, name: &str, a: f32) -> PathBuf {
+    let sphere = cel_preview::shapes::uv_sphere(48, 24, 1.0);
+    let mesh = NewMesh {
+        name: "sphere".into(),
+        positions: sphere.positions.clone(),
+        normals: sphere.normals.clone(),
+        color: Some(NewColor::F32(vec![
+            [1.0, 0.5, 0.0, a];
+            sphere.positions.len()
+        ])),
+        indices: sphere.indices.clone().unwrap(),
+        ..NewMesh::default()
+    };
+    let path = dir.join(name);
+    let asset = NewAsset {
+        generator: "render_cli test".into(),
+        meshes: vec![mesh],
+        materials: Vec::new(),
+    };
+    write_new_asset(&asset, &path).unwrap();
+    path
+}
+
+fn dark_pixels(image: &image::RgbaImage) -> usize {
+    image
+        .pixels()
+        .filter(|p| p[0] < 64 && p[1] < 64 && p[2] < 64)
+        .count()
+}
+
+#[test]
+fn renders_the_clean_sample() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("character.png");
+    let o = celkit(&[
+        "render",
+        &sample("character.gltf"),
+        "-o",
+        s(&out),
+        "--size",
+        "160x120",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let image = decode(&out);
+    assert_eq!(image.dimensions(), (160, 120));
+    let mut colours: Vec<[u8; 4]> = image.pixels().map(|p| p.0).collect();
+    colours.sort();
+    colours.dedup();
+    assert!(
+        colours.len() > 50,
+        "a shaded character has many colours, got {}",
+        colours.len()
+    );
+    // The corners are background, the centre is not.
+    let corner = image.get_pixel(0, 0).0;
+    assert_ne!(image.get_pixel(80, 60).0, corner);
+}
+
+#[test]
+fn hull_width_follows_color_0_alpha_in_a_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let thin = sphere_file(dir.path(), "thin.gltf", 0.0);
+    let thick = sphere_file(dir.path(), "thick.gltf", 1.0);
+    let render = |model: &Path, out: &str| {
+        let out = dir.path().join(out);
+        let o = celkit(&[
+            "render",
+            s(model),
+            "-o",
+            s(&out),
+            "--size",
+            "600x600",
+            "--ssaa",
+            "1",
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        decode(&out)
+    };
+    let none = dark_pixels(&render(&thin, "thin.png"));
+    let some = dark_pixels(&render(&thick, "thick.png"));
+    assert_eq!(none, 0, "A = 0 draws no outline");
+    assert!(some > 500, "A = 1 draws an outline: {some} dark pixels");
+    // --outline none removes it; post draws one without COLOR_0 control.
+    let out = dir.path().join("none.png");
+    let o = celkit(&[
+        "render",
+        s(&thick),
+        "-o",
+        s(&out),
+        "--size",
+        "600x600",
+        "--ssaa",
+        "1",
+        "--outline",
+        "none",
+    ]);
+    assert!(o.status.success());
+    assert_eq!(dark_pixels(&decode(&out)), 0);
+    let out = dir.path().join("post.png");
+    let o = celkit(&[
+        "render",
+        s(&thin),
+        "-o",
+        s(&out),
+        "--size",
+        "600x600",
+        "--ssaa",
+        "1",
+        "--outline",
+        "post",
+    ]);
+    assert!(o.status.success());
+    assert!(dark_pixels(&decode(&out)) > 100);
+}
+
+#[test]
+fn same_bytes_for_any_jobs_and_runs() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut outputs = Vec::new();
+    for jobs in ["1", "2", "3"] {
+        let out = dir.path().join(format!("j{jobs}.png"));
+        let o = celkit(&[
+            "render",
+            &sample("character.gltf"),
+            "-o",
+            s(&out),
+            "--size",
+            "96x96",
+            "--jobs",
+            jobs,
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        outputs.push(std::fs::read(&out).unwrap());
+    }
+    assert!(outputs.windows(2).all(|w| w[0] == w[1]));
+}
+
+#[test]
+fn debug_all_writes_every_view_and_findings_paint_the_model() {
+    let dir = tempfile::tempdir().unwrap();
+    let report = dir.path().join("lint.json");
+    let lint = celkit(&[
+        "lint",
+        &sample("character_mistakes.gltf"),
+        "--format",
+        "json",
+    ]);
+    std::fs::write(&report, &lint.stdout).unwrap();
+    let out = dir.path().join("m.png");
+    let o = celkit(&[
+        "render",
+        &sample("character_mistakes.gltf"),
+        "-o",
+        s(&out),
+        "--size",
+        "96x96",
+        "--debug",
+        "all",
+        "--findings",
+        s(&report),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for view in cel_preview::DebugView::ALL {
+        let path = dir.path().join(format!("m-{}.png", view.name()));
+        assert!(path.is_file(), "{} missing", path.display());
+    }
+    // The findings view differs from the same view without findings.
+    let plain = dir.path().join("plain.png");
+    let o = celkit(&[
+        "render",
+        &sample("character_mistakes.gltf"),
+        "-o",
+        s(&plain),
+        "--size",
+        "96x96",
+        "--debug",
+        "findings",
+    ]);
+    assert!(o.status.success());
+    assert_ne!(decode(&plain), decode(&dir.path().join("m-findings.png")));
+    assert!(stderr(&o).is_empty() || !stderr(&o).contains("error"));
+}
+
+#[test]
+fn sheet_lays_out_the_turntable() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("sheet.png");
+    let o = celkit(&[
+        "render",
+        &sample("character.gltf"),
+        "-o",
+        s(&out),
+        "--size",
+        "40x50",
+        "--sheet",
+        "8",
+        "--ssaa",
+        "1",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let sheet = decode(&out);
+    assert_eq!(sheet.dimensions(), (3 * 40, 3 * 50));
+    // The front (first) and back (fifth) views differ.
+    let cell =
+        |k: u32| image::imageops::crop_imm(&sheet, (k % 3) * 40, (k / 3) * 50, 40, 50).to_image();
+    assert_ne!(cell(0), cell(4));
+}
+
+#[test]
+fn every_real_model_renders_in_one_batch() {
+    let assets = assets_or_skip!("every_real_model_renders_in_one_batch");
+    let dir = tempfile::tempdir().unwrap();
+    let models = assets.join("models");
+    let o = celkit(&[
+        "render",
+        s(&models),
+        "-o",
+        s(dir.path()),
+        "--size",
+        "48x48",
+        "--ssaa",
+        "1",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let written: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
+    let inputs = stderr(&o)
+        .lines()
+        .filter(|l| l.contains(": wrote "))
+        .count();
+    assert!(inputs >= 20, "{}", stderr(&o));
+    assert_eq!(
+        written.len(),
+        inputs,
+        "one PNG per model, no name collisions"
+    );
+    // Each shows something: not every pixel is background.
+    let image_name_is_edge_on = |name: &str| name.starts_with("TwoSidedPlane");
+    for entry in written {
+        let path = entry.unwrap().path();
+        let entry_name = path.file_name().unwrap().to_string_lossy().into_owned();
+        let image = decode(&path);
+        let bg = image.get_pixel(0, 0).0;
+        let shows = image.pixels().any(|p| p.0 != bg);
+        // An edge-on plane seen from the front may show nothing; everything else must.
+        assert!(
+            shows || image_name_is_edge_on(&entry_name),
+            "{entry_name} is empty"
+        );
+    }
+}
+
+#[test]
+fn bad_input_exits_2_with_the_file_named_and_writes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out.png");
+    let missing = dir.path().join("missing.gltf");
+    let o = celkit(&["render", s(&missing), "-o", s(&out)]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("missing.gltf"), "{}", stderr(&o));
+    assert!(!stderr(&o).contains("panicked"));
+
+    let corrupt = dir.path().join("corrupt.glb");
+    std::fs::write(&corrupt, b"glTF\x02\x00\x00\x00garbage").unwrap();
+    let o = celkit(&["render", s(&corrupt), "-o", s(&out)]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("corrupt.glb"), "{}", stderr(&o));
+    assert!(!out.exists(), "no output for a model that cannot be read");
+    assert_eq!(
+        std::fs::read_dir(dir.path()).unwrap().count(),
+        1,
+        "no temporary file left behind"
+    );
+
+    let good = sphere_file(dir.path(), "good.gltf", 0.5);
+    for (flags, named) in [
+        (vec!["--ssaa", "3"], "--ssaa"),
+        (vec!["--size", "0x10"], "--size"),
+        (vec!["--size", "big"], "--size"),
+        (vec!["--fov", "0"], "--fov"),
+        (vec!["--light", "0,0,0"], "--light"),
+        (vec!["--light", "nan,1,1"], "--light"),
+        (vec!["--outline", "ink"], "--outline"),
+        (vec!["--debug", "nothing"], "--debug"),
+        (vec!["--sheet", "0"], "--sheet"),
+        (vec!["--distance", "-1"], "--distance"),
+    ] {
+        let mut args = vec!["render", s(&good), "-o", s(&out)];
+        args.extend(flags.iter().copied());
+        let o = celkit(&args);
+        assert_eq!(o.status.code(), Some(2), "{flags:?}");
+        assert!(stderr(&o).contains(named), "{flags:?}: {}", stderr(&o));
+        assert!(!out.exists(), "{flags:?} wrote an output");
+    }
+
+    let report = dir.path().join("report.json");
+    std::fs::write(&report, "{ not json").unwrap();
+    let o = celkit(&[
+        "render",
+        s(&good),
+        "-o",
+        s(&out),
+        "--debug",
+        "findings",
+        "--findings",
+        s(&report),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("report.json") && stderr(&o).contains("line 1"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn non_finite_positions_are_named_not_rendered() {
+    let dir = tempfile::tempdir().unwrap();
+    let mesh = NewMesh {
+        name: "nan".into(),
+        positions: vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, f32::NAN, 0.0]],
+        normals: Some(vec![[0.0, 0.0, 1.0]; 3]),
+        indices: vec![0, 1, 2],
+        ..NewMesh::default()
+    };
+    let path = dir.path().join("nan.gltf");
+    let asset = NewAsset {
+        generator: "render_cli test".into(),
+        meshes: vec![mesh],
+        materials: Vec::new(),
+    };
+    write_new_asset(&asset, &path).unwrap();
+    let out = dir.path().join("nan.png");
+    let o = celkit(&["render", s(&path), "-o", s(&out)]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("nan.gltf"), "{}", stderr(&o));
+    assert!(!out.exists());
+}
+
+#[test]
+fn refuses_to_write_over_its_input() {
+    let dir = tempfile::tempdir().unwrap();
+    let model = sphere_file(dir.path(), "model.gltf", 0.5);
+    let before = std::fs::read(&model).unwrap();
+    let o = celkit(&["render", s(&model), "-o", s(&model)]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("--overwrite"), "{}", stderr(&o));
+    assert_eq!(std::fs::read(&model).unwrap(), before);
+}
+
+#[test]
+fn help_has_an_example() {
+    let o = celkit(&["render", "--help"]);
+    assert!(o.status.success());
+    assert!(String::from_utf8_lossy(&o.stdout).contains("celkit render samples/character.gltf -o"));
+}
