@@ -12,7 +12,8 @@
 //! | 128, 0, 128, 96       | hair cap |
 //! | 128, 96, 8·11, 32     | hair strands, 8 texels each (5 bangs, 6 back) |
 //! | 216, 96, 16, 32 (×2)  | fists, left then right |
-//! | 0, 128, 128, 128      | torso and neck |
+//! | 248, 96, 8, 32        | the hair tuft (strand slot 15) |
+//! | 0, 128, 128, 128      | torso; the neck and collar rows use the middle 64 texels |
 //! | 128, 128, 64, 128     | left arm; 192, 128 the right arm |
 
 use serde_json::{json, Value};
@@ -30,6 +31,9 @@ pub const BANGS: usize = 5;
 /// Number of strands down the back.
 pub const BACK_STRANDS: usize = 6;
 
+/// Strand slot of the hair tuft (the atlas's last 8 texels of the strand row).
+pub const TUFT_SLOT: usize = 15;
+
 /// Width of every texture line, texels (Motomura: texture lines have one width).
 pub const LINE_WIDTH: f32 = 2.0;
 /// Head texel row of the cheek lines.
@@ -39,6 +43,30 @@ pub const CHEEK_ROW: f32 = 72.0;
 pub const CHEEKS: [[f32; 2]; 2] = [[44.0, 52.0], [76.0, 84.0]];
 /// Torso texel row of the collar's hard rim.
 pub const COLLAR_RIM: f32 = 32.0;
+/// Width of the torso region the neck and collar rows are unwrapped onto.
+pub const NECK_SPAN: f32 = 64.0;
+/// Torso rows down to which the narrow span holds, and where the full width
+/// is reached.
+pub const NECK_SPAN_ROWS: [f32; 2] = [40.0, 48.0];
+
+/// Width of the torso region that torso row `row` is unwrapped onto: the
+/// narrow neck span, widening linearly to the full region below the collar.
+pub fn torso_span(row: f32) -> f32 {
+    let [narrow, full] = NECK_SPAN_ROWS;
+    let f = ((row - narrow) / (full - narrow)).clamp(0.0, 1.0);
+    NECK_SPAN + (TORSO.w - NECK_SPAN) * f
+}
+
+/// The neck and collar part of the torso region.
+pub fn neck_region() -> Region {
+    Region::new(
+        TORSO.x + (TORSO.w - NECK_SPAN) * 0.5,
+        TORSO.y,
+        NECK_SPAN,
+        TORSO.h,
+    )
+}
+
 /// Torso texel row of the collar stitch line, just under the rim.
 pub const COLLAR_LINE_ROW: f32 = 34.0;
 /// Torso texel rows of the belt's top and bottom lines.
@@ -89,6 +117,21 @@ fn segment(from: [f32; 2], to: [f32; 2]) -> Value {
     json!({ "from": texel(from), "to": texel(to), "width": LINE_WIDTH as u32 })
 }
 
+/// How far a ring line stops short of its region's edges, texels: the
+/// region's left and right edges are the UV seam at the back, and a seam
+/// edge over ink would break the line there (bilinear filtering reads
+/// different texels on each side).
+pub const SEAM_GAP: f32 = 1.0;
+
+/// A line round a lathed piece at atlas row `y`, stopping [`SEAM_GAP`] short
+/// of the UV seam.
+fn ring(region: Region, y: f32) -> Value {
+    segment(
+        [region.x + SEAM_GAP, y],
+        [region.x + region.w - SEAM_GAP, y],
+    )
+}
+
 /// The line-texture spec: every line in atlas texels.
 pub fn line_spec() -> Value {
     let torso_row = |y: f32| TORSO.y + y;
@@ -96,19 +139,15 @@ pub fn line_spec() -> Value {
         // Cheek lines, one per cheek, across two head lattice columns.
         segment([CHEEKS[0][0], CHEEK_ROW], [CHEEKS[0][1], CHEEK_ROW]),
         segment([CHEEKS[1][0], CHEEK_ROW], [CHEEKS[1][1], CHEEK_ROW]),
-        // Collar stitch, all the way round the torso.
-        segment(
-            [0.0, torso_row(COLLAR_LINE_ROW)],
-            [TORSO.w, torso_row(COLLAR_LINE_ROW)],
-        ),
+        // Collar stitch, round the torso.
+        ring(neck_region(), torso_row(COLLAR_LINE_ROW)),
     ];
     for y in BELT_ROWS {
-        segments.push(segment([0.0, torso_row(y)], [TORSO.w, torso_row(y)]));
+        segments.push(ring(TORSO, torso_row(y)));
     }
     for side in [1.0, -1.0] {
         let r = arm_region(side);
-        let y = r.y + CUFF_LINE_ROW;
-        segments.push(segment([r.x, y], [r.x + r.w, y]));
+        segments.push(ring(r, r.y + CUFF_LINE_ROW));
     }
     let [x0, y0, x1, y1] = POCKET;
     json!({
@@ -145,13 +184,19 @@ pub fn line_notes() -> Vec<[String; 3]> {
         ],
         [
             "collar stitch".into(),
-            format!("x 0..128, y {}..{}", t + COLLAR_LINE_ROW, t + COLLAR_LINE_ROW + w),
-            "torso: the ring just under the collar's hard rim, all the way round".into(),
+            format!(
+                "x {}..{}, y {}..{}",
+                neck_region().x + SEAM_GAP,
+                neck_region().x + NECK_SPAN - SEAM_GAP,
+                t + COLLAR_LINE_ROW,
+                t + COLLAR_LINE_ROW + w
+            ),
+            "torso: the ring just under the collar's hard rim (the neck and collar rows are unwrapped onto the middle 64 texels)".into(),
         ],
         [
             "belt".into(),
             format!(
-                "x 0..128, y {}..{} and {}..{}",
+                "x 1..127, y {}..{} and {}..{}",
                 t + BELT_ROWS[0],
                 t + BELT_ROWS[0] + w,
                 t + BELT_ROWS[1],
@@ -167,7 +212,7 @@ pub fn line_notes() -> Vec<[String; 3]> {
         [
             "cuffs".into(),
             format!(
-                "x 128..192 and 192..256, y {}..{}",
+                "x 129..191 and 193..255, y {}..{}",
                 arm.y + CUFF_LINE_ROW,
                 arm.y + CUFF_LINE_ROW + w
             ),
