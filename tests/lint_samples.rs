@@ -47,5 +47,18 @@ fn the_clean_sample_lints_clean_even_denying_warnings() {
     let (code, report) = lint_json(&samples().join("character.gltf"), &["--deny", "warnings"]);
     assert_eq!(code, Some(0), "{report:#}");
     assert_eq!(problems(&report), Vec::<(String, String)>::new());
-    assert_eq!(report["info"]["primitives"].as_array().unwrap().len(), 9);
+    // Every primitive of the document was linted.
+    let gltf: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(samples().join("character.gltf")).unwrap())
+            .unwrap();
+    let primitives: usize = gltf["meshes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m["primitives"].as_array().unwrap().len())
+        .sum();
+    assert_eq!(
+        report["info"]["primitives"].as_array().unwrap().len(),
+        primitives
+    );
 }

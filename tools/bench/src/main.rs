@@ -7,11 +7,11 @@
 mod chart;
 mod lines;
 mod lint;
+mod lint;
+mod load;
 mod load;
 mod pack;
 mod render;
-mod lint;
-mod load;
 mod stats;
 
 use clap::{Parser, Subcommand};
