@@ -10,8 +10,6 @@ mod lint;
 mod load;
 mod pack;
 mod render;
-mod lint;
-mod load;
 mod stats;
 
 use clap::{Parser, Subcommand};
@@ -37,10 +35,6 @@ enum Area {
     Pack(pack::PackArgs),
     /// Time a preview frame against the llvmpipe peer.
     Render(render::RenderArgs),
-    /// glTF load + decode throughput and peak memory against the gltf crate.
-    Load(load::LoadArgs),
-    /// `celkit lint` against the Khronos glTF-Validator on generated assets up to 1M vertices.
-    Lint(lint::LintArgs),
 }
 
 fn main() -> anyhow::Result<()> {
@@ -51,7 +45,5 @@ fn main() -> anyhow::Result<()> {
         Area::Load(args) => load::run(args),
         Area::Pack(args) => pack::run(args),
         Area::Render(args) => render::run(args),
-        Area::Load(args) => load::run(args),
-        Area::Lint(args) => lint::run(args),
     }
 }
