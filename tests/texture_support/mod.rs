@@ -1,4 +1,4 @@
-//! Helpers shared by the texture integration tests: run the real binary in
+//! What is shared by the texture integration tests: run the real binary in
 //! a temp dir, write test images built in code, read PNG chunks and texels.
 
 #![allow(dead_code)]

@@ -20,7 +20,7 @@ use crate::common;
 /// The ambient light the demo derives the SSS texture under (sRGB).
 const DEMO_AMBIENT: &str = "#8080a0";
 
-/// The separate ilm maps, in slot order r, g, b, a (the agreed sample layout).
+/// The separate ilm maps, in slot order r, g, b, a (the layout samples/README.md describes).
 const ILM_MAPS: [&str; 4] = [
     "ilm_spec.png",
     "ilm_shadow.png",
