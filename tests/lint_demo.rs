@@ -1,0 +1,48 @@
+//! `celkit demo`'s lint and bake stages: both samples' reports in every
+//! format, and the baked mistakes sample without the two findings the bakes fix.
+
+mod lint_support;
+
+use lint_support::{celkit, codes};
+
+#[test]
+fn demo_writes_lint_reports_and_the_bakes_remove_their_findings() {
+    let dir = tempfile::tempdir().unwrap();
+    let samples = concat!(env!("CARGO_MANIFEST_DIR"), "/samples");
+    let out = celkit(&[
+        "demo",
+        "--out",
+        dir.path().to_str().unwrap(),
+        "--samples",
+        samples,
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    let read = |name: &str| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join(name)).unwrap()).unwrap()
+    };
+    let clean = read("character.lint.json");
+    assert_eq!(clean["issues"]["numErrors"], 0);
+    assert_eq!(clean["issues"]["numWarnings"], 0);
+    let before = codes(&read("character_mistakes.lint.json"));
+    let after = codes(&read("character_mistakes_baked.lint.json"));
+    assert!(before.contains(&"HULL_CRACK".to_string()));
+    assert!(before.contains(&"COLOR_SRGB_SUSPECT".to_string()));
+    let expected: Vec<String> = before
+        .iter()
+        .filter(|c| *c != "HULL_CRACK" && *c != "COLOR_SRGB_SUSPECT")
+        .cloned()
+        .collect();
+    assert_eq!(after, expected);
+    let sarif = read("character_mistakes.lint.sarif");
+    assert_eq!(sarif["version"], "2.1.0");
+    assert!(
+        std::fs::read_to_string(dir.path().join("character_mistakes.lint.txt"))
+            .unwrap()
+            .contains("error[COLOR_MISSING]")
+    );
+    assert!(
+        stderr.contains("gone after bake: COLOR_SRGB_SUSPECT, HULL_CRACK"),
+        "{stderr}"
+    );
+}
