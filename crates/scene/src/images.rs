@@ -123,40 +123,18 @@ pub fn decode_image_bytes(bytes: &[u8]) -> Result<image::DynamicImage, String> {
 mod tests {
     use super::*;
 
-    fn crc32(bytes: &[u8]) -> u32 {
-        let mut crc = !0u32;
-        for &b in bytes {
-            crc ^= u32::from(b);
-            for _ in 0..8 {
-                crc = if crc & 1 != 0 {
-                    (crc >> 1) ^ 0xEDB8_8320
-                } else {
-                    crc >> 1
-                };
-            }
-        }
-        !crc
-    }
-
-    fn chunk(kind: &[u8], data: &[u8]) -> Vec<u8> {
-        let mut body = kind.to_vec();
-        body.extend_from_slice(data);
-        let mut out = (data.len() as u32).to_be_bytes().to_vec();
-        out.extend_from_slice(&body);
-        out.extend_from_slice(&crc32(&body).to_be_bytes());
-        out
-    }
-
-    /// A PNG declaring `w × h` RGBA whose image data is empty.
+    /// A PNG declaring `w × h` RGBA with no image data (the `png` crate
+    /// writes the signature, IHDR and an empty IDAT).
     fn png_header(w: u32, h: u32) -> Vec<u8> {
-        let mut ihdr = w.to_be_bytes().to_vec();
-        ihdr.extend_from_slice(&h.to_be_bytes());
-        ihdr.extend_from_slice(&[8, 6, 0, 0, 0]);
-        let mut png = b"\x89PNG\r\n\x1a\n".to_vec();
-        png.extend(chunk(b"IHDR", &ihdr));
-        png.extend(chunk(b"IDAT", &[]));
-        png.extend(chunk(b"IEND", &[]));
-        png
+        let mut out = Vec::new();
+        let mut encoder = png::Encoder::new(&mut out, w, h);
+        encoder.set_color(png::ColorType::Rgba);
+        let mut writer = encoder.write_header().expect("header written to memory");
+        writer
+            .write_chunk(png::chunk::IDAT, &[])
+            .expect("chunk written to memory");
+        drop(writer);
+        out
     }
 
     #[test]
