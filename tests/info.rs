@@ -286,3 +286,18 @@ fn an_unreadable_file_exits_2_and_the_rest_of_the_batch_is_described() {
         "{stderr}"
     );
 }
+
+#[test]
+fn the_bundled_sample_names_its_ilm_and_sss_textures_in_extras() {
+    let sample = Path::new(env!("CARGO_MANIFEST_DIR")).join("samples/character.gltf");
+    let (doc, _) = info_json(&[&sample], 0);
+    let asset = &doc["assets"][0];
+    assert!(asset["triangles"].as_u64().unwrap() > 1000, "{asset}");
+    let materials = asset["materials"].as_array().unwrap();
+    assert!(!materials.is_empty());
+    for m in materials {
+        assert_eq!(m["ilmTexture"]["from"], "extras", "{m}");
+        assert_eq!(m["ilmTexture"]["image"], "ilm.png", "{m}");
+        assert_eq!(m["sssTexture"]["image"], "sss.png", "{m}");
+    }
+}
