@@ -81,7 +81,11 @@ impl Scene {
             source,
         };
         let mut file = std::fs::File::open(path).map_err(io)?;
-        let total = file.metadata().map_err(io)?.len();
+        let meta = file.metadata().map_err(io)?;
+        if !meta.is_file() {
+            return Err(io(std::io::Error::other("not a regular file")));
+        }
+        let total = meta.len();
         let mut magic = [0u8; 4];
         let sniffed = std::io::Read::read(&mut file, &mut magic).map_err(io)?;
         let binary = glb::is_glb(&magic[..sniffed])
@@ -161,6 +165,14 @@ impl Scene {
 mod tests {
     use super::*;
     use serde_json::json;
+
+    #[test]
+    fn directories_and_devices_are_not_read() {
+        let e = Scene::load(Path::new("/dev/zero")).unwrap_err().to_string();
+        assert!(e.contains("/dev/zero: not a regular file"), "{e}");
+        let dir = tempfile::tempdir().unwrap();
+        assert!(Scene::load(dir.path()).is_err());
+    }
 
     #[test]
     fn an_unsupported_required_extension_is_named() {
