@@ -167,6 +167,7 @@ mod tests {
     use serde_json::json;
 
     #[test]
+    #[cfg(unix)]
     fn directories_and_devices_are_not_read() {
         let e = Scene::load(Path::new("/dev/zero")).unwrap_err().to_string();
         assert!(e.contains("/dev/zero: not a regular file"), "{e}");
