@@ -119,7 +119,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn png_round_trip_is_exact_and_has_no_gamma_chunk() {
+    fn regression_greyscale_png_is_a_mask_in_channel_a_and_round_trips_exactly() {
         let mut mask = LineMask::filled(5, 3, 1.0);
         mask.set(2, 1, 0.0);
         mask.set(3, 1, 0.25);

@@ -159,4 +159,65 @@ mod tests {
         }
         assert!(widths(&off).is_empty());
     }
+
+    #[test]
+    fn regression_patch_corners_and_shear_do_not_inflate_the_width() {
+        // A box border on an ellipse: constant weight 0.01. Corner texels (both runs
+        // long) once counted as 60 texels thick, and sheared band cells once
+        // reported |∂P/∂y| instead of the row spacing.
+        use crate::patch::{build_patch, ClosedShape, RectTarget};
+        use crate::strip::Tolerance;
+        let spec = crate::TextureSpec::from_json(
+            r#"{ "size": [64, 64], "rects": [ { "min": [8, 8], "max": [56, 48], "width": 2 } ] }"#,
+            "t",
+        )
+        .unwrap();
+        let runs = crate::runs::Runs::analyse(&crate::generate(&spec).unwrap());
+        let rect = RectTarget {
+            texture: [64, 64],
+            min: [8, 8],
+            max: [56, 48],
+            thickness: 2,
+            margin: 1,
+        };
+        let shape = ClosedShape::Ellipse {
+            center: [0.0, 0.0],
+            radii: [1.0, 0.6],
+            rotation: 0.0,
+        };
+        let patch = build_patch(
+            &shape,
+            &rect,
+            0.01,
+            Tolerance {
+                chord: 1e-3,
+                width: 1.0,
+            },
+            "p",
+        )
+        .unwrap();
+        let mut p = cel_scene::Primitive::from_positions(patch.mesh.positions.clone());
+        p.texcoords = vec![patch.mesh.uvs.clone()];
+        p.indices = Some(patch.mesh.indices.clone());
+        let profile = Profile::ggxrd();
+        let layout = Layout {
+            primitive: &p,
+            triangles: footprint::triangles(&p, 0, &runs),
+            runs: &runs,
+            profile: &profile,
+            pointer: "/p".into(),
+            texcoord: 0,
+        };
+        let f = super::check(&layout);
+        assert_eq!(f.len(), 1);
+        let v = f[0].values.as_ref().unwrap();
+        let (min, max) = (
+            v["world_min"].as_f64().unwrap(),
+            v["world_max"].as_f64().unwrap(),
+        );
+        assert!(
+            (min - 0.01).abs() < 5e-4 && (max - 0.01).abs() < 5e-4,
+            "{v}"
+        );
+    }
 }
