@@ -100,9 +100,7 @@ fn checks(c: &mut Criterion) {
             "c",
         )
         .unwrap();
-        let mut p = cel_scene::Primitive::from_positions(mesh.positions.clone());
-        p.texcoords = vec![mesh.uvs.clone()];
-        p.indices = Some(mesh.indices.clone());
+        let p = mesh.to_primitive();
         group.bench_with_input(BenchmarkId::from_parameter(mesh.segments), &p, |b, p| {
             b.iter(|| cel_lines::check::check_primitive(p, 0, &runs, &profile))
         });

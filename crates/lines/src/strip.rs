@@ -106,6 +106,17 @@ pub struct LineMesh {
     pub error: SegmentError,
 }
 
+impl LineMesh {
+    /// The mesh as a triangle primitive with `TEXCOORD_0`, for checking it in code.
+    pub fn to_primitive(&self) -> cel_scene::Primitive {
+        let mut p = cel_scene::Primitive::from_positions(self.positions.clone());
+        p.normals = Some(self.normals.clone());
+        p.texcoords = vec![self.uvs.clone()];
+        p.indices = Some(self.indices.clone());
+        p
+    }
+}
+
 fn f32x3(p: [f64; 3]) -> [f32; 3] {
     [p[0] as f32, p[1] as f32, p[2] as f32]
 }

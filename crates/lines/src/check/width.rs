@@ -196,9 +196,7 @@ mod tests {
             "p",
         )
         .unwrap();
-        let mut p = cel_scene::Primitive::from_positions(patch.mesh.positions.clone());
-        p.texcoords = vec![patch.mesh.uvs.clone()];
-        p.indices = Some(patch.mesh.indices.clone());
+        let p = patch.mesh.to_primitive();
         let profile = Profile::ggxrd();
         let layout = Layout {
             primitive: &p,
