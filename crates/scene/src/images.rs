@@ -118,3 +118,31 @@ pub fn decode_image_bytes(bytes: &[u8]) -> Result<image::DynamicImage, String> {
         .decode()
         .map_err(|e| format!("the image does not decode (truncated or corrupt?): {e}"))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A PNG declaring `w × h` RGBA with no image data (the `png` crate
+    /// writes the signature, IHDR and an empty IDAT).
+    fn png_header(w: u32, h: u32) -> Vec<u8> {
+        let mut out = Vec::new();
+        let mut encoder = png::Encoder::new(&mut out, w, h);
+        encoder.set_color(png::ColorType::Rgba);
+        let mut writer = encoder.write_header().expect("header written to memory");
+        writer
+            .write_chunk(png::chunk::IDAT, &[])
+            .expect("chunk written to memory");
+        drop(writer);
+        out
+    }
+
+    #[test]
+    fn absurd_dimensions_are_refused_before_decoding() {
+        let e = decode_image_bytes(&png_header(40_000, 40_000)).unwrap_err();
+        assert!(e.contains("40000×40000"), "{e}");
+        // A plausible header with no data fails as truncated, not by allocation.
+        let e = decode_image_bytes(&png_header(64, 64)).unwrap_err();
+        assert!(e.contains("does not decode"), "{e}");
+    }
+}

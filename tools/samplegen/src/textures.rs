@@ -34,8 +34,6 @@ pub enum Stuff {
     Belt,
     /// Metal-trimmed cuffs.
     Cuff,
-    /// Atlas space no piece uses.
-    Unused,
 }
 
 /// Per-material texture values.
@@ -62,7 +60,6 @@ fn swatch(stuff: Stuff) -> Swatch {
         Stuff::Cloth => s([80, 110, 190], [150, 150, 215], 0.1, 0.2),
         Stuff::Belt => s([125, 88, 58], [195, 150, 130], 0.3, 0.4),
         Stuff::Cuff => s([232, 232, 240], [175, 175, 215], 0.7, 0.5),
-        Stuff::Unused => s([128, 128, 128], [240, 240, 240], 0.0, 0.0),
     }
 }
 
@@ -72,25 +69,24 @@ pub fn stuff_at(x: u32, y: u32) -> Stuff {
     if x < 128 && y < 128 {
         let eye = [54.0f32, 74.0]
             .iter()
-            .any(|&cx| ((fx - cx) / 3.0).powi(2) + ((fy - 60.0) / 4.0).powi(2) <= 1.0);
+            .any(|&cx| ((fx - cx) / 3.0).powi(2) + ((fy - 62.0) / 4.0).powi(2) <= 1.0);
         if eye {
             Stuff::Eye
-        } else if (60..68).contains(&x) && (86..88).contains(&y) {
+        } else if (60..68).contains(&x) && (82..84).contains(&y) {
             Stuff::Mouth
         } else {
             Stuff::Skin
         }
     } else if y < 96 {
-        if (28..36).contains(&y) {
+        if (14..20).contains(&y) {
             Stuff::HairShine
         } else {
             Stuff::Hair
         }
     } else if y < 128 {
         match x {
-            0..216 => Stuff::Hair,
             216..248 => Stuff::Skin,
-            _ => Stuff::Unused,
+            _ => Stuff::Hair,
         }
     } else if x < 128 {
         let row = y as f32 - atlas::TORSO.y;
@@ -132,7 +128,7 @@ pub fn encode(v: f32) -> u8 {
     let s = if v <= 0.003_130_8 {
         v * 12.92
     } else {
-        1.055 * v.powf(1.0 / 2.4) - 0.055
+        1.055 * crate::det::powf(v, 1.0 / 2.4) - 0.055
     };
     to_byte(s)
 }
