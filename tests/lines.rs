@@ -518,4 +518,7 @@ fn demo_stage_on_the_bundled_samples_matches_the_committed_texture_and_checks_cl
     assert_eq!(report["issues"]["numErrors"], 0, "{report}");
     assert!(report["info"]["primitives_checked"].as_u64().unwrap() > 0);
     assert!(out.path().join("character.lines-overlay.png").exists());
+    // The bundled curves build, and the strips reload as glTF.
+    let strips = Scene::load(&out.path().join("strips.gltf")).expect("demo strips load");
+    assert!(!strips.meshes.is_empty());
 }
