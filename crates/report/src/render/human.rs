@@ -77,7 +77,7 @@ pub(crate) fn describe(location: &Location) -> String {
                 let _ = write!(text, " ({x:.4}, {y:.4}, {z:.4})");
             }
             if let Some([x, y]) = s.texel {
-                let _ = write!(text, "texel ({x}, {y})");
+                let _ = write!(text, " texel ({x}, {y})");
             }
             text.trim().to_string()
         })
@@ -120,5 +120,20 @@ mod tests {
         );
         assert!(text.contains("hint: fix it"));
         assert!(!text.contains('\x1b'));
+    }
+
+    #[test]
+    fn vertex_and_texel_of_one_place_are_spaced() {
+        let mut loc = Location::new(LocationKind::Vertex, 1);
+        loc.add(crate::Sample {
+            index: Some(2),
+            position: Some([0.0, 0.0, 0.0]),
+            texel: Some([16, 64]),
+        });
+        assert!(
+            describe(&loc).contains("#2 (0.0000, 0.0000, 0.0000) texel (16, 64)"),
+            "{}",
+            describe(&loc)
+        );
     }
 }
