@@ -14,14 +14,9 @@ pub const EXIT_FINDINGS: u8 = 1;
 /// Exit code: an input could not be read, or the command could not run.
 pub const EXIT_CANNOT_RUN: u8 = 2;
 
-/// Colour on stderr/stdout only for a terminal and when `NO_COLOR` is unset.
+/// Colour on stdout only for a terminal and when `NO_COLOR` is unset.
 pub fn use_color_stdout() -> bool {
     std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty()) && std::io::stdout().is_terminal()
-}
-
-/// Colour on stderr, same rules.
-pub fn use_color_stderr() -> bool {
-    std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty()) && std::io::stderr().is_terminal()
 }
 
 /// Expands files and directories into a sorted, de-duplicated file list.

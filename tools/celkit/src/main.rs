@@ -2,10 +2,10 @@
 //! inputs, runs the library crates in parallel, prints, and picks exit codes
 //! (0 clean, 1 findings at error level, 2 could not run).
 
+mod checker;
 mod commands;
-// Some shared helpers are used only once every command is in.
-#[allow(dead_code)]
 mod common;
+mod progress;
 
 use std::process::ExitCode;
 

@@ -2,6 +2,7 @@
 //! patches that carry them (`strip`), and the check of a UV layout against
 //! its line texture (`check`).
 
+use crate::checker::ReportArgs;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -18,7 +19,7 @@ use cel_report::{FilterOptions, Report};
 use cel_scene::{CelTexture, Scene};
 
 use super::demo::DemoContext;
-use crate::common::{self, FileStatus};
+use crate::common;
 
 /// `celkit lines` subcommands.
 #[derive(clap::Subcommand)]
@@ -116,30 +117,8 @@ pub struct CheckArgs {
     /// Paint the findings on the line texture into this PNG (one input file only).
     #[arg(long, value_name = "FILE")]
     overlay: Option<PathBuf>,
-    /// Output format.
-    #[arg(long, default_value = "human", value_parser = |s: &str| s.parse::<Format>())]
-    format: Format,
-    /// Rule codes to drop (comma-separated).
-    #[arg(long, value_name = "CODES")]
-    ignore: Vec<String>,
-    /// Keep only these rule codes (comma-separated).
-    #[arg(long, value_name = "CODES")]
-    only: Vec<String>,
-    /// Change a rule's severity: CODE=error|warning|info|hint.
-    #[arg(long, value_name = "CODE=LEVEL")]
-    severity: Vec<String>,
-    /// `--deny warnings`: warnings fail the run (exit 1) too.
-    #[arg(long, value_name = "warnings", value_parser = ["warnings"])]
-    deny: Option<String>,
-    /// Files checked at once (0: one per core).
-    #[arg(long, short = 'j', default_value_t = 0)]
-    jobs: usize,
-    /// Write the report here instead of stdout.
-    #[arg(short = 'o', long = "output", value_name = "FILE")]
-    output: Option<PathBuf>,
-    /// Print what a rule means (or every rule, without a code) and exit.
-    #[arg(long, value_name = "CODE", num_args = 0..=1, default_missing_value = "")]
-    explain: Option<String>,
+    #[command(flatten)]
+    report: ReportArgs,
 }
 
 /// Runs the command.
@@ -409,33 +388,13 @@ fn in_world(scene: &Scene, primitive: &cel_scene::Primitive) -> cel_scene::Primi
     placed
 }
 
-fn explain(code: &str) -> Result<ExitCode> {
-    let rules: Vec<_> = RULES
-        .iter()
-        .filter(|r| code.is_empty() || r.code.eq_ignore_ascii_case(code))
-        .collect();
-    if rules.is_empty() {
-        bail!(
-            "unknown rule code `{code}` (known: {})",
-            RULES.iter().map(|r| r.code).collect::<Vec<_>>().join(", ")
-        );
-    }
-    let text = rules
-        .iter()
-        .map(|r| r.to_markdown())
-        .collect::<Vec<_>>()
-        .join("\n");
-    common::emit(None, &text)?;
-    Ok(ExitCode::SUCCESS)
-}
-
 fn check(args: CheckArgs) -> Result<ExitCode> {
-    if let Some(code) = &args.explain {
-        return explain(code);
+    let report = &args.report;
+    if let Some(done) = report.explain(RULES) {
+        return done;
     }
     let profile = Profile::resolve(&args.profile).map_err(|e| anyhow!("--profile: {e}"))?;
-    let filter = FilterOptions::parse(&args.ignore, &args.only, &args.severity, RULES)
-        .map_err(|e| anyhow!(e))?;
+    let filter = report.filter(RULES)?;
     let choice = MaskChoice {
         file: args.texture.clone(),
         channel: args.channel.unwrap_or(profile.lines.channel),
@@ -453,44 +412,25 @@ fn check(args: CheckArgs) -> Result<ExitCode> {
         .map(PathBuf::as_path)
         .chain(args.texture.as_deref())
         .collect();
-    for out in args.output.iter().chain(args.overlay.iter()) {
+    report.refuse_output_over(&inputs)?;
+    if let Some(out) = &args.overlay {
         common::check_not_input(out, &inputs, false)?;
     }
-    let results = common::run_parallel(&files, args.jobs, |path| {
-        check_file(path, &profile, &choice, &filter)
-    });
-    let mut reports = Vec::new();
-    let mut statuses = Vec::new();
-    for (path, result) in files.iter().zip(results) {
-        match result {
-            Ok(checked) => {
-                let status = if checked.report.fails(args.deny.is_some()) {
-                    FileStatus::Failed
-                } else {
-                    FileStatus::Ok
-                };
-                statuses.push((path.clone(), status));
-                if let (Some(out), Some((mask, overlay))) = (&args.overlay, &checked.overlay) {
-                    let image = image::DynamicImage::ImageRgb8(
-                        overlay.paint(mask, &checked.report.findings),
-                    );
-                    common::write_atomic(out, &cel_lines::encode_png(&image))?;
-                    eprintln!("wrote {}", out.display());
-                }
-                reports.push(checked.report);
+    report.run_batch(
+        "lines check",
+        &files,
+        RULES,
+        |path| check_file(path, &profile, &choice, &filter),
+        |_, checked| {
+            if let (Some(out), Some((mask, overlay))) = (&args.overlay, &checked.overlay) {
+                let image =
+                    image::DynamicImage::ImageRgb8(overlay.paint(mask, &checked.report.findings));
+                common::write_atomic(out, &cel_lines::encode_png(&image))?;
+                eprintln!("wrote {}", out.display());
             }
-            Err(error) => {
-                eprintln!("celkit: error: {error:#}");
-                statuses.push((path.clone(), FileStatus::Unreadable));
-            }
-        }
-    }
-    if !reports.is_empty() || args.format != Format::Human {
-        let color = args.output.is_none() && common::use_color_stdout();
-        let text = render(args.format, &reports, RULES, "celkit lines check", color);
-        common::emit(args.output.as_deref(), &text)?;
-    }
-    Ok(common::summarise(&statuses))
+            Ok(checked.report)
+        },
+    )
 }
 
 fn need(path: PathBuf) -> Result<PathBuf> {

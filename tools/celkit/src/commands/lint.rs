@@ -1,16 +1,17 @@
 //! `celkit lint`: vertex-colour conventions and outline geometry, as findings.
 
+use crate::checker::ReportArgs;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use anyhow::{anyhow, bail, Context, Result};
+use anyhow::{anyhow, Context, Result};
 use cel_profile::Profile;
 use cel_report::render::{render, Format};
 use cel_report::{FilterOptions, Report};
 use cel_scene::Scene;
 
 use super::demo::DemoContext;
-use crate::common::{self, FileStatus};
+use crate::common;
 
 /// `celkit lint` arguments.
 #[derive(clap::Args)]
@@ -28,30 +29,8 @@ pub struct Args {
     /// Profile: a built-in name (ggxrd, ggxrd-multiplicative) or a JSON file.
     #[arg(long, default_value = "ggxrd", value_name = "NAME|FILE")]
     profile: String,
-    /// Output format.
-    #[arg(long, default_value = "human", value_parser = |s: &str| s.parse::<Format>())]
-    format: Format,
-    /// Rule codes to drop (comma-separated).
-    #[arg(long, value_name = "CODES")]
-    ignore: Vec<String>,
-    /// Keep only these rule codes (comma-separated).
-    #[arg(long, value_name = "CODES")]
-    only: Vec<String>,
-    /// Change a rule's severity: CODE=error|warning|info|hint (repeatable, comma-separated).
-    #[arg(long, value_name = "CODE=LEVEL")]
-    severity: Vec<String>,
-    /// `--deny warnings`: warnings fail the run (exit 1) too.
-    #[arg(long, value_name = "warnings", value_parser = ["warnings"])]
-    deny: Option<String>,
-    /// Files linted at once (0: one per core).
-    #[arg(long, short = 'j', default_value_t = 0)]
-    jobs: usize,
-    /// Write the report here instead of stdout.
-    #[arg(short = 'o', long = "output", value_name = "FILE")]
-    output: Option<PathBuf>,
-    /// Print what a rule means (or every rule, without a code) and exit.
-    #[arg(long, value_name = "CODE", num_args = 0..=1, default_missing_value = "")]
-    explain: Option<String>,
+    #[command(flatten)]
+    report: ReportArgs,
 }
 
 /// Loads and lints one file under `profile`, with the user's filters applied.
@@ -66,69 +45,21 @@ pub fn lint_file(path: &Path, profile: &Profile, filter: &FilterOptions) -> Resu
 
 /// Runs the command.
 pub fn run(args: Args) -> Result<ExitCode> {
-    if let Some(code) = &args.explain {
-        return explain(code);
+    let report = &args.report;
+    if let Some(done) = report.explain(cel_lint::RULES) {
+        return done;
     }
     let profile = Profile::resolve(&args.profile).map_err(|e| anyhow!("--profile: {e}"))?;
-    let filter = FilterOptions::parse(&args.ignore, &args.only, &args.severity, cel_lint::RULES)
-        .map_err(|e| anyhow!(e))?;
-    let deny_warnings = args.deny.is_some();
+    let filter = report.filter(cel_lint::RULES)?;
     let files = common::collect_inputs(&args.paths, &["gltf", "glb"])?;
-    if let Some(out) = &args.output {
-        let inputs: Vec<&Path> = files.iter().map(PathBuf::as_path).collect();
-        common::check_not_input(out, &inputs, false)?;
-    }
-    let results =
-        common::run_parallel(&files, args.jobs, |path| lint_file(path, &profile, &filter));
-    let mut reports = Vec::new();
-    let mut statuses = Vec::new();
-    for (path, result) in files.iter().zip(results) {
-        match result {
-            Ok(report) => {
-                let status = if report.fails(deny_warnings) {
-                    FileStatus::Failed
-                } else {
-                    FileStatus::Ok
-                };
-                statuses.push((path.clone(), status));
-                reports.push(report);
-            }
-            Err(error) => {
-                eprintln!("celkit: error: {error:#}");
-                statuses.push((path.clone(), FileStatus::Unreadable));
-            }
-        }
-    }
-    if !reports.is_empty() || args.format != Format::Human {
-        let color = args.output.is_none() && common::use_color_stdout();
-        let text = render(args.format, &reports, cel_lint::RULES, "celkit lint", color);
-        common::emit(args.output.as_deref(), &text)?;
-    }
-    Ok(common::summarise(&statuses))
-}
-
-fn explain(code: &str) -> Result<ExitCode> {
-    let text = if code.is_empty() {
-        cel_lint::RULES
-            .iter()
-            .map(|r| r.to_markdown())
-            .collect::<Vec<_>>()
-            .join("\n")
-    } else {
-        match cel_lint::rule(code) {
-            Some(rule) => rule.to_markdown(),
-            None => bail!(
-                "unknown rule code `{code}` (known: {})",
-                cel_lint::RULES
-                    .iter()
-                    .map(|r| r.code)
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            ),
-        }
-    };
-    common::emit(None, &text)?;
-    Ok(ExitCode::SUCCESS)
+    report.refuse_output_over(&files.iter().map(PathBuf::as_path).collect::<Vec<_>>())?;
+    report.run_batch(
+        "lint",
+        &files,
+        cel_lint::RULES,
+        |path| lint_file(path, &profile, &filter),
+        |_, report| Ok(report),
+    )
 }
 
 /// Lints `path` with the default profile and writes the report in every

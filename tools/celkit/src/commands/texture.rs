@@ -3,7 +3,6 @@
 
 mod demo_stage;
 mod pack;
-mod progress;
 mod sss;
 mod texcheck;
 mod unpack;
@@ -37,25 +36,4 @@ fn parse_compression(text: &str) -> Result<Compression, String> {
 
 fn parse_depth(text: &str) -> Result<cel_texpack::Depth, String> {
     cel_texpack::Depth::parse(text).ok_or_else(|| format!("`{text}`: the depth is 8 or 16"))
-}
-
-/// Prints a rule table (or one rule) as Markdown.
-fn explain(code: &str, rules: &[cel_report::RuleInfo]) -> Result<std::process::ExitCode> {
-    let text = if code.is_empty() {
-        rules
-            .iter()
-            .map(|r| r.to_markdown())
-            .collect::<Vec<_>>()
-            .join("\n")
-    } else {
-        match rules.iter().find(|r| r.code.eq_ignore_ascii_case(code)) {
-            Some(rule) => rule.to_markdown(),
-            None => anyhow::bail!(
-                "unknown rule code `{code}` (known: {})",
-                rules.iter().map(|r| r.code).collect::<Vec<_>>().join(", ")
-            ),
-        }
-    };
-    common::emit(None, &text)?;
-    Ok(std::process::ExitCode::SUCCESS)
 }

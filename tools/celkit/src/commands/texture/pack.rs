@@ -78,7 +78,7 @@ pub fn pack(args: PackArgs) -> Result<ExitCode> {
         Some(file) => read_job_file(file).map_err(|e| anyhow!(e))?,
         None => vec![job_from_flags(&args)?],
     };
-    let progress = super::progress::Progress::new("pack", jobs.len());
+    let progress = crate::progress::Progress::new("pack", jobs.len());
     let results = common::run_parallel(&jobs, args.jobs, |job| {
         let result = run_job(job, args.compression, args.overwrite);
         progress.tick();

@@ -2,18 +2,18 @@
 //! shadow-threshold shares, Motomura line faults) in the lint's formats,
 //! with an optional overlay picture of where.
 
+use crate::checker::ReportArgs;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::{anyhow, bail, Result};
 use cel_profile::Profile;
-use cel_report::render::{render, Format};
 use cel_report::{FilterOptions, Report};
 use cel_texpack::check::texture_overlay;
 use cel_texpack::{check_texture, read_image, CheckInput, Compression, Preset, ReadLimits, RULES};
 
 use super::IMAGE_EXTENSIONS;
-use crate::common::{self, FileStatus};
+use crate::common;
 
 /// `celkit texcheck` arguments.
 #[derive(clap::Args)]
@@ -39,30 +39,8 @@ pub struct TexcheckArgs {
     /// Write a PNG marking where the findings are (a folder when checking several files).
     #[arg(long, value_name = "FILE|DIR")]
     overlay: Option<PathBuf>,
-    /// Output format.
-    #[arg(long, default_value = "human", value_parser = |s: &str| s.parse::<Format>())]
-    format: Format,
-    /// Rule codes to drop (comma-separated).
-    #[arg(long, value_name = "CODES")]
-    ignore: Vec<String>,
-    /// Keep only these rule codes (comma-separated).
-    #[arg(long, value_name = "CODES")]
-    only: Vec<String>,
-    /// Change a rule's severity: CODE=error|warning|info|hint (repeatable, comma-separated).
-    #[arg(long, value_name = "CODE=LEVEL")]
-    severity: Vec<String>,
-    /// `--deny warnings`: warnings fail the run (exit 1) too.
-    #[arg(long, value_name = "warnings", value_parser = ["warnings"])]
-    deny: Option<String>,
-    /// Files checked at once (0: one per core).
-    #[arg(long, short = 'j', default_value_t = 0)]
-    jobs: usize,
-    /// Write the report here instead of stdout.
-    #[arg(short = 'o', long = "output", value_name = "FILE")]
-    output: Option<PathBuf>,
-    /// Print what a rule means (or every rule, without a code) and exit.
-    #[arg(long, value_name = "CODE", num_args = 0..=1, default_missing_value = "")]
-    explain: Option<String>,
+    #[command(flatten)]
+    report: ReportArgs,
 }
 
 /// Checks one texture, writing its overlay to `overlay` when given.
@@ -92,18 +70,15 @@ pub fn check_file(
 
 /// `celkit texcheck`.
 pub fn texcheck(args: TexcheckArgs) -> Result<ExitCode> {
-    if let Some(code) = &args.explain {
-        return super::explain(code, RULES);
+    let report = &args.report;
+    if let Some(done) = report.explain(RULES) {
+        return done;
     }
     let preset = Preset::resolve(&args.preset).map_err(|e| anyhow!("--preset: {e}"))?;
     let profile = Profile::resolve(&args.profile).map_err(|e| anyhow!("--profile: {e}"))?;
-    let filter = FilterOptions::parse(&args.ignore, &args.only, &args.severity, RULES)
-        .map_err(|e| anyhow!(e))?;
+    let filter = report.filter(RULES)?;
     let files = common::collect_inputs(&args.paths, IMAGE_EXTENSIONS)?;
-    if let Some(out) = &args.output {
-        let inputs: Vec<&Path> = files.iter().map(PathBuf::as_path).collect();
-        common::check_not_input(out, &inputs, false)?;
-    }
+    report.refuse_output_over(&files.iter().map(PathBuf::as_path).collect::<Vec<_>>())?;
     let overlay_for = |path: &Path| -> Option<PathBuf> {
         let overlay = args.overlay.as_ref()?;
         if files.len() > 1 {
@@ -116,41 +91,19 @@ pub fn texcheck(args: TexcheckArgs) -> Result<ExitCode> {
     if files.len() > 1 && args.overlay.as_ref().is_some_and(|o| o.is_file()) {
         bail!("--overlay: checking several files needs a folder, not a file");
     }
-    let progress = super::progress::Progress::new("texcheck", files.len());
-    let results = common::run_parallel(&files, args.jobs, |path| {
-        let overlay = overlay_for(path);
-        let result = check_file(path, &preset, &profile, &filter, overlay.as_deref());
-        progress.tick();
-        result
-    });
-    progress.finish();
-    let deny_warnings = args.deny.is_some();
-    let mut reports = Vec::new();
-    let mut statuses = Vec::new();
-    for (path, result) in files.iter().zip(results) {
-        match result {
-            Ok(report) => {
-                let failed = report.fails(deny_warnings);
-                statuses.push((
-                    path.clone(),
-                    if failed {
-                        FileStatus::Failed
-                    } else {
-                        FileStatus::Ok
-                    },
-                ));
-                reports.push(report);
-            }
-            Err(error) => {
-                eprintln!("celkit: error: {error:#}");
-                statuses.push((path.clone(), FileStatus::Unreadable));
-            }
-        }
-    }
-    if !reports.is_empty() || args.format != Format::Human {
-        let color = args.output.is_none() && common::use_color_stdout();
-        let text = render(args.format, &reports, RULES, "celkit texcheck", color);
-        common::emit(args.output.as_deref(), &text)?;
-    }
-    Ok(common::summarise(&statuses))
+    report.run_batch(
+        "texcheck",
+        &files,
+        RULES,
+        |path| {
+            check_file(
+                path,
+                &preset,
+                &profile,
+                &filter,
+                overlay_for(path).as_deref(),
+            )
+        },
+        |_, report| Ok(report),
+    )
 }

@@ -49,7 +49,7 @@ pub fn unpack(args: UnpackArgs) -> Result<ExitCode> {
     let preset = Preset::resolve(&args.preset).map_err(|e| anyhow!("--preset: {e}"))?;
     let files = common::collect_inputs(&args.paths, IMAGE_EXTENSIONS)?;
     let several = files.len() > 1;
-    let progress = super::progress::Progress::new("unpack", files.len());
+    let progress = crate::progress::Progress::new("unpack", files.len());
     let results = common::run_parallel(&files, args.jobs, |path| {
         let dir = if several {
             args.output.join(path.file_stem().unwrap_or_default())

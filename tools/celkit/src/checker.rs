@@ -1,0 +1,143 @@
+//! What the three checkers (`lint`, `texcheck`, `lines check`) share: their
+//! report flags, `--explain`, and the batch run — every file checked in
+//! parallel with a progress count, the reports printed in input order in the
+//! chosen format, and one summary with the exit code.
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::{anyhow, bail, Result};
+use cel_report::render::{render, Format};
+use cel_report::{FilterOptions, Report, RuleInfo};
+
+use crate::common::{self, FileStatus};
+use crate::progress::Progress;
+
+/// The flags every checker takes.
+#[derive(clap::Args)]
+pub struct ReportArgs {
+    /// Output format.
+    #[arg(long, default_value = "human", value_parser = |s: &str| s.parse::<Format>())]
+    pub format: Format,
+    /// Rule codes to drop (comma-separated).
+    #[arg(long, value_name = "CODES")]
+    pub ignore: Vec<String>,
+    /// Keep only these rule codes (comma-separated).
+    #[arg(long, value_name = "CODES")]
+    pub only: Vec<String>,
+    /// Change a rule's severity: CODE=error|warning|info|hint (repeatable, comma-separated).
+    #[arg(long, value_name = "CODE=LEVEL")]
+    pub severity: Vec<String>,
+    /// `--deny warnings`: warnings fail the run (exit 1) too.
+    #[arg(long, value_name = "warnings", value_parser = ["warnings"])]
+    pub deny: Option<String>,
+    /// Files checked at once (0: one per core).
+    #[arg(long, short = 'j', default_value_t = 0)]
+    pub jobs: usize,
+    /// Write the report here instead of stdout.
+    #[arg(short = 'o', long = "output", value_name = "FILE")]
+    pub output: Option<PathBuf>,
+    /// Print what a rule means (or every rule, without a code) and exit.
+    #[arg(long, value_name = "CODE", num_args = 0..=1, default_missing_value = "")]
+    pub explain: Option<String>,
+}
+
+impl ReportArgs {
+    /// With `--explain`, prints the rule (or every rule) and gives the exit code.
+    pub fn explain(&self, rules: &[RuleInfo]) -> Option<Result<ExitCode>> {
+        let code = self.explain.as_deref()?;
+        Some(explain(code, rules))
+    }
+
+    /// The user's `--ignore`/`--only`/`--severity`, checked against `rules`.
+    pub fn filter(&self, rules: &[RuleInfo]) -> Result<FilterOptions> {
+        FilterOptions::parse(&self.ignore, &self.only, &self.severity, rules)
+            .map_err(|e| anyhow!(e))
+    }
+
+    /// True under `--deny warnings`.
+    pub fn deny_warnings(&self) -> bool {
+        self.deny.is_some()
+    }
+
+    /// Refuses `-o FILE` when it names one of `inputs`.
+    pub fn refuse_output_over(&self, inputs: &[&Path]) -> Result<()> {
+        match &self.output {
+            Some(out) => common::check_not_input(out, inputs, false),
+            None => Ok(()),
+        }
+    }
+
+    /// Checks `files` in parallel with `check`, then hands each result to
+    /// `finish` in input order (to write per-file extras such as overlays)
+    /// for its report; prints all reports and the summary, and returns
+    /// 0 clean, 1 failing findings, 2 any file unreadable.
+    pub fn run_batch<T: Send>(
+        &self,
+        label: &'static str,
+        files: &[PathBuf],
+        rules: &[RuleInfo],
+        check: impl Fn(&Path) -> Result<T> + Sync + Send,
+        mut finish: impl FnMut(&Path, T) -> Result<Report>,
+    ) -> Result<ExitCode> {
+        let progress = Progress::new(label, files.len());
+        let results = common::run_parallel(files, self.jobs, |path| {
+            let result = check(path);
+            progress.tick();
+            result
+        });
+        progress.finish();
+        let mut reports = Vec::new();
+        let mut statuses = Vec::new();
+        for (path, result) in files.iter().zip(results) {
+            match result.and_then(|checked| finish(path, checked)) {
+                Ok(report) => {
+                    let status = if report.fails(self.deny_warnings()) {
+                        FileStatus::Failed
+                    } else {
+                        FileStatus::Ok
+                    };
+                    statuses.push((path.clone(), status));
+                    reports.push(report);
+                }
+                Err(error) => {
+                    eprintln!("celkit: error: {error:#}");
+                    statuses.push((path.clone(), FileStatus::Unreadable));
+                }
+            }
+        }
+        if !reports.is_empty() || self.format != Format::Human {
+            let color = self.output.is_none() && common::use_color_stdout();
+            let text = render(
+                self.format,
+                &reports,
+                rules,
+                &format!("celkit {label}"),
+                color,
+            );
+            common::emit(self.output.as_deref(), &text)?;
+        }
+        Ok(common::summarise(&statuses))
+    }
+}
+
+/// Prints rule `code` (or every rule, for an empty code) as Markdown.
+fn explain(code: &str, rules: &[RuleInfo]) -> Result<ExitCode> {
+    let chosen: Vec<&RuleInfo> = rules
+        .iter()
+        .filter(|r| code.is_empty() || r.code.eq_ignore_ascii_case(code))
+        .collect();
+    if chosen.is_empty() {
+        bail!(
+            "unknown rule code `{code}` (known: {})",
+            rules.iter().map(|r| r.code).collect::<Vec<_>>().join(", ")
+        );
+    }
+    let text = chosen
+        .iter()
+        .map(|r| r.to_markdown())
+        .collect::<Vec<_>>()
+        .join("\n");
+    common::emit(None, &text)?;
+    Ok(ExitCode::SUCCESS)
+}
