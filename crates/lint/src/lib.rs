@@ -25,7 +25,6 @@
 pub mod corners;
 pub mod fix;
 mod rules;
-pub mod srgb;
 pub mod stats;
 mod table;
 mod view;

@@ -14,9 +14,9 @@ pub fn srgb_to_linear(v: f32) -> f32 {
     }
 }
 
-/// Linear light in [0, 1] to its sRGB encoding (clamped to [0, 1]).
+/// Linear light to its sRGB encoding. Not clamped: light above 1 encodes
+/// above 1, which is how a caller learns that a value is out of gamut.
 pub fn linear_to_srgb(v: f32) -> f32 {
-    let v = v.clamp(0.0, 1.0);
     if v <= 0.003_130_8 {
         v * 12.92
     } else {

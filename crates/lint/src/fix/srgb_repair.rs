@@ -1,6 +1,6 @@
 //! The sRGB repair bake: control channels that an exporter decoded from sRGB
 //! (0.5 → 0.214) are encoded back with the sRGB transfer function
-//! (IEC 61966-2-1, [`crate::srgb::encode`]), which is the exact inverse.
+//! (IEC 61966-2-1, [`crate::linear_to_srgb`]), which is the exact inverse.
 //! Channels are the ones named, or, when none are named, the ones
 //! `COLOR_SRGB_SUSPECT` flags on each primitive. The accessor keeps its
 //! component type where the writer offers it (VEC4 float, u8, u16); VEC3
@@ -10,7 +10,7 @@ use cel_profile::Channel;
 use cel_scene::{AttributeData, AttributeEdit, ComponentType, Dimensions, Scene};
 
 use crate::rules::color_srgb_suspect::suspect_channels;
-use crate::srgb;
+use cel_sampling::linear_to_srgb;
 
 /// `values` with `channels` sRGB-encoded (clamped to [0, 1]); other channels untouched.
 pub fn repair_channels(values: &[[f32; 4]], channels: &[Channel]) -> Vec<[f32; 4]> {
@@ -21,7 +21,7 @@ pub fn repair_channels(values: &[[f32; 4]], channels: &[Channel]) -> Vec<[f32; 4
             for c in channels {
                 let k = c.index();
                 if out[k].is_finite() {
-                    out[k] = srgb::encode(out[k].clamp(0.0, 1.0));
+                    out[k] = linear_to_srgb(out[k].clamp(0.0, 1.0));
                 }
             }
             out
@@ -94,10 +94,11 @@ pub fn fix_srgb(scene: &Scene, channels: Option<&[Channel]>) -> Vec<SrgbRepair> 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use cel_sampling::srgb_to_linear;
 
     #[test]
     fn decoded_values_come_back_and_other_channels_stay() {
-        let mangled = vec![[1.0, srgb::decode(0.5), 0.0, srgb::decode(0.25)]];
+        let mangled = vec![[1.0, srgb_to_linear(0.5), 0.0, srgb_to_linear(0.25)]];
         let fixed = repair_channels(&mangled, &[Channel::G, Channel::A]);
         assert!((fixed[0][1] - 0.5).abs() < 1e-5);
         assert!((fixed[0][3] - 0.25).abs() < 1e-5);
@@ -112,7 +113,7 @@ mod tests {
             .collect();
         let mangled: Vec<[f32; 4]> = clean
             .iter()
-            .map(|v| [v[0], srgb::decode(v[1]), v[2], srgb::decode(v[3])])
+            .map(|v| [v[0], srgb_to_linear(v[1]), v[2], srgb_to_linear(v[3])])
             .collect();
         let suspects: Vec<Channel> = suspect_channels(&mangled, true)
             .into_iter()

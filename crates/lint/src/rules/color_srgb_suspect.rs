@@ -10,7 +10,8 @@ use cel_profile::{Channel, Profile};
 use cel_report::Finding;
 
 use super::finding;
-use crate::{srgb, PrimitiveView};
+use crate::PrimitiveView;
+use cel_sampling::srgb_to_linear;
 
 /// How close a value must be to a conventional value to count (about one 8-bit step).
 const NEAR: f32 = 0.004;
@@ -32,7 +33,7 @@ fn conventional() -> impl Iterator<Item = f32> {
 
 /// Counts how channel `channel` of `values` clusters.
 pub fn cluster(values: &[[f32; 4]], channel: Channel) -> Cluster {
-    let decoded: Vec<f32> = conventional().map(srgb::decode).collect();
+    let decoded: Vec<f32> = conventional().map(srgb_to_linear).collect();
     let plain: Vec<f32> = conventional().collect();
     let near = |v: f32, set: &[f32]| set.iter().any(|c| (v - c).abs() <= NEAR);
     let mut out = Cluster::default();
@@ -83,7 +84,7 @@ pub fn check(view: &PrimitiveView, _profile: &Profile) -> Option<Finding> {
         })
         .collect();
     let picked: Vec<usize> = suspects.iter().map(|(c, _)| c.index()).collect();
-    let decoded: Vec<f32> = conventional().map(srgb::decode).collect();
+    let decoded: Vec<f32> = conventional().map(srgb_to_linear).collect();
     let on_decoded: Vec<u32> = (0..values.len())
         .filter(|&i| {
             picked
@@ -124,8 +125,8 @@ mod tests {
         }
         assert!(run(check, &prim).is_none());
         for v in &mut prim.colors[0].values {
-            v[1] = srgb::decode(v[1]);
-            v[3] = srgb::decode(v[3]);
+            v[1] = srgb_to_linear(v[1]);
+            v[3] = srgb_to_linear(v[3]);
         }
         let f = run(check, &prim).expect("finding");
         assert!(f.message.contains("G, A"), "{}", f.message);
