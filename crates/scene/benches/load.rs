@@ -15,8 +15,8 @@ fn load(c: &mut Criterion) {
     for vertices in [10_000usize, 100_000, 1_000_000] {
         let path = dir.path().join(format!("grid_{vertices}.glb"));
         write_new_asset(&synthetic_grid(vertices), &path).expect("asset written");
-        let buffer = Scene::load(&path).expect("asset loads").buffers[0].len();
-        group.throughput(Throughput::Bytes(buffer as u64));
+        let buffer = Scene::load(&path).expect("asset loads").buffer_len(0);
+        group.throughput(Throughput::Bytes(buffer));
         group.bench_with_input(BenchmarkId::from_parameter(vertices), &path, |b, path| {
             b.iter(|| Scene::load(path).expect("asset loads"))
         });

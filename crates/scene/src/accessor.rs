@@ -224,7 +224,7 @@ fn decode_with<T: Copy, const N: usize, const S: usize>(
         None => vec![zeroed; acc.count],
         Some(view) => {
             let (bytes, stride) =
-                bufs.view_bytes(f, view, &format!("{}/bufferView", acc.pointer))?;
+                bufs.view_bytes(f, view, &format!("{}/bufferView", acc.pointer), true)?;
             let stride = stride.unwrap_or(elem as u64);
             if stride < elem as u64 {
                 return Err(f.invalid(
@@ -248,7 +248,7 @@ fn decode_with<T: Copy, const N: usize, const S: usize>(
                     )
                 })?;
             let mut out = Vec::with_capacity(acc.count);
-            gather(bytes, start, stride as usize, acc.count, &mut out);
+            gather(&bytes, start, stride as usize, acc.count, &mut out);
             out
         }
     };
@@ -256,8 +256,12 @@ fn decode_with<T: Copy, const N: usize, const S: usize>(
         let sat = format!("{}/sparse", acc.pointer);
         let n = sparse.count;
         let isize = sparse.indices_component.size() as u64;
-        let (ibytes, _) =
-            bufs.view_bytes(f, sparse.indices_view, &format!("{sat}/indices/bufferView"))?;
+        let (ibytes, _) = bufs.view_bytes(
+            f,
+            sparse.indices_view,
+            &format!("{sat}/indices/bufferView"),
+            false,
+        )?;
         let (istart, _) = span(n, sparse.indices_offset, isize, isize, ibytes.len() as u64)
             .ok_or_else(|| {
                 f.invalid(
@@ -265,8 +269,12 @@ fn decode_with<T: Copy, const N: usize, const S: usize>(
                     format!("{n} sparse indices do not fit in their buffer view"),
                 )
             })?;
-        let (vbytes, _) =
-            bufs.view_bytes(f, sparse.values_view, &format!("{sat}/values/bufferView"))?;
+        let (vbytes, _) = bufs.view_bytes(
+            f,
+            sparse.values_view,
+            &format!("{sat}/values/bufferView"),
+            false,
+        )?;
         let (vstart, _) = span(
             n,
             sparse.values_offset,
@@ -281,7 +289,7 @@ fn decode_with<T: Copy, const N: usize, const S: usize>(
             )
         })?;
         let mut values = Vec::with_capacity(n as usize);
-        gather(vbytes, vstart, elem, n as usize, &mut values);
+        gather(&vbytes, vstart, elem, n as usize, &mut values);
         for (i, value) in values.into_iter().enumerate() {
             let b = &ibytes[istart + i * isize as usize..];
             let target = match sparse.indices_component {
@@ -320,6 +328,40 @@ fn u8_of(b: &[u8; 1]) -> u8 {
     b[0]
 }
 
+/// Reads an accessor whose stored components are exactly `T` (4-byte
+/// little-endian floats or u32), `N` to an element and tightly packed, from
+/// its file straight into the output allocation: no scratch copy and no
+/// per-element decode. `None` when the accessor does not qualify (it is
+/// then decoded element by element); sparse values are not handled here.
+fn read_packed<T: bytemuck::Pod, const N: usize>(
+    bufs: &Buffers,
+    acc: &Accessor,
+    stored: ComponentType,
+) -> Result<Option<Vec<[T; N]>>, SceneError> {
+    let (Some(view), None) = (acc.view, &acc.sparse) else {
+        return Ok(None);
+    };
+    let elem = (4 * N) as u64;
+    let fits = cfg!(target_endian = "little")
+        && acc.format.component == stored
+        && acc.format.dimensions.components() == N
+        && !matches!(
+            acc.format.dimensions,
+            Dimensions::Mat2 | Dimensions::Mat3 | Dimensions::Mat4
+        )
+        && bufs.views[view].stride.is_none_or(|s| s == elem);
+    let Some(len) = bufs.file_view_len(view).filter(|_| fits) else {
+        return Ok(None);
+    };
+    if span(acc.count as u64, acc.offset, elem, elem, len).is_none() {
+        return Ok(None); // decode_with reports it
+    }
+    // Zeroed by the allocator (fresh pages), then overwritten by the read.
+    let mut out = vec![[T::zeroed(); N]; acc.count];
+    let bytes: &mut [u8] = bytemuck::cast_slice_mut(out.as_flattened_mut());
+    Ok(bufs.read_view_into(view, acc.offset, bytes)?.then_some(out))
+}
+
 /// Decodes `acc` to floats. Integer components are mapped to [0, 1] / [−1, 1]
 /// when `normalized` (pass the accessor's flag, or `true` to force it);
 /// otherwise converted as they are (KHR_mesh_quantization positions).
@@ -331,6 +373,9 @@ pub(crate) fn decode_f32<const N: usize>(
     normalized: bool,
 ) -> Result<Vec<[f32; N]>, SceneError> {
     use ComponentType as C;
+    if let Some(out) = read_packed(bufs, acc, C::F32)? {
+        return Ok(out);
+    }
     match (acc.format.component, normalized) {
         (C::F32, _) => decode_with(f, bufs, acc, fill, 0.0, f32_le),
         (C::U8, true) => decode_with(f, bufs, acc, fill, 0.0, |b| f32::from(u8_of(b)) / 255.0),
@@ -360,6 +405,9 @@ pub(crate) fn decode_u32<const N: usize>(
     acc: &Accessor,
 ) -> Result<Vec<[u32; N]>, SceneError> {
     use ComponentType as C;
+    if let Some(out) = read_packed(bufs, acc, C::U32)? {
+        return Ok(out);
+    }
     let fill = [0u32; N];
     match acc.format.component {
         C::U8 | C::I8 => decode_with(f, bufs, acc, fill, 0, |b| u32::from(u8_of(b))),
@@ -383,7 +431,7 @@ mod tests {
     }
 
     fn setup(doc: &Value, bytes: Vec<u8>) -> Buffers {
-        read_views(fields(), doc, vec![bytes]).unwrap()
+        read_views(fields(), doc, (vec![bytes], vec![None])).unwrap()
     }
 
     #[test]

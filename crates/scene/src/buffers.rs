@@ -1,12 +1,18 @@
 //! Buffers and buffer views: each buffer's bytes (GLB BIN chunk, external
 //! file or `data:` URI; an `EXT_meshopt_compression` fallback buffer has
 //! none), and each view's byte range, checked against the bytes that back
-//! it. Compressed views are decoded once, here.
+//! it. Buffers in a file are not read whole: each view is read from the
+//! file when an accessor needs it, into one reused scratch allocation, so
+//! a load holds the decoded attributes and one view at a time. Compressed
+//! views are decoded once, here (their buffer is read whole for that).
 
+use std::cell::{RefCell, RefMut};
+use std::fs::File;
 use std::path::Path;
 
 use serde_json::Value;
 
+use crate::buffer_source::{read_at, BufferSource};
 use crate::json::Fields;
 use crate::meshopt_decode::decode_view;
 use crate::uri::{resolve, Resolved};
@@ -26,48 +32,114 @@ pub(crate) struct View {
     pub decoded: Option<Vec<u8>>,
 }
 
-/// Every buffer's bytes and every view.
-pub(crate) struct Buffers {
-    /// Buffer bytes (empty where a buffer has no data).
-    pub data: Vec<Vec<u8>>,
-    /// Buffer views.
-    pub views: Vec<View>,
+/// Where the GLB BIN chunk is.
+pub(crate) enum Bin {
+    /// No BIN chunk.
+    None,
+    /// The chunk's bytes.
+    Memory(Vec<u8>),
+    /// The chunk is `length` bytes at `offset` of this open file.
+    File(File, u64, u64),
 }
 
-/// Reads every buffer of `doc`. `bin` is the GLB BIN chunk, if any.
-pub(crate) fn read_buffers(
-    f: Fields<'_>,
-    doc: &Value,
-    mut bin: Option<Vec<u8>>,
-) -> Result<Vec<Vec<u8>>, SceneError> {
+/// An open file holding a buffer.
+pub(crate) struct Backing {
+    file: File,
+    /// Where it is and its fingerprint.
+    pub source: BufferSource,
+}
+
+/// Every buffer's bytes and every view.
+pub(crate) struct Buffers {
+    /// Bytes of buffers held in memory (empty where a buffer has no data or
+    /// is read from a file).
+    pub data: Vec<Vec<u8>>,
+    /// The file behind each buffer read from one.
+    pub files: Vec<Option<Backing>>,
+    /// Buffer views.
+    pub views: Vec<View>,
+    scratch: RefCell<Vec<u8>>,
+}
+
+/// The bytes of one view: borrowed from memory, in the reused scratch
+/// allocation, or owned.
+pub(crate) enum ViewBytes<'a> {
+    /// Bytes held in memory.
+    Slice(&'a [u8]),
+    /// Read into the scratch allocation.
+    Scratch(RefMut<'a, Vec<u8>>),
+    /// Read into their own allocation.
+    Owned(Vec<u8>),
+}
+
+impl std::ops::Deref for ViewBytes<'_> {
+    type Target = [u8];
+    fn deref(&self) -> &[u8] {
+        match self {
+            ViewBytes::Slice(s) => s,
+            ViewBytes::Scratch(v) => v,
+            ViewBytes::Owned(v) => v,
+        }
+    }
+}
+
+/// Each buffer's in-memory bytes and the file behind it, before views.
+pub(crate) type RawBuffers = (Vec<Vec<u8>>, Vec<Option<Backing>>);
+
+/// Reads every buffer of `doc` (file-backed ones are opened and
+/// fingerprinted, not read). `bin` is the GLB BIN chunk, if any.
+pub(crate) fn read_buffers(f: Fields<'_>, doc: &Value, bin: Bin) -> Result<RawBuffers, SceneError> {
     let base = f.path.parent().unwrap_or(Path::new(""));
-    let mut out = Vec::new();
+    let mut bin = Some(bin);
+    let (mut data, mut files) = (Vec::new(), Vec::new());
     for (i, buffer) in f.list(doc, "buffers", "")?.iter().enumerate() {
         let at = format!("/buffers/{i}");
-        let data = match f.opt_str(buffer, "uri", &at)? {
+        let (bytes, backing) = match f.opt_str(buffer, "uri", &at)? {
             Some(uri) => match resolve(uri, base).map_err(|r| f.invalid(format!("{at}/uri"), r))? {
-                Resolved::Data(bytes) => bytes,
-                Resolved::File(file) => std::fs::read(&file).map_err(|e| {
-                    f.invalid(
-                        format!("{at}/uri"),
-                        format!("cannot read {}: {e}", file.display()),
-                    )
-                })?,
+                Resolved::Data(bytes) => (bytes, None),
+                Resolved::File(file) => {
+                    let cannot = |e: std::io::Error| {
+                        f.invalid(
+                            format!("{at}/uri"),
+                            format!("cannot read {}: {e}", file.display()),
+                        )
+                    };
+                    let open = File::open(&file).map_err(cannot)?;
+                    let meta = open.metadata().map_err(cannot)?;
+                    if !meta.is_file() {
+                        return Err(cannot(std::io::Error::other("not a regular file")));
+                    }
+                    let source = BufferSource::new(&file, &open, 0, meta.len()).map_err(cannot)?;
+                    (Vec::new(), Some(Backing { file: open, source }))
+                }
             },
             // The GLB BIN chunk is buffer 0 without a URI.
-            None if i == 0 => bin.take().unwrap_or_default(),
-            None => Vec::new(),
+            None if i == 0 => match bin.take().unwrap_or(Bin::None) {
+                Bin::None => (Vec::new(), None),
+                Bin::Memory(bytes) => (bytes, None),
+                Bin::File(file, offset, length) => {
+                    let source = BufferSource::new(f.path, &file, offset, length).map_err(|e| {
+                        SceneError::Io {
+                            path: f.path.to_path_buf(),
+                            source: e,
+                        }
+                    })?;
+                    (Vec::new(), Some(Backing { file, source }))
+                }
+            },
+            None => (Vec::new(), None),
         };
-        out.push(data);
+        data.push(bytes);
+        files.push(backing);
     }
-    Ok(out)
+    Ok((data, files))
 }
 
 /// Resolves every buffer view, decoding compressed ones.
 pub(crate) fn read_views(
     f: Fields<'_>,
     doc: &Value,
-    data: Vec<Vec<u8>>,
+    (mut data, files): RawBuffers,
 ) -> Result<Buffers, SceneError> {
     let mut views = Vec::new();
     for (i, view) in f.list(doc, "bufferViews", "")?.iter().enumerate() {
@@ -87,6 +159,20 @@ pub(crate) fn read_views(
         let ext = view.pointer("/extensions/EXT_meshopt_compression");
         let decoded = match ext {
             Some(ext) => {
+                // Compressed streams are read whole from their buffer, which
+                // is kept for the rest of the load.
+                let b = ext.get("buffer").and_then(Value::as_u64).unwrap_or(0) as usize;
+                if let Some(Some(backing)) = files.get(b) {
+                    if data[b].is_empty() {
+                        let s = &backing.source;
+                        read_at(&backing.file, s.offset, s.length, &mut data[b]).map_err(|e| {
+                            SceneError::Io {
+                                path: s.path.clone(),
+                                source: e,
+                            }
+                        })?;
+                    }
+                }
                 let bytes = decode_view(f, &at, ext, &data)?;
                 stride = Some(f.u64(ext, "byteStride", &at)?);
                 Some(bytes)
@@ -103,35 +189,109 @@ pub(crate) fn read_views(
             decoded,
         });
     }
-    Ok(Buffers { data, views })
+    Ok(Buffers {
+        data,
+        files,
+        views,
+        scratch: RefCell::new(Vec::new()),
+    })
 }
 
 impl Buffers {
+    /// When view `index` is read from a file, reads `out.len()` bytes from
+    /// `offset` within it straight into `out` and returns true; returns
+    /// false (reading nothing) for views held in memory. The caller has
+    /// checked the range against [`Buffers::view_len`].
+    pub fn read_view_into(
+        &self,
+        index: usize,
+        offset: u64,
+        out: &mut [u8],
+    ) -> Result<bool, SceneError> {
+        let view = &self.views[index];
+        let backing = self.files[view.buffer]
+            .as_ref()
+            .filter(|_| view.decoded.is_none() && self.data[view.buffer].is_empty());
+        let Some(backing) = backing else {
+            return Ok(false);
+        };
+        let io = |source| SceneError::Io {
+            path: backing.source.path.clone(),
+            source,
+        };
+        let mut file = &backing.file;
+        let at = backing.source.offset + view.offset + offset;
+        std::io::Seek::seek(&mut file, std::io::SeekFrom::Start(at)).map_err(io)?;
+        std::io::Read::read_exact(&mut file, out).map_err(io)?;
+        Ok(true)
+    }
+
+    /// Length of view `index` when it is read from a file and lies inside
+    /// its buffer, else `None`.
+    pub fn file_view_len(&self, index: usize) -> Option<u64> {
+        let view = &self.views[index];
+        let backing = self.files[view.buffer].as_ref()?;
+        let inside = view.decoded.is_none()
+            && self.data[view.buffer].is_empty()
+            && view.offset.saturating_add(view.length) <= backing.source.length;
+        inside.then_some(view.length)
+    }
+
     /// The bytes of view `index` and its stride; an error names `at` when the
-    /// view's bytes are missing.
+    /// view's bytes are missing. A view read from a file goes into the
+    /// shared scratch allocation when `scratch` is true (drop it before the
+    /// next such call), else into its own.
     pub fn view_bytes(
         &self,
         f: Fields<'_>,
         index: usize,
         at: &str,
-    ) -> Result<(&[u8], Option<u64>), SceneError> {
+        scratch: bool,
+    ) -> Result<(ViewBytes<'_>, Option<u64>), SceneError> {
         let view = &self.views[index];
         if let Some(decoded) = &view.decoded {
-            return Ok((decoded, view.stride));
+            return Ok((ViewBytes::Slice(decoded), view.stride));
         }
         let data = &self.data[view.buffer];
+        let backing = self.files[view.buffer].as_ref().filter(|_| data.is_empty());
+        let len = backing.map_or(data.len() as u64, |b| b.source.length);
         let end = view.offset.saturating_add(view.length);
-        if end > data.len() as u64 {
+        if end > len {
             return Err(f.invalid(
                 at.to_string(),
                 format!(
-                    "buffer view {index} needs bytes {}..{end} of buffer {}, which has {} bytes",
-                    view.offset,
-                    view.buffer,
-                    data.len()
+                    "buffer view {index} needs bytes {}..{end} of buffer {}, which has {len} bytes",
+                    view.offset, view.buffer,
                 ),
             ));
         }
-        Ok((&data[view.offset as usize..end as usize], view.stride))
+        let Some(backing) = backing else {
+            return Ok((
+                ViewBytes::Slice(&data[view.offset as usize..end as usize]),
+                view.stride,
+            ));
+        };
+        let read = |out: &mut Vec<u8>| {
+            read_at(
+                &backing.file,
+                backing.source.offset + view.offset,
+                view.length,
+                out,
+            )
+            .map_err(|e| SceneError::Io {
+                path: backing.source.path.clone(),
+                source: e,
+            })
+        };
+        let bytes = if scratch {
+            let mut buf = self.scratch.borrow_mut();
+            read(&mut buf)?;
+            ViewBytes::Scratch(buf)
+        } else {
+            let mut buf = Vec::new();
+            read(&mut buf)?;
+            ViewBytes::Owned(buf)
+        };
+        Ok((bytes, view.stride))
     }
 }

@@ -1,8 +1,8 @@
 //! The GLB container (glTF 2.0 spec §4.4 "Binary glTF Layout"): a 12-byte
 //! header (`glTF`, version 2, total length), a JSON chunk, and an optional
 //! BIN chunk. Every length is checked against the bytes actually present
-//! before anything is read or allocated; from a file, each chunk is read
-//! straight into its own buffer, so the BIN chunk is copied only once.
+//! before anything is read or allocated. The JSON chunk is read; the BIN
+//! chunk is only located, so its bytes are read where they are needed.
 
 use std::io::{Read, Seek, SeekFrom};
 use std::path::Path;
@@ -17,8 +17,9 @@ const CHUNK_BIN: u32 = 0x004E_4942;
 pub(crate) struct Glb {
     /// The JSON chunk bytes.
     pub json: Vec<u8>,
-    /// The BIN chunk bytes, `None` when the file has no BIN chunk.
-    pub bin: Option<Vec<u8>>,
+    /// The BIN chunk's byte offset and length, `None` when the file has no
+    /// BIN chunk.
+    pub bin: Option<(u64, u64)>,
 }
 
 /// Random access to the container's bytes.
@@ -41,17 +42,18 @@ impl Source for &[u8] {
 }
 
 /// A file and its length.
-pub(crate) struct FileSource(pub std::fs::File, pub u64);
+pub(crate) struct FileSource<'a>(pub &'a std::fs::File, pub u64);
 
-impl Source for FileSource {
+impl Source for FileSource<'_> {
     fn total(&self) -> u64 {
         self.1
     }
 
     fn read_range(&mut self, offset: u64, len: usize) -> std::io::Result<Vec<u8>> {
-        self.0.seek(SeekFrom::Start(offset))?;
+        let mut file = self.0;
+        file.seek(SeekFrom::Start(offset))?;
         let mut out = vec![0u8; len];
-        self.0.read_exact(&mut out)?;
+        file.read_exact(&mut out)?;
         Ok(out)
     }
 }
@@ -105,7 +107,7 @@ pub(crate) fn split(path: &Path, mut src: impl Source) -> Result<Glb, SceneError
     }
     let mut offset = 12u64;
     let mut json: Option<Vec<u8>> = None;
-    let mut bin: Option<Vec<u8>> = None;
+    let mut bin: Option<(u64, u64)> = None;
     while offset < total {
         if total - offset < 8 {
             return Err(err(offset, "truncated chunk header".into()));
@@ -135,7 +137,7 @@ pub(crate) fn split(path: &Path, mut src: impl Source) -> Result<Glb, SceneError
                 return Err(err(offset, "BIN chunk before the JSON chunk".into()))
             }
             CHUNK_BIN if bin.is_some() => return Err(err(offset, "a second BIN chunk".into())),
-            CHUNK_BIN => bin = Some(src.read_range(start, length as usize).map_err(io)?),
+            CHUNK_BIN => bin = Some((start, u64::from(length))),
             _ if json.is_none() => {
                 return Err(err(
                     offset,
@@ -164,7 +166,8 @@ mod tests {
         );
         let split = split(Path::new("t.glb"), glb.as_slice()).unwrap();
         assert!(split.json.starts_with(b"{"));
-        assert_eq!(split.bin.unwrap(), vec![1, 2, 3, 0]);
+        let (start, len) = split.bin.unwrap();
+        assert_eq!(&glb[start as usize..][..len as usize], &[1, 2, 3, 0]);
     }
 
     #[test]

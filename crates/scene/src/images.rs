@@ -43,18 +43,20 @@ impl Scene {
                     get("byteOffset").unwrap_or(0),
                     get("byteLength").unwrap_or(0),
                 );
-                let data = self.buffers.get(buffer).map_or(&[][..], Vec::as_slice);
+                let have = self.buffer_len(buffer);
                 let end = offset.saturating_add(length);
-                if end > data.len() as u64 {
+                if end > have {
                     return Err(self.image_error(
                         index,
                         format!(
-                            "buffer view {view} needs bytes {offset}..{end} of buffer {buffer}, which has {} bytes",
-                            data.len()
+                            "buffer view {view} needs bytes {offset}..{end} of buffer {buffer}, which has {have} bytes"
                         ),
                     ));
                 }
-                Ok(data[offset as usize..end as usize].to_vec())
+                match self.buffer_sources.get(buffer) {
+                    Some(Some(source)) => source.read_range(offset, length),
+                    _ => Ok(self.buffers[buffer][offset as usize..end as usize].to_vec()),
+                }
             }
         }
     }

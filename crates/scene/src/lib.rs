@@ -7,6 +7,7 @@
 //! u8 or u16, …), because the lint reports on both.
 
 mod accessor;
+mod buffer_source;
 mod buffers;
 mod edit;
 mod error;
@@ -26,6 +27,7 @@ mod synthetic;
 mod uri;
 mod write;
 
+pub use buffer_source::BufferSource;
 pub use edit::{AttributeData, AttributeEdit};
 pub use error::SceneError;
 pub use images::{decode_image_bytes, MAX_IMAGE_SIDE};

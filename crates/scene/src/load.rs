@@ -6,7 +6,7 @@ use std::path::Path;
 
 use serde_json::Value;
 
-use crate::buffers::{read_buffers, read_views};
+use crate::buffers::{read_buffers, read_views, Bin};
 use crate::json::Fields;
 use crate::materials::{read_images, read_materials, read_textures};
 use crate::meshes::read_meshes;
@@ -93,8 +93,12 @@ impl Scene {
                 .extension()
                 .is_some_and(|e| e.eq_ignore_ascii_case("glb"));
         let (doc, bin) = if binary {
-            let split = glb::split(path, glb::FileSource(file, total))?;
-            (parse_json(path, &split.json)?, split.bin)
+            let split = glb::split(path, glb::FileSource(&file, total))?;
+            let bin = match split.bin {
+                Some((offset, length)) => Bin::File(file, offset, length),
+                None => Bin::None,
+            };
+            (parse_json(path, &split.json)?, bin)
         } else {
             let mut bytes = magic[..sniffed].to_vec();
             std::io::Read::read_to_end(&mut file, &mut bytes).map_err(io)?;
@@ -106,9 +110,9 @@ impl Scene {
                     reason: "the file is empty".into(),
                 });
             }
-            (parse_json(path, &bytes)?, None)
+            (parse_json(path, &bytes)?, Bin::None)
         };
-        Scene::from_document(path, binary, doc, bin)
+        Scene::from_parts(path, binary, doc, bin)
     }
 
     /// Builds a scene from a parsed document and the GLB BIN chunk (if any);
@@ -118,6 +122,16 @@ impl Scene {
         binary: bool,
         document: Value,
         bin: Option<Vec<u8>>,
+    ) -> Result<Scene, SceneError> {
+        let bin = bin.map_or(Bin::None, Bin::Memory);
+        Scene::from_parts(path, binary, document, bin)
+    }
+
+    fn from_parts(
+        path: &Path,
+        binary: bool,
+        document: Value,
+        bin: Bin,
     ) -> Result<Scene, SceneError> {
         let f = Fields { path };
         let doc = &document;
@@ -142,10 +156,24 @@ impl Scene {
         let nodes = read_nodes(f, doc)?;
         let skins = f.list(doc, "skins", "")?.len();
         let animations = f.list(doc, "animations", "")?.len();
+        // Buffers read from a file are not kept: their sources say where
+        // they are (a compressed one read whole for decoding is dropped too).
+        let buffer_sources: Vec<_> = bufs
+            .files
+            .into_iter()
+            .map(|b| b.map(|b| b.source))
+            .collect();
+        let mut buffers = bufs.data;
+        for (data, source) in buffers.iter_mut().zip(&buffer_sources) {
+            if source.is_some() {
+                *data = Vec::new();
+            }
+        }
         Ok(Scene {
             path: path.to_path_buf(),
             binary,
-            buffers: bufs.data,
+            buffers,
+            buffer_sources,
             meshes,
             nodes,
             materials,
@@ -173,6 +201,32 @@ mod tests {
         assert!(e.contains("/dev/zero: not a regular file"), "{e}");
         let dir = tempfile::tempdir().unwrap();
         assert!(Scene::load(dir.path()).is_err());
+    }
+
+    #[test]
+    fn file_backed_buffers_decode_to_what_was_written() {
+        // GLB BIN chunk and external .bin: packed floats and u32 indices are
+        // read straight from the file, u8 colours through the scratch view.
+        let asset = crate::synthetic_grid(100);
+        let mesh = &asset.meshes[0];
+        let dir = tempfile::tempdir().unwrap();
+        for name in ["g.glb", "g.gltf"] {
+            let path = dir.path().join(name);
+            crate::write_new_asset(&asset, &path).unwrap();
+            let scene = Scene::load(&path).unwrap();
+            assert!(scene.buffers[0].is_empty(), "{name}");
+            assert!(scene.buffer_len(0) > 0, "{name}");
+            let p = &scene.meshes[0].primitives[0];
+            assert_eq!(p.positions, mesh.positions, "{name}");
+            assert_eq!(p.normals, mesh.normals, "{name}");
+            assert_eq!(p.texcoord(1).unwrap(), &mesh.texcoords[1][..], "{name}");
+            assert_eq!(p.indices.as_deref(), Some(&mesh.indices[..]), "{name}");
+            let Some(crate::NewColor::U8(c)) = &mesh.color else {
+                panic!("the grid has u8 colours")
+            };
+            let got = p.color0().unwrap().values[57];
+            assert_eq!(got, c[57].map(|v| f32::from(v) / 255.0), "{name}");
+        }
     }
 
     #[test]

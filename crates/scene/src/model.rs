@@ -538,9 +538,16 @@ pub struct Scene {
     /// The JSON document as parsed, kept whole so the writer can leave every
     /// part it does not change as it was.
     pub document: serde_json::Value,
-    /// Every buffer's bytes (after meshopt decompression, if any, the
-    /// original bytes are what is kept here; see the writer).
+    /// Every buffer's bytes held in memory (after meshopt decompression, if
+    /// any, the original bytes are what is kept here; see the writer).
+    /// Buffers read from a file (a GLB's BIN chunk, an external `.bin`) are
+    /// empty here and described by [`Scene::buffer_sources`]; read them
+    /// with [`Scene::buffer`].
     pub buffers: Vec<Vec<u8>>,
+    /// For each buffer, the file range it was read from, or `None` when its
+    /// bytes are in [`Scene::buffers`] (`data:` URIs, a BIN chunk given in
+    /// memory) or it has none.
+    pub buffer_sources: Vec<Option<crate::BufferSource>>,
     /// Meshes.
     pub meshes: Vec<Mesh>,
     /// Nodes with world transforms.
@@ -578,6 +585,27 @@ impl Scene {
     /// The nodes that instance `mesh`.
     pub fn instances_of(&self, mesh: usize) -> impl Iterator<Item = &Node> {
         self.nodes.iter().filter(move |n| n.mesh == Some(mesh))
+    }
+
+    /// Length in bytes of buffer `index` (in memory or in its file); 0 for
+    /// a buffer without data or an index out of range.
+    pub fn buffer_len(&self, index: usize) -> u64 {
+        match self.buffer_sources.get(index) {
+            Some(Some(source)) => source.length,
+            _ => self.buffers.get(index).map_or(0, |b| b.len() as u64),
+        }
+    }
+
+    /// The bytes of buffer `index`: borrowed when held in memory, read again
+    /// from its file otherwise (an error if that file changed since the
+    /// load). Empty for a buffer without data or an index out of range.
+    pub fn buffer(&self, index: usize) -> Result<std::borrow::Cow<'_, [u8]>, crate::SceneError> {
+        match self.buffer_sources.get(index) {
+            Some(Some(source)) => Ok(std::borrow::Cow::Owned(source.read()?)),
+            _ => Ok(std::borrow::Cow::Borrowed(
+                self.buffers.get(index).map_or(&[][..], Vec::as_slice),
+            )),
+        }
     }
 }
 

@@ -178,7 +178,7 @@ impl Scene {
                 .pointer("/buffers/0")
                 .is_some_and(|b| b.get("uri").is_none());
         let (main, mut bytes): (Option<usize>, Vec<u8>) = if input_has_bin {
-            (Some(0), self.buffers.first().cloned().unwrap_or_default())
+            (Some(0), self.buffer(0)?.into_owned())
         } else {
             (None, Vec::new())
         };

@@ -267,3 +267,25 @@ fn an_edit_with_the_wrong_length_is_refused() {
     );
     assert!(!out.exists(), "nothing half-written");
 }
+
+#[test]
+fn a_glb_changed_after_loading_is_not_saved_from_stale_offsets() {
+    let tmp = tempfile::tempdir().unwrap();
+    let glb = tmp.path().join("t.glb");
+    small_asset(&glb);
+    let scene = Scene::load(&glb).unwrap();
+    // The BIN chunk is not kept in memory; the writer reads it again.
+    assert!(scene.buffers[0].is_empty());
+    assert_eq!(scene.buffer(0).unwrap().len() as u64, scene.buffer_len(0));
+    let mut bytes = std::fs::read(&glb).unwrap();
+    let last = bytes.len() - 1;
+    bytes[last] ^= 0xFF;
+    std::fs::write(&glb, &bytes).unwrap();
+    let out = tmp.path().join("out.glb");
+    let e = scene.save(&[], &out).unwrap_err().to_string();
+    assert!(
+        e.contains("t.glb: the file changed after it was loaded"),
+        "{e}"
+    );
+    assert!(!out.exists());
+}

@@ -136,7 +136,7 @@ pub fn run(args: LoadArgs) -> Result<()> {
     for &vertices in &args.sizes {
         let path = args.out.join(format!("grid_{vertices}.glb"));
         write_new_asset(&synthetic_grid(vertices), &path)?;
-        let buffer_mb = Scene::load(&path)?.buffers[0].len() as f64 / 1e6;
+        let buffer_mb = Scene::load(&path)?.buffer_len(0) as f64 / 1e6;
         let mut celkit_ms = f64::NAN;
         for &method in METHODS {
             run_method(method, &path)?; // warm the page cache
