@@ -252,6 +252,20 @@ impl Surface<'_> {
     }
 }
 
+/// What every sample of one visible triangle shares, gathered once per run
+/// of samples on it (the resolve visits samples triangle-coherently).
+struct Prepared<'a> {
+    id: u32,
+    triangle: &'a ScreenTriangle,
+    /// Set for hull triangles: the outline colour.
+    hull: Option<[f32; 3]>,
+    material: &'a ShadingMaterial,
+    /// Untextured, no debug view: the fast path applies.
+    plain: bool,
+    normals: [Vec3; 3],
+    controls: [Vec4; 3],
+}
+
 struct Frame<'a> {
     model: &'a Model,
     profile: &'a Profile,
@@ -296,6 +310,70 @@ impl Frame<'_> {
 
     fn material(&self, item: usize) -> &ShadingMaterial {
         self.model.material(item)
+    }
+
+    fn prepare(&self, id: u32) -> Prepared<'_> {
+        let g = &self.model.geometry;
+        let triangle = &self.triangles[id as usize];
+        let hull = triangle.source >= self.model_triangles;
+        let source = if hull {
+            triangle.source - self.model_triangles
+        } else {
+            triangle.source
+        };
+        let corners = g.triangles[source as usize].map(|i| i as usize);
+        let material = self.material(g.vertex_item[corners[0]] as usize);
+        let textured = material.base.is_some()
+            || material.ilm.is_some()
+            || material.sss.is_some()
+            || material.line.is_some();
+        let sign = if triangle.front { 1.0 } else { -1.0 };
+        Prepared {
+            id,
+            triangle,
+            hull: hull.then(|| {
+                [
+                    material.outline_color[0],
+                    material.outline_color[1],
+                    material.outline_color[2],
+                ]
+            }),
+            material,
+            plain: !textured
+                && self.options.debug.is_none()
+                && DEFAULT_ILM[self.profile.ilm.specular_intensity.index()] == 0.0,
+            normals: corners.map(|i| g.normals[i] * sign),
+            controls: corners.map(|i| Vec4::from_array(g.controls[i])),
+        }
+    }
+
+    /// [`Frame::shade_sample`] through a prepared triangle, with a fast path
+    /// for untextured materials (the same formulas, fewer lookups).
+    fn shade_prepared(&self, p: &Prepared, x: u32, y: u32, edge: bool) -> [f32; 3] {
+        if let Some(c) = p.hull {
+            return c;
+        }
+        if edge {
+            let c = p.material.outline_color;
+            return [c[0], c[1], c[2]];
+        }
+        if !p.plain {
+            return self.shade_sample(p.id, x, y, edge);
+        }
+        let [b0, b1, b2] = p.triangle.barycentrics(x, y);
+        let normal =
+            (p.normals[0] * b0 + p.normals[1] * b1 + p.normals[2] * b2).normalize_or_zero();
+        let controls = (p.controls[0] * b0 + p.controls[1] * b1 + p.controls[2] * b2).to_array();
+        let sample = SurfaceSample {
+            normal,
+            to_eye: Vec3::Z,
+            controls,
+            base: p.material.base_factor,
+            ilm: DEFAULT_ILM,
+            sss: DEFAULT_SSS,
+            line_mask: 1.0,
+        };
+        toon(self.profile, &self.light, &sample, self.options.line_colour).colour
     }
 
     /// Linear RGB of a covered sample.
@@ -448,6 +526,7 @@ impl Frame<'_> {
         rgba.par_chunks_mut(width as usize * 4)
             .enumerate()
             .for_each(|(py, row)| {
+                let mut cache: Option<Prepared> = None;
                 for px in 0..width {
                     let mut acc = [0.0f32; 4];
                     for sy in 0..f {
@@ -462,7 +541,15 @@ impl Frame<'_> {
                                 acc[3] += bg[3];
                             } else {
                                 let edge = edges.is_some_and(|e| e[i]);
-                                let c = self.shade_sample(id, x, y, edge);
+                                if cache.as_ref().map(|p| p.id) != Some(id) {
+                                    cache = Some(self.prepare(id));
+                                }
+                                let c = self.shade_prepared(
+                                    cache.as_ref().expect("prepared"),
+                                    x,
+                                    y,
+                                    edge,
+                                );
                                 acc[0] += c[0];
                                 acc[1] += c[1];
                                 acc[2] += c[2];
@@ -562,7 +649,8 @@ pub fn render(
             out
         })
         .collect();
-    let visibility = rasterize(grid, &triangles);
+    let late = triangles.partition_point(|t| t.source < model_triangles);
+    let visibility = rasterize(grid, &triangles, late);
     let mut light = options.lighting;
     light.direction = light.direction.normalize();
     let frame = Frame {

@@ -49,6 +49,8 @@ pub struct ScreenTriangle {
     bounds: [i32; 4],
     /// Depth plane: `z = z0 + dzdx·(x − x0) + dzdy·(y − y0)` in sample units from corner 0.
     depth: [f32; 3],
+    /// Nearest NDC depth of the corners.
+    z_min: f32,
     /// Fill-rule bias per edge (0 inclusive, −1 exclusive).
     bias: [i64; 3],
     /// Per corner, the plane `c + dx·u + dy·v` of its screen barycentric
@@ -216,6 +218,7 @@ fn setup_piece(
         fy,
         bounds,
         depth: [s[0].2, dzdx, dzdy],
+        z_min: s[0].2.min(s[1].2).min(s[2].2),
         bias,
         planes,
         origin: [p0.0, p0.1],
@@ -348,8 +351,29 @@ pub struct Visibility {
     pub ids: Vec<u32>,
 }
 
+/// Side of the square blocks whose farthest depth culls late triangles.
+const BLOCK: usize = 8;
+
+/// The farthest depth of each `BLOCK`×`BLOCK` block of a band (infinite where any sample is empty).
+fn block_far_depth(depth: &[f32], width: usize) -> Vec<f32> {
+    let rows = depth.len() / width;
+    let (bx, by) = (width.div_ceil(BLOCK), rows.div_ceil(BLOCK));
+    let mut far = vec![f32::NEG_INFINITY; bx * by];
+    for y in 0..rows {
+        for x in 0..width {
+            let b = (y / BLOCK) * bx + x / BLOCK;
+            far[b] = far[b].max(depth[y * width + x]);
+        }
+    }
+    far
+}
+
 /// Rasterizes `triangles` (in order) onto `grid`, bands in parallel.
-pub fn rasterize(grid: Grid, triangles: &[ScreenTriangle]) -> Visibility {
+/// Triangles from index `late` on (the hull) are first tested against the
+/// farthest depth of the blocks they touch and skipped when wholly behind:
+/// the same result as drawing them, as no sample of theirs could pass the
+/// depth test, at a fraction of the cost.
+pub fn rasterize(grid: Grid, triangles: &[ScreenTriangle], late: usize) -> Visibility {
     let width = grid.width as usize;
     let bands = (grid.height as usize).div_ceil(BAND_ROWS);
     // Bin each triangle into the bands its bounds touch, keeping order.
@@ -372,8 +396,32 @@ pub fn rasterize(grid: Grid, triangles: &[ScreenTriangle]) -> Visibility {
         .for_each(|(band, ((depth, ids), bin))| {
             let row0 = (band * BAND_ROWS) as i32;
             let rows = (depth.len() / width) as i32;
-            for &id in bin {
+            let split = bin.partition_point(|&id| (id as usize) < late);
+            for &id in &bin[..split] {
                 triangles[id as usize].draw(id, width, row0, rows, depth, ids);
+            }
+            if split == bin.len() {
+                return;
+            }
+            let far = block_far_depth(depth, width);
+            let bx = width.div_ceil(BLOCK);
+            for &id in &bin[split..] {
+                let t = &triangles[id as usize];
+                let [x0, y0, x1, y1] = t.bounds;
+                let (y0, y1) = (
+                    (y0.max(row0) - row0) as usize,
+                    (y1.min(row0 + rows) - row0) as usize,
+                );
+                if y0 >= y1 {
+                    continue;
+                }
+                let (x0, x1) = (x0 as usize, x1 as usize);
+                let hidden = (y0 / BLOCK..=(y1 - 1) / BLOCK).all(|b| {
+                    (x0 / BLOCK..=(x1 - 1) / BLOCK).all(|a| t.z_min > far[b * bx + a] + 1e-5)
+                });
+                if !hidden {
+                    t.draw(id, width, row0, rows, depth, ids);
+                }
             }
         });
     Visibility { grid, depth, ids }
@@ -468,6 +516,36 @@ mod tests {
             }
         }
         assert!(inside > 1500);
+    }
+
+    #[test]
+    fn late_triangles_culled_by_blocks_give_the_same_buffer() {
+        let grid = Grid {
+            width: 100,
+            height: 70,
+        };
+        let quad = |z: f32, s: f32| {
+            let v = |x: f32, y: f32| Vec4::new(x * s, y * s, z, 1.0);
+            [
+                [v(-1.0, -1.0), v(1.0, -1.0), v(1.0, 1.0)],
+                [v(-1.0, -1.0), v(1.0, 1.0), v(-1.0, 1.0)],
+            ]
+        };
+        let mut triangles = Vec::new();
+        let mut source = 0;
+        // Near small quad, then (late) a far big one and a nearer tiny one.
+        for t in quad(0.2, 0.5)
+            .into_iter()
+            .chain(quad(0.6, 0.9))
+            .chain(quad(0.1, 0.2))
+        {
+            setup_triangle(grid, t, Cull::Back, source, &mut triangles);
+            source += 1;
+        }
+        let all = rasterize(grid, &triangles, triangles.len());
+        let culled = rasterize(grid, &triangles, 2);
+        assert_eq!(all, culled);
+        assert!(culled.ids.contains(&2) && culled.ids.contains(&4));
     }
 
     #[test]
