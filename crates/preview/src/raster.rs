@@ -532,15 +532,13 @@ mod tests {
             ]
         };
         let mut triangles = Vec::new();
-        let mut source = 0;
         // Near small quad, then (late) a far big one and a nearer tiny one.
-        for t in quad(0.2, 0.5)
+        let quads = quad(0.2, 0.5)
             .into_iter()
             .chain(quad(0.6, 0.9))
-            .chain(quad(0.1, 0.2))
-        {
-            setup_triangle(grid, t, Cull::Back, source, &mut triangles);
-            source += 1;
+            .chain(quad(0.1, 0.2));
+        for (source, t) in quads.enumerate() {
+            setup_triangle(grid, t, Cull::Back, source as u32, &mut triangles);
         }
         let all = rasterize(grid, &triangles, triangles.len());
         let culled = rasterize(grid, &triangles, 2);
