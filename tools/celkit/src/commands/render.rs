@@ -325,6 +325,10 @@ pub fn run(args: Args) -> Result<ExitCode> {
 
 /// The lint's JSON report for the mistakes sample, if the lint stage wrote one.
 fn demo_report(ctx: &DemoContext) -> Option<PathBuf> {
+    let exact = ctx.output("character_mistakes.lint.json");
+    if exact.is_file() {
+        return Some(exact);
+    }
     let mut candidates: Vec<PathBuf> = std::fs::read_dir(&ctx.out)
         .ok()?
         .filter_map(|e| e.ok().map(|e| e.path()))
