@@ -20,7 +20,7 @@ use crate::materials::{ShadingMaterial, DEFAULT_ILM, DEFAULT_OUTLINE, DEFAULT_SS
 use crate::model::Model;
 use crate::post_outline::{detect_edges, PostOutline};
 use crate::raster::{rasterize, setup_triangle, Cull, Grid, ScreenTriangle, Visibility, EMPTY};
-use crate::shade::{toon, Lighting, SurfaceSample};
+use crate::shade::{toon, toon_colour, Lighting, SurfaceSample};
 use crate::PreviewError;
 
 /// Which outline to draw.
@@ -263,7 +263,10 @@ struct Prepared<'a> {
     /// Untextured, no debug view: the fast path applies.
     plain: bool,
     normals: [Vec3; 3],
-    controls: [Vec4; 3],
+    /// The shadow-offset control (`COLOR_0` R by default) at each corner.
+    shadow_offset: Vec3,
+    /// Fast path: the lit and the shadow colour (no texture varies them).
+    colours: [[f32; 3]; 2],
 }
 
 struct Frame<'a> {
@@ -328,6 +331,28 @@ impl Frame<'_> {
             || material.sss.is_some()
             || material.line.is_some();
         let sign = if triangle.front { 1.0 } else { -1.0 };
+        let plain = !textured
+            && self.options.debug.is_none()
+            && DEFAULT_ILM[self.profile.ilm.specular_intensity.index()] == 0.0;
+        let r = self.profile.vertex_color.shadow_offset.channel.index();
+        let constant = SurfaceSample {
+            normal: Vec3::Z,
+            to_eye: Vec3::Z,
+            controls: [0.0; 4],
+            base: material.base_factor,
+            ilm: DEFAULT_ILM,
+            sss: DEFAULT_SSS,
+            line_mask: 1.0,
+        };
+        let colour = |lit| {
+            toon_colour(
+                self.profile,
+                &self.light,
+                lit,
+                &constant,
+                self.options.line_colour,
+            )
+        };
         Prepared {
             id,
             triangle,
@@ -339,11 +364,14 @@ impl Frame<'_> {
                 ]
             }),
             material,
-            plain: !textured
-                && self.options.debug.is_none()
-                && DEFAULT_ILM[self.profile.ilm.specular_intensity.index()] == 0.0,
+            plain,
             normals: corners.map(|i| g.normals[i] * sign),
-            controls: corners.map(|i| Vec4::from_array(g.controls[i])),
+            shadow_offset: Vec3::from_array(corners.map(|i| g.controls[i][r])),
+            colours: if plain {
+                [colour(true), colour(false)]
+            } else {
+                [[0.0; 3]; 2]
+            },
         }
     }
 
@@ -363,17 +391,12 @@ impl Frame<'_> {
         let [b0, b1, b2] = p.triangle.barycentrics(x, y);
         let normal =
             (p.normals[0] * b0 + p.normals[1] * b1 + p.normals[2] * b2).normalize_or_zero();
-        let controls = (p.controls[0] * b0 + p.controls[1] * b1 + p.controls[2] * b2).to_array();
-        let sample = SurfaceSample {
-            normal,
-            to_eye: Vec3::Z,
-            controls,
-            base: p.material.base_factor,
-            ilm: DEFAULT_ILM,
-            sss: DEFAULT_SSS,
-            line_mask: 1.0,
-        };
-        toon(self.profile, &self.light, &sample, self.options.line_colour).colour
+        let r_vc = p.shadow_offset.dot(Vec3::new(b0, b1, b2));
+        let ilm_g = DEFAULT_ILM[self.profile.ilm.shadow_threshold.index()];
+        let lit = self
+            .profile
+            .is_lit(r_vc, normal.dot(self.light.direction), ilm_g);
+        p.colours[if lit { 0 } else { 1 }]
     }
 
     /// Linear RGB of a covered sample.

@@ -69,8 +69,21 @@ pub fn toon(
 ) -> Shaded {
     let r_vc = s.controls[profile.vertex_color.shadow_offset.channel.index()];
     let ilm_g = s.ilm[profile.ilm.shadow_threshold.index()];
-    let n_dot_l = s.normal.dot(light.direction);
-    let lit = profile.is_lit(r_vc, n_dot_l, ilm_g);
+    let lit = profile.is_lit(r_vc, s.normal.dot(light.direction), ilm_g);
+    Shaded {
+        colour: toon_colour(profile, light, lit, s, line_colour),
+        lit,
+    }
+}
+
+/// The colour of a sample once the lit test has decided `lit`.
+pub fn toon_colour(
+    profile: &Profile,
+    light: &Lighting,
+    lit: bool,
+    s: &SurfaceSample,
+    line_colour: [f32; 3],
+) -> [f32; 3] {
     let mut colour = [0.0; 3];
     if lit {
         let ilm_r = s.ilm[profile.ilm.specular_intensity.index()];
@@ -98,7 +111,7 @@ pub fn toon(
             *out *= profile.line_factor(s.line_mask, ink);
         }
     }
-    Shaded { colour, lit }
+    colour
 }
 
 #[cfg(test)]
