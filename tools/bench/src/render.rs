@@ -20,8 +20,10 @@ use crate::{chart, stats};
 /// `cel-bench render` arguments.
 #[derive(clap::Args)]
 pub struct RenderArgs {
-    /// Timed frames per method (the median is reported).
-    #[arg(long, default_value_t = 9)]
+    /// Rounds: each round times every method once (a median of 3 frames),
+    /// celkit and the peer alternating, so load drift on a shared machine
+    /// hits both alike; the median over rounds is reported.
+    #[arg(long, default_value_t = 5)]
     runs: usize,
     /// Output size (square).
     #[arg(long, default_value_t = 1024)]
@@ -100,49 +102,57 @@ pub fn run(args: RenderArgs) -> Result<()> {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads)
         .build()?;
-    let mut rows = Vec::new();
-    for (outline, name) in [
+    let glb = Path::new("target/peers/sphere_100k.glb");
+    if !args.no_peer && !glb.exists() {
+        let status = Command::new("python3")
+            .arg(args.peers.join("make_big_mesh.py"))
+            .args(["--out-dir", "target/peers", "--only", "100k"])
+            .status()
+            .context("cannot run make_big_mesh.py")?;
+        if !status.success() {
+            bail!("make_big_mesh.py failed");
+        }
+    }
+    let modes = [
         (OutlineMode::Hull, "hull"),
         (OutlineMode::Post, "post"),
         (OutlineMode::None, "none"),
-    ] {
-        let o = RenderOptions {
-            outline,
-            ..options.clone()
-        };
-        pool.install(|| render(&model, &profile, &o))?; // warm-up
-        let ms = stats::time_ms(args.runs, || {
-            pool.install(|| render(&model, &profile, &o).expect("renders"));
-        });
-        rows.push(Row {
-            method: "celkit".into(),
-            outline: name,
-            ms,
-        });
-        eprintln!("celkit {name}: {ms:.1} ms");
-    }
-    if !args.no_peer {
-        let glb = Path::new("target/peers/sphere_100k.glb");
-        if !glb.exists() {
-            let status = Command::new("python3")
-                .arg(args.peers.join("make_big_mesh.py"))
-                .args(["--out-dir", "target/peers", "--only", "100k"])
-                .status()
-                .context("cannot run make_big_mesh.py")?;
-            if !status.success() {
-                bail!("make_big_mesh.py failed");
+    ];
+    let mut times: Vec<(String, &'static str, Vec<f64>)> = Vec::new();
+    let mut record = |method: &str, outline: &'static str, ms: f64| match times
+        .iter_mut()
+        .find(|(m, o, _)| m == method && *o == outline)
+    {
+        Some(entry) => entry.2.push(ms),
+        None => times.push((method.to_string(), outline, vec![ms])),
+    };
+    for round in 0..args.runs.max(1) {
+        for (outline, name) in modes {
+            let o = RenderOptions {
+                outline,
+                ..options.clone()
+            };
+            pool.install(|| render(&model, &profile, &o))?; // warm-up
+            let ms = stats::time_ms(3, || {
+                pool.install(|| render(&model, &profile, &o).expect("renders"));
+            });
+            record("celkit", name, ms);
+        }
+        if !args.no_peer {
+            for name in ["hull", "none"] {
+                record("llvmpipe", name, peer_ms(&args, glb, name)?);
             }
         }
-        for name in ["hull", "none"] {
-            let ms = peer_ms(&args, glb, if name == "hull" { "hull" } else { "none" })?;
-            rows.push(Row {
-                method: "llvmpipe".into(),
-                outline: name,
-                ms,
-            });
-            eprintln!("llvmpipe {name}: {ms:.1} ms");
-        }
+        eprintln!("round {} of {} done", round + 1, args.runs.max(1));
     }
+    let rows: Vec<Row> = times
+        .into_iter()
+        .map(|(method, outline, ms)| Row {
+            method,
+            outline,
+            ms: stats::median(&ms),
+        })
+        .collect();
     let samples = (args.size as f64).powi(2) * 4.0;
     let mut csv = String::from(
         "method,outline,threads,size,samples_per_pixel,ms,triangles_per_s,samples_per_s,x\n",
