@@ -16,6 +16,15 @@ fn celkit(args: &[&str]) -> Output {
         .expect("runs celkit")
 }
 
+/// Runs `celkit render ARGS` and asserts it succeeded.
+fn render_ok(args: &[&str]) -> Output {
+    let mut all = vec!["render"];
+    all.extend_from_slice(args);
+    let o = celkit(&all);
+    assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+    o
+}
+
 fn sample(name: &str) -> String {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("samples")
@@ -73,15 +82,13 @@ fn dark_pixels(image: &image::RgbaImage) -> usize {
 fn renders_the_clean_sample() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("character.png");
-    let o = celkit(&[
-        "render",
+    render_ok(&[
         &sample("character.gltf"),
         "-o",
         s(&out),
         "--size",
         "160x120",
     ]);
-    assert!(o.status.success(), "{}", stderr(&o));
     let image = decode(&out);
     assert_eq!(image.dimensions(), (160, 120));
     let mut colours: Vec<[u8; 4]> = image.pixels().map(|p| p.0).collect();
@@ -104,17 +111,7 @@ fn hull_width_follows_color_0_alpha_in_a_file() {
     let thick = sphere_file(dir.path(), "thick.gltf", 1.0);
     let render = |model: &Path, out: &str| {
         let out = dir.path().join(out);
-        let o = celkit(&[
-            "render",
-            s(model),
-            "-o",
-            s(&out),
-            "--size",
-            "600x600",
-            "--ssaa",
-            "1",
-        ]);
-        assert!(o.status.success(), "{}", stderr(&o));
+        render_ok(&[s(model), "-o", s(&out), "--size", "600x600", "--ssaa", "1"]);
         decode(&out)
     };
     let none = dark_pixels(&render(&thin, "thin.png"));
@@ -123,8 +120,7 @@ fn hull_width_follows_color_0_alpha_in_a_file() {
     assert!(some > 500, "A = 1 draws an outline: {some} dark pixels");
     // --outline none removes it; post draws one without COLOR_0 control.
     let out = dir.path().join("none.png");
-    let o = celkit(&[
-        "render",
+    render_ok(&[
         s(&thick),
         "-o",
         s(&out),
@@ -135,11 +131,9 @@ fn hull_width_follows_color_0_alpha_in_a_file() {
         "--outline",
         "none",
     ]);
-    assert!(o.status.success());
     assert_eq!(dark_pixels(&decode(&out)), 0);
     let out = dir.path().join("post.png");
-    let o = celkit(&[
-        "render",
+    render_ok(&[
         s(&thin),
         "-o",
         s(&out),
@@ -150,7 +144,6 @@ fn hull_width_follows_color_0_alpha_in_a_file() {
         "--outline",
         "post",
     ]);
-    assert!(o.status.success());
     assert!(dark_pixels(&decode(&out)) > 100);
 }
 
@@ -160,8 +153,7 @@ fn same_bytes_for_any_jobs_and_runs() {
     let mut outputs = Vec::new();
     for jobs in ["1", "2", "3"] {
         let out = dir.path().join(format!("j{jobs}.png"));
-        let o = celkit(&[
-            "render",
+        render_ok(&[
             &sample("character.gltf"),
             "-o",
             s(&out),
@@ -170,7 +162,6 @@ fn same_bytes_for_any_jobs_and_runs() {
             "--jobs",
             jobs,
         ]);
-        assert!(o.status.success(), "{}", stderr(&o));
         outputs.push(std::fs::read(&out).unwrap());
     }
     assert!(outputs.windows(2).all(|w| w[0] == w[1]));
@@ -188,8 +179,7 @@ fn debug_all_writes_every_view_and_findings_paint_the_model() {
     ]);
     std::fs::write(&report, &lint.stdout).unwrap();
     let out = dir.path().join("m.png");
-    let o = celkit(&[
-        "render",
+    render_ok(&[
         &sample("character_mistakes.gltf"),
         "-o",
         s(&out),
@@ -200,15 +190,13 @@ fn debug_all_writes_every_view_and_findings_paint_the_model() {
         "--findings",
         s(&report),
     ]);
-    assert!(o.status.success(), "{}", stderr(&o));
     for view in cel_preview::DebugView::ALL {
         let path = dir.path().join(format!("m-{}.png", view.name()));
         assert!(path.is_file(), "{} missing", path.display());
     }
     // The findings view differs from the same view without findings.
     let plain = dir.path().join("plain.png");
-    let o = celkit(&[
-        "render",
+    let o = render_ok(&[
         &sample("character_mistakes.gltf"),
         "-o",
         s(&plain),
@@ -217,7 +205,6 @@ fn debug_all_writes_every_view_and_findings_paint_the_model() {
         "--debug",
         "findings",
     ]);
-    assert!(o.status.success());
     assert_ne!(decode(&plain), decode(&dir.path().join("m-findings.png")));
     assert!(stderr(&o).is_empty() || !stderr(&o).contains("error"));
 }
@@ -226,8 +213,7 @@ fn debug_all_writes_every_view_and_findings_paint_the_model() {
 fn sheet_lays_out_the_turntable() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("sheet.png");
-    let o = celkit(&[
-        "render",
+    render_ok(&[
         &sample("character.gltf"),
         "-o",
         s(&out),
@@ -238,7 +224,6 @@ fn sheet_lays_out_the_turntable() {
         "--ssaa",
         "1",
     ]);
-    assert!(o.status.success(), "{}", stderr(&o));
     let sheet = decode(&out);
     assert_eq!(sheet.dimensions(), (3 * 40, 3 * 50));
     // The front (first) and back (fifth) views differ.
@@ -252,8 +237,7 @@ fn every_real_model_renders_in_one_batch() {
     let assets = assets_or_skip!("every_real_model_renders_in_one_batch");
     let dir = tempfile::tempdir().unwrap();
     let models = assets.join("models");
-    let o = celkit(&[
-        "render",
+    let o = render_ok(&[
         s(&models),
         "-o",
         s(dir.path()),
@@ -262,7 +246,6 @@ fn every_real_model_renders_in_one_batch() {
         "--ssaa",
         "1",
     ]);
-    assert!(o.status.success(), "{}", stderr(&o));
     let written: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
     let inputs = stderr(&o)
         .lines()
@@ -390,7 +373,6 @@ fn refuses_to_write_over_its_input() {
 
 #[test]
 fn help_has_an_example() {
-    let o = celkit(&["render", "--help"]);
-    assert!(o.status.success());
+    let o = render_ok(&["--help"]);
     assert!(String::from_utf8_lossy(&o.stdout).contains("celkit render samples/character.gltf -o"));
 }
