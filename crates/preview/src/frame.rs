@@ -22,6 +22,7 @@ use crate::post_outline::{detect_edges, PostOutline};
 use crate::raster::{rasterize, setup_triangle, Cull, Grid, ScreenTriangle, Visibility, EMPTY};
 use crate::shade::{toon, toon_colour, Lighting, SurfaceSample};
 use crate::PreviewError;
+use cel_sampling::line_filter::Footprint;
 
 /// Which outline to draw.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -315,6 +316,28 @@ impl Frame<'_> {
         self.model.material(item)
     }
 
+    /// Each UV set's extent across one output pixel at sample `(x, y)`, by
+    /// differences to the neighbouring samples on the triangle's plane (only
+    /// for the area line filter).
+    fn footprints(
+        &self,
+        t: &ScreenTriangle,
+        x: u32,
+        y: u32,
+        uvs: &[[f32; 2]; 2],
+    ) -> [Footprint; 2] {
+        if self.options.line_filter != LineFilter::Area {
+            return [Footprint::default(); 2];
+        }
+        let per_pixel = self.options.samples_per_side() as f32;
+        let right = self.surface(t, x + 1, y).uvs();
+        let down = self.surface(t, x, y + 1).uvs();
+        [0, 1].map(|k| {
+            let d = |n: &[[f32; 2]; 2], c: usize| (n[k][c] - uvs[k][c]) * per_pixel;
+            Footprint::from_derivatives(d(&right, 0), d(&down, 0), d(&right, 1), d(&down, 1))
+        })
+    }
+
     fn prepare(&self, id: u32) -> Prepared<'_> {
         let g = &self.model.geometry;
         let triangle = &self.triangles[id as usize];
@@ -443,7 +466,14 @@ impl Frame<'_> {
             ilm,
             sss: tex(&material.sss, &uvs, LineFilter::Bilinear, DEFAULT_SSS),
             line_mask: if textured {
-                line_mask(self.profile, material, &uvs, ilm, self.options.line_filter)
+                line_mask(
+                    self.profile,
+                    material,
+                    &uvs,
+                    ilm,
+                    self.options.line_filter,
+                    &self.footprints(t, x, y, &uvs),
+                )
             } else {
                 1.0
             },
@@ -469,6 +499,7 @@ impl Frame<'_> {
                         uvs,
                         ilm,
                         self.options.line_filter,
+                        &[Footprint::default(); 2],
                     ))
                 } else {
                     heat(ilm[c.index()])

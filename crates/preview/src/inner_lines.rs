@@ -1,10 +1,12 @@
 //! Motomura inner lines (CONVENTIONS.md §6): the line mask sampled from the
 //! texture and channel the profile names (ilm.A on UV0 by default, or a
 //! separate line texture on another UV set), with nearest or bilinear
-//! filtering. The mask multiplies the shaded colour through
+//! filtering, or the minification-safe area filter of
+//! `cel_sampling::line_filter` over the pixel's UV footprint. The mask multiplies the shaded colour through
 //! `Profile::line_factor`.
 
 use cel_profile::{LineTexture, Profile};
+use cel_sampling::line_filter::{line_sample, Footprint};
 
 use crate::materials::{BoundTexture, ShadingMaterial};
 
@@ -16,14 +18,18 @@ pub enum LineFilter {
     /// Bilinear: soft edges that work as anti-aliasing while a texel covers at least a pixel.
     #[default]
     Bilinear,
+    /// The box (area) filter over the pixel's footprint: bilinear when
+    /// magnified, the true mean of the covered texels when minified.
+    Area,
 }
 
 impl LineFilter {
-    /// Parses `nearest` or `bilinear`.
+    /// Parses `nearest`, `bilinear` or `area`.
     pub fn parse(text: &str) -> Option<LineFilter> {
         match text {
             "nearest" => Some(LineFilter::Nearest),
             "bilinear" => Some(LineFilter::Bilinear),
+            "area" => Some(LineFilter::Area),
             _ => None,
         }
     }
@@ -34,7 +40,30 @@ pub fn sample(bound: &BoundTexture, uvs: &[[f32; 2]; 2], filter: LineFilter) -> 
     let uv = uvs[(bound.texcoord as usize).min(1)];
     match filter {
         LineFilter::Nearest => bound.texture.nearest(uv, bound.wrap_s, bound.wrap_t),
-        LineFilter::Bilinear => bound.texture.bilinear(uv, bound.wrap_s, bound.wrap_t),
+        LineFilter::Bilinear | LineFilter::Area => {
+            bound.texture.bilinear(uv, bound.wrap_s, bound.wrap_t)
+        }
+    }
+}
+
+/// Samples a line mask: [`sample`], or for [`LineFilter::Area`] the area
+/// filter over `footprints[set]`, the pixel's extent in each UV set.
+fn sample_lines(
+    bound: &BoundTexture,
+    uvs: &[[f32; 2]; 2],
+    filter: LineFilter,
+    footprints: &[Footprint; 2],
+) -> [f32; 4] {
+    let set = (bound.texcoord as usize).min(1);
+    match filter {
+        LineFilter::Area => line_sample(
+            &bound.texture,
+            uvs[set],
+            footprints[set],
+            bound.wrap_s,
+            bound.wrap_t,
+        ),
+        _ => sample(bound, uvs, filter),
     }
 }
 
@@ -46,6 +75,7 @@ pub fn line_mask(
     uvs: &[[f32; 2]; 2],
     ilm: [f32; 4],
     filter: LineFilter,
+    footprints: &[Footprint; 2],
 ) -> f32 {
     let channel = profile.lines.channel.index();
     match profile.lines.texture {
@@ -56,7 +86,7 @@ pub fn line_mask(
                 if b.texcoord == bound.texcoord && filter == LineFilter::Bilinear {
                     ilm[channel]
                 } else {
-                    sample(&b, uvs, filter)[channel]
+                    sample_lines(&b, uvs, filter, footprints)[channel]
                 }
             }
             None => 1.0,
@@ -64,7 +94,7 @@ pub fn line_mask(
         LineTexture::Separate => material
             .line
             .as_ref()
-            .map(|b| sample(b, uvs, filter)[channel])
+            .map(|b| sample_lines(b, uvs, filter, footprints)[channel])
             .unwrap_or(1.0),
     }
 }
@@ -74,6 +104,8 @@ mod tests {
     use super::*;
     use cel_sampling::{Texture, Wrap};
     use std::sync::Arc;
+
+    const NONE: [Footprint; 2] = [Footprint { du: 0.0, dv: 0.0 }; 2];
 
     fn stripes() -> BoundTexture {
         // Column 1 of 4 is ink.
@@ -95,10 +127,10 @@ mod tests {
             ..ShadingMaterial::default()
         };
         let uvs = [[0.5, 0.5], [0.0, 0.0]];
-        let near = line_mask(&p, &material, &uvs, [0.0; 4], LineFilter::Nearest);
+        let near = line_mask(&p, &material, &uvs, [0.0; 4], LineFilter::Nearest, &NONE);
         assert_eq!(near, 1.0);
         let ilm = sample(material.ilm.as_ref().unwrap(), &uvs, LineFilter::Bilinear);
-        let soft = line_mask(&p, &material, &uvs, ilm, LineFilter::Bilinear);
+        let soft = line_mask(&p, &material, &uvs, ilm, LineFilter::Bilinear, &NONE);
         assert!((soft - 0.5).abs() < 1e-6, "{soft}");
         // No ilm texture: paper.
         assert_eq!(
@@ -107,8 +139,43 @@ mod tests {
                 &ShadingMaterial::default(),
                 &uvs,
                 [0.0; 4],
-                LineFilter::Nearest
+                LineFilter::Nearest,
+                &NONE
             ),
+            1.0
+        );
+    }
+
+    #[test]
+    fn area_filter_keeps_a_minified_line_from_vanishing() {
+        let p = Profile::ggxrd();
+        // One ink column of 64: a pixel 16 texels wide sees 1/16 of ink wherever it sits.
+        let lines = BoundTexture {
+            texture: Arc::new(Texture::from_fn(64, 1, |x, _| {
+                [0.0, 0.5, 0.0, if x == 20 { 0.0 } else { 1.0 }]
+            })),
+            texcoord: 0,
+            wrap_s: Wrap::Clamp,
+            wrap_t: Wrap::Clamp,
+        };
+        let material = ShadingMaterial {
+            ilm: Some(lines),
+            ..ShadingMaterial::default()
+        };
+        let wide = [Footprint {
+            du: 16.0 / 64.0,
+            dv: 0.0,
+        }; 2];
+        for centre in [20.5, 22.0, 26.0] {
+            let uvs = [[centre / 64.0, 0.5], [0.0, 0.0]];
+            let area = line_mask(&p, &material, &uvs, [0.0; 4], LineFilter::Area, &wide);
+            assert!((area - 15.0 / 16.0).abs() < 1e-5, "{centre}: {area}");
+        }
+        // Bilinear misses it two texels away.
+        let uvs = [[23.5 / 64.0, 0.5], [0.0, 0.0]];
+        let ilm = sample(material.ilm.as_ref().unwrap(), &uvs, LineFilter::Bilinear);
+        assert_eq!(
+            line_mask(&p, &material, &uvs, ilm, LineFilter::Bilinear, &wide),
             1.0
         );
     }

@@ -42,7 +42,7 @@ pub struct Args {
     /// Outline method: hull (inverted hull, per-vertex control), post (edge detection), none.
     #[arg(long, default_value = "hull")]
     outline: String,
-    /// Line-mask filter: nearest or bilinear.
+    /// Line-mask filter: nearest, bilinear, or area (minification-safe: the box filter over the pixel's footprint).
     #[arg(long, default_value = "bilinear")]
     line_filter: String,
     /// Camera direction: front, side, back, three-quarter.
@@ -128,7 +128,7 @@ fn options(args: &Args) -> Result<RenderOptions> {
             .ok_or_else(|| anyhow!("--outline {}: expected hull, post or none", args.outline))?,
         line_filter: LineFilter::parse(&args.line_filter).ok_or_else(|| {
             anyhow!(
-                "--line-filter {}: expected nearest or bilinear",
+                "--line-filter {}: expected nearest, bilinear or area",
                 args.line_filter
             )
         })?,
