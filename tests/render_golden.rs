@@ -103,6 +103,11 @@ fn golden_samples() {
         ],
     );
     check(
+        "character_area_lines.png",
+        &sample("character.gltf"),
+        &["--size", "64x64", "--line-filter", "area"],
+    );
+    check(
         "character_sheet.png",
         &sample("character.gltf"),
         &["--size", "48x48", "--sheet", "4"],
