@@ -300,6 +300,7 @@ fn bad_input_exits_2_with_the_file_named_and_writes_nothing() {
         (vec!["--ssaa", "3"], "--ssaa"),
         (vec!["--size", "0x10"], "--size"),
         (vec!["--size", "big"], "--size"),
+        (vec!["--size", "8192x8192", "--ssaa", "16"], "--size"),
         (vec!["--fov", "0"], "--fov"),
         (vec!["--light", "0,0,0"], "--light"),
         (vec!["--light", "nan,1,1"], "--light"),

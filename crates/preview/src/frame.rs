@@ -95,6 +95,8 @@ impl Default for RenderOptions {
 
 /// Largest side accepted, pixels.
 pub const MAX_SIZE: u32 = 8192;
+/// Most samples per frame (8192² at 4×: 2 GiB of depth and ids).
+pub const MAX_SAMPLES: u64 = 8192 * 8192 * 4;
 
 impl RenderOptions {
     /// Checks every field once; errors name the field.
@@ -108,6 +110,16 @@ impl RenderOptions {
         }
         if ![1, 4, 16].contains(&self.ssaa) {
             return bad("ssaa", format!("{} is not 1, 4 or 16", self.ssaa));
+        }
+        let samples = self.width as u64 * self.height as u64 * self.ssaa as u64;
+        if samples > MAX_SAMPLES {
+            return bad(
+                "width/height",
+                format!(
+                    "{}×{} at {} samples per pixel is {samples} samples, over the {MAX_SAMPLES} limit; lower --size or --ssaa",
+                    self.width, self.height, self.ssaa
+                ),
+            );
         }
         let c = &self.camera;
         if !(c.fov_deg > 0.5 && c.fov_deg < 170.0) {
