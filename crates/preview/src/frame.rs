@@ -308,6 +308,7 @@ fn tex(
     default: [f32; 4],
 ) -> [f32; 4] {
     match bound {
+        Some(b) if b.nearest => sample(b, uvs, LineFilter::Nearest),
         Some(b) => sample(b, uvs, filter),
         None => default,
     }
@@ -460,9 +461,11 @@ impl Frame<'_> {
             return self.debug_colour(view, &s, &uvs, ilm);
         }
         let base = match &material.base {
-            Some(b) => (Vec4::from_array(sample(b, &uvs, LineFilter::Bilinear))
-                * Vec4::from_array(material.base_factor))
-            .to_array(),
+            Some(_) => {
+                (Vec4::from_array(tex(&material.base, &uvs, LineFilter::Bilinear, [1.0; 4]))
+                    * Vec4::from_array(material.base_factor))
+                .to_array()
+            }
             None => material.base_factor,
         };
         let needs_eye = ilm[self.profile.ilm.specular_intensity.index()] != 0.0;

@@ -116,6 +116,7 @@ mod tests {
             texcoord: 0,
             wrap_s: Wrap::Clamp,
             wrap_t: Wrap::Clamp,
+            nearest: false,
         }
     }
 
@@ -157,6 +158,7 @@ mod tests {
             texcoord: 0,
             wrap_s: Wrap::Clamp,
             wrap_t: Wrap::Clamp,
+            nearest: false,
         };
         let material = ShadingMaterial {
             ilm: Some(lines),

@@ -37,6 +37,9 @@ pub struct BoundTexture {
     pub wrap_s: Wrap,
     /// Vertical wrap.
     pub wrap_t: Wrap,
+    /// The glTF sampler asks for nearest filtering (`magFilter` 9728); colour
+    /// and ilm lookups follow it, the line mask follows `--line-filter`.
+    pub nearest: bool,
 }
 
 /// A material ready for the shader.
@@ -105,6 +108,7 @@ fn bind_ref(scene: &Scene, r: &TextureRef, srgb: bool) -> Result<BoundTexture, P
         texcoord: r.texcoord,
         wrap_s: sampler.map(|s| wrap(s.wrap_s)).unwrap_or_default(),
         wrap_t: sampler.map(|s| wrap(s.wrap_t)).unwrap_or_default(),
+        nearest: sampler.is_some_and(|s| s.mag_filter == cel_scene::Filter::Nearest),
     })
 }
 
@@ -126,6 +130,7 @@ fn bind_cel(
                 texcoord,
                 wrap_s: Wrap::Repeat,
                 wrap_t: Wrap::Repeat,
+                nearest: false,
             })
         }
     }

@@ -26,6 +26,7 @@ fn untextured_fast_path_equals_the_textured_path_with_default_texels() {
         texcoord: 0,
         wrap_s: Wrap::Repeat,
         wrap_t: Wrap::Repeat,
+        nearest: false,
     };
     let mut textured = plain.clone();
     textured.default_material.ilm = Some(bound(DEFAULT_ILM));
