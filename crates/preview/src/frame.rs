@@ -20,8 +20,9 @@ use crate::materials::{ShadingMaterial, DEFAULT_ILM, DEFAULT_OUTLINE, DEFAULT_SS
 use crate::model::Model;
 use crate::post_outline::{detect_edges, PostOutline};
 use crate::raster::{rasterize, setup_triangle, Cull, Grid, ScreenTriangle, Visibility, EMPTY};
-use crate::shade::{toon, Lighting, SurfaceSample};
+use crate::shade::{toon, toon_colour, Lighting, SurfaceSample};
 use crate::PreviewError;
+use cel_sampling::line_filter::Footprint;
 
 /// Which outline to draw.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -94,6 +95,8 @@ impl Default for RenderOptions {
 
 /// Largest side accepted, pixels.
 pub const MAX_SIZE: u32 = 8192;
+/// Most samples per frame (8192² at 4×: 2 GiB of depth and ids).
+pub const MAX_SAMPLES: u64 = 8192 * 8192 * 4;
 
 impl RenderOptions {
     /// Checks every field once; errors name the field.
@@ -107,6 +110,16 @@ impl RenderOptions {
         }
         if ![1, 4, 16].contains(&self.ssaa) {
             return bad("ssaa", format!("{} is not 1, 4 or 16", self.ssaa));
+        }
+        let samples = self.width as u64 * self.height as u64 * self.ssaa as u64;
+        if samples > MAX_SAMPLES {
+            return bad(
+                "width/height",
+                format!(
+                    "{}×{} at {} samples per pixel is {samples} samples, over the {MAX_SAMPLES} limit; lower --size or --ssaa",
+                    self.width, self.height, self.ssaa
+                ),
+            );
         }
         let c = &self.camera;
         if !(c.fov_deg > 0.5 && c.fov_deg < 170.0) {
@@ -252,6 +265,23 @@ impl Surface<'_> {
     }
 }
 
+/// What every sample of one visible triangle shares, gathered once per run
+/// of samples on it (the resolve visits samples triangle-coherently).
+struct Prepared<'a> {
+    id: u32,
+    triangle: &'a ScreenTriangle,
+    /// Set for hull triangles: the outline colour.
+    hull: Option<[f32; 3]>,
+    material: &'a ShadingMaterial,
+    /// Untextured, no debug view: the fast path applies.
+    plain: bool,
+    normals: [Vec3; 3],
+    /// The shadow-offset control (`COLOR_0` R by default) at each corner.
+    shadow_offset: Vec3,
+    /// Fast path: the lit and the shadow colour (no texture varies them).
+    colours: [[f32; 3]; 2],
+}
+
 struct Frame<'a> {
     model: &'a Model,
     profile: &'a Profile,
@@ -278,6 +308,7 @@ fn tex(
     default: [f32; 4],
 ) -> [f32; 4] {
     match bound {
+        Some(b) if b.nearest => sample(b, uvs, LineFilter::Nearest),
         Some(b) => sample(b, uvs, filter),
         None => default,
     }
@@ -296,6 +327,112 @@ impl Frame<'_> {
 
     fn material(&self, item: usize) -> &ShadingMaterial {
         self.model.material(item)
+    }
+
+    /// Each UV set's extent across one output pixel at sample `(x, y)`, by
+    /// differences to the neighbouring samples on the triangle's plane (only
+    /// for the area line filter).
+    fn footprints(
+        &self,
+        t: &ScreenTriangle,
+        x: u32,
+        y: u32,
+        uvs: &[[f32; 2]; 2],
+    ) -> [Footprint; 2] {
+        if self.options.line_filter != LineFilter::Area {
+            return [Footprint::default(); 2];
+        }
+        let per_pixel = self.options.samples_per_side() as f32;
+        let right = self.surface(t, x + 1, y).uvs();
+        let down = self.surface(t, x, y + 1).uvs();
+        [0, 1].map(|k| {
+            let d = |n: &[[f32; 2]; 2], c: usize| (n[k][c] - uvs[k][c]) * per_pixel;
+            Footprint::from_derivatives(d(&right, 0), d(&down, 0), d(&right, 1), d(&down, 1))
+        })
+    }
+
+    fn prepare(&self, id: u32) -> Prepared<'_> {
+        let g = &self.model.geometry;
+        let triangle = &self.triangles[id as usize];
+        let hull = triangle.source >= self.model_triangles;
+        let source = if hull {
+            triangle.source - self.model_triangles
+        } else {
+            triangle.source
+        };
+        let corners = g.triangles[source as usize].map(|i| i as usize);
+        let material = self.material(g.vertex_item[corners[0]] as usize);
+        let textured = material.base.is_some()
+            || material.ilm.is_some()
+            || material.sss.is_some()
+            || material.line.is_some();
+        let sign = if triangle.front { 1.0 } else { -1.0 };
+        let plain = !textured
+            && self.options.debug.is_none()
+            && DEFAULT_ILM[self.profile.ilm.specular_intensity.index()] == 0.0;
+        let r = self.profile.vertex_color.shadow_offset.channel.index();
+        let constant = SurfaceSample {
+            normal: Vec3::Z,
+            to_eye: Vec3::Z,
+            controls: [0.0; 4],
+            base: material.base_factor,
+            ilm: DEFAULT_ILM,
+            sss: DEFAULT_SSS,
+            line_mask: 1.0,
+        };
+        let colour = |lit| {
+            toon_colour(
+                self.profile,
+                &self.light,
+                lit,
+                &constant,
+                self.options.line_colour,
+            )
+        };
+        Prepared {
+            id,
+            triangle,
+            hull: hull.then(|| {
+                [
+                    material.outline_color[0],
+                    material.outline_color[1],
+                    material.outline_color[2],
+                ]
+            }),
+            material,
+            plain,
+            normals: corners.map(|i| g.normals[i] * sign),
+            shadow_offset: Vec3::from_array(corners.map(|i| g.controls[i][r])),
+            colours: if plain {
+                [colour(true), colour(false)]
+            } else {
+                [[0.0; 3]; 2]
+            },
+        }
+    }
+
+    /// [`Frame::shade_sample`] through a prepared triangle, with a fast path
+    /// for untextured materials (the same formulas, fewer lookups).
+    fn shade_prepared(&self, p: &Prepared, x: u32, y: u32, edge: bool) -> [f32; 3] {
+        if let Some(c) = p.hull {
+            return c;
+        }
+        if edge {
+            let c = p.material.outline_color;
+            return [c[0], c[1], c[2]];
+        }
+        if !p.plain {
+            return self.shade_sample(p.id, x, y, edge);
+        }
+        let [b0, b1, b2] = p.triangle.barycentrics(x, y);
+        let normal =
+            (p.normals[0] * b0 + p.normals[1] * b1 + p.normals[2] * b2).normalize_or_zero();
+        let r_vc = p.shadow_offset.dot(Vec3::new(b0, b1, b2));
+        let ilm_g = DEFAULT_ILM[self.profile.ilm.shadow_threshold.index()];
+        let lit = self
+            .profile
+            .is_lit(r_vc, normal.dot(self.light.direction), ilm_g);
+        p.colours[if lit { 0 } else { 1 }]
     }
 
     /// Linear RGB of a covered sample.
@@ -324,9 +461,11 @@ impl Frame<'_> {
             return self.debug_colour(view, &s, &uvs, ilm);
         }
         let base = match &material.base {
-            Some(b) => (Vec4::from_array(sample(b, &uvs, LineFilter::Bilinear))
-                * Vec4::from_array(material.base_factor))
-            .to_array(),
+            Some(_) => {
+                (Vec4::from_array(tex(&material.base, &uvs, LineFilter::Bilinear, [1.0; 4]))
+                    * Vec4::from_array(material.base_factor))
+                .to_array()
+            }
             None => material.base_factor,
         };
         let needs_eye = ilm[self.profile.ilm.specular_intensity.index()] != 0.0;
@@ -342,7 +481,14 @@ impl Frame<'_> {
             ilm,
             sss: tex(&material.sss, &uvs, LineFilter::Bilinear, DEFAULT_SSS),
             line_mask: if textured {
-                line_mask(self.profile, material, &uvs, ilm, self.options.line_filter)
+                line_mask(
+                    self.profile,
+                    material,
+                    &uvs,
+                    ilm,
+                    self.options.line_filter,
+                    &self.footprints(t, x, y, &uvs),
+                )
             } else {
                 1.0
             },
@@ -368,6 +514,7 @@ impl Frame<'_> {
                         uvs,
                         ilm,
                         self.options.line_filter,
+                        &[Footprint::default(); 2],
                     ))
                 } else {
                     heat(ilm[c.index()])
@@ -448,6 +595,7 @@ impl Frame<'_> {
         rgba.par_chunks_mut(width as usize * 4)
             .enumerate()
             .for_each(|(py, row)| {
+                let mut cache: Option<Prepared> = None;
                 for px in 0..width {
                     let mut acc = [0.0f32; 4];
                     for sy in 0..f {
@@ -462,7 +610,15 @@ impl Frame<'_> {
                                 acc[3] += bg[3];
                             } else {
                                 let edge = edges.is_some_and(|e| e[i]);
-                                let c = self.shade_sample(id, x, y, edge);
+                                if cache.as_ref().map(|p| p.id) != Some(id) {
+                                    cache = Some(self.prepare(id));
+                                }
+                                let c = self.shade_prepared(
+                                    cache.as_ref().expect("prepared"),
+                                    x,
+                                    y,
+                                    edge,
+                                );
                                 acc[0] += c[0];
                                 acc[1] += c[1];
                                 acc[2] += c[2];
@@ -562,7 +718,8 @@ pub fn render(
             out
         })
         .collect();
-    let visibility = rasterize(grid, &triangles);
+    let late = triangles.partition_point(|t| t.source < model_triangles);
+    let visibility = rasterize(grid, &triangles, late);
     let mut light = options.lighting;
     light.direction = light.direction.normalize();
     let frame = Frame {

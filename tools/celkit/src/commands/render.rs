@@ -42,7 +42,7 @@ pub struct Args {
     /// Outline method: hull (inverted hull, per-vertex control), post (edge detection), none.
     #[arg(long, default_value = "hull")]
     outline: String,
-    /// Line-mask filter: nearest or bilinear.
+    /// Line-mask filter: nearest, bilinear, or area (minification-safe: the box filter over the pixel's footprint).
     #[arg(long, default_value = "bilinear")]
     line_filter: String,
     /// Camera direction: front, side, back, three-quarter.
@@ -128,7 +128,7 @@ fn options(args: &Args) -> Result<RenderOptions> {
             .ok_or_else(|| anyhow!("--outline {}: expected hull, post or none", args.outline))?,
         line_filter: LineFilter::parse(&args.line_filter).ok_or_else(|| {
             anyhow!(
-                "--line-filter {}: expected nearest or bilinear",
+                "--line-filter {}: expected nearest, bilinear or area",
                 args.line_filter
             )
         })?,
@@ -325,6 +325,10 @@ pub fn run(args: Args) -> Result<ExitCode> {
 
 /// The lint's JSON report for the mistakes sample, if the lint stage wrote one.
 fn demo_report(ctx: &DemoContext) -> Option<PathBuf> {
+    let exact = ctx.output("character_mistakes.lint.json");
+    if exact.is_file() {
+        return Some(exact);
+    }
     let mut candidates: Vec<PathBuf> = std::fs::read_dir(&ctx.out)
         .ok()?
         .filter_map(|e| e.ok().map(|e| e.path()))
