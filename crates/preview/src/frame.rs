@@ -282,6 +282,11 @@ struct Prepared<'a> {
     colours: [[f32; 3]; 2],
 }
 
+/// A draw item's shading on the untextured fast path: its lit and shadow
+/// colours, which no sample varies (`None` where textures or a debug view
+/// make every sample differ).
+type PlainColours = Option<[[f32; 3]; 2]>;
+
 struct Frame<'a> {
     model: &'a Model,
     profile: &'a Profile,
@@ -292,6 +297,8 @@ struct Frame<'a> {
     visibility: Visibility,
     model_triangles: u32,
     light: Lighting,
+    /// Per draw item, see [`PlainColours`].
+    plain: Vec<PlainColours>,
 }
 
 /// 14-bit linear → 8-bit sRGB table.
@@ -351,6 +358,43 @@ impl Frame<'_> {
         })
     }
 
+    /// The fast-path colours of every draw item (see [`PlainColours`]).
+    fn plain_colours(&self) -> Vec<PlainColours> {
+        let untextured_default = self.options.debug.is_none()
+            && DEFAULT_ILM[self.profile.ilm.specular_intensity.index()] == 0.0;
+        (0..self.model.geometry.items.len())
+            .map(|item| {
+                let material = self.material(item);
+                let textured = material.base.is_some()
+                    || material.ilm.is_some()
+                    || material.sss.is_some()
+                    || material.line.is_some();
+                if textured || !untextured_default {
+                    return None;
+                }
+                let constant = SurfaceSample {
+                    normal: Vec3::Z,
+                    to_eye: Vec3::Z,
+                    controls: [0.0; 4],
+                    base: material.base_factor,
+                    ilm: DEFAULT_ILM,
+                    sss: DEFAULT_SSS,
+                    line_mask: 1.0,
+                };
+                let colour = |lit| {
+                    toon_colour(
+                        self.profile,
+                        &self.light,
+                        lit,
+                        &constant,
+                        self.options.line_colour,
+                    )
+                };
+                Some([colour(true), colour(false)])
+            })
+            .collect()
+    }
+
     fn prepare(&self, id: u32) -> Prepared<'_> {
         let g = &self.model.geometry;
         let triangle = &self.triangles[id as usize];
@@ -361,34 +405,11 @@ impl Frame<'_> {
             triangle.source
         };
         let corners = g.triangles[source as usize].map(|i| i as usize);
-        let material = self.material(g.vertex_item[corners[0]] as usize);
-        let textured = material.base.is_some()
-            || material.ilm.is_some()
-            || material.sss.is_some()
-            || material.line.is_some();
+        let item = g.vertex_item[corners[0]] as usize;
+        let material = self.material(item);
         let sign = if triangle.front { 1.0 } else { -1.0 };
-        let plain = !textured
-            && self.options.debug.is_none()
-            && DEFAULT_ILM[self.profile.ilm.specular_intensity.index()] == 0.0;
+        let plain = self.plain[item];
         let r = self.profile.vertex_color.shadow_offset.channel.index();
-        let constant = SurfaceSample {
-            normal: Vec3::Z,
-            to_eye: Vec3::Z,
-            controls: [0.0; 4],
-            base: material.base_factor,
-            ilm: DEFAULT_ILM,
-            sss: DEFAULT_SSS,
-            line_mask: 1.0,
-        };
-        let colour = |lit| {
-            toon_colour(
-                self.profile,
-                &self.light,
-                lit,
-                &constant,
-                self.options.line_colour,
-            )
-        };
         Prepared {
             id,
             triangle,
@@ -400,14 +421,10 @@ impl Frame<'_> {
                 ]
             }),
             material,
-            plain,
+            plain: plain.is_some(),
             normals: corners.map(|i| g.normals[i] * sign),
             shadow_offset: Vec3::from_array(corners.map(|i| g.controls[i][r])),
-            colours: if plain {
-                [colour(true), colour(false)]
-            } else {
-                [[0.0; 3]; 2]
-            },
+            colours: plain.unwrap_or([[0.0; 3]; 2]),
         }
     }
 
@@ -595,7 +612,10 @@ impl Frame<'_> {
         rgba.par_chunks_mut(width as usize * 4)
             .enumerate()
             .for_each(|(py, row)| {
-                let mut cache: Option<Prepared> = None;
+                // One prepared triangle per sample row of the pixel row: the
+                // samples of one row usually stay on a triangle for several
+                // pixels, where the rows of one pixel often do not.
+                let mut cache: [Option<Prepared>; 4] = [None, None, None, None];
                 for px in 0..width {
                     let mut acc = [0.0f32; 4];
                     for sy in 0..f {
@@ -610,11 +630,12 @@ impl Frame<'_> {
                                 acc[3] += bg[3];
                             } else {
                                 let edge = edges.is_some_and(|e| e[i]);
-                                if cache.as_ref().map(|p| p.id) != Some(id) {
-                                    cache = Some(self.prepare(id));
+                                let slot = &mut cache[sy as usize];
+                                if slot.as_ref().map(|p| p.id) != Some(id) {
+                                    *slot = Some(self.prepare(id));
                                 }
                                 let c = self.shade_prepared(
-                                    cache.as_ref().expect("prepared"),
+                                    slot.as_ref().expect("prepared"),
                                     x,
                                     y,
                                     edge,
@@ -722,7 +743,7 @@ pub fn render(
     let visibility = rasterize(grid, &triangles, late);
     let mut light = options.lighting;
     light.direction = light.direction.normalize();
-    let frame = Frame {
+    let mut frame = Frame {
         model,
         profile,
         options,
@@ -732,7 +753,9 @@ pub fn render(
         visibility,
         model_triangles,
         light,
+        plain: Vec::new(),
     };
+    frame.plain = frame.plain_colours();
     let edges = (options.outline == OutlineMode::Post).then(|| {
         let (depth, normals) = frame.view_depth_and_normal();
         detect_edges(grid, &depth, &normals, &options.post, f)
