@@ -1,7 +1,6 @@
 //! Timing helpers: run a closure or a command several times and take the
 //! median, since these machines are shared and noisy.
 
-#![allow(dead_code)]
 
 use std::time::Instant;
 

@@ -18,7 +18,6 @@ pub struct Args {
 }
 
 /// Where a demo stage reads and writes.
-#[allow(dead_code)]
 pub struct DemoContext {
     /// The bundled samples folder.
     pub samples: PathBuf,
@@ -26,7 +25,6 @@ pub struct DemoContext {
     pub out: PathBuf,
 }
 
-#[allow(dead_code)]
 impl DemoContext {
     /// The clean sample character.
     pub fn clean_sample(&self) -> PathBuf {
