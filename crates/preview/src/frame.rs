@@ -280,6 +280,9 @@ struct Prepared<'a> {
     shadow_offset: Vec3,
     /// Fast path: the lit and the shadow colour (no texture varies them).
     colours: [[f32; 3]; 2],
+    /// Fast path: the lit test's answer where it is the same at every
+    /// sample of the triangle (most triangles away from the terminator).
+    uniform: Option<bool>,
 }
 
 /// A draw item's shading on the untextured fast path: its lit and shadow
@@ -410,6 +413,12 @@ impl Frame<'_> {
         let sign = if triangle.front { 1.0 } else { -1.0 };
         let plain = self.plain[item];
         let r = self.profile.vertex_color.shadow_offset.channel.index();
+        let normals = corners.map(|i| g.normals[i] * sign);
+        let shadow_offset = Vec3::from_array(corners.map(|i| g.controls[i][r]));
+        let uniform = match plain {
+            Some(_) if !hull => self.uniform_lit(normals, shadow_offset),
+            _ => None,
+        };
         Prepared {
             id,
             triangle,
@@ -422,10 +431,35 @@ impl Frame<'_> {
             }),
             material,
             plain: plain.is_some(),
-            normals: corners.map(|i| g.normals[i] * sign),
-            shadow_offset: Vec3::from_array(corners.map(|i| g.controls[i][r])),
+            normals,
+            shadow_offset,
             colours: plain.unwrap_or([[0.0; 3]; 2]),
+            uniform,
         }
+    }
+
+    /// The fast path's lit test for a whole triangle, where one answer holds
+    /// at every sample: a sample's shadow offset is a convex mix of the
+    /// corners', and its `N·L` (interpolated normal, normalized) is at least
+    /// the smallest corner `n·L` over the longest corner normal when that is
+    /// positive, at most the largest over the longest when that is negative.
+    fn uniform_lit(&self, normals: [Vec3; 3], shadow_offset: Vec3) -> Option<bool> {
+        let dots = normals.map(|n| n.dot(self.light.direction));
+        let longest = normals.iter().map(|n| n.length()).fold(0.0f32, f32::max);
+        if longest == 0.0 || !dots.iter().all(|d| d.is_finite()) {
+            return None;
+        }
+        let (lo, hi) = (
+            dots[0].min(dots[1]).min(dots[2]),
+            dots[0].max(dots[1]).max(dots[2]),
+        );
+        let n_dot_l = [
+            if lo >= 0.0 { lo / longest } else { -1.0 },
+            if hi <= 0.0 { hi / longest } else { 1.0 },
+        ];
+        let r_vc = [shadow_offset.min_element(), shadow_offset.max_element()];
+        let ilm_g = DEFAULT_ILM[self.profile.ilm.shadow_threshold.index()];
+        self.profile.lit_over(r_vc, n_dot_l, ilm_g)
     }
 
     /// [`Frame::shade_sample`] through a prepared triangle, with a fast path
@@ -440,6 +474,9 @@ impl Frame<'_> {
         }
         if !p.plain {
             return self.shade_sample(p.id, x, y, edge);
+        }
+        if let Some(lit) = p.uniform {
+            return p.colours[if lit { 0 } else { 1 }];
         }
         let [b0, b1, b2] = p.triangle.barycentrics(x, y);
         let normal =

@@ -11,15 +11,14 @@ use cel_preview::{render, Model, OutlineMode, RenderOptions};
 use cel_profile::Profile;
 use cel_sampling::{Texture, Wrap};
 
-#[test]
-fn untextured_fast_path_equals_the_textured_path_with_default_texels() {
-    let profile = Profile::ggxrd();
+/// Renders the sphere both ways and asserts the same bytes; returns the
+/// number of distinct colours of the picture.
+fn same_both_ways(profile: &Profile, shadow_offset: impl Fn(usize) -> f32) -> usize {
     let mut sphere = bumpy_sphere(40, 21, 0.04);
-    // Vary R so the shadow offset matters.
     for (i, c) in sphere.colors[0].values.iter_mut().enumerate() {
-        c[0] = (i % 7) as f32 / 6.0;
+        c[0] = shadow_offset(i);
     }
-    let mut plain = Model::from_geometry(Geometry::from_primitives(&[sphere], &profile));
+    let mut plain = Model::from_geometry(Geometry::from_primitives(&[sphere], profile));
     plain.default_material.base_factor = [0.9, 0.6, 0.3, 1.0];
     let bound = |v: [f32; 4]| BoundTexture {
         texture: Arc::new(Texture::constant(v)),
@@ -38,12 +37,28 @@ fn untextured_fast_path_equals_the_textured_path_with_default_texels() {
         outline: OutlineMode::Hull,
         ..RenderOptions::default()
     };
-    let a = render(&plain, &profile, &options).unwrap();
-    let b = render(&textured, &profile, &options).unwrap();
+    let a = render(&plain, profile, &options).unwrap();
+    let b = render(&textured, profile, &options).unwrap();
     assert!(a == b, "fast and general paths differ");
-    // And the picture has both lit and shadowed samples.
     let mut colours: Vec<[u8; 4]> = (0..96 * 96).map(|i| a.pixel(i % 96, i / 96)).collect();
     colours.sort();
     colours.dedup();
-    assert!(colours.len() > 4);
+    colours.len()
+}
+
+#[test]
+fn untextured_fast_path_equals_the_textured_path_with_default_texels() {
+    for name in Profile::builtin_names() {
+        let profile = Profile::builtin(name).unwrap();
+        // R varying from vertex to vertex: most triangles need the per-sample test.
+        let varied = same_both_ways(&profile, |i| (i % 7) as f32 / 6.0);
+        // R constant: most triangles are wholly lit or wholly in shadow and
+        // take the one-answer path; the terminator still needs samples.
+        let constant = same_both_ways(&profile, |_| 1.0);
+        let partial = same_both_ways(&profile, |_| 0.8);
+        // Each picture has lit and shadowed samples, and edges between them.
+        for (what, n) in [("varied", varied), ("1.0", constant), ("0.8", partial)] {
+            assert!(n > 4, "{name}, R {what}: only {n} colours");
+        }
+    }
 }

@@ -36,6 +36,24 @@ impl Profile {
         !self.is_lit(r_vc, 1.0, ilm_g)
     }
 
+    /// The lit test's one answer over a box of inputs, if it has one:
+    /// `Some(lit)` when every shadow offset in `r_vc = [lo, hi]` and every
+    /// `N·L` in `n_dot_l = [lo, hi]` gives `lit`, `None` when the box holds
+    /// both answers. Both shade terms are bilinear in R and N·L, so their
+    /// extremes over the box lie at its corners; the box is first widened by
+    /// a margin far above float rounding, so that a sample evaluated on its
+    /// own inside the box cannot come out the other way.
+    pub fn lit_over(&self, r_vc: [f32; 2], n_dot_l: [f32; 2], ilm_g: f32) -> Option<bool> {
+        const MARGIN: f32 = 1e-4;
+        let r = [r_vc[0] - MARGIN, r_vc[1] + MARGIN];
+        let nl = [n_dot_l[0] - MARGIN, n_dot_l[1] + MARGIN];
+        let first = self.is_lit(r[0], nl[0], ilm_g);
+        [(r[0], nl[1]), (r[1], nl[0]), (r[1], nl[1])]
+            .iter()
+            .all(|&(r, nl)| self.is_lit(r, nl, ilm_g) == first)
+            .then_some(first)
+    }
+
     /// Specular weight: ilm.R where `max(N·H, 0)^shininess ≥ 1 − ilm.B`, else 0.
     pub fn specular(&self, ilm_r: f32, ilm_b: f32, n_dot_h: f32) -> f32 {
         if n_dot_h.max(0.0).powf(self.shade.shininess) >= 1.0 - ilm_b {
@@ -122,6 +140,44 @@ mod tests {
         assert!(p.is_permanent_shadow(0.0, 0.5));
         assert!(p.is_permanent_shadow(1.0, 0.25 - 1e-3));
         assert!(p.is_lit(1.0, -1.0, 0.75));
+    }
+
+    #[test]
+    fn lit_over_a_box_agrees_with_every_point_in_it() {
+        // A small deterministic generator: no crate for a few lines.
+        let mut state = 0x2545_f491_u32;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 17;
+            state ^= state << 5;
+            state as f32 / u32::MAX as f32
+        };
+        let mut decided = [0u32; 2];
+        for name in Profile::builtin_names() {
+            let profile = Profile::builtin(name).expect("built in");
+            for _ in 0..4000 {
+                let (r0, nl0, g) = (next(), next() * 2.0 - 1.0, next());
+                let (dr, dnl) = (next() * 0.3, next() * 0.6);
+                let box_r = [r0, (r0 + dr).min(1.0)];
+                let box_nl = [nl0, (nl0 + dnl).min(1.0)];
+                let Some(lit) = profile.lit_over(box_r, box_nl, g) else {
+                    continue;
+                };
+                decided[lit as usize] += 1;
+                for _ in 0..16 {
+                    let r = box_r[0] + (box_r[1] - box_r[0]) * next();
+                    let nl = box_nl[0] + (box_nl[1] - box_nl[0]) * next();
+                    assert_eq!(profile.is_lit(r, nl, g), lit, "R {r} N·L {nl} G {g}");
+                }
+            }
+        }
+        // Both answers occur, so the test is not vacuous.
+        assert!(decided[0] > 100 && decided[1] > 100, "{decided:?}");
+        // A box across the terminator has no single answer.
+        let p = Profile::ggxrd();
+        assert_eq!(p.lit_over([1.0, 1.0], [-0.1, 0.1], 0.5), None);
+        assert_eq!(p.lit_over([1.0, 1.0], [0.2, 0.9], 0.5), Some(true));
+        assert_eq!(p.lit_over([1.0, 1.0], [-0.9, -0.2], 0.5), Some(false));
     }
 
     #[test]

@@ -1,7 +1,6 @@
 //! Timing helpers: run a closure or a command several times and take the
 //! median, since these machines are shared and noisy.
 
-
 use std::time::Instant;
 
 /// Median of `values` (sorted copy); NaN for none.
