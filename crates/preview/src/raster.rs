@@ -39,33 +39,40 @@ pub enum Cull {
 }
 
 /// A triangle set up for rasterization, in sample space (x right, y down).
+///
+/// Laid out by use: the first cache line holds what shading a sample reads
+/// (barycentric planes, source, facing) and what the hull's block test
+/// reads, the second what the rasterizer's loop reads; the clipped weights,
+/// rarely needed, come last.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(C, align(64))]
 pub struct ScreenTriangle {
-    /// Fixed-point x of the corners (1/256 sample).
-    fx: [i64; 3],
-    /// Fixed-point y of the corners.
-    fy: [i64; 3],
-    /// Sample bounds `[x0, y0, x1, y1)`, clamped to the frame.
-    bounds: [i32; 4],
-    /// Depth plane: `z = z0 + dzdx·(x − x0) + dzdy·(y − y0)` in sample units from corner 0.
-    depth: [f32; 3],
-    /// Nearest NDC depth of the corners.
-    z_min: f32,
-    /// Fill-rule bias per edge (0 inclusive, −1 exclusive).
-    bias: [i64; 3],
     /// Per corner, the plane `c + dx·u + dy·v` of its screen barycentric
     /// divided by w, with `(u, v)` the sample centre relative to corner 0.
     planes: [[f32; 3]; 3],
     /// Corner 0 in samples.
     origin: [f32; 2],
-    /// Source-triangle barycentrics of each corner (identity when not clipped).
-    weights: [[f32; 3]; 3],
-    /// The piece is part of a clipped triangle (weights are not the identity).
-    clipped: bool,
     /// Index of the source triangle.
     pub source: u32,
+    /// Nearest NDC depth of the corners.
+    z_min: f32,
     /// The source triangle faces the camera.
     pub front: bool,
+    /// The piece is part of a clipped triangle (weights are not the identity).
+    clipped: bool,
+    /// Fill-rule bias per edge (0 inclusive, −1 exclusive).
+    bias: [i8; 3],
+    /// Fixed-point x of the corners (1/256 sample; the guard band keeps
+    /// them within ±2²⁴).
+    fx: [i32; 3],
+    /// Fixed-point y of the corners.
+    fy: [i32; 3],
+    /// Sample bounds `[x0, y0, x1, y1)`, clamped to the frame.
+    bounds: [i32; 4],
+    /// Depth plane: `z = z0 + dzdx·(x − x0) + dzdy·(y − y0)` in sample units from corner 0.
+    depth: [f32; 3],
+    /// Source-triangle barycentrics of each corner (identity when not clipped).
+    weights: [[f32; 3]; 3],
 }
 
 /// Orientation of `p` against the edge `a → b` (twice the signed area).
@@ -119,6 +126,16 @@ pub fn setup_triangle(
     }
 }
 
+/// `v.round() as i64` (half away from zero) without the library call that
+/// `f32::round` is on baseline x86-64: in f64 the sum is exact, so the
+/// truncation rounds exactly like `round`. Out-of-range values saturate, as
+/// the cast does.
+#[inline]
+fn round_to_i64(v: f32) -> i64 {
+    let v = v as f64;
+    (v + 0.5f64.copysign(v)) as i64
+}
+
 fn setup_piece(
     grid: Grid,
     mut v: [ClipVertex; 3],
@@ -132,8 +149,8 @@ fn setup_piece(
         let x = (c.x * inv + 1.0) * 0.5 * w;
         let y = (1.0 - c.y * inv) * 0.5 * h;
         (
-            (x * SUBPIXEL as f32).round() as i64,
-            (y * SUBPIXEL as f32).round() as i64,
+            round_to_i64(x * SUBPIXEL as f32),
+            round_to_i64(y * SUBPIXEL as f32),
             c.z * inv,
             inv,
         )
@@ -170,7 +187,7 @@ fn setup_piece(
         return;
     }
     // Edge i is opposite corner i: from corner i+1 to corner i+2.
-    let mut bias = [0i64; 3];
+    let mut bias = [0i8; 3];
     for (i, b) in bias.iter_mut().enumerate() {
         let (a, c) = ((i + 1) % 3, (i + 2) % 3);
         let (dx, dy) = (fx[c] - fx[a], fy[c] - fy[a]);
@@ -214,8 +231,8 @@ fn setup_piece(
         ];
     }
     out.push(ScreenTriangle {
-        fx,
-        fy,
+        fx: fx.map(|v| v as i32),
+        fy: fy.map(|v| v as i32),
         bounds,
         depth: [s[0].2, dzdx, dzdy],
         z_min: s[0].2.min(s[1].2).min(s[2].2),
@@ -236,7 +253,7 @@ impl ScreenTriangle {
     }
 
     fn edges_at(&self, x: i64, y: i64) -> [i64; 3] {
-        let (fx, fy) = (&self.fx, &self.fy);
+        let (fx, fy) = (self.fx.map(i64::from), self.fy.map(i64::from));
         [
             orient(fx[1], fy[1], fx[2], fy[2], x, y),
             orient(fx[2], fy[2], fx[0], fy[0], x, y),
@@ -298,19 +315,15 @@ impl ScreenTriangle {
         let px = x_start as i64 * SUBPIXEL + SUBPIXEL / 2;
         let py = y_start as i64 * SUBPIXEL + SUBPIXEL / 2;
         let e = self.edges_at(px, py);
-        let mut row = [
-            e[0] + self.bias[0],
-            e[1] + self.bias[1],
-            e[2] + self.bias[2],
-        ];
+        let mut row = [0, 1, 2].map(|k| e[k] + self.bias[k] as i64);
         // Steps of one sample in x and y for each edge.
         let step_x = [0, 1, 2].map(|i| {
             let (a, c) = ((i + 1) % 3, (i + 2) % 3);
-            -(self.fy[c] - self.fy[a]) * SUBPIXEL
+            -(self.fy[c] as i64 - self.fy[a] as i64) * SUBPIXEL
         });
         let step_y = [0, 1, 2].map(|i| {
             let (a, c) = ((i + 1) % 3, (i + 2) % 3);
-            (self.fx[c] - self.fx[a]) * SUBPIXEL
+            (self.fx[c] as i64 - self.fx[a] as i64) * SUBPIXEL
         });
         let x0 = self.fx[0] as f32 / SUBPIXEL as f32;
         let y0 = self.fy[0] as f32 / SUBPIXEL as f32;
@@ -544,6 +557,29 @@ mod tests {
         let culled = rasterize(grid, &triangles, 2);
         assert_eq!(all, culled);
         assert!(culled.ids.contains(&2) && culled.ids.contains(&4));
+    }
+
+    #[test]
+    fn snapping_rounds_like_f32_round() {
+        let mut v = -3000.0f32;
+        while v < 3000.0 {
+            for x in [v, v + 0.5, v - 0.5, f32::from_bits(v.to_bits() + 1)] {
+                assert_eq!(round_to_i64(x), x.round() as i64, "{x}");
+            }
+            v += 0.37;
+        }
+        for x in [
+            0.49999997f32,
+            -0.49999997,
+            2.5,
+            -2.5,
+            8388607.5,
+            1e30,
+            -1e30,
+            f32::NAN,
+        ] {
+            assert_eq!(round_to_i64(x), x.round() as i64, "{x}");
+        }
     }
 
     #[test]
