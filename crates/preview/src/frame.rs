@@ -4,6 +4,11 @@
 //! hull colour, post-effect edges or a debug view) and resolve each pixel as
 //! the box-filtered mean of its samples in linear light, encoded to sRGB.
 //! Supersampling uses an ordered grid: 1, 2×2 or 4×4 samples per pixel.
+//!
+//! Without the post outline, each band of rows is rasterized and resolved
+//! at once while its buffers are in cache; the post outline needs every
+//! sample's neighbours first, so it rasterizes the whole frame, then
+//! resolves. Both give the same bytes (tested).
 
 use cel_profile::Profile;
 use cel_sampling::linear_to_srgb;
@@ -19,7 +24,10 @@ use crate::inner_lines::{line_mask, sample, LineFilter};
 use crate::materials::{ShadingMaterial, DEFAULT_ILM, DEFAULT_OUTLINE, DEFAULT_SSS};
 use crate::model::Model;
 use crate::post_outline::{detect_edges, PostOutline};
-use crate::raster::{rasterize, setup_triangle, Cull, Grid, ScreenTriangle, Visibility, EMPTY};
+use crate::raster::{
+    bin_by_band, draw_band, rasterize, setup_triangle, Cull, Grid, ScreenTriangle, Visibility,
+    BAND_ROWS, EMPTY,
+};
 use crate::shade::{toon, toon_colour, Lighting, SurfaceSample};
 use crate::PreviewError;
 use cel_sampling::line_filter::Footprint;
@@ -297,7 +305,8 @@ struct Frame<'a> {
     camera: Camera,
     grid: Grid,
     triangles: Vec<ScreenTriangle>,
-    visibility: Visibility,
+    /// Index of the first hull triangle in `triangles`.
+    late: usize,
     model_triangles: u32,
     light: Lighting,
     /// Per draw item, see [`PlainColours`].
@@ -617,9 +626,9 @@ impl Frame<'_> {
         }
     }
 
-    fn view_depth_and_normal(&self) -> (Vec<f32>, Vec<Vec3>) {
+    fn view_depth_and_normal(&self, visibility: &Visibility) -> (Vec<f32>, Vec<Vec3>) {
         let w = self.grid.width;
-        let ids = &self.visibility.ids;
+        let ids = &visibility.ids;
         (0..ids.len())
             .into_par_iter()
             .map(|i| {
@@ -638,70 +647,119 @@ impl Frame<'_> {
             .unzip()
     }
 
-    fn resolve(&self, edges: Option<&[bool]>) -> Image {
+    /// Shades and resolves output row `py` into `row` (RGBA8). `ids` holds
+    /// the visibility of sample rows from `ids_row0` on; `edges` (post
+    /// outline), when given, covers the whole frame.
+    fn resolve_row(
+        &self,
+        py: u32,
+        row: &mut [u8],
+        ids: &[u32],
+        ids_row0: u32,
+        edges: Option<&[bool]>,
+        lut: &[u8],
+    ) {
         let f = self.options.samples_per_side();
-        let (width, height) = (self.options.width, self.options.height);
-        let lut = srgb_lut();
         let encode = |v: f32| lut[((v.clamp(0.0, 1.0) * 16383.0) + 0.5) as usize];
         let bg = self.options.background;
         let inv = 1.0 / (f * f) as f32;
-        let mut rgba = vec![0u8; width as usize * height as usize * 4];
-        rgba.par_chunks_mut(width as usize * 4)
-            .enumerate()
-            .for_each(|(py, row)| {
-                // One prepared triangle per sample row of the pixel row: the
-                // samples of one row usually stay on a triangle for several
-                // pixels, where the rows of one pixel often do not.
-                let mut cache: [Option<Prepared>; 4] = [None, None, None, None];
-                for px in 0..width {
-                    let mut acc = [0.0f32; 4];
-                    for sy in 0..f {
-                        for sx in 0..f {
-                            let (x, y) = (px * f + sx, py as u32 * f + sy);
-                            let i = (y * self.grid.width + x) as usize;
-                            let id = self.visibility.ids[i];
-                            if id == EMPTY {
-                                for c in 0..3 {
-                                    acc[c] += bg[c] * bg[3];
-                                }
-                                acc[3] += bg[3];
-                            } else {
-                                let edge = edges.is_some_and(|e| e[i]);
-                                let slot = &mut cache[sy as usize];
-                                if slot.as_ref().map(|p| p.id) != Some(id) {
-                                    *slot = Some(self.prepare(id));
-                                }
-                                let c = self.shade_prepared(
-                                    slot.as_ref().expect("prepared"),
-                                    x,
-                                    y,
-                                    edge,
-                                );
-                                acc[0] += c[0];
-                                acc[1] += c[1];
-                                acc[2] += c[2];
-                                acc[3] += 1.0;
-                            }
+        let w = self.grid.width;
+        // One prepared triangle per sample row of the pixel row: the samples
+        // of one row usually stay on a triangle for several pixels, where the
+        // rows of one pixel often do not.
+        let mut cache: [Option<Prepared>; 4] = [None, None, None, None];
+        for px in 0..self.options.width {
+            let mut acc = [0.0f32; 4];
+            for sy in 0..f {
+                let y = py * f + sy;
+                let line = ((y - ids_row0) * w) as usize;
+                for sx in 0..f {
+                    let x = px * f + sx;
+                    let id = ids[line + x as usize];
+                    if id == EMPTY {
+                        for c in 0..3 {
+                            acc[c] += bg[c] * bg[3];
                         }
+                        acc[3] += bg[3];
+                        continue;
                     }
-                    let alpha = acc[3] * inv;
-                    let o = px as usize * 4;
-                    for c in 0..3 {
-                        let premultiplied = acc[c] * inv;
-                        row[o + c] = encode(if alpha > 0.0 {
-                            premultiplied / alpha
-                        } else {
-                            0.0
-                        });
+                    let edge = edges.is_some_and(|e| e[(y * w + x) as usize]);
+                    let slot = &mut cache[sy as usize];
+                    if slot.as_ref().map(|p| p.id) != Some(id) {
+                        *slot = Some(self.prepare(id));
                     }
-                    row[o + 3] = (alpha.clamp(0.0, 1.0) * 255.0).round() as u8;
+                    let c = self.shade_prepared(slot.as_ref().expect("prepared"), x, y, edge);
+                    acc[0] += c[0];
+                    acc[1] += c[1];
+                    acc[2] += c[2];
+                    acc[3] += 1.0;
                 }
-            });
+            }
+            let alpha = acc[3] * inv;
+            let o = px as usize * 4;
+            for c in 0..3 {
+                let premultiplied = acc[c] * inv;
+                row[o + c] = encode(if alpha > 0.0 {
+                    premultiplied / alpha
+                } else {
+                    0.0
+                });
+            }
+            row[o + 3] = (alpha.clamp(0.0, 1.0) * 255.0).round() as u8;
+        }
+    }
+
+    fn image(&self, rgba: Vec<u8>) -> Image {
         Image {
-            width,
-            height,
+            width: self.options.width,
+            height: self.options.height,
             rgba,
         }
+    }
+
+    /// Resolves a frame rasterized whole (the post outline needs every
+    /// sample's neighbours before any pixel can be shaded).
+    fn resolve(&self, visibility: &Visibility, edges: Option<&[bool]>) -> Image {
+        let lut = srgb_lut();
+        let mut rgba = vec![0u8; self.options.width as usize * self.options.height as usize * 4];
+        rgba.par_chunks_mut(self.options.width as usize * 4)
+            .enumerate()
+            .for_each(|(py, row)| {
+                self.resolve_row(py as u32, row, &visibility.ids, 0, edges, &lut);
+            });
+        self.image(rgba)
+    }
+
+    /// Rasterizes and resolves band by band: each band's visibility is
+    /// shaded while it is still in cache, and the frame never holds a
+    /// whole-frame depth or id buffer. Same bytes as [`Frame::resolve`]
+    /// after [`rasterize`].
+    fn render_in_bands(&self) -> Image {
+        let lut = srgb_lut();
+        let f = self.options.samples_per_side() as usize;
+        let width = self.grid.width as usize;
+        let bins = bin_by_band(self.grid, &self.triangles);
+        let row_bytes = self.options.width as usize * 4;
+        let mut rgba = vec![0u8; row_bytes * self.options.height as usize];
+        rgba.par_chunks_mut(row_bytes * BAND_ROWS / f)
+            .zip(bins.par_iter())
+            .enumerate()
+            .for_each_init(
+                || (Vec::new(), Vec::new()),
+                |(depth, ids): &mut (Vec<f32>, Vec<u32>), (band, (pixels, bin))| {
+                    let sample_rows = pixels.len() / row_bytes * f;
+                    depth.resize(sample_rows * width, 0.0);
+                    ids.resize(sample_rows * width, 0);
+                    let late = self.late;
+                    draw_band(width, band, &self.triangles, bin, late, depth, ids);
+                    let row0 = (band * BAND_ROWS) as u32;
+                    for (k, row) in pixels.chunks_mut(row_bytes).enumerate() {
+                        let py = row0 / f as u32 + k as u32;
+                        self.resolve_row(py, row, ids, row0, None, &lut);
+                    }
+                },
+            );
+        self.image(rgba)
     }
 }
 
@@ -726,78 +784,98 @@ pub fn render(
     profile: &Profile,
     options: &RenderOptions,
 ) -> Result<Image, PreviewError> {
-    options.validate()?;
-    let geometry = &model.geometry;
-    let camera = frame_camera(model, options)
-        .filter(|_| !geometry.triangles.is_empty())
-        .ok_or_else(|| PreviewError::Empty {
-            path: "<model>".into(),
-            reason: "no triangles".into(),
-        })?;
-    let f = options.samples_per_side();
-    let grid = Grid {
-        width: options.width * f,
-        height: options.height * f,
-    };
-    let clip: Vec<Vec4> = geometry
-        .positions
-        .par_iter()
-        .map(|p| camera.view_projection * p.extend(1.0))
-        .collect();
-    let hull = (options.outline == OutlineMode::Hull)
-        .then(|| hull_clip_positions(profile, &camera, geometry));
-    let model_triangles = geometry.triangles.len() as u32;
-    let passes = if hull.is_some() { 2 } else { 1 };
-    let total = model_triangles as usize * passes;
-    const CHUNK: usize = 2048;
-    let triangles: Vec<ScreenTriangle> = (0..total.div_ceil(CHUNK))
-        .into_par_iter()
-        .flat_map_iter(|chunk| {
-            let mut out = Vec::with_capacity(CHUNK);
-            for source in chunk * CHUNK..((chunk + 1) * CHUNK).min(total) {
-                let is_hull = source >= model_triangles as usize;
-                let tri = geometry.triangles[source % model_triangles as usize];
-                let positions = if is_hull {
-                    hull.as_ref().expect("hull pass")
-                } else {
-                    &clip
-                };
-                let corners = tri.map(|i| positions[i as usize]);
-                let item = geometry.vertex_item[tri[0] as usize] as usize;
-                let cull = if is_hull {
-                    Cull::Front
-                } else if model.material(item).double_sided {
-                    Cull::None
-                } else {
-                    Cull::Back
-                };
-                setup_triangle(grid, corners, cull, source as u32, &mut out);
-            }
-            out
-        })
-        .collect();
-    let late = triangles.partition_point(|t| t.source < model_triangles);
-    let visibility = rasterize(grid, &triangles, late);
-    let mut light = options.lighting;
-    light.direction = light.direction.normalize();
-    let mut frame = Frame {
-        model,
-        profile,
-        options,
-        camera,
-        grid,
-        triangles,
-        visibility,
-        model_triangles,
-        light,
-        plain: Vec::new(),
-    };
-    frame.plain = frame.plain_colours();
-    let edges = (options.outline == OutlineMode::Post).then(|| {
-        let (depth, normals) = frame.view_depth_and_normal();
-        detect_edges(grid, &depth, &normals, &options.post, f)
-    });
-    Ok(frame.resolve(edges.as_deref()))
+    let frame = Frame::new(model, profile, options)?;
+    if options.outline != OutlineMode::Post {
+        return Ok(frame.render_in_bands());
+    }
+    let visibility = rasterize(frame.grid, &frame.triangles, frame.late);
+    let (depth, normals) = frame.view_depth_and_normal(&visibility);
+    let edges = detect_edges(
+        frame.grid,
+        &depth,
+        &normals,
+        &options.post,
+        options.samples_per_side(),
+    );
+    Ok(frame.resolve(&visibility, Some(&edges)))
+}
+
+impl<'a> Frame<'a> {
+    /// Frames the camera, transforms the vertices (and the hull's), and
+    /// clips, culls and sets up every triangle, in parallel.
+    fn new(
+        model: &'a Model,
+        profile: &'a Profile,
+        options: &'a RenderOptions,
+    ) -> Result<Frame<'a>, PreviewError> {
+        options.validate()?;
+        let geometry = &model.geometry;
+        let camera = frame_camera(model, options)
+            .filter(|_| !geometry.triangles.is_empty())
+            .ok_or_else(|| PreviewError::Empty {
+                path: "<model>".into(),
+                reason: "no triangles".into(),
+            })?;
+        let f = options.samples_per_side();
+        let grid = Grid {
+            width: options.width * f,
+            height: options.height * f,
+        };
+        let clip: Vec<Vec4> = geometry
+            .positions
+            .par_iter()
+            .map(|p| camera.view_projection * p.extend(1.0))
+            .collect();
+        let hull = (options.outline == OutlineMode::Hull)
+            .then(|| hull_clip_positions(profile, &camera, geometry));
+        let model_triangles = geometry.triangles.len() as u32;
+        let passes = if hull.is_some() { 2 } else { 1 };
+        let total = model_triangles as usize * passes;
+        const CHUNK: usize = 2048;
+        let triangles: Vec<ScreenTriangle> = (0..total.div_ceil(CHUNK))
+            .into_par_iter()
+            .flat_map_iter(|chunk| {
+                let mut out = Vec::with_capacity(CHUNK);
+                for source in chunk * CHUNK..((chunk + 1) * CHUNK).min(total) {
+                    let is_hull = source >= model_triangles as usize;
+                    let tri = geometry.triangles[source % model_triangles as usize];
+                    let positions = if is_hull {
+                        hull.as_ref().expect("hull pass")
+                    } else {
+                        &clip
+                    };
+                    let corners = tri.map(|i| positions[i as usize]);
+                    let item = geometry.vertex_item[tri[0] as usize] as usize;
+                    let cull = if is_hull {
+                        Cull::Front
+                    } else if model.material(item).double_sided {
+                        Cull::None
+                    } else {
+                        Cull::Back
+                    };
+                    setup_triangle(grid, corners, cull, source as u32, &mut out);
+                }
+                out
+            })
+            .collect();
+        let late = triangles.partition_point(|t| t.source < model_triangles);
+        let mut light = options.lighting;
+        light.direction = light.direction.normalize();
+        let mut frame = Frame {
+            model,
+            profile,
+            options,
+            camera,
+            grid,
+            triangles,
+            late,
+            model_triangles,
+            light,
+            plain: Vec::new(),
+        };
+        frame.plain = frame.plain_colours();
+        Ok(frame)
+    }
 }
 
 /// Renders `views` turntable frames (yaw steps of 360°/N from the options'
@@ -822,4 +900,47 @@ pub fn render_sheet(
     }
     let columns = (views as f32).sqrt().ceil() as u32;
     Ok(Image::sheet(&frames, columns, [0, 0, 0, 0]))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::Geometry;
+    use crate::shapes::bumpy_sphere;
+
+    #[test]
+    fn band_by_band_gives_the_bytes_of_the_whole_frame_path() {
+        let profile = Profile::ggxrd();
+        let model = Model::from_geometry(Geometry::from_primitives(
+            &[bumpy_sphere(60, 41, 0.04)],
+            &profile,
+        ));
+        for (ssaa, outline) in [
+            (1, OutlineMode::Hull),
+            (4, OutlineMode::Hull),
+            (16, OutlineMode::None),
+        ] {
+            // 77 rows: the last band is a partial one at every ssaa.
+            let options = RenderOptions {
+                width: 90,
+                height: 77,
+                ssaa,
+                outline,
+                ..RenderOptions::default()
+            };
+            let frame = Frame::new(&model, &profile, &options).unwrap();
+            let whole = rasterize(frame.grid, &frame.triangles, frame.late);
+            let expected = frame.resolve(&whole, None);
+            let banded = frame.render_in_bands();
+            assert!(banded == expected, "ssaa {ssaa}, {outline:?}");
+            assert!(whole.ids.contains(&EMPTY));
+            assert!(
+                whole
+                    .ids
+                    .iter()
+                    .any(|&id| id as usize >= frame.late && id != EMPTY)
+                    == (outline == OutlineMode::Hull)
+            );
+        }
+    }
 }

@@ -381,15 +381,9 @@ fn block_far_depth(depth: &[f32], width: usize) -> Vec<f32> {
     far
 }
 
-/// Rasterizes `triangles` (in order) onto `grid`, bands in parallel.
-/// Triangles from index `late` on (the hull) are first tested against the
-/// farthest depth of the blocks they touch and skipped when wholly behind:
-/// the same result as drawing them, as no sample of theirs could pass the
-/// depth test, at a fraction of the cost.
-pub fn rasterize(grid: Grid, triangles: &[ScreenTriangle], late: usize) -> Visibility {
-    let width = grid.width as usize;
+/// The triangles (ids, in order) whose bounds touch each band of rows.
+pub fn bin_by_band(grid: Grid, triangles: &[ScreenTriangle]) -> Vec<Vec<u32>> {
     let bands = (grid.height as usize).div_ceil(BAND_ROWS);
-    // Bin each triangle into the bands its bounds touch, keeping order.
     let mut bins: Vec<Vec<u32>> = vec![Vec::new(); bands];
     for (id, t) in triangles.iter().enumerate() {
         let first = t.bounds[1] as usize / BAND_ROWS;
@@ -398,44 +392,72 @@ pub fn rasterize(grid: Grid, triangles: &[ScreenTriangle], late: usize) -> Visib
             bin.push(id as u32);
         }
     }
+    bins
+}
+
+/// Rasterizes band `band` (rows from `band · BAND_ROWS`) of the triangles
+/// in `bin` into `depth` and `ids`, the band's rows of `width` samples
+/// (reset here). Triangles from index `late` on (the hull) are first tested
+/// against the farthest depth of the blocks they touch and skipped when
+/// wholly behind: the same result as drawing them, as no sample of theirs
+/// could pass the depth test, at a fraction of the cost.
+pub fn draw_band(
+    width: usize,
+    band: usize,
+    triangles: &[ScreenTriangle],
+    bin: &[u32],
+    late: usize,
+    depth: &mut [f32],
+    ids: &mut [u32],
+) {
+    depth.fill(f32::INFINITY);
+    ids.fill(EMPTY);
+    let row0 = (band * BAND_ROWS) as i32;
+    let rows = (depth.len() / width) as i32;
+    let split = bin.partition_point(|&id| (id as usize) < late);
+    for &id in &bin[..split] {
+        triangles[id as usize].draw(id, width, row0, rows, depth, ids);
+    }
+    if split == bin.len() {
+        return;
+    }
+    let far = block_far_depth(depth, width);
+    let bx = width.div_ceil(BLOCK);
+    for &id in &bin[split..] {
+        let t = &triangles[id as usize];
+        let [x0, y0, x1, y1] = t.bounds;
+        let (y0, y1) = (
+            (y0.max(row0) - row0) as usize,
+            (y1.min(row0 + rows) - row0) as usize,
+        );
+        if y0 >= y1 {
+            continue;
+        }
+        let (x0, x1) = (x0 as usize, x1 as usize);
+        let hidden = (y0 / BLOCK..=(y1 - 1) / BLOCK)
+            .all(|b| (x0 / BLOCK..=(x1 - 1) / BLOCK).all(|a| t.z_min > far[b * bx + a] + 1e-5));
+        if !hidden {
+            t.draw(id, width, row0, rows, depth, ids);
+        }
+    }
+}
+
+/// Rasterizes `triangles` (in order) onto `grid`, bands in parallel, into
+/// one visibility buffer for the whole frame (see [`draw_band`]).
+pub fn rasterize(grid: Grid, triangles: &[ScreenTriangle], late: usize) -> Visibility {
+    let width = grid.width as usize;
+    let bins = bin_by_band(grid, triangles);
     let samples = width * grid.height as usize;
-    let mut depth = vec![f32::INFINITY; samples];
-    let mut ids = vec![EMPTY; samples];
+    // Zeroed allocations are untouched pages until `draw_band` fills them.
+    let mut depth = vec![0.0f32; samples];
+    let mut ids = vec![0u32; samples];
     depth
         .par_chunks_mut(BAND_ROWS * width)
         .zip(ids.par_chunks_mut(BAND_ROWS * width))
         .zip(bins.par_iter())
         .enumerate()
         .for_each(|(band, ((depth, ids), bin))| {
-            let row0 = (band * BAND_ROWS) as i32;
-            let rows = (depth.len() / width) as i32;
-            let split = bin.partition_point(|&id| (id as usize) < late);
-            for &id in &bin[..split] {
-                triangles[id as usize].draw(id, width, row0, rows, depth, ids);
-            }
-            if split == bin.len() {
-                return;
-            }
-            let far = block_far_depth(depth, width);
-            let bx = width.div_ceil(BLOCK);
-            for &id in &bin[split..] {
-                let t = &triangles[id as usize];
-                let [x0, y0, x1, y1] = t.bounds;
-                let (y0, y1) = (
-                    (y0.max(row0) - row0) as usize,
-                    (y1.min(row0 + rows) - row0) as usize,
-                );
-                if y0 >= y1 {
-                    continue;
-                }
-                let (x0, x1) = (x0 as usize, x1 as usize);
-                let hidden = (y0 / BLOCK..=(y1 - 1) / BLOCK).all(|b| {
-                    (x0 / BLOCK..=(x1 - 1) / BLOCK).all(|a| t.z_min > far[b * bx + a] + 1e-5)
-                });
-                if !hidden {
-                    t.draw(id, width, row0, rows, depth, ids);
-                }
-            }
+            draw_band(width, band, triangles, bin, late, depth, ids);
         });
     Visibility { grid, depth, ids }
 }
