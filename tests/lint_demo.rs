@@ -1,5 +1,7 @@
-//! `celkit demo`'s lint and bake stages: both samples' reports in every
-//! format, and the baked mistakes sample without the two findings the bakes fix.
+//! `celkit demo` end to end: every file it lists exists, one per stage is
+//! checked by name; the lint and bake stages in detail (both samples'
+//! reports in every format, and the baked mistakes sample without the two
+//! findings the bakes fix).
 
 mod lint_support;
 
@@ -45,4 +47,27 @@ fn demo_writes_lint_reports_and_the_bakes_remove_their_findings() {
         stderr.contains("gone after bake: COLOR_SRGB_SUSPECT, HULL_CRACK"),
         "{stderr}"
     );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let listed: Vec<&str> = stdout.lines().skip(1).map(str::trim).collect();
+    assert!(
+        stdout.starts_with(&format!("celkit demo wrote {} file(s):", listed.len())),
+        "{stdout}"
+    );
+    for file in &listed {
+        let len = std::fs::metadata(file).map(|m| m.len()).unwrap_or(0);
+        assert!(len > 0, "{file} listed but missing or empty");
+    }
+    for name in [
+        "info.json",
+        "ilm_packed.png",
+        "strips.gltf",
+        "render_character.png",
+        "render_character_sheet.png",
+        "render_mistakes-findings.png",
+    ] {
+        assert!(
+            listed.iter().any(|f| f.ends_with(name)),
+            "{name} not written: {stdout}"
+        );
+    }
 }

@@ -207,6 +207,36 @@ fn debug_all_writes_every_view_and_findings_paint_the_model() {
     ]);
     assert_ne!(decode(&plain), decode(&dir.path().join("m-findings.png")));
     assert!(stderr(&o).is_empty() || !stderr(&o).contains("error"));
+    // `--lint` paints the same findings as the lint's own report.
+    let inline = dir.path().join("inline.png");
+    let o = render_ok(&[
+        &sample("character_mistakes.gltf"),
+        "-o",
+        s(&inline),
+        "--size",
+        "96x96",
+        "--debug",
+        "findings",
+        "--lint",
+    ]);
+    assert!(
+        stderr(&o).contains("lint found 10 finding(s)"),
+        "{}",
+        stderr(&o)
+    );
+    assert_eq!(decode(&inline), decode(&dir.path().join("m-findings.png")));
+    // One source of findings at a time.
+    let both = celkit(&[
+        "render",
+        &sample("character_mistakes.gltf"),
+        "-o",
+        s(&dir.path().join("both.png")),
+        "--lint",
+        "--findings",
+        s(&report),
+    ]);
+    assert_eq!(both.status.code(), Some(2), "{}", stderr(&both));
+    assert!(!dir.path().join("both.png").exists());
 }
 
 #[test]

@@ -6,6 +6,7 @@ use std::path::Path;
 
 use cel_profile::Profile;
 use cel_scene::Scene;
+use serde_json::Value;
 
 use crate::findings::FindingMarks;
 use crate::geometry::Geometry;
@@ -61,8 +62,18 @@ impl Model {
 
     /// Reads a lint report and marks its findings on the model.
     pub fn load_findings(&mut self, report: &Path) -> Result<&FindingMarks, PreviewError> {
-        let materials: Vec<_> = self.geometry.items.iter().map(|i| i.material).collect();
-        let marks = FindingMarks::from_file(report, &self.geometry, &materials)?;
+        let marks = FindingMarks::from_file(report, &self.geometry, &self.item_materials())?;
         Ok(self.marks.insert(marks))
+    }
+
+    /// Marks the findings of a parsed lint report (validator-shaped JSON) on
+    /// the model; an error gives the JSON pointer in the report and the reason.
+    pub fn mark_findings(&mut self, report: &Value) -> Result<&FindingMarks, (String, String)> {
+        let marks = FindingMarks::from_report(report, &self.geometry, &self.item_materials())?;
+        Ok(self.marks.insert(marks))
+    }
+
+    fn item_materials(&self) -> Vec<Option<usize>> {
+        self.geometry.items.iter().map(|i| i.material).collect()
     }
 }

@@ -77,8 +77,12 @@ pub struct Args {
     #[arg(long)]
     debug: Option<String>,
     /// A lint JSON report whose findings the `findings` view paints.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "lint")]
     findings: Option<PathBuf>,
+    /// Lint each model (under --profile) and paint its findings in the
+    /// `findings` view, instead of reading a report with --findings.
+    #[arg(long)]
+    lint: bool,
     /// Profile: a built-in name or a JSON file.
     #[arg(long, default_value = "ggxrd")]
     profile: String,
@@ -213,6 +217,17 @@ fn batch_name(input: &Path, roots: &[PathBuf]) -> String {
     format!("{}.png", parts.join("_"))
 }
 
+/// Where the `findings` view's findings come from.
+#[derive(Clone, Copy)]
+enum Findings<'a> {
+    /// No findings: the view shows lit and shadow only.
+    None,
+    /// A lint report file (`--findings`).
+    Report(&'a Path),
+    /// The lint, run on the model (`--lint`).
+    Lint,
+}
+
 /// Renders one model into the PNG(s) under `output`; returns what it wrote.
 fn render_one(
     path: &Path,
@@ -221,22 +236,38 @@ fn render_one(
     options: &RenderOptions,
     views: &[Option<DebugView>],
     sheet: Option<u32>,
-    findings: Option<&Path>,
+    findings: Findings,
 ) -> Result<Vec<PathBuf>> {
     let scene = Scene::load(path)?;
     let mut model = Model::from_scene(&scene, profile)?;
     for note in scene.notes.iter().chain(&model.geometry.notes) {
         eprintln!("{}: note: {note}", path.display());
     }
-    if let Some(report) = findings {
-        let marks = model.load_findings(report)?;
-        eprintln!(
-            "{}: {} finding(s) read from {}, {} not on a drawn primitive",
-            path.display(),
-            marks.messages,
-            report.display(),
-            marks.unplaced
-        );
+    match findings {
+        Findings::None => {}
+        Findings::Report(report) => {
+            let marks = model.load_findings(report)?;
+            eprintln!(
+                "{}: {} finding(s) read from {}, {} not on a drawn primitive",
+                path.display(),
+                marks.messages,
+                report.display(),
+                marks.unplaced
+            );
+        }
+        Findings::Lint => {
+            let report = cel_lint::lint_scene(&scene, profile, &path.display().to_string());
+            let json = cel_report::render::report_json(&report, "celkit");
+            let marks = model
+                .mark_findings(&json)
+                .map_err(|(pointer, reason)| anyhow!("lint report {pointer}: {reason}"))?;
+            eprintln!(
+                "{}: lint found {} finding(s), {} not on a drawn primitive",
+                path.display(),
+                marks.messages,
+                marks.unplaced
+            );
+        }
     }
     let mut written = Vec::new();
     for view in views {
@@ -303,7 +334,11 @@ pub fn run(args: Args) -> Result<ExitCode> {
                     &options,
                     &views,
                     args.sheet,
-                    args.findings.as_deref(),
+                    match (&args.findings, args.lint) {
+                        (Some(report), _) => Findings::Report(report),
+                        (None, true) => Findings::Lint,
+                        (None, false) => Findings::None,
+                    },
                 )
             })
         });
@@ -357,7 +392,7 @@ pub fn demo(ctx: &DemoContext) -> Result<Vec<PathBuf>> {
         &options,
         &[None],
         None,
-        None,
+        Findings::None,
     )?;
     let small = RenderOptions {
         width: 256,
@@ -371,21 +406,23 @@ pub fn demo(ctx: &DemoContext) -> Result<Vec<PathBuf>> {
         &small,
         &[None],
         Some(8),
-        None,
+        Findings::None,
     )?);
     let report = demo_report(ctx);
-    match &report {
-        Some(r) => eprintln!("render: painting the findings of {}", r.display()),
-        None => eprintln!(
-            "render: no lint report in {}; debug views without findings",
-            ctx.out.display()
-        ),
-    }
-    let views: Vec<_> = DebugView::ALL
-        .into_iter()
-        .filter(|v| report.is_some() || *v != DebugView::Findings)
-        .map(Some)
-        .collect();
+    let findings = match &report {
+        Some(r) => {
+            eprintln!("render: painting the findings of {}", r.display());
+            Findings::Report(r)
+        }
+        None => {
+            eprintln!(
+                "render: no lint report in {}; linting the sample here",
+                ctx.out.display()
+            );
+            Findings::Lint
+        }
+    };
+    let views: Vec<_> = DebugView::ALL.into_iter().map(Some).collect();
     written.extend(render_one(
         &ctx.mistakes_sample(),
         &ctx.output("render_mistakes.png"),
@@ -393,7 +430,7 @@ pub fn demo(ctx: &DemoContext) -> Result<Vec<PathBuf>> {
         &options,
         &views,
         None,
-        report.as_deref(),
+        findings,
     )?);
     Ok(written)
 }
