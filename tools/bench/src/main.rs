@@ -10,6 +10,7 @@ mod lint;
 mod load;
 mod pack;
 mod render;
+mod render_agreement;
 mod stats;
 
 use clap::{Parser, Subcommand};

@@ -181,6 +181,9 @@ pub fn run(args: RenderArgs) -> Result<()> {
     if let (Some(c), Some(l)) = (hull("celkit"), hull("llvmpipe")) {
         println!("ratio celkit/llvmpipe (hull, 4x) = {:.3}", c / l);
     }
+    if !args.no_peer {
+        agreement(&args, glb, out)?;
+    }
     println!("machine: {}", stats::machine());
     let chart = chart::Chart {
         title: "render: ms per 1024² 4× frame, 100k-triangle sphere",
@@ -191,5 +194,43 @@ pub fn run(args: RenderArgs) -> Result<()> {
         log_y: false,
     };
     chart::draw(&csv_path, &chart, &out.join("render.svg"))?;
+    Ok(())
+}
+
+/// One untimed frame of each renderer without outlines, compared pixel by
+/// pixel (see `render_agreement`); written to `render_agreement.csv`.
+fn agreement(args: &RenderArgs, glb: &Path, out: &Path) -> Result<()> {
+    let png = out.join("llvmpipe_none.png");
+    let status = Command::new("python3")
+        .arg(args.peers.join("llvmpipe_render.py"))
+        .arg(glb)
+        .args([
+            "--size",
+            &args.size.to_string(),
+            "--samples",
+            "4",
+            "--per-sample",
+        ])
+        .args(["--frames", "1", "--outline", "none", "-o"])
+        .arg(&png)
+        .env("LP_NUM_THREADS", args.threads.to_string())
+        .output()
+        .context("cannot run python3 for the llvmpipe peer")?;
+    if !status.status.success() {
+        bail!(
+            "llvmpipe peer failed: {}",
+            String::from_utf8_lossy(&status.stderr)
+        );
+    }
+    let a = crate::render_agreement::compare(glb, &png, args.size)?;
+    let csv = format!(
+        "pixels,silhouette_iou,lit_agreement,disagreeing_pixels\n{},{:.5},{:.5},{}\n",
+        a.pixels, a.silhouette_iou, a.lit_agreement, a.disagreeing
+    );
+    std::fs::write(out.join("render_agreement.csv"), &csv)?;
+    println!(
+        "agreement with llvmpipe (no outline, 4x): silhouette IoU {:.4}, lit/shadow {:.4} of shared model pixels ({} differ)",
+        a.silhouette_iou, a.lit_agreement, a.disagreeing
+    );
     Ok(())
 }
