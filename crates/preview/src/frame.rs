@@ -750,8 +750,7 @@ impl Frame<'_> {
                     let sample_rows = pixels.len() / row_bytes * f;
                     depth.resize(sample_rows * width, 0.0);
                     ids.resize(sample_rows * width, 0);
-                    let late = self.late;
-                    draw_band(width, band, &self.triangles, bin, late, depth, ids);
+                    draw_band(width, band, &self.triangles, bin, self.late, depth, ids);
                     let row0 = (band * BAND_ROWS) as u32;
                     for (k, row) in pixels.chunks_mut(row_bytes).enumerate() {
                         let py = row0 / f as u32 + k as u32;
