@@ -322,6 +322,37 @@ fn line_texels() -> Vec<(u32, u32)> {
 }
 
 #[test]
+fn the_check_applies_the_line_textures_texture_transform() {
+    let report = |file: &Path| -> (Option<i32>, Value) {
+        let o = celkit(&["lines", "check", path(file), "--format", "json"]);
+        let mut v: Value = serde_json::from_slice(&o.stdout).expect("json report");
+        v["uri"] = Value::Null;
+        (o.status.code(), v)
+    };
+    let clean_dir = tempfile::tempdir().unwrap();
+    let clean = asset_with_ilm(clean_dir.path(), strip_mesh(false), &line_texels());
+    // The same strip 16 texels lower in UV, moved back by a texture transform.
+    let mut moved_mesh = strip_mesh(false);
+    for uv in &mut moved_mesh.texcoords[0] {
+        uv[1] += 16.0 / 64.0;
+    }
+    let moved_dir = tempfile::tempdir().unwrap();
+    let moved = asset_with_ilm(moved_dir.path(), moved_mesh, &line_texels());
+    let (moved_code, moved_report) = report(&moved);
+    let mut doc: Value = serde_json::from_str(&std::fs::read_to_string(&moved).unwrap()).unwrap();
+    doc["materials"][0]["extras"]["celkit"]["ilmTexture"]["extensions"] =
+        serde_json::json!({"KHR_texture_transform": {"offset": [0.0, -0.25]}});
+    doc["extensionsUsed"] = serde_json::json!(["KHR_texture_transform"]);
+    std::fs::write(&moved, serde_json::to_string(&doc).unwrap()).unwrap();
+    let (clean_code, clean_report) = report(&clean);
+    let (back_code, back_report) = report(&moved);
+    assert_eq!(clean_code, Some(0));
+    assert_eq!((back_code, &back_report), (clean_code, &clean_report));
+    // Without the transform the moved strip misses the line.
+    assert_ne!(moved_report, clean_report, "{moved_code:?}");
+}
+
+#[test]
 fn folded_layout_fails_and_its_clean_twin_passes() {
     let dir = tempfile::tempdir().unwrap();
     let clean = asset_with_ilm(dir.path(), strip_mesh(false), &line_texels());

@@ -37,7 +37,7 @@ impl LineFilter {
 
 /// Samples a bound texture at the interpolated UV sets.
 pub fn sample(bound: &BoundTexture, uvs: &[[f32; 2]; 2], filter: LineFilter) -> [f32; 4] {
-    let uv = uvs[(bound.texcoord as usize).min(1)];
+    let uv = bound.uv(uvs);
     match filter {
         LineFilter::Nearest => bound.texture.nearest(uv, bound.wrap_s, bound.wrap_t),
         LineFilter::Bilinear | LineFilter::Area => {
@@ -58,12 +58,28 @@ fn sample_lines(
     match filter {
         LineFilter::Area => line_sample(
             &bound.texture,
-            uvs[set],
-            footprints[set],
+            bound.uv(uvs),
+            transformed(footprints[set], bound),
             bound.wrap_s,
             bound.wrap_t,
         ),
         _ => sample(bound, uvs, filter),
+    }
+}
+
+/// A pixel's footprint in the texture's own coordinates: through the linear
+/// part of its `KHR_texture_transform`, the bounding box of the transformed
+/// box (exact for scale, a little wide under rotation).
+fn transformed(footprint: Footprint, bound: &BoundTexture) -> Footprint {
+    match &bound.transform {
+        None => footprint,
+        Some(t) => {
+            let [[a, b], [c, d]] = t.matrix();
+            Footprint {
+                du: a.abs() * footprint.du + b.abs() * footprint.dv,
+                dv: c.abs() * footprint.du + d.abs() * footprint.dv,
+            }
+        }
     }
 }
 
@@ -117,6 +133,7 @@ mod tests {
             wrap_s: Wrap::Clamp,
             wrap_t: Wrap::Clamp,
             nearest: false,
+            transform: None,
         }
     }
 
@@ -159,6 +176,7 @@ mod tests {
             wrap_s: Wrap::Clamp,
             wrap_t: Wrap::Clamp,
             nearest: false,
+            transform: None,
         };
         let material = ShadingMaterial {
             ilm: Some(lines),
@@ -179,6 +197,34 @@ mod tests {
         assert_eq!(
             line_mask(&p, &material, &uvs, ilm, LineFilter::Bilinear, &wide),
             1.0
+        );
+    }
+
+    #[test]
+    fn texture_transform_moves_the_lookup_and_scales_the_footprint() {
+        // Offset by one texel of four: the ink column 1 is read at column 0.
+        let mut shifted = stripes();
+        shifted.transform = Some(cel_scene::UvTransform {
+            offset: [0.25, 0.0],
+            rotation: 0.0,
+            scale: [1.0, 1.0],
+        });
+        let at =
+            |b: &BoundTexture, u: f32| sample(b, &[[u, 0.5], [0.0, 0.0]], LineFilter::Nearest)[3];
+        assert_eq!(at(&stripes(), 0.375), 0.0);
+        assert_eq!(at(&shifted, 0.375), 1.0);
+        assert_eq!(at(&shifted, 0.125), 0.0);
+        // Scale 4: the footprint grows fourfold along u.
+        let mut scaled = stripes();
+        scaled.transform = Some(cel_scene::UvTransform {
+            offset: [0.0, 0.0],
+            rotation: 0.0,
+            scale: [4.0, 1.0],
+        });
+        let f = transformed(Footprint { du: 0.1, dv: 0.2 }, &scaled);
+        assert!(
+            (f.du - 0.4).abs() < 1e-6 && (f.dv - 0.2).abs() < 1e-6,
+            "{f:?}"
         );
     }
 }

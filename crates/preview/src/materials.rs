@@ -15,7 +15,7 @@ use std::path::Path;
 use std::sync::Arc;
 
 use cel_sampling::{Texture, Wrap};
-use cel_scene::{CelTexture, Material, Scene, TextureRef};
+use cel_scene::{CelTexture, Material, Scene, TextureRef, UvTransform};
 
 use crate::PreviewError;
 
@@ -40,6 +40,19 @@ pub struct BoundTexture {
     /// The glTF sampler asks for nearest filtering (`magFilter` 9728); colour
     /// and ilm lookups follow it, the line mask follows `--line-filter`.
     pub nearest: bool,
+    /// The reference's `KHR_texture_transform`, applied to the UV before lookup.
+    pub transform: Option<UvTransform>,
+}
+
+impl BoundTexture {
+    /// The texture's coordinate at a sample: its UV set, transformed.
+    pub fn uv(&self, uvs: &[[f32; 2]; 2]) -> [f32; 2] {
+        let uv = uvs[(self.texcoord as usize).min(1)];
+        match &self.transform {
+            Some(t) => t.apply(uv),
+            None => uv,
+        }
+    }
 }
 
 /// A material ready for the shader.
@@ -109,6 +122,7 @@ fn bind_ref(scene: &Scene, r: &TextureRef, srgb: bool) -> Result<BoundTexture, P
         wrap_s: sampler.map(|s| wrap(s.wrap_s)).unwrap_or_default(),
         wrap_t: sampler.map(|s| wrap(s.wrap_t)).unwrap_or_default(),
         nearest: sampler.is_some_and(|s| s.mag_filter == cel_scene::Filter::Nearest),
+        transform: r.transform,
     })
 }
 
@@ -131,6 +145,7 @@ fn bind_cel(
                 wrap_s: Wrap::Repeat,
                 wrap_t: Wrap::Repeat,
                 nearest: false,
+                transform: None,
             })
         }
     }

@@ -26,6 +26,7 @@ fn same_both_ways(profile: &Profile, shadow_offset: impl Fn(usize) -> f32) -> us
         wrap_s: Wrap::Repeat,
         wrap_t: Wrap::Repeat,
         nearest: false,
+        transform: None,
     };
     let mut textured = plain.clone();
     textured.default_material.ilm = Some(bound(DEFAULT_ILM));

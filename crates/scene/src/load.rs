@@ -19,6 +19,7 @@ pub const SUPPORTED_EXTENSIONS: &[&str] = &[
     "EXT_meshopt_compression",
     "EXT_texture_webp",
     "KHR_materials_unlit",
+    "KHR_texture_transform",
 ];
 
 fn parse_json(path: &Path, bytes: &[u8]) -> Result<Value, SceneError> {
@@ -237,6 +238,49 @@ mod tests {
             .to_string();
         assert!(
             e.contains("d.gltf: /extensionsRequired: extension `KHR_draco_mesh_compression`"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn texture_transform_is_read_with_its_texcoord_override_and_checked() {
+        let doc = |transform: Value| {
+            json!({
+                "asset": {"version": "2.0"},
+                "extensionsUsed": ["KHR_texture_transform"],
+                "extensionsRequired": ["KHR_texture_transform"],
+                "textures": [{}],
+                "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {
+                    "index": 0, "texCoord": 0,
+                    "extensions": {"KHR_texture_transform": transform}}}}]
+            })
+        };
+        let scene = Scene::from_document(
+            Path::new("t.gltf"),
+            false,
+            doc(json!({"offset": [0.5, 0.25], "rotation": 1.5707964, "scale": [2.0, 3.0], "texCoord": 1})),
+            None,
+        )
+        .unwrap();
+        let r = scene.materials[0].base_color_texture.as_ref().unwrap();
+        assert_eq!(r.texcoord, 1);
+        let t = r.transform.unwrap();
+        // The extension's own example order: scale, then rotate, then offset.
+        let [u, v] = t.apply([1.0, 0.0]);
+        assert!(
+            (u - 0.5).abs() < 1e-6 && (v - (0.25 - 2.0)).abs() < 1e-6,
+            "{u} {v}"
+        );
+        let e = Scene::from_document(
+            Path::new("t.gltf"),
+            false,
+            doc(json!({"rotation": "a quarter turn"})),
+            None,
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("/materials/0/pbrMetallicRoughness/baseColorTexture/extensions/KHR_texture_transform/rotation"),
             "{e}"
         );
     }

@@ -11,7 +11,8 @@ use serde_json::Value;
 use crate::json::Fields;
 use crate::uri::{resolve, Resolved};
 use crate::{
-    CelTexture, Filter, Image, ImageSource, Material, SceneError, Texture, TextureRef, Wrap,
+    CelTexture, Filter, Image, ImageSource, Material, SceneError, Texture, TextureRef, UvTransform,
+    Wrap,
 };
 
 fn texture_ref(
@@ -20,13 +21,39 @@ fn texture_ref(
     at: &str,
     textures: usize,
 ) -> Result<TextureRef, SceneError> {
+    let set = |v: u64| v.min(u64::from(u32::MAX)) as u32;
+    let mut texcoord = set(f.opt_u64(obj, "texCoord", at)?.unwrap_or(0));
+    let mut transform = None;
+    if let Some(ext) = obj.pointer("/extensions/KHR_texture_transform") {
+        let tat = format!("{at}/extensions/KHR_texture_transform");
+        let rotation = match ext.get("rotation") {
+            None => 0.0,
+            Some(v) => v
+                .as_f64()
+                .ok_or_else(|| f.invalid(format!("{tat}/rotation"), "must be a number"))?
+                as f32,
+        };
+        let t = UvTransform {
+            offset: f
+                .opt_floats::<2>(ext, "offset", &tat)?
+                .unwrap_or([0.0, 0.0]),
+            rotation,
+            scale: f.opt_floats::<2>(ext, "scale", &tat)?.unwrap_or([1.0, 1.0]),
+        };
+        let finite = t.offset.iter().chain(&t.scale).all(|v| v.is_finite());
+        if !finite || !rotation.is_finite() {
+            return Err(f.invalid(tat, "offset, rotation and scale must be finite"));
+        }
+        if let Some(v) = f.opt_u64(ext, "texCoord", &tat)? {
+            texcoord = set(v);
+        }
+        transform = Some(t);
+    }
     Ok(TextureRef {
         texture: f.index(obj, "index", at, textures, "texture")?,
-        texcoord: f
-            .opt_u64(obj, "texCoord", at)?
-            .unwrap_or(0)
-            .min(u64::from(u32::MAX)) as u32,
+        texcoord,
         pointer: at.to_string(),
+        transform,
     })
 }
 

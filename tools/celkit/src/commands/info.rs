@@ -57,12 +57,16 @@ fn image_label(scene: &Scene, image: usize) -> String {
 
 fn texture_json(scene: &Scene, t: &TextureRef) -> Value {
     let image = scene.textures.get(t.texture).and_then(|t| t.source);
-    json!({
+    let mut v = json!({
         "texture": t.texture,
         "image": image.map(|i| image_label(scene, i)),
         "texCoord": t.texcoord,
         "pointer": t.pointer,
-    })
+    });
+    if let Some(tr) = &t.transform {
+        v["transform"] = json!({"offset": tr.offset, "rotation": tr.rotation, "scale": tr.scale});
+    }
+    v
 }
 
 fn cel_texture_json(scene: &Scene, t: Option<&CelTexture>) -> Value {
@@ -170,6 +174,12 @@ fn texture_text(v: &Value) -> String {
     }
     if v.get("texCoord").and_then(Value::as_u64).unwrap_or(0) != 0 {
         s.push_str(&format!(", TEXCOORD_{}", v["texCoord"]));
+    }
+    if let Some(tr) = v.get("transform") {
+        s.push_str(&format!(
+            ", transformed (offset {}, rotation {}, scale {})",
+            tr["offset"], tr["rotation"], tr["scale"]
+        ));
     }
     s
 }

@@ -268,8 +268,8 @@ fn check_file(
     let mut first_mask: Option<String> = choice.file.as_ref().map(|_| String::new());
     let mut checked = 0;
     for primitive in scene.primitives().filter(|p| p.mode.is_triangles()) {
-        let key = if choice.file.is_some() {
-            String::new()
+        let (key, transform) = if choice.file.is_some() {
+            (String::new(), None)
         } else {
             let Some(material) = primitive.material.and_then(|m| scene.materials.get(m)) else {
                 continue;
@@ -306,7 +306,11 @@ fn check_file(
                 };
                 masks.insert(key.clone(), loaded);
             }
-            key
+            let transform = match source {
+                CelTexture::Extras(r) => r.transform,
+                CelTexture::Sidecar(_) => None,
+            };
+            (key, transform)
         };
         let loaded = &masks[&key];
         first_mask.get_or_insert(key.clone());
@@ -325,7 +329,7 @@ fn check_file(
             continue;
         }
         checked += 1;
-        let placed = in_world(&scene, primitive);
+        let placed = in_world(&scene, primitive, transform, choice.texcoord as usize);
         let primitive = &placed;
         report.findings.extend(check_primitive(
             primitive,
@@ -378,11 +382,25 @@ fn check_file(
 /// The primitive with its positions in world space, placed by the first node
 /// that instances its mesh (widths and pixel sizes are then in world units);
 /// unchanged when no node instances it.
-fn in_world(scene: &Scene, primitive: &cel_scene::Primitive) -> cel_scene::Primitive {
+/// The primitive as the check sees it: positions placed by the first node
+/// that instances its mesh, and UV set `texcoord` through the line
+/// texture's `KHR_texture_transform`, so UVs and texels line up as the
+/// renderer samples them.
+fn in_world(
+    scene: &Scene,
+    primitive: &cel_scene::Primitive,
+    transform: Option<cel_scene::UvTransform>,
+    texcoord: usize,
+) -> cel_scene::Primitive {
     let mut placed = primitive.clone();
     if let Some(node) = scene.instances_of(primitive.mesh).next() {
         for p in &mut placed.positions {
             *p = node.world.transform_point3(glam::Vec3::from(*p)).to_array();
+        }
+    }
+    if let (Some(t), Some(uvs)) = (transform, placed.texcoords.get_mut(texcoord)) {
+        for uv in uvs.iter_mut() {
+            *uv = t.apply(*uv);
         }
     }
     placed
