@@ -407,3 +407,42 @@ fn help_has_an_example() {
     let o = render_ok(&["--help"]);
     assert!(String::from_utf8_lossy(&o.stdout).contains("celkit render samples/character.gltf -o"));
 }
+
+#[test]
+fn a_skinned_avatar_is_posed_by_its_skeleton_not_its_node_scale() {
+    // gltfpack keeps the dequantization of a skinned mesh in the inverse
+    // bind matrices, and gives the skinned nodes a 0.01 scale that glTF
+    // says to ignore: drawn through the node matrices, the teeth come out
+    // larger than the body.
+    let assets = assets_or_skip!("a_skinned_avatar_is_posed_by_its_skeleton_not_its_node_scale");
+    let path = assets.join("models/VALID_Avatar_Hispanic_F_2_Casual/Hispanic_F_2_Casual.glb");
+    let scene = cel_scene::Scene::load(&path).unwrap();
+    let geometry =
+        cel_preview::geometry::Geometry::from_scene(&scene, &cel_profile::Profile::ggxrd())
+            .unwrap();
+    let (lo, hi) = geometry.bounds().unwrap();
+    let height = hi.y - lo.y;
+    assert!(
+        (1.4..2.0).contains(&height),
+        "a person's height, not {height} m"
+    );
+    let teeth = geometry
+        .items
+        .iter()
+        .find(|i| i.pointer.starts_with("/meshes/5/"))
+        .expect("the lower teeth");
+    let range = teeth.first_vertex as usize..(teeth.first_vertex + teeth.vertex_count) as usize;
+    let points = &geometry.positions[range];
+    let (t_lo, t_hi) = points
+        .iter()
+        .fold((points[0], points[0]), |(a, b), p| (a.min(*p), b.max(*p)));
+    assert!(
+        (t_hi - t_lo).max_element() < 0.1 * height,
+        "teeth {} wide on a {height} m figure",
+        (t_hi - t_lo).max_element()
+    );
+    assert!(
+        t_lo.y > lo.y + 0.8 * height,
+        "teeth from {t_lo}, not in the head"
+    );
+}

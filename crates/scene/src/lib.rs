@@ -23,6 +23,7 @@ mod model;
 mod new_asset;
 mod nodes;
 mod relative_uri;
+mod skins;
 mod synthetic;
 mod uri;
 mod write;

@@ -11,6 +11,7 @@ use crate::json::Fields;
 use crate::materials::{read_images, read_materials, read_textures};
 use crate::meshes::read_meshes;
 use crate::nodes::read_nodes;
+use crate::skins::read_skins;
 use crate::{glb, Scene, SceneError};
 
 /// Required extensions the loader reads.
@@ -155,7 +156,7 @@ impl Scene {
         let images = read_images(f, doc)?;
         let materials = read_materials(f, doc, &textures, &images, &mut notes)?;
         let nodes = read_nodes(f, doc)?;
-        let skins = f.list(doc, "skins", "")?.len();
+        let skins = read_skins(f, doc, &bufs, nodes.len())?;
         let animations = f.list(doc, "animations", "")?.len();
         // Buffers read from a file are not kept: their sources say where
         // they are (a compressed one read whole for decoding is dropped too).
@@ -310,6 +311,33 @@ mod tests {
             scene.notes
         );
         assert_eq!(scene.triangle_count(), 1);
+    }
+
+    #[test]
+    fn skins_give_joint_world_times_inverse_bind_and_bad_joints_are_named() {
+        // One inverse bind matrix: a translation by (0, -1, 0), column-major.
+        let mut ibm = glam::Mat4::from_translation(glam::Vec3::new(0.0, -1.0, 0.0)).to_cols_array();
+        let bin: Vec<u8> = ibm.iter_mut().flat_map(|v| v.to_le_bytes()).collect();
+        let doc = |joint: u64| {
+            json!({
+                "asset": {"version": "2.0"},
+                "buffers": [{"byteLength": 64}],
+                "bufferViews": [{"buffer": 0, "byteLength": 64}],
+                "accessors": [{"bufferView": 0, "componentType": 5126, "count": 1, "type": "MAT4"}],
+                "nodes": [{"translation": [0.0, 2.0, 0.0]}, {"skin": 0, "scale": [100.0, 100.0, 100.0]}],
+                "skins": [{"joints": [joint], "inverseBindMatrices": 0}]
+            })
+        };
+        let scene =
+            Scene::from_document(Path::new("s.glb"), true, doc(0), Some(bin.clone())).unwrap();
+        assert_eq!(scene.skins.len(), 1);
+        let m = scene.skins[0].joint_matrices(&scene.nodes);
+        let p = m[0].transform_point3(glam::Vec3::ZERO);
+        assert!((p - glam::Vec3::new(0.0, 1.0, 0.0)).length() < 1e-6, "{p}");
+        let e = Scene::from_document(Path::new("s.glb"), true, doc(7), Some(bin))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("/skins/0/joints/0"), "{e}");
     }
 
     #[test]

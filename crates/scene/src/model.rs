@@ -416,12 +416,33 @@ pub struct Node {
     pub name: Option<String>,
     /// Mesh instanced here.
     pub mesh: Option<usize>,
-    /// Skin, if skinned (rendered in bind pose).
+    /// Skin, if skinned.
     pub skin: Option<usize>,
     /// Column-major world matrix (parents applied).
     pub world: glam::Mat4,
     /// The world matrix has a negative determinant: winding is flipped.
     pub mirrored: bool,
+}
+
+/// A skin: its joint nodes and each joint's inverse bind matrix.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Skin {
+    /// Node indices of the joints, in `JOINTS_n` order.
+    pub joints: Vec<usize>,
+    /// One per joint (identity where the file gives none).
+    pub inverse_bind: Vec<glam::Mat4>,
+}
+
+impl Skin {
+    /// Each joint's skinning matrix at the skeleton's stored transforms:
+    /// `joint world × inverse bind` (glTF 2.0 spec §3.7.3.3).
+    pub fn joint_matrices(&self, nodes: &[Node]) -> Vec<glam::Mat4> {
+        self.joints
+            .iter()
+            .zip(&self.inverse_bind)
+            .map(|(&j, ibm)| nodes.get(j).map_or(glam::Mat4::IDENTITY, |n| n.world) * *ibm)
+            .collect()
+    }
 }
 
 /// A reference from a material to a texture.
@@ -591,8 +612,8 @@ pub struct Scene {
     pub textures: Vec<Texture>,
     /// Images.
     pub images: Vec<Image>,
-    /// Number of skins.
-    pub skins: usize,
+    /// Skins: joints and inverse bind matrices.
+    pub skins: Vec<Skin>,
     /// Number of animations.
     pub animations: usize,
     /// `extensionsUsed`.

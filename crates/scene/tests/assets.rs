@@ -60,7 +60,7 @@ fn meshopt_quantized_webp_avatar_loads_inside_its_bounds() {
     // Assets README: 58,724 triangles in 7 primitives, 7 skins, morph targets.
     assert_eq!(scene.triangle_count(), 58_724);
     assert_eq!(scene.primitives().count(), 7);
-    assert_eq!(scene.skins, 7);
+    assert_eq!(scene.skins.len(), 7);
     assert!(scene.binary);
     assert!(scene
         .extensions_required

@@ -141,7 +141,7 @@ pub fn describe(scene: &Scene) -> Value {
         "triangles": scene.triangle_count(),
         "nodes": scene.nodes.len(),
         "mirroredNodes": scene.nodes.iter().filter(|n| n.mirrored).count(),
-        "skins": scene.skins,
+        "skins": scene.skins.len(),
         "animations": scene.animations,
         "textures": scene.textures.len(),
         "images": scene.images.len(),
