@@ -61,62 +61,6 @@ pub fn standard_controls(profile: &Profile) -> [f32; 4] {
     raw
 }
 
-/// A skinned primitive posed at its skeleton's stored transforms, in world
-/// space: each vertex by `Σ weight · joint matrix` (`joint_matrices` from
-/// [`cel_scene::Skin::joint_matrices`]), normals and outline normals by that
-/// matrix's inverse transpose; the skinned node's own transform does not
-/// apply, as glTF specifies. Where the blend mirrors the first vertex, the
-/// winding is flipped. `None` without `JOINTS_0` and `WEIGHTS_0` (the node's
-/// transform is used then).
-fn posed(primitive: &Primitive, joint_matrices: &[Mat4]) -> Option<Primitive> {
-    let (joints, weights) = (primitive.joints.as_ref()?, primitive.weights.as_ref()?);
-    let blend = |v: usize| -> Mat4 {
-        let mut m = Mat4::ZERO;
-        let mut total = 0.0;
-        if let (Some(j), Some(w)) = (joints.get(v), weights.get(v)) {
-            for (&j, &w) in j.iter().zip(w) {
-                if let Some(joint) = joint_matrices.get(j as usize).filter(|_| w != 0.0) {
-                    m += *joint * w;
-                    total += w;
-                }
-            }
-        }
-        if total > 0.0 {
-            m * (1.0 / total)
-        } else {
-            Mat4::IDENTITY
-        }
-    };
-    let mut out = primitive.clone();
-    let mut mirrored = false;
-    for v in 0..out.positions.len() {
-        let m = blend(v);
-        if v == 0 {
-            mirrored = m.determinant() < 0.0;
-        }
-        let normal_matrix = Mat3::from_mat4(m).inverse().transpose();
-        out.positions[v] = m.transform_point3(Vec3::from(out.positions[v])).to_array();
-        for normals in [out.normals.as_mut(), out.outline_normals.as_mut()]
-            .into_iter()
-            .flatten()
-        {
-            if let Some(n) = normals.get_mut(v) {
-                *n = (normal_matrix * Vec3::from(*n)).to_array();
-            }
-        }
-    }
-    if mirrored {
-        let flipped: Vec<u32> = primitive
-            .triangles()
-            .iter()
-            .flat_map(|&[a, b, c]| [a, c, b])
-            .collect();
-        out.indices = Some(flipped);
-        out.mode = cel_scene::Mode::Triangles;
-    }
-    Some(out)
-}
-
 impl Geometry {
     /// Flattens every mesh instance of `scene`. Meshes no node instances are
     /// drawn only when no node instances any mesh (a bare mesh library).
@@ -134,12 +78,9 @@ impl Geometry {
                 let Some(mesh) = node.mesh.and_then(|m| scene.meshes.get(m)) else {
                     continue;
                 };
-                let joints = node
-                    .skin
-                    .and_then(|s| scene.skins.get(s))
-                    .map(|s| s.joint_matrices(&scene.nodes));
+                let skin = node.skin.and_then(|s| scene.skins.get(s));
                 for primitive in &mesh.primitives {
-                    match joints.as_deref().and_then(|j| posed(primitive, j)) {
+                    match skin.and_then(|s| s.pose(primitive, &scene.nodes)) {
                         Some(posed) => {
                             geometry.push(&posed, Mat4::IDENTITY, profile, &scene.path)?
                         }
@@ -301,35 +242,6 @@ mod tests {
             g.normals[0]
         );
         assert_eq!(g.notes.len(), 1);
-    }
-
-    #[test]
-    fn skinned_vertices_blend_their_joints_and_a_mirroring_skin_flips_winding() {
-        let mut p =
-            Primitive::from_positions(vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]);
-        p.normals = Some(vec![[0.0, 0.0, 1.0]; 3]);
-        p.joints = Some(vec![[0, 1, 0, 0], [0, 0, 0, 0], [1, 0, 0, 0]]);
-        p.weights = Some(vec![
-            [0.5, 0.5, 0.0, 0.0],
-            [1.0, 0.0, 0.0, 0.0],
-            [1.0, 0.0, 0.0, 0.0],
-        ]);
-        let joints = [
-            Mat4::from_translation(Vec3::new(0.0, 0.0, 2.0)),
-            Mat4::from_translation(Vec3::new(0.0, 0.0, 4.0)),
-        ];
-        let moved = posed(&p, &joints).unwrap();
-        assert_eq!(moved.positions[0], [0.0, 0.0, 3.0]);
-        assert_eq!(moved.positions[1], [1.0, 0.0, 2.0]);
-        assert_eq!(moved.positions[2], [0.0, 1.0, 4.0]);
-        assert_eq!(moved.indices, None);
-        // Without joints and weights there is nothing to pose.
-        let bare = Primitive::from_positions(vec![[0.0; 3]; 3]);
-        assert!(posed(&bare, &[Mat4::IDENTITY]).is_none());
-        let mirror = [Mat4::from_scale(Vec3::new(-1.0, 1.0, 1.0)); 2];
-        let flipped = posed(&p, &mirror).unwrap();
-        assert_eq!(flipped.indices, Some(vec![0, 2, 1]));
-        assert_eq!(flipped.normals.unwrap()[0], [0.0, 0.0, 1.0]);
     }
 
     #[test]

@@ -443,6 +443,15 @@ impl Skin {
             .map(|(&j, ibm)| nodes.get(j).map_or(glam::Mat4::IDENTITY, |n| n.world) * *ibm)
             .collect()
     }
+
+    /// `primitive`, skinned by this skin, posed in world space at the
+    /// skeleton's stored node transforms (linear blend of `JOINTS_0` /
+    /// `WEIGHTS_0`; normals by the inverse transpose; winding flipped where
+    /// the blend mirrors). The skinned node's own matrix does not apply.
+    /// `None` when the primitive has no joints and weights.
+    pub fn pose(&self, primitive: &Primitive, nodes: &[Node]) -> Option<Primitive> {
+        crate::skins::pose(primitive, &self.joint_matrices(nodes))
+    }
 }
 
 /// A reference from a material to a texture.

@@ -382,22 +382,31 @@ fn check_file(
 /// The primitive with its positions in world space, placed by the first node
 /// that instances its mesh (widths and pixel sizes are then in world units);
 /// unchanged when no node instances it.
-/// The primitive as the check sees it: positions placed by the first node
-/// that instances its mesh, and UV set `texcoord` through the line
-/// texture's `KHR_texture_transform`, so UVs and texels line up as the
-/// renderer samples them.
+/// The primitive as the check sees it: placed by the first node that
+/// instances its mesh (posed by its skin if it has one, as the renderer
+/// does), and UV set `texcoord` through the line texture's
+/// `KHR_texture_transform`, so UVs and texels line up as the renderer
+/// samples them.
 fn in_world(
     scene: &Scene,
     primitive: &cel_scene::Primitive,
     transform: Option<cel_scene::UvTransform>,
     texcoord: usize,
 ) -> cel_scene::Primitive {
-    let mut placed = primitive.clone();
-    if let Some(node) = scene.instances_of(primitive.mesh).next() {
-        for p in &mut placed.positions {
-            *p = node.world.transform_point3(glam::Vec3::from(*p)).to_array();
+    let node = scene.instances_of(primitive.mesh).next();
+    let skin = node.and_then(|n| n.skin).and_then(|s| scene.skins.get(s));
+    let mut placed = match skin.and_then(|s| s.pose(primitive, &scene.nodes)) {
+        Some(posed) => posed,
+        None => {
+            let mut placed = primitive.clone();
+            if let Some(node) = node {
+                for p in &mut placed.positions {
+                    *p = node.world.transform_point3(glam::Vec3::from(*p)).to_array();
+                }
+            }
+            placed
         }
-    }
+    };
     if let (Some(t), Some(uvs)) = (transform, placed.texcoords.get_mut(texcoord)) {
         for uv in uvs.iter_mut() {
             *uv = t.apply(*uv);
