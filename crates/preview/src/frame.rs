@@ -20,7 +20,7 @@ use crate::debug_views::{heat, vector_colour, DebugView, OUTLINE_WIDTH_SCALE_PX}
 use crate::findings::level_colour;
 use crate::hull::{hull_clip_positions, outline_controls};
 use crate::image_out::Image;
-use crate::inner_lines::{line_mask, sample, LineFilter};
+use crate::inner_lines::{line_mask, sample_texture, LineFilter};
 use crate::materials::{ShadingMaterial, DEFAULT_ILM, DEFAULT_OUTLINE, DEFAULT_SSS};
 use crate::model::Model;
 use crate::post_outline::{detect_edges, PostOutline};
@@ -323,12 +323,11 @@ fn srgb_lut() -> Vec<u8> {
 fn tex(
     bound: &Option<crate::materials::BoundTexture>,
     uvs: &[[f32; 2]; 2],
-    filter: LineFilter,
+    derivatives: &[[f32; 4]; 2],
     default: [f32; 4],
 ) -> [f32; 4] {
     match bound {
-        Some(b) if b.nearest => sample(b, uvs, LineFilter::Nearest),
-        Some(b) => sample(b, uvs, filter),
+        Some(b) => sample_texture(b, uvs, derivatives),
         None => default,
     }
 }
@@ -348,25 +347,22 @@ impl Frame<'_> {
         self.model.material(item)
     }
 
-    /// Each UV set's extent across one output pixel at sample `(x, y)`, by
-    /// differences to the neighbouring samples on the triangle's plane (only
-    /// for the area line filter).
-    fn footprints(
+    /// Each UV set's screen derivatives per output pixel at sample `(x, y)`,
+    /// `[∂u/∂x, ∂u/∂y, ∂v/∂x, ∂v/∂y]`, by differences to the neighbouring
+    /// samples on the triangle's plane.
+    fn uv_derivatives(
         &self,
         t: &ScreenTriangle,
         x: u32,
         y: u32,
         uvs: &[[f32; 2]; 2],
-    ) -> [Footprint; 2] {
-        if self.options.line_filter != LineFilter::Area {
-            return [Footprint::default(); 2];
-        }
+    ) -> [[f32; 4]; 2] {
         let per_pixel = self.options.samples_per_side() as f32;
         let right = self.surface(t, x + 1, y).uvs();
         let down = self.surface(t, x, y + 1).uvs();
         [0, 1].map(|k| {
             let d = |n: &[[f32; 2]; 2], c: usize| (n[k][c] - uvs[k][c]) * per_pixel;
-            Footprint::from_derivatives(d(&right, 0), d(&down, 0), d(&right, 1), d(&down, 1))
+            [d(&right, 0), d(&down, 0), d(&right, 1), d(&down, 1)]
         })
     }
 
@@ -519,16 +515,20 @@ impl Frame<'_> {
             || material.sss.is_some()
             || material.line.is_some();
         let uvs = if textured { s.uvs() } else { [[0.0; 2]; 2] };
-        let ilm = tex(&material.ilm, &uvs, LineFilter::Bilinear, DEFAULT_ILM);
+        let area = self.options.line_filter == LineFilter::Area;
+        let derivatives = if textured && (material.has_mipmaps() || area) {
+            self.uv_derivatives(t, x, y, &uvs)
+        } else {
+            [[0.0; 4]; 2]
+        };
+        let ilm = tex(&material.ilm, &uvs, &derivatives, DEFAULT_ILM);
         if let Some(view) = self.options.debug {
             return self.debug_colour(view, &s, &uvs, ilm);
         }
         let base = match &material.base {
-            Some(_) => {
-                (Vec4::from_array(tex(&material.base, &uvs, LineFilter::Bilinear, [1.0; 4]))
-                    * Vec4::from_array(material.base_factor))
-                .to_array()
-            }
+            Some(_) => (Vec4::from_array(tex(&material.base, &uvs, &derivatives, [1.0; 4]))
+                * Vec4::from_array(material.base_factor))
+            .to_array(),
             None => material.base_factor,
         };
         let needs_eye = ilm[self.profile.ilm.specular_intensity.index()] != 0.0;
@@ -542,7 +542,7 @@ impl Frame<'_> {
             controls: s.controls(),
             base,
             ilm,
-            sss: tex(&material.sss, &uvs, LineFilter::Bilinear, DEFAULT_SSS),
+            sss: tex(&material.sss, &uvs, &derivatives, DEFAULT_SSS),
             line_mask: if textured {
                 line_mask(
                     self.profile,
@@ -550,7 +550,11 @@ impl Frame<'_> {
                     &uvs,
                     ilm,
                     self.options.line_filter,
-                    &self.footprints(t, x, y, &uvs),
+                    &if area {
+                        derivatives.map(|[a, b, c, d]| Footprint::from_derivatives(a, b, c, d))
+                    } else {
+                        [Footprint::default(); 2]
+                    },
                 )
             } else {
                 1.0

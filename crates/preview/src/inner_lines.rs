@@ -46,6 +46,27 @@ pub fn sample(bound: &BoundTexture, uvs: &[[f32; 2]; 2], filter: LineFilter) -> 
     }
 }
 
+/// Samples a colour or ilm texture as the engine would: nearest where the
+/// sampler asks for it, trilinear over the mipmaps where it has them (with
+/// `derivatives[set]`, each UV set's screen derivatives, choosing the
+/// level), bilinear otherwise.
+pub fn sample_texture(
+    bound: &BoundTexture,
+    uvs: &[[f32; 2]; 2],
+    derivatives: &[[f32; 4]; 2],
+) -> [f32; 4] {
+    if bound.nearest {
+        return sample(bound, uvs, LineFilter::Nearest);
+    }
+    match &bound.mips {
+        Some(mips) => {
+            let d = bound.derivatives(derivatives[(bound.texcoord as usize).min(1)]);
+            mips.sample(bound.uv(uvs), d, bound.wrap_s, bound.wrap_t)
+        }
+        None => sample(bound, uvs, LineFilter::Bilinear),
+    }
+}
+
 /// Samples a line mask: [`sample`], or for [`LineFilter::Area`] the area
 /// filter over `footprints[set]`, the pixel's extent in each UV set.
 fn sample_lines(
@@ -84,7 +105,8 @@ fn transformed(footprint: Footprint, bound: &BoundTexture) -> Footprint {
 }
 
 /// The line mask (1 paper, 0 ink) at a sample; `ilm` is the ilm texel
-/// already sampled (with the material's filter) for the ilm-hosted case.
+/// already sampled for shading, reused for the ilm-hosted mask where that
+/// lookup was the plain bilinear one the filter asks for.
 pub fn line_mask(
     profile: &Profile,
     material: &ShadingMaterial,
@@ -99,7 +121,8 @@ pub fn line_mask(
             Some(bound) => {
                 let mut b = bound.clone();
                 b.texcoord = profile.lines.texcoord;
-                if b.texcoord == bound.texcoord && filter == LineFilter::Bilinear {
+                let plain_lookup = !bound.nearest && bound.mips.is_none();
+                if b.texcoord == bound.texcoord && filter == LineFilter::Bilinear && plain_lookup {
                     ilm[channel]
                 } else {
                     sample_lines(&b, uvs, filter, footprints)[channel]
@@ -134,6 +157,7 @@ mod tests {
             wrap_t: Wrap::Clamp,
             nearest: false,
             transform: None,
+            mips: None,
         }
     }
 
@@ -177,6 +201,7 @@ mod tests {
             wrap_t: Wrap::Clamp,
             nearest: false,
             transform: None,
+            mips: None,
         };
         let material = ShadingMaterial {
             ilm: Some(lines),

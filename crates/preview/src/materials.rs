@@ -14,7 +14,7 @@
 use std::path::Path;
 use std::sync::Arc;
 
-use cel_sampling::{Texture, Wrap};
+use cel_sampling::{MipChain, Texture, Wrap};
 use cel_scene::{CelTexture, Material, Scene, TextureRef, UvTransform};
 
 use crate::PreviewError;
@@ -42,6 +42,9 @@ pub struct BoundTexture {
     pub nearest: bool,
     /// The reference's `KHR_texture_transform`, applied to the UV before lookup.
     pub transform: Option<UvTransform>,
+    /// Box-filtered mipmaps for minified colour and ilm lookups, where the
+    /// sampler's `minFilter` asks for them (`None`: level 0, bilinear).
+    pub mips: Option<Arc<MipChain>>,
 }
 
 impl BoundTexture {
@@ -51,6 +54,23 @@ impl BoundTexture {
         match &self.transform {
             Some(t) => t.apply(uv),
             None => uv,
+        }
+    }
+
+    /// Screen derivatives of a UV set `[∂u/∂x, ∂u/∂y, ∂v/∂x, ∂v/∂y]` in the
+    /// texture's own coordinates (through its transform's linear part).
+    pub fn derivatives(&self, d: [f32; 4]) -> [f32; 4] {
+        match &self.transform {
+            None => d,
+            Some(t) => {
+                let [[a, b], [c, e]] = t.matrix();
+                [
+                    a * d[0] + b * d[2],
+                    a * d[1] + b * d[3],
+                    c * d[0] + e * d[2],
+                    c * d[1] + e * d[3],
+                ]
+            }
         }
     }
 }
@@ -116,7 +136,9 @@ fn bind_ref(scene: &Scene, r: &TextureRef, srgb: bool) -> Result<BoundTexture, P
     let texture = to_texture(image, srgb)
         .ok_or_else(|| texture_error(&scene.path, &r.pointer, "empty image"))?;
     let sampler = scene.textures.get(r.texture);
+    let mipmaps = sampler.is_none_or(|s| s.mipmaps);
     Ok(BoundTexture {
+        mips: mipmaps.then(|| Arc::new(MipChain::new(&texture))),
         texture: Arc::new(texture),
         texcoord: r.texcoord,
         wrap_s: sampler.map(|s| wrap(s.wrap_s)).unwrap_or_default(),
@@ -140,6 +162,7 @@ fn bind_cel(
             let texture = to_texture(image, srgb)
                 .ok_or_else(|| texture_error(path, pointer, "empty image"))?;
             Ok(BoundTexture {
+                mips: Some(Arc::new(MipChain::new(&texture))),
                 texture: Arc::new(texture),
                 texcoord,
                 wrap_s: Wrap::Repeat,
@@ -152,6 +175,14 @@ fn bind_cel(
 }
 
 impl ShadingMaterial {
+    /// A colour or ilm texture of the material has mipmaps (its lookups
+    /// need the sample's UV derivatives).
+    pub fn has_mipmaps(&self) -> bool {
+        [&self.base, &self.ilm, &self.sss]
+            .iter()
+            .any(|b| b.as_ref().is_some_and(|b| b.mips.is_some()))
+    }
+
     /// Decodes the textures of `material`. `line_texcoord` is the UV set the
     /// profile names for the line mask (used for sidecar files, which carry none).
     pub fn from_scene(

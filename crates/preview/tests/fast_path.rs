@@ -27,6 +27,7 @@ fn same_both_ways(profile: &Profile, shadow_offset: impl Fn(usize) -> f32) -> us
         wrap_t: Wrap::Repeat,
         nearest: false,
         transform: None,
+        mips: None,
     };
     let mut textured = plain.clone();
     textured.default_material.ilm = Some(bound(DEFAULT_ILM));

@@ -1,6 +1,6 @@
 //! Texture sampling shared by the preview renderer and the line-method
 //! measurements: a linear `f32` RGBA texture, nearest and bilinear lookups
-//! with glTF's wrap modes. Sampling follows the GL convention: texel `(x, y)`
+//! with glTF's wrap modes, and box-filtered mipmaps with trilinear lookup. Sampling follows the GL convention: texel `(x, y)`
 //! has its centre at `((x + 0.5) / w, (y + 0.5) / h)` in UV space, and `v`
 //! grows downward through the image rows, as glTF's UVs do.
 //!
@@ -12,8 +12,10 @@
 //! ```
 
 pub mod line_filter;
+mod mip;
 mod srgb;
 
+pub use mip::MipChain;
 pub use srgb::{linear_to_srgb, srgb_to_linear};
 
 /// How coordinates outside [0, 1] map back into the texture.

@@ -287,6 +287,18 @@ mod tests {
     }
 
     #[test]
+    fn mipmaps_follow_the_samplers_min_filter() {
+        let doc = json!({
+            "asset": {"version": "2.0"},
+            "samplers": [{"minFilter": 9729}, {"minFilter": 9987}, {}],
+            "textures": [{"sampler": 0}, {"sampler": 1}, {"sampler": 2}, {}]
+        });
+        let scene = Scene::from_document(Path::new("m.gltf"), false, doc, None).unwrap();
+        let mipmaps: Vec<bool> = scene.textures.iter().map(|t| t.mipmaps).collect();
+        assert_eq!(mipmaps, vec![false, true, true, true]);
+    }
+
+    #[test]
     fn zero_filled_sparse_positions_load_with_a_note() {
         let mut bin = 1u32.to_le_bytes().to_vec();
         for v in [1.0f32, 2.0, 3.0] {

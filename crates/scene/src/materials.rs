@@ -92,6 +92,8 @@ pub(crate) fn read_textures(f: Fields<'_>, doc: &Value) -> Result<Vec<Texture>, 
             } else {
                 Filter::Linear
             },
+            // 9728 NEAREST and 9729 LINEAR sample level 0 only.
+            mipmaps: !matches!(field("minFilter"), Some(9728 | 9729)),
         });
     }
     Ok(out)

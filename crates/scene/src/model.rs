@@ -565,6 +565,9 @@ pub struct Texture {
     pub wrap_t: Wrap,
     /// Magnification filter.
     pub mag_filter: Filter,
+    /// The minification filter uses mipmaps: `minFilter` absent (the
+    /// implementation chooses; engines mip) or one of the four `*_MIPMAP_*`.
+    pub mipmaps: bool,
 }
 
 /// Where an image's bytes are.

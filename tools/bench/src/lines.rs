@@ -13,7 +13,6 @@
 
 mod curves;
 mod metrics;
-mod mip;
 mod raster;
 
 use std::fmt::Write as _;
@@ -73,7 +72,7 @@ struct StripFrame {
     uvs: Vec<[f32; 2]>,
     indices: Vec<u32>,
     texture: Texture,
-    mips: Option<mip::MipChain>,
+    mips: Option<cel_sampling::MipChain>,
 }
 
 fn row_texture(n: u32, row: u32, thickness: u32) -> Texture {
@@ -129,7 +128,7 @@ fn strip_frame(
             .collect(),
         uvs: mesh.uvs,
         indices: mesh.indices,
-        mips: mips.then(|| mip::MipChain::new(&texture)),
+        mips: mips.then(|| cel_sampling::MipChain::new(&texture)),
         texture,
     })
 }

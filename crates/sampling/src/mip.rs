@@ -3,9 +3,10 @@
 //! the previous one by averaging 2×2 texels; the level of detail is
 //! `log2` of the larger screen derivative in texels, as OpenGL specifies.
 
-use cel_sampling::{Texture, Wrap};
+use crate::{Texture, Wrap};
 
 /// A mip chain, level 0 first.
+#[derive(Debug, Clone, PartialEq)]
 pub struct MipChain {
     levels: Vec<Texture>,
 }
@@ -55,5 +56,34 @@ impl MipChain {
         let a = self.levels[l0].bilinear(uv, wrap_s, wrap_t);
         let b = self.levels[l1].bilinear(uv, wrap_s, wrap_t);
         [0, 1, 2, 3].map(|c| a[c] * (1.0 - f) + b[c] * f)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn levels_halve_to_one_texel_and_average_the_one_above() {
+        // A 4×2 checker of 0 and 1: every level below averages to 0.5.
+        let base = Texture::from_fn(4, 2, |x, y| [((x + y) % 2) as f32, 0.0, 0.0, 1.0]);
+        let chain = MipChain::new(&base);
+        let sizes: Vec<_> = chain
+            .levels
+            .iter()
+            .map(|l| (l.width(), l.height()))
+            .collect();
+        assert_eq!(sizes, vec![(4, 2), (2, 1), (1, 1)]);
+        assert_eq!(chain.levels[1].texel(1, 0)[0], 0.5);
+        // Magnified (derivatives under a texel): level 0, plain bilinear.
+        let uv = [0.3, 0.6];
+        let tiny = [0.01, 0.0, 0.0, 0.01];
+        assert_eq!(
+            chain.sample(uv, tiny, Wrap::Clamp, Wrap::Clamp),
+            base.bilinear(uv, Wrap::Clamp, Wrap::Clamp)
+        );
+        // Minified to the whole texture: the mean.
+        let whole = [1.0, 0.0, 0.0, 1.0];
+        assert_eq!(chain.sample(uv, whole, Wrap::Clamp, Wrap::Clamp)[0], 0.5);
     }
 }
