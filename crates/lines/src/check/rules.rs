@@ -50,9 +50,11 @@ pub const RULES: &[RuleInfo] = &[
         code: SEAM,
         default_severity: Severity::Warning,
         summary: "UV seams that cut a line",
-        explanation: "Where a line crosses a UV seam, bilinear filtering on each side reads \
-                      different texels and the line breaks or jumps. Move the seam off the line \
-                      or make the line continue across it in the texture.",
+        explanation: "Where a line crosses a UV seam and the two sides' UV edges pass over \
+                      different ink, bilinear filtering on each side reads different texels and \
+                      the line breaks or jumps. Sides over the same ink (a seam moved along the \
+                      line's own row) are fine. Move the seam off the line or make the line \
+                      continue across it in the texture.",
     },
     RuleInfo {
         code: MINIFIED,

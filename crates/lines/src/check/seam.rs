@@ -2,9 +2,11 @@
 //! profile's `seam_position` tolerance (a fraction of the bounding-box
 //! diagonal) are one place on the model; an edge between two such places
 //! that appears in two triangles with different UVs is a seam. The seam
-//! cuts a line when either side's UV edge passes over ink (sampled every
-//! quarter texel): bilinear filtering then reads different texels on each
-//! side, and the line breaks or jumps.
+//! cuts a line when the two sides' UV edges pass over different ink
+//! (sampled every quarter texel, at the same places along the edge):
+//! bilinear filtering then reads different texels on each side, and the
+//! line breaks or jumps. Two sides over the same ink (a seam moved along
+//! the line's own row) carry the line across unbroken.
 
 use std::collections::BTreeMap;
 
@@ -12,19 +14,24 @@ use cel_report::{Finding, Location, LocationKind, Sample, Severity};
 
 use super::{rules, Layout};
 
-fn uv_edge_ink(layout: &Layout, a: [f64; 2], b: [f64; 2]) -> Option<[u32; 2]> {
-    let length = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt();
-    let steps = (length * 4.0).ceil().max(1.0) as usize;
+fn length(a: [f64; 2], b: [f64; 2]) -> f64 {
+    ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt()
+}
+
+/// The ink texel (or `None`) under each of `steps + 1` points from `a` to `b`.
+fn ink_along(layout: &Layout, a: [f64; 2], b: [f64; 2], steps: usize) -> Vec<Option<[u32; 2]>> {
     let (w, h) = (layout.runs.width as i64, layout.runs.height as i64);
-    (0..=steps).find_map(|k| {
-        let f = k as f64 / steps as f64;
-        let (x, y) = (a[0] + (b[0] - a[0]) * f, a[1] + (b[1] - a[1]) * f);
-        let (tx, ty) = (
-            (x.floor() as i64).rem_euclid(w) as u32,
-            (y.floor() as i64).rem_euclid(h) as u32,
-        );
-        layout.runs.is_ink(tx, ty).then_some([tx, ty])
-    })
+    (0..=steps)
+        .map(|k| {
+            let f = k as f64 / steps as f64;
+            let (x, y) = (a[0] + (b[0] - a[0]) * f, a[1] + (b[1] - a[1]) * f);
+            let (tx, ty) = (
+                (x.floor() as i64).rem_euclid(w) as u32,
+                (y.floor() as i64).rem_euclid(h) as u32,
+            );
+            layout.runs.is_ink(tx, ty).then_some([tx, ty])
+        })
+        .collect()
 }
 
 /// Runs the rule.
@@ -79,8 +86,22 @@ pub fn check(layout: &Layout) -> Option<Finding> {
         if !differs {
             continue;
         }
-        let ink =
-            uv_edge_ink(layout, a.2[0], a.2[1]).or_else(|| uv_edge_ink(layout, b.2[0], b.2[1]));
+        // Quarter-texel steps along the longer of the two UV edges.
+        let steps = (length(a.2[0], a.2[1]).max(length(b.2[0], b.2[1])) * 4.0)
+            .ceil()
+            .max(1.0) as usize;
+        let (ink_a, ink_b) = (
+            ink_along(layout, a.2[0], a.2[1], steps),
+            ink_along(layout, b.2[0], b.2[1], steps),
+        );
+        let same_ink = ink_a
+            .iter()
+            .zip(&ink_b)
+            .all(|(x, y)| x.is_some() == y.is_some());
+        if same_ink {
+            continue;
+        }
+        let ink = ink_a.iter().chain(&ink_b).find_map(|t| *t);
         if let Some(texel) = ink {
             let vertex = a.1[0];
             first.get_or_insert((a.0, texel));
@@ -150,5 +171,14 @@ mod tests {
         assert_eq!(f.len(), 1);
         assert_eq!(f[0].code, "LINE_SEAM_CUT");
         assert_eq!(f[0].location.as_ref().unwrap().count, 1);
+    }
+
+    #[test]
+    fn a_seam_moved_along_the_lines_row_keeps_the_line_whole() {
+        // The second half moves 6.4 texels along u: both sides of the seam
+        // cross the same two ink rows, so the line runs on across it.
+        assert!(run(&split(4, [0.1, 0.0])).is_empty());
+        // Moved half a texel row across v, the sides read different ink.
+        assert_eq!(run(&split(4, [0.0, 1.5 / 64.0])).len(), 1);
     }
 }
