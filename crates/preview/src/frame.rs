@@ -12,174 +12,27 @@
 
 use cel_profile::Profile;
 use cel_sampling::linear_to_srgb;
-use glam::{Vec2, Vec3, Vec4};
+use glam::{Vec3, Vec4};
 use rayon::prelude::*;
 
-use crate::camera::{Camera, CameraOptions};
+use crate::camera::Camera;
 use crate::debug_views::{heat, vector_colour, DebugView, OUTLINE_WIDTH_SCALE_PX};
 use crate::findings::level_colour;
 use crate::hull::{hull_clip_positions, outline_controls};
 use crate::image_out::Image;
 use crate::inner_lines::{line_mask, sample_texture, LineFilter};
-use crate::materials::{ShadingMaterial, DEFAULT_ILM, DEFAULT_OUTLINE, DEFAULT_SSS};
+use crate::materials::{ShadingMaterial, DEFAULT_ILM, DEFAULT_SSS};
 use crate::model::Model;
-use crate::post_outline::{detect_edges, PostOutline};
+use crate::options::{OutlineMode, RenderOptions};
+use crate::post_outline::detect_edges;
 use crate::raster::{
     bin_by_band, draw_band, rasterize, setup_triangle, Cull, Grid, ScreenTriangle, Visibility,
     BAND_ROWS, EMPTY,
 };
 use crate::shade::{toon, toon_colour, Lighting, SurfaceSample};
+use crate::surface::Surface;
 use crate::PreviewError;
 use cel_sampling::line_filter::Footprint;
-
-/// Which outline to draw.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum OutlineMode {
-    /// The inverted hull driven by `COLOR_0` (CONVENTIONS.md §4).
-    #[default]
-    Hull,
-    /// Edge detection on depth and normals.
-    Post,
-    /// No outline.
-    None,
-}
-
-impl OutlineMode {
-    /// Parses `hull`, `post`, `none`.
-    pub fn parse(text: &str) -> Option<OutlineMode> {
-        match text {
-            "hull" => Some(OutlineMode::Hull),
-            "post" => Some(OutlineMode::Post),
-            "none" => Some(OutlineMode::None),
-            _ => None,
-        }
-    }
-}
-
-/// Everything a frame depends on besides the model and profile.
-#[derive(Debug, Clone, PartialEq)]
-pub struct RenderOptions {
-    /// Output width, pixels.
-    pub width: u32,
-    /// Output height, pixels.
-    pub height: u32,
-    /// Samples per pixel: 1, 4 or 16.
-    pub ssaa: u32,
-    /// Outline method.
-    pub outline: OutlineMode,
-    /// Post-effect thresholds (for [`OutlineMode::Post`]).
-    pub post: PostOutline,
-    /// Filter for the line mask.
-    pub line_filter: LineFilter,
-    /// Ink colour of inner lines, linear RGB.
-    pub line_colour: [f32; 3],
-    /// Camera placement.
-    pub camera: CameraOptions,
-    /// Light and ambient.
-    pub lighting: Lighting,
-    /// Background, linear RGBA.
-    pub background: [f32; 4],
-    /// A debug view instead of the shaded colour.
-    pub debug: Option<DebugView>,
-}
-
-impl Default for RenderOptions {
-    fn default() -> Self {
-        RenderOptions {
-            width: 1024,
-            height: 1024,
-            ssaa: 4,
-            outline: OutlineMode::Hull,
-            post: PostOutline::default(),
-            line_filter: LineFilter::Bilinear,
-            line_colour: [DEFAULT_OUTLINE[0], DEFAULT_OUTLINE[1], DEFAULT_OUTLINE[2]],
-            camera: CameraOptions::default(),
-            lighting: Lighting::default(),
-            background: [0.6, 0.6, 0.62, 1.0],
-            debug: None,
-        }
-    }
-}
-
-/// Largest side accepted, pixels.
-pub const MAX_SIZE: u32 = 8192;
-/// Most samples per frame (8192² at 4×: 2 GiB of depth and ids).
-pub const MAX_SAMPLES: u64 = 8192 * 8192 * 4;
-
-impl RenderOptions {
-    /// Checks every field once; errors name the field.
-    pub fn validate(&self) -> Result<(), PreviewError> {
-        let bad = |field, reason: String| Err(PreviewError::Option { field, reason });
-        if self.width == 0 || self.height == 0 || self.width > MAX_SIZE || self.height > MAX_SIZE {
-            return bad(
-                "width/height",
-                format!("{}×{} is outside 1..={MAX_SIZE}", self.width, self.height),
-            );
-        }
-        if ![1, 4, 16].contains(&self.ssaa) {
-            return bad("ssaa", format!("{} is not 1, 4 or 16", self.ssaa));
-        }
-        let samples = self.width as u64 * self.height as u64 * self.ssaa as u64;
-        if samples > MAX_SAMPLES {
-            return bad(
-                "width/height",
-                format!(
-                    "{}×{} at {} samples per pixel is {samples} samples, over the {MAX_SAMPLES} limit; lower --size or --ssaa",
-                    self.width, self.height, self.ssaa
-                ),
-            );
-        }
-        let c = &self.camera;
-        if !(c.fov_deg > 0.5 && c.fov_deg < 170.0) {
-            return bad(
-                "camera.fov_deg",
-                format!("{} is outside (0.5, 170)", c.fov_deg),
-            );
-        }
-        if !c.yaw_deg.is_finite() || !c.pitch_deg.is_finite() {
-            return bad("camera.yaw_deg/pitch_deg", "must be finite".into());
-        }
-        if let Some(d) = c.distance {
-            if !(d.is_finite() && d > 0.0) {
-                return bad("camera.distance", format!("{d} must be a positive number"));
-            }
-        }
-        let l = &self.lighting;
-        if !l.direction.is_finite() || l.direction.length() < 1e-6 {
-            return bad(
-                "lighting.direction",
-                "must be a non-zero finite vector".into(),
-            );
-        }
-        let finite = |v: &[f32]| v.iter().all(|c| c.is_finite());
-        if !finite(&l.colour)
-            || !finite(&l.ambient)
-            || !finite(&self.background)
-            || !finite(&self.line_colour)
-        {
-            return bad(
-                "lighting/background/line_colour",
-                "colours must be finite".into(),
-            );
-        }
-        if !(self.post.width_px > 0.0 && self.post.width_px <= 64.0) {
-            return bad(
-                "post.width_px",
-                format!("{} is outside (0, 64]", self.post.width_px),
-            );
-        }
-        Ok(())
-    }
-
-    /// Samples per pixel side.
-    pub fn samples_per_side(&self) -> u32 {
-        match self.ssaa {
-            16 => 4,
-            4 => 2,
-            _ => 1,
-        }
-    }
-}
 
 /// The bounding sphere the camera frames: box centre, farthest vertex.
 pub fn bounding_sphere(model: &Model) -> Option<(Vec3, f32)> {
@@ -204,73 +57,6 @@ pub fn frame_camera(model: &Model, options: &RenderOptions) -> Option<Camera> {
         &options.camera,
         options.width as f32 / options.height as f32,
     ))
-}
-
-/// One sample on a model triangle: its corners and perspective-correct
-/// weights; attributes are interpolated on demand, only those a shader needs.
-struct Surface<'g> {
-    geometry: &'g crate::geometry::Geometry,
-    corners: [usize; 3],
-    weights: [f32; 3],
-    front: bool,
-}
-
-impl Surface<'_> {
-    fn mix3(&self, v: &[Vec3]) -> Vec3 {
-        let [i0, i1, i2] = self.corners;
-        let [b0, b1, b2] = self.weights;
-        v[i0] * b0 + v[i1] * b1 + v[i2] * b2
-    }
-
-    fn item(&self) -> usize {
-        self.geometry.vertex_item[self.corners[0]] as usize
-    }
-
-    fn position(&self) -> Vec3 {
-        self.mix3(&self.geometry.positions)
-    }
-
-    fn normal(&self) -> Vec3 {
-        let n = self.mix3(&self.geometry.normals).normalize_or_zero();
-        if self.front {
-            n
-        } else {
-            -n
-        }
-    }
-
-    fn outline_normal(&self) -> Vec3 {
-        self.mix3(&self.geometry.outline_normals)
-            .normalize_or_zero()
-    }
-
-    fn controls(&self) -> [f32; 4] {
-        let [i0, i1, i2] = self.corners;
-        let [b0, b1, b2] = self.weights;
-        let c = |i: usize| Vec4::from_array(self.geometry.controls[i]);
-        (c(i0) * b0 + c(i1) * b1 + c(i2) * b2).to_array()
-    }
-
-    fn uvs(&self) -> [[f32; 2]; 2] {
-        let [i0, i1, i2] = self.corners;
-        let [b0, b1, b2] = self.weights;
-        let uv = |i: usize, k: usize| Vec2::from_array(self.geometry.uvs[i][k]);
-        let mix = |k: usize| (uv(i0, k) * b0 + uv(i1, k) * b1 + uv(i2, k) * b2).to_array();
-        [mix(0), mix(1)]
-    }
-
-    /// Interpolated "marked" weight and the highest level around.
-    fn mark(&self, marks: &crate::findings::FindingMarks) -> (f32, u8) {
-        let lv = self.corners.map(|i| marks.vertex[i]);
-        let mut weight = 0.0;
-        for (l, b) in lv.iter().zip(self.weights) {
-            if *l > 0 {
-                weight += b;
-            }
-        }
-        let top = lv[0].max(lv[1]).max(lv[2]).max(marks.item[self.item()]);
-        (weight, top)
-    }
 }
 
 /// What every sample of one visible triangle shares, gathered once per run

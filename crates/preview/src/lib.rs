@@ -28,18 +28,19 @@ mod image_out;
 pub mod inner_lines;
 pub mod materials;
 mod model;
+mod options;
 pub mod post_outline;
 pub mod raster;
 pub mod shade;
 pub mod shapes;
+mod surface;
 
 pub use camera::{Camera, CameraOptions, View};
 pub use debug_views::DebugView;
 pub use error::PreviewError;
-pub use frame::{
-    bounding_sphere, frame_camera, render, render_sheet, OutlineMode, RenderOptions, MAX_SIZE,
-};
+pub use frame::{bounding_sphere, frame_camera, render, render_sheet};
 pub use image_out::Image;
 pub use inner_lines::LineFilter;
 pub use model::Model;
+pub use options::{OutlineMode, RenderOptions, MAX_SAMPLES, MAX_SIZE};
 pub use shade::Lighting;
