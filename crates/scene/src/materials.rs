@@ -1,8 +1,9 @@
 //! Materials, textures and images: base colour factor and texture, the
 //! celkit textures from `extras.celkit` (CONVENTIONS.md §8) or, failing
 //! that, `<base-image-stem>_ilm.png` / `_sss.png` sidecar files next to the
-//! base-colour image (said in `notes`), textures' sources including
-//! `EXT_texture_webp`, and where each image's bytes are.
+//! base-colour image (said in `notes`), each texture reference's
+//! `KHR_texture_transform`, textures' sources including `EXT_texture_webp`
+//! and their samplers, and where each image's bytes are.
 
 use std::path::Path;
 
