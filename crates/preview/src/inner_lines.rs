@@ -146,11 +146,11 @@ mod tests {
 
     const NONE: [Footprint; 2] = [Footprint { du: 0.0, dv: 0.0 }; 2];
 
-    fn stripes() -> BoundTexture {
-        // Column 1 of 4 is ink.
+    /// A one-row ilm of `width` texels whose A is ink at column `ink`, clamped, no mipmaps.
+    fn one_ink_column(width: u32, ink: u32) -> BoundTexture {
         BoundTexture {
-            texture: Arc::new(Texture::from_fn(4, 1, |x, _| {
-                [0.0, 0.5, 0.0, if x == 1 { 0.0 } else { 1.0 }]
+            texture: Arc::new(Texture::from_fn(width, 1, |x, _| {
+                [0.0, 0.5, 0.0, if x == ink { 0.0 } else { 1.0 }]
             })),
             texcoord: 0,
             wrap_s: Wrap::Clamp,
@@ -159,6 +159,11 @@ mod tests {
             transform: None,
             mips: None,
         }
+    }
+
+    fn stripes() -> BoundTexture {
+        // Column 1 of 4 is ink.
+        one_ink_column(4, 1)
     }
 
     #[test]
@@ -192,17 +197,7 @@ mod tests {
     fn area_filter_keeps_a_minified_line_from_vanishing() {
         let p = Profile::ggxrd();
         // One ink column of 64: a pixel 16 texels wide sees 1/16 of ink wherever it sits.
-        let lines = BoundTexture {
-            texture: Arc::new(Texture::from_fn(64, 1, |x, _| {
-                [0.0, 0.5, 0.0, if x == 20 { 0.0 } else { 1.0 }]
-            })),
-            texcoord: 0,
-            wrap_s: Wrap::Clamp,
-            wrap_t: Wrap::Clamp,
-            nearest: false,
-            transform: None,
-            mips: None,
-        };
+        let lines = one_ink_column(64, 20);
         let material = ShadingMaterial {
             ilm: Some(lines),
             ..ShadingMaterial::default()

@@ -45,8 +45,11 @@ struct Row {
     ms: f64,
 }
 
-fn peer_ms(args: &RenderArgs, glb: &Path, outline: &str) -> Result<f64> {
-    let output = Command::new("python3")
+/// The peer on `glb` at the benchmark's size, 4 samples each shaded, on
+/// `--threads` threads; the caller adds frames, outline and output.
+fn peer_command(args: &RenderArgs, glb: &Path) -> Command {
+    let mut command = Command::new("python3");
+    command
         .arg(args.peers.join("llvmpipe_render.py"))
         .arg(glb)
         .args([
@@ -56,13 +59,26 @@ fn peer_ms(args: &RenderArgs, glb: &Path, outline: &str) -> Result<f64> {
             "4",
             "--per-sample",
         ])
+        .env("LP_NUM_THREADS", args.threads.to_string());
+    command
+}
+
+/// Makes `options` frame `model` as the peer does: the bounding sphere at
+/// `R / sin(fov/2)`, no margin.
+pub fn frame_like_the_peer(model: &Model, options: &mut RenderOptions) -> Result<()> {
+    let (_, radius) = bounding_sphere(model).context("empty model")?;
+    options.camera.distance = Some(radius / (options.camera.fov_deg.to_radians() * 0.5).sin());
+    Ok(())
+}
+
+fn peer_ms(args: &RenderArgs, glb: &Path, outline: &str) -> Result<f64> {
+    let output = peer_command(args, glb)
         .args([
             "--frames",
             &args.runs.max(3).to_string(),
             "--outline",
             outline,
         ])
-        .env("LP_NUM_THREADS", args.threads.to_string())
         .output()
         .context("cannot run python3 for the llvmpipe peer")?;
     let stdout = String::from_utf8_lossy(&output.stdout);
@@ -91,14 +107,13 @@ pub fn run(args: RenderArgs) -> Result<()> {
     let sphere = bumpy_sphere(250, 201, 0.04);
     let triangles = sphere.triangles().len() as f64;
     let model = Model::from_geometry(Geometry::from_primitives(&[sphere], &profile));
-    let (_, radius) = bounding_sphere(&model).context("empty sphere")?;
     let mut options = RenderOptions {
         width: args.size,
         height: args.size,
         ssaa: 4,
         ..RenderOptions::default()
     };
-    options.camera.distance = Some(radius / (options.camera.fov_deg.to_radians() * 0.5).sin());
+    frame_like_the_peer(&model, &mut options)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads)
         .build()?;
@@ -201,19 +216,9 @@ pub fn run(args: RenderArgs) -> Result<()> {
 /// pixel (see `render_agreement`); written to `render_agreement.csv`.
 fn agreement(args: &RenderArgs, glb: &Path, out: &Path) -> Result<()> {
     let png = out.join("llvmpipe_none.png");
-    let status = Command::new("python3")
-        .arg(args.peers.join("llvmpipe_render.py"))
-        .arg(glb)
-        .args([
-            "--size",
-            &args.size.to_string(),
-            "--samples",
-            "4",
-            "--per-sample",
-        ])
+    let status = peer_command(args, glb)
         .args(["--frames", "1", "--outline", "none", "-o"])
         .arg(&png)
-        .env("LP_NUM_THREADS", args.threads.to_string())
         .output()
         .context("cannot run python3 for the llvmpipe peer")?;
     if !status.status.success() {

@@ -64,9 +64,7 @@ pub fn compare(glb: &Path, peer_png: &Path, size: u32) -> Result<Agreement> {
         background: [background[0], background[1], background[2], 1.0],
         ..RenderOptions::default()
     };
-    // The peer's framing: the bounding sphere at R / sin(fov/2), no margin.
-    let (_, radius) = cel_preview::bounding_sphere(&model).context("empty model")?;
-    options.camera.distance = Some(radius / (options.camera.fov_deg.to_radians() * 0.5).sin());
+    crate::render::frame_like_the_peer(&model, &mut options)?;
     let ours = render(&model, &profile, &options)?;
     let ours_png = peer_png.with_file_name("celkit_lit.png");
     std::fs::write(&ours_png, ours.to_png()?).with_context(|| format!("{}", ours_png.display()))?;
