@@ -2,12 +2,10 @@
 //! else; shading normals and other data stay; inputs are never overwritten
 //! unless asked; the same input bakes to the same bytes.
 
-mod lint_support;
-
 use std::path::{Path, PathBuf};
 
+use crate::support::lint::{celkit, colors_mut, grid, lint_json, problems, write};
 use cel_scene::Scene;
-use lint_support::{celkit, colors_mut, grid, lint_json, problems, write};
 
 fn mistakes() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("samples/character_mistakes.gltf")

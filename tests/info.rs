@@ -3,8 +3,9 @@
 
 use std::collections::BTreeMap;
 use std::path::Path;
-use std::process::{Command, Output};
+use std::process::Output;
 
+use crate::support::celkit;
 use cel_scene::{write_new_asset, NewAsset, NewColor, NewMaterial, NewMesh, NewTexture};
 use cel_testassets::assets_or_skip;
 use serde_json::Value;
@@ -107,14 +108,6 @@ const README_TRIANGLES: &[(&str, usize)] = &[
     ("VertexColorTest/glTF-Binary/VertexColorTest.glb", 36),
     ("VertexColorTest/glTF/VertexColorTest.gltf", 36),
 ];
-
-fn celkit(args: &[&std::ffi::OsStr]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_celkit"))
-        .args(args)
-        .env("NO_COLOR", "1")
-        .output()
-        .expect("celkit runs")
-}
 
 fn json_of(out: &Output) -> Value {
     serde_json::from_slice(&out.stdout).unwrap_or_else(|e| {

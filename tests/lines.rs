@@ -2,26 +2,10 @@
 //! made in each test's own temporary folder.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
+use crate::support::{celkit, s as path, stderr};
 use cel_scene::{NewAsset, NewColor, NewMaterial, NewMesh, NewTexture, Scene};
 use serde_json::Value;
-
-fn celkit(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_celkit"))
-        .args(args)
-        .env("NO_COLOR", "1")
-        .output()
-        .expect("celkit runs")
-}
-
-fn path(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
 
 const SPEC: &str = r#"{ "size": [256, 256], "paper": 1.0, "ink": 0.0,
   "segments": [ { "from": [16, 64], "to": [240, 64], "width": 2 },

@@ -1,9 +1,9 @@
 //! `celkit lint` driven as a user would: generated assets with one mistake
 //! each, the formats, the filters, exit codes, batches and determinism.
 
-mod lint_support;
-
-use lint_support::{celkit, codes, colors_mut, grid, lint_json, problems, seam_copies, write};
+use crate::support::lint::{
+    celkit, codes, colors_mut, grid, lint_json, problems, seam_copies, write,
+};
 
 const COLOR: &str = "/meshes/0/primitives/0/attributes/COLOR_0";
 

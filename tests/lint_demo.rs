@@ -3,9 +3,7 @@
 //! reports in every format, and the baked mistakes sample without the two
 //! findings the bakes fix).
 
-mod lint_support;
-
-use lint_support::{celkit, codes};
+use crate::support::lint::{celkit, codes};
 
 #[test]
 fn demo_writes_lint_reports_and_the_bakes_remove_their_findings() {

@@ -1,11 +1,9 @@
 //! `celkit lint` on real third-party files (../shared/assets): the findings a
 //! technical artist would expect, and no panic on the malformed corpus.
 
-mod lint_support;
-
 use std::path::{Path, PathBuf};
 
-use lint_support::{celkit, codes, lint_json};
+use crate::support::lint::{celkit, codes, lint_json};
 
 fn model(assets: &Path, rel: &str) -> PathBuf {
     assets.join("models").join(rel)

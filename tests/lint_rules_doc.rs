@@ -14,7 +14,7 @@ fn rules_md_matches_the_rule_table() {
     let actual = std::fs::read_to_string(&path).unwrap_or_default();
     assert!(
         actual == expected,
-        "docs/RULES.md is stale: run `CELKIT_BLESS=1 cargo test --test lint_rules_doc`"
+        "docs/RULES.md is stale: run `CELKIT_BLESS=1 cargo test --test tests lint_rules_doc`"
     );
     for rule in cel_lint::RULES {
         assert!(actual.contains(&format!("### `{}`", rule.code)));

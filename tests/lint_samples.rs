@@ -2,11 +2,9 @@
 //! its README lists (code and pointer, warning level or worse) and no other;
 //! the clean sample lints clean.
 
-mod lint_support;
-
 use std::path::{Path, PathBuf};
 
-use lint_support::{lint_json, problems};
+use crate::support::lint::{lint_json, problems};
 
 fn samples() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("samples")

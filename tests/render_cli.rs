@@ -3,18 +3,11 @@
 //! contact sheet, determinism across `--jobs`, and bad input.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 
+use crate::support::{celkit, s, sample, stderr};
 use cel_scene::{write_new_asset, NewAsset, NewColor, NewMesh};
 use cel_testassets::assets_or_skip;
-
-fn celkit(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_celkit"))
-        .args(args)
-        .env("NO_COLOR", "1")
-        .output()
-        .expect("runs celkit")
-}
 
 /// Runs `celkit render ARGS` and asserts it succeeded.
 fn render_ok(args: &[&str]) -> Output {
@@ -25,26 +18,10 @@ fn render_ok(args: &[&str]) -> Output {
     o
 }
 
-fn sample(name: &str) -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("samples")
-        .join(name)
-        .to_string_lossy()
-        .into_owned()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
 fn decode(path: &Path) -> image::RgbaImage {
     image::open(path)
         .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
         .to_rgba8()
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
 }
 
 /// A UV sphere written as a glTF, with `COLOR_0` A = `a` everywhere.

@@ -4,12 +4,13 @@
 //!
 //! Tolerance: a pixel matches when every RGBA channel is within 3/255 of the
 //! golden; at most 0.5 % of the pixels may miss. Re-bless deliberately with
-//! `CELKIT_BLESS=1 cargo test --test render_golden`, which rewrites
+//! `CELKIT_BLESS=1 cargo test --test tests render_golden`, which rewrites
 //! `tests/golden/*.png`.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use crate::support::sample;
 use cel_testassets::assets_or_skip;
 
 const CHANNEL_TOLERANCE: i32 = 3;
@@ -17,14 +18,6 @@ const MISS_FRACTION: f64 = 0.005;
 
 fn golden_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden")
-}
-
-fn sample(name: &str) -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("samples")
-        .join(name)
-        .to_string_lossy()
-        .into_owned()
 }
 
 /// Renders with `args`, then compares `out` (or blesses it) with the golden `name`.

@@ -2,9 +2,7 @@
 //! built in code with exactly that fault, a clean twin with none, the
 //! formats, exit codes, overlays and batches.
 
-mod texture_support;
-
-use texture_support::*;
+use crate::support::texture::*;
 
 const S: u32 = 64;
 

@@ -2,9 +2,7 @@
 //! input format and depth, every preset, invert and constant, exact round
 //! trips, determinism, job files, and bad input.
 
-mod texture_support;
-
-use texture_support::*;
+use crate::support::texture::*;
 
 const W: u32 = 13;
 const H: u32 = 7;

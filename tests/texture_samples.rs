@@ -4,11 +4,9 @@
 //! design is close to the bundled `sss.png`. Skips loudly, and fails under CI,
 //! when the samples are not in the tree (`CELKIT_SAMPLES=DIR` points elsewhere).
 
-mod texture_support;
-
 use std::path::PathBuf;
 
-use texture_support::*;
+use crate::support::texture::*;
 
 fn samples_or_skip(test: &str) -> Option<PathBuf> {
     let samples = std::env::var_os("CELKIT_SAMPLES")

@@ -2,9 +2,7 @@
 //! the design under the shader's formula, out-of-range texels are reported
 //! and painted, bad input writes nothing.
 
-mod texture_support;
-
-use texture_support::*;
+use crate::support::texture::*;
 
 fn to_linear(v: u8) -> f64 {
     let v = f64::from(v) / 255.0;

@@ -163,7 +163,7 @@ pub fn rules_markdown() -> String {
     let mut text = String::from(
         "# celkit lint rules\n\n\
          Generated from `crates/lint/src/table.rs`; do not edit by hand \
-         (`CELKIT_BLESS=1 cargo test --test lint_rules_doc` regenerates it).\n\n\
+         (`CELKIT_BLESS=1 cargo test --test tests lint_rules_doc` regenerates it).\n\n\
          | code | default severity | what it finds |\n|---|---|---|\n",
     );
     for r in RULES {

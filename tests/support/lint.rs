@@ -2,11 +2,9 @@
 //! generated in code (a painted quad grid, clean or with one mistake), and
 //! running the built binary.
 
-#![allow(dead_code)]
-
 use std::path::{Path, PathBuf};
-use std::process::Output;
 
+pub use super::celkit;
 use cel_scene::{write_new_asset, NewAsset, NewColor, NewMesh};
 
 /// A `size`×`size` quad grid, painted with the ggxrd standard values and a
@@ -81,15 +79,6 @@ pub fn write(dir: &Path, name: &str, meshes: Vec<NewMesh>) -> PathBuf {
     };
     write_new_asset(&asset, &path).expect("write test asset");
     path
-}
-
-/// Runs `celkit ARGS`.
-pub fn celkit(args: &[&str]) -> Output {
-    std::process::Command::new(env!("CARGO_BIN_EXE_celkit"))
-        .args(args)
-        .env("NO_COLOR", "1")
-        .output()
-        .expect("run celkit")
 }
 
 /// Runs `celkit lint PATH --format json` and parses stdout.

@@ -1,8 +1,7 @@
 //! What is shared by the texture integration tests: run the real binary in
 //! a temp dir, write test images built in code, read PNG chunks and texels.
 
-#![allow(dead_code)]
-
+pub use super::{code, stderr, stdout};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -37,18 +36,6 @@ impl Run {
             .output()
             .expect("celkit runs")
     }
-}
-
-pub fn code(output: &Output) -> i32 {
-    output.status.code().expect("exited")
-}
-
-pub fn stderr(output: &Output) -> String {
-    String::from_utf8_lossy(&output.stderr).into_owned()
-}
-
-pub fn stdout(output: &Output) -> String {
-    String::from_utf8_lossy(&output.stdout).into_owned()
 }
 
 /// A deterministic 8-bit pattern, different per `seed`.

@@ -1,0 +1,6 @@
+//! Integration tests of `cel-preview`, in one binary: a module per area.
+
+mod clipping_and_threads;
+mod fast_path;
+mod minification;
+mod outline_width;

@@ -1,0 +1,49 @@
+//! What every integration test shares: running the built binary, reading
+//! its output, and finding the bundled samples. Area-specific helpers live
+//! in the submodules.
+
+pub mod lint;
+pub mod texture;
+
+use std::ffi::OsStr;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// Runs the built `celkit` with `args` (colour off) and waits for it.
+pub fn celkit<S: AsRef<OsStr>>(args: &[S]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_celkit"))
+        .args(args)
+        .env("NO_COLOR", "1")
+        .output()
+        .expect("celkit runs")
+}
+
+/// The exit code of a finished run.
+pub fn code(output: &Output) -> i32 {
+    output.status.code().expect("exited")
+}
+
+/// Standard error of a run, as text.
+pub fn stderr(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stderr).into_owned()
+}
+
+/// Standard output of a run, as text.
+pub fn stdout(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stdout).into_owned()
+}
+
+/// A path as `&str` (test paths are UTF-8).
+pub fn s(p: &Path) -> &str {
+    p.to_str().expect("UTF-8 path")
+}
+
+/// The bundled `samples/` folder.
+pub fn samples_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("samples")
+}
+
+/// A file in `samples/`, as a string argument.
+pub fn sample(name: &str) -> String {
+    samples_dir().join(name).to_string_lossy().into_owned()
+}

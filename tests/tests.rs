@@ -1,0 +1,25 @@
+//! celkit's integration tests, in one binary (each test binary would link
+//! the whole CLI again): a module per area, each driving the built `celkit`
+//! the way a user runs it, and `support` for what they share.
+//!
+//! Run one area with `cargo test --test tests lint_cli::`, one test by a
+//! part of its name.
+
+mod support;
+
+mod bake_cli;
+mod corpus;
+mod info;
+mod lines;
+mod lint_cli;
+mod lint_demo;
+mod lint_real;
+mod lint_rules_doc;
+mod lint_samples;
+mod render_cli;
+mod render_golden;
+mod samples;
+mod texture_check;
+mod texture_pack;
+mod texture_samples;
+mod texture_sss;
