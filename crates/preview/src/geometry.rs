@@ -1,15 +1,15 @@
 //! The scene flattened into one world-space vertex and triangle list: every
-//! node that instances a mesh contributes its triangle primitives, moved by
-//! the node's world matrix (normals by its inverse transpose, winding flipped
-//! under a mirroring matrix). Skinned meshes stay in bind pose (vertices as
-//! stored, node matrix applied) and morph targets at weight 0. Authored
+//! drawn mesh instance ([`Scene::mesh_instances`]) contributes its triangle
+//! primitives, posed by the node's skin where they are skinned, else moved
+//! by the node's world matrix (normals by its inverse transpose, winding
+//! flipped under a mirroring matrix). Morph targets stay at weight 0. Authored
 //! normals are used as they are; a primitive without normals gets flat
 //! normals, as the glTF specification requires, and a note saying so.
 
 use std::path::Path;
 
 use cel_profile::Profile;
-use cel_scene::{Primitive, Scene};
+use cel_scene::{Placement, Primitive, Scene};
 use glam::{Mat3, Mat4, Vec3};
 
 use crate::PreviewError;
@@ -66,25 +66,14 @@ impl Geometry {
     /// drawn only when no node instances any mesh (a bare mesh library).
     pub fn from_scene(scene: &Scene, profile: &Profile) -> Result<Geometry, PreviewError> {
         let mut geometry = Geometry::default();
-        let instanced: Vec<_> = scene.nodes.iter().filter(|n| n.mesh.is_some()).collect();
-        if instanced.is_empty() {
-            for mesh in &scene.meshes {
-                for primitive in &mesh.primitives {
-                    geometry.push(primitive, Mat4::IDENTITY, profile, &scene.path)?;
-                }
-            }
-        } else {
-            for node in instanced {
-                let Some(mesh) = node.mesh.and_then(|m| scene.meshes.get(m)) else {
-                    continue;
-                };
-                let skin = node.skin.and_then(|s| scene.skins.get(s));
-                for primitive in &mesh.primitives {
-                    match skin.and_then(|s| s.pose(primitive, &scene.nodes)) {
-                        Some(posed) => {
-                            geometry.push(&posed, Mat4::IDENTITY, profile, &scene.path)?
-                        }
-                        None => geometry.push(primitive, node.world, profile, &scene.path)?,
+        for instance in scene.mesh_instances() {
+            for primitive in &instance.mesh.primitives {
+                match instance.place(primitive) {
+                    Placement::Posed(posed) => {
+                        geometry.push(&posed, Mat4::IDENTITY, profile, &scene.path)?
+                    }
+                    Placement::Rigid { world, .. } => {
+                        geometry.push(primitive, world, profile, &scene.path)?
                     }
                 }
             }

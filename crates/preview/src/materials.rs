@@ -108,14 +108,6 @@ impl Default for ShadingMaterial {
     }
 }
 
-fn wrap(w: cel_scene::Wrap) -> Wrap {
-    match w {
-        cel_scene::Wrap::Repeat => Wrap::Repeat,
-        cel_scene::Wrap::ClampToEdge => Wrap::Clamp,
-        cel_scene::Wrap::MirroredRepeat => Wrap::Mirror,
-    }
-}
-
 fn to_texture(image: image::DynamicImage, srgb: bool) -> Option<Texture> {
     let rgba = image.to_rgba8();
     Texture::from_rgba8(rgba.width(), rgba.height(), rgba.as_raw(), srgb)
@@ -141,8 +133,8 @@ fn bind_ref(scene: &Scene, r: &TextureRef, srgb: bool) -> Result<BoundTexture, P
         mips: mipmaps.then(|| Arc::new(MipChain::new(&texture))),
         texture: Arc::new(texture),
         texcoord: r.texcoord,
-        wrap_s: sampler.map(|s| wrap(s.wrap_s)).unwrap_or_default(),
-        wrap_t: sampler.map(|s| wrap(s.wrap_t)).unwrap_or_default(),
+        wrap_s: sampler.map(|s| s.wrap_s).unwrap_or_default(),
+        wrap_t: sampler.map(|s| s.wrap_t).unwrap_or_default(),
         nearest: sampler.is_some_and(|s| s.mag_filter == cel_scene::Filter::Nearest),
         transform: r.transform,
     })

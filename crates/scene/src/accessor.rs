@@ -192,8 +192,63 @@ fn span(count: u64, offset: u64, stride: u64, elem: u64, len: u64) -> Option<(us
     (end <= len).then_some((offset as usize, end as usize))
 }
 
+/// Reads one element of an accessor's format: its first `take` components
+/// (each `S` bytes, at their offsets within the element) with `read`, the
+/// rest of the `N` slots from `fill`.
+struct ElementReader<T, const N: usize, const S: usize, R> {
+    offsets: [usize; 16],
+    size: usize,
+    take: usize,
+    fill: [T; N],
+    read: R,
+}
+
+impl<T: Copy, const N: usize, const S: usize, R: Fn(&[u8; S]) -> T> ElementReader<T, N, S, R> {
+    fn new(format: &AccessorFormat, fill: [T; N], read: R) -> Self {
+        let (offsets, size) = layout(format);
+        ElementReader {
+            offsets,
+            size,
+            take: format.dimensions.components().min(N),
+            fill,
+            read,
+        }
+    }
+
+    /// The element whose bytes start `e`.
+    fn element(&self, e: &[u8]) -> [T; N] {
+        let mut v = self.fill;
+        for (slot, &o) in v.iter_mut().zip(&self.offsets).take(self.take) {
+            if let Some(c) = e.get(o..).and_then(<[u8]>::first_chunk::<S>) {
+                *slot = (self.read)(c);
+            }
+        }
+        v
+    }
+
+    /// Appends `count` elements found every `stride` bytes from `start`
+    /// (a range `span` has checked, so every element has its bytes).
+    fn gather(
+        &self,
+        bytes: &[u8],
+        start: usize,
+        stride: usize,
+        count: usize,
+        out: &mut Vec<[T; N]>,
+    ) {
+        out.extend(
+            bytes[start..]
+                .chunks(stride)
+                .take(count)
+                .map(|e| self.element(e)),
+        );
+    }
+}
+
 /// Decodes `acc` into `N`-wide elements of `T`: the first `min(N, components)`
-/// components (each `S` bytes) are read with `read`, the rest come from `fill`.
+/// components (each `S` bytes) are read with `read`, the rest come from
+/// `fill`. The dense elements are read first, then the sparse values are
+/// laid over them, as gltf-rs's accessor iterators do.
 fn decode_with<T: Copy, const N: usize, const S: usize>(
     f: Fields<'_>,
     bufs: &Buffers,
@@ -202,114 +257,119 @@ fn decode_with<T: Copy, const N: usize, const S: usize>(
     zero: T,
     read: impl Fn(&[u8; S]) -> T,
 ) -> Result<Vec<[T; N]>, SceneError> {
-    let (offsets, elem) = layout(&acc.format);
-    let take = acc.format.dimensions.components().min(N);
-    let mut zeroed = fill;
-    zeroed[..take].fill(zero);
-    // Ranges were checked by `span`, so every element has its `elem` bytes.
-    let element = |e: &[u8]| {
-        let mut v = fill;
-        for (slot, &o) in v.iter_mut().zip(&offsets).take(take) {
-            if let Some(c) = e.get(o..).and_then(<[u8]>::first_chunk::<S>) {
-                *slot = read(c);
-            }
-        }
-        v
-    };
-    let gather =
-        |bytes: &[u8], start: usize, stride: usize, count: usize, out: &mut Vec<[T; N]>| {
-            out.extend(bytes[start..].chunks(stride).take(count).map(element));
-        };
-    let mut out: Vec<[T; N]> = match acc.view {
-        None => vec![zeroed; acc.count],
-        Some(view) => {
-            let (bytes, stride) =
-                bufs.view_bytes(f, view, &format!("{}/bufferView", acc.pointer), true)?;
-            let stride = stride.unwrap_or(elem as u64);
-            if stride < elem as u64 {
-                return Err(f.invalid(
-                    format!("{}/bufferView", acc.pointer),
-                    format!(
-                        "byteStride {stride} of buffer view {view} is smaller than the {elem}-byte {} element",
-                        acc.format.describe()
-                    ),
-                ));
-            }
-            let (start, _) = span(acc.count as u64, acc.offset, stride, elem as u64, bytes.len() as u64)
-                .ok_or_else(|| {
-                    f.invalid(
-                        format!("{}/count", acc.pointer),
-                        format!(
-                            "{} elements of {elem} bytes from byte {} every {stride} bytes do not fit in buffer view {view} ({} bytes)",
-                            acc.count,
-                            acc.offset,
-                            bytes.len()
-                        ),
-                    )
-                })?;
-            let mut out = Vec::with_capacity(acc.count);
-            gather(&bytes, start, stride as usize, acc.count, &mut out);
-            out
-        }
-    };
+    let reader = ElementReader::new(&acc.format, fill, read);
+    let mut out = gather_dense(f, bufs, acc, &reader, zero)?;
     if let Some(sparse) = &acc.sparse {
-        let sat = format!("{}/sparse", acc.pointer);
-        let n = sparse.count;
-        let isize = sparse.indices_component.size() as u64;
-        let (ibytes, _) = bufs.view_bytes(
-            f,
-            sparse.indices_view,
-            &format!("{sat}/indices/bufferView"),
-            false,
-        )?;
-        let (istart, _) = span(n, sparse.indices_offset, isize, isize, ibytes.len() as u64)
-            .ok_or_else(|| {
-                f.invalid(
-                    format!("{sat}/indices"),
-                    format!("{n} sparse indices do not fit in their buffer view"),
-                )
-            })?;
-        let (vbytes, _) = bufs.view_bytes(
-            f,
-            sparse.values_view,
-            &format!("{sat}/values/bufferView"),
-            false,
-        )?;
-        let (vstart, _) = span(
-            n,
-            sparse.values_offset,
-            elem as u64,
-            elem as u64,
-            vbytes.len() as u64,
-        )
+        overlay_sparse(f, bufs, acc, sparse, &reader, &mut out)?;
+    }
+    Ok(out)
+}
+
+/// The accessor's elements before sparse substitution: read from its buffer
+/// view (stride and range checked), or zeros when it has none.
+fn gather_dense<T: Copy, const N: usize, const S: usize>(
+    f: Fields<'_>,
+    bufs: &Buffers,
+    acc: &Accessor,
+    reader: &ElementReader<T, N, S, impl Fn(&[u8; S]) -> T>,
+    zero: T,
+) -> Result<Vec<[T; N]>, SceneError> {
+    let elem = reader.size;
+    let Some(view) = acc.view else {
+        let mut zeroed = reader.fill;
+        zeroed[..reader.take].fill(zero);
+        return Ok(vec![zeroed; acc.count]);
+    };
+    let (bytes, stride) = bufs.view_bytes(f, view, &format!("{}/bufferView", acc.pointer), true)?;
+    let stride = stride.unwrap_or(elem as u64);
+    if stride < elem as u64 {
+        return Err(f.invalid(
+            format!("{}/bufferView", acc.pointer),
+            format!(
+                "byteStride {stride} of buffer view {view} is smaller than the {elem}-byte {} element",
+                acc.format.describe()
+            ),
+        ));
+    }
+    let (start, _) = span(acc.count as u64, acc.offset, stride, elem as u64, bytes.len() as u64)
         .ok_or_else(|| {
+            f.invalid(
+                format!("{}/count", acc.pointer),
+                format!(
+                    "{} elements of {elem} bytes from byte {} every {stride} bytes do not fit in buffer view {view} ({} bytes)",
+                    acc.count,
+                    acc.offset,
+                    bytes.len()
+                ),
+            )
+        })?;
+    let mut out = Vec::with_capacity(acc.count);
+    reader.gather(&bytes, start, stride as usize, acc.count, &mut out);
+    Ok(out)
+}
+
+/// Sparse substitution (spec §3.6.2.3): `sparse.count` indices and as many
+/// tightly packed values, each value replacing the dense element at its
+/// index. Both ranges and every index are checked.
+fn overlay_sparse<T: Copy, const N: usize, const S: usize>(
+    f: Fields<'_>,
+    bufs: &Buffers,
+    acc: &Accessor,
+    sparse: &Sparse,
+    reader: &ElementReader<T, N, S, impl Fn(&[u8; S]) -> T>,
+    out: &mut [[T; N]],
+) -> Result<(), SceneError> {
+    let sat = format!("{}/sparse", acc.pointer);
+    let n = sparse.count;
+    let elem = reader.size as u64;
+    let isize = sparse.indices_component.size() as u64;
+    let (ibytes, _) = bufs.view_bytes(
+        f,
+        sparse.indices_view,
+        &format!("{sat}/indices/bufferView"),
+        false,
+    )?;
+    let (istart, _) = span(n, sparse.indices_offset, isize, isize, ibytes.len() as u64)
+        .ok_or_else(|| {
+            f.invalid(
+                format!("{sat}/indices"),
+                format!("{n} sparse indices do not fit in their buffer view"),
+            )
+        })?;
+    let (vbytes, _) = bufs.view_bytes(
+        f,
+        sparse.values_view,
+        &format!("{sat}/values/bufferView"),
+        false,
+    )?;
+    let (vstart, _) =
+        span(n, sparse.values_offset, elem, elem, vbytes.len() as u64).ok_or_else(|| {
             f.invalid(
                 format!("{sat}/values"),
                 format!("{n} sparse values do not fit in their buffer view"),
             )
         })?;
-        let mut values = Vec::with_capacity(n as usize);
-        gather(&vbytes, vstart, elem, n as usize, &mut values);
-        for (i, value) in values.into_iter().enumerate() {
-            let b = &ibytes[istart + i * isize as usize..];
-            let target = match sparse.indices_component {
-                ComponentType::U8 => u64::from(b[0]),
-                ComponentType::U16 => u64::from(u16::from_le_bytes([b[0], b[1]])),
-                _ => u64::from(u32::from_le_bytes([b[0], b[1], b[2], b[3]])),
-            };
-            let slot = out.get_mut(target as usize).ok_or_else(|| {
-                f.invalid(
-                    format!("{sat}/indices"),
-                    format!(
-                        "sparse index {target} (entry {i}) is outside the accessor's {} elements",
-                        acc.count
-                    ),
-                )
-            })?;
-            *slot = value;
-        }
+    let mut values = Vec::with_capacity(n as usize);
+    reader.gather(&vbytes, vstart, elem as usize, n as usize, &mut values);
+    for (i, value) in values.into_iter().enumerate() {
+        let b = &ibytes[istart + i * isize as usize..];
+        let target = match sparse.indices_component {
+            ComponentType::U8 => u64::from(b[0]),
+            ComponentType::U16 => u64::from(u16::from_le_bytes([b[0], b[1]])),
+            _ => u64::from(u32::from_le_bytes([b[0], b[1], b[2], b[3]])),
+        };
+        let slot = out.get_mut(target as usize).ok_or_else(|| {
+            f.invalid(
+                format!("{sat}/indices"),
+                format!(
+                    "sparse index {target} (entry {i}) is outside the accessor's {} elements",
+                    acc.count
+                ),
+            )
+        })?;
+        *slot = value;
     }
-    Ok(out)
+    Ok(())
 }
 
 fn f32_le(b: &[u8; 4]) -> f32 {

@@ -4,7 +4,7 @@
 
 use std::io::Cursor;
 
-use crate::{ImageSource, Scene, SceneError};
+use crate::{ImageDecodeError, ImageSource, Scene, SceneError};
 
 /// Largest width or height decoded.
 pub const MAX_IMAGE_SIDE: u32 = 16384;
@@ -64,7 +64,11 @@ impl Scene {
     /// Decodes image `index` (PNG, JPEG, WebP, TGA, BMP).
     pub fn decode_image(&self, index: usize) -> Result<image::DynamicImage, SceneError> {
         let bytes = self.image_bytes(index)?;
-        decode_image_bytes(&bytes).map_err(|reason| self.image_error(index, reason))
+        decode_image_bytes(&bytes).map_err(|reason| SceneError::Image {
+            path: self.path.clone(),
+            pointer: format!("/images/{index}"),
+            reason,
+        })
     }
 
     /// Decodes the image behind glTF texture `texture`.
@@ -93,32 +97,27 @@ impl Scene {
 /// assert_eq!((img.width(), img.height()), (2, 3));
 /// assert!(cel_scene::decode_image_bytes(&png[..20]).is_err());
 /// ```
-pub fn decode_image_bytes(bytes: &[u8]) -> Result<image::DynamicImage, String> {
-    let reader = image::ImageReader::new(Cursor::new(bytes))
-        .with_guessed_format()
-        .map_err(|e| format!("cannot read the image: {e}"))?;
+pub fn decode_image_bytes(bytes: &[u8]) -> Result<image::DynamicImage, ImageDecodeError> {
+    let guess = || {
+        image::ImageReader::new(Cursor::new(bytes))
+            .with_guessed_format()
+            .map_err(ImageDecodeError::Unreadable)
+    };
+    let reader = guess()?;
     if reader.format().is_none() {
-        return Err("not an image format celkit reads (PNG, JPEG, WebP, TGA, BMP)".into());
+        return Err(ImageDecodeError::UnknownFormat);
     }
-    let (w, h) = reader
-        .into_dimensions()
-        .map_err(|e| format!("the image header is unreadable: {e}"))?;
-    if w == 0 || h == 0 || w > MAX_IMAGE_SIDE || h > MAX_IMAGE_SIDE {
-        return Err(format!(
-            "image is {w}×{h}; sides must be 1..={MAX_IMAGE_SIDE}"
-        ));
+    let (width, height) = reader.into_dimensions().map_err(ImageDecodeError::Header)?;
+    if width == 0 || height == 0 || width > MAX_IMAGE_SIDE || height > MAX_IMAGE_SIDE {
+        return Err(ImageDecodeError::Size { width, height });
     }
-    let mut reader = image::ImageReader::new(Cursor::new(bytes))
-        .with_guessed_format()
-        .map_err(|e| format!("cannot read the image: {e}"))?;
+    let mut reader = guess()?;
     let mut limits = image::Limits::default();
     limits.max_image_width = Some(MAX_IMAGE_SIDE);
     limits.max_image_height = Some(MAX_IMAGE_SIDE);
-    limits.max_alloc = Some(u64::from(w) * u64::from(h) * 16 + (1 << 20));
+    limits.max_alloc = Some(u64::from(width) * u64::from(height) * 16 + (1 << 20));
     reader.limits(limits);
-    reader
-        .decode()
-        .map_err(|e| format!("the image does not decode (truncated or corrupt?): {e}"))
+    reader.decode().map_err(ImageDecodeError::Corrupt)
 }
 
 #[cfg(test)]
@@ -142,9 +141,20 @@ mod tests {
     #[test]
     fn absurd_dimensions_are_refused_before_decoding() {
         let e = decode_image_bytes(&png_header(40_000, 40_000)).unwrap_err();
-        assert!(e.contains("40000×40000"), "{e}");
+        assert!(
+            matches!(
+                e,
+                ImageDecodeError::Size {
+                    width: 40_000,
+                    height: 40_000
+                }
+            ),
+            "{e}"
+        );
+        assert!(e.to_string().contains("40000×40000"), "{e}");
         // A plausible header with no data fails as truncated, not by allocation.
         let e = decode_image_bytes(&png_header(64, 64)).unwrap_err();
-        assert!(e.contains("does not decode"), "{e}");
+        assert!(matches!(e, ImageDecodeError::Corrupt(_)), "{e}");
+        assert!(e.to_string().contains("does not decode"), "{e}");
     }
 }

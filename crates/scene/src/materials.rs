@@ -11,9 +11,11 @@ use serde_json::Value;
 
 use crate::json::Fields;
 use crate::uri::{resolve, Resolved};
+use cel_sampling::Wrap;
+
 use crate::{
-    CelTexture, Filter, Image, ImageSource, Material, SceneError, Texture, TextureRef, UvTransform,
-    Wrap,
+    CelTexture, EncodedImage, Filter, ImageSource, Material, SceneError, TextureRef, TextureSource,
+    UvTransform,
 };
 
 fn texture_ref(
@@ -60,14 +62,14 @@ fn texture_ref(
 
 fn wrap(code: Option<u64>) -> Wrap {
     match code {
-        Some(33071) => Wrap::ClampToEdge,
-        Some(33648) => Wrap::MirroredRepeat,
+        Some(33071) => Wrap::Clamp,
+        Some(33648) => Wrap::Mirror,
         _ => Wrap::Repeat,
     }
 }
 
 /// Reads `textures` (with their samplers).
-pub(crate) fn read_textures(f: Fields<'_>, doc: &Value) -> Result<Vec<Texture>, SceneError> {
+pub(crate) fn read_textures(f: Fields<'_>, doc: &Value) -> Result<Vec<TextureSource>, SceneError> {
     let images = f.list(doc, "images", "")?.len();
     let samplers = f.list(doc, "samplers", "")?;
     let mut out = Vec::new();
@@ -84,7 +86,7 @@ pub(crate) fn read_textures(f: Fields<'_>, doc: &Value) -> Result<Vec<Texture>, 
             .opt_index(t, "sampler", &at, samplers.len(), "sampler")?
             .map(|s| &samplers[s]);
         let field = |key: &str| sampler.and_then(|s| s.get(key)).and_then(Value::as_u64);
-        out.push(Texture {
+        out.push(TextureSource {
             source,
             wrap_s: wrap(field("wrapS")),
             wrap_t: wrap(field("wrapT")),
@@ -101,7 +103,7 @@ pub(crate) fn read_textures(f: Fields<'_>, doc: &Value) -> Result<Vec<Texture>, 
 }
 
 /// Reads `images`: where each one's bytes are (not decoded).
-pub(crate) fn read_images(f: Fields<'_>, doc: &Value) -> Result<Vec<Image>, SceneError> {
+pub(crate) fn read_images(f: Fields<'_>, doc: &Value) -> Result<Vec<EncodedImage>, SceneError> {
     let base = f.path.parent().unwrap_or(Path::new(""));
     let views = f.list(doc, "bufferViews", "")?.len();
     let mut out = Vec::new();
@@ -120,7 +122,7 @@ pub(crate) fn read_images(f: Fields<'_>, doc: &Value) -> Result<Vec<Image>, Scen
             (None, Some(view)) => ImageSource::BufferView(view),
             (None, None) => return Err(f.invalid(at, "image has neither `uri` nor `bufferView`")),
         };
-        out.push(Image {
+        out.push(EncodedImage {
             index: i,
             name: f.opt_str(img, "name", &at)?.map(str::to_string),
             mime_type: f.opt_str(img, "mimeType", &at)?.map(str::to_string),
@@ -133,8 +135,8 @@ pub(crate) fn read_images(f: Fields<'_>, doc: &Value) -> Result<Vec<Image>, Scen
 /// The sidecar `<stem><suffix>.png` beside the base-colour image of `material`, if it exists.
 fn sidecar(
     base: Option<&TextureRef>,
-    textures: &[Texture],
-    images: &[Image],
+    textures: &[TextureSource],
+    images: &[EncodedImage],
     suffix: &str,
 ) -> Option<std::path::PathBuf> {
     let image = textures.get(base?.texture)?.source?;
@@ -150,8 +152,8 @@ fn sidecar(
 pub(crate) fn read_materials(
     f: Fields<'_>,
     doc: &Value,
-    textures: &[Texture],
-    images: &[Image],
+    textures: &[TextureSource],
+    images: &[EncodedImage],
     notes: &mut Vec<String>,
 ) -> Result<Vec<Material>, SceneError> {
     let mut out = Vec::new();

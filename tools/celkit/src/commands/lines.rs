@@ -393,19 +393,19 @@ fn in_world(
     transform: Option<cel_scene::UvTransform>,
     texcoord: usize,
 ) -> cel_scene::Primitive {
-    let node = scene.instances_of(primitive.mesh).next();
-    let skin = node.and_then(|n| n.skin).and_then(|s| scene.skins.get(s));
-    let mut placed = match skin.and_then(|s| s.pose(primitive, &scene.nodes)) {
-        Some(posed) => posed,
-        None => {
+    let placement = scene
+        .first_instance_of(primitive.mesh)
+        .map(|instance| instance.place(primitive));
+    let mut placed = match placement {
+        Some(cel_scene::Placement::Posed(posed)) => *posed,
+        Some(cel_scene::Placement::Rigid { world, .. }) => {
             let mut placed = primitive.clone();
-            if let Some(node) = node {
-                for p in &mut placed.positions {
-                    *p = node.world.transform_point3(glam::Vec3::from(*p)).to_array();
-                }
+            for p in &mut placed.positions {
+                *p = world.transform_point3(glam::Vec3::from(*p)).to_array();
             }
             placed
         }
+        None => primitive.clone(),
     };
     if let (Some(t), Some(uvs)) = (transform, placed.texcoords.get_mut(texcoord)) {
         for uv in uvs.iter_mut() {
