@@ -81,7 +81,7 @@ fn checks(c: &mut Criterion) {
         "b",
     )
     .unwrap();
-    let runs = cel_lines::runs::Runs::analyse(&cel_lines::generate(&spec).unwrap());
+    let runs = cel_lines::generate(&spec).unwrap().runs();
     let row = RowTarget {
         texture: [1024, 1024],
         row: 100,

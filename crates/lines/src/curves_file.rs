@@ -229,7 +229,10 @@ pub fn standard_color(profile: &Profile) -> [f32; 4] {
 impl CurvesFile {
     /// Parses a curve file; `origin` names it in errors.
     pub fn from_json(text: &str, origin: &str) -> Result<Self, LinesError> {
-        serde_json::from_str(text).map_err(|e| LinesError::Parse(format!("{origin}: {e}")))
+        serde_json::from_str(text).map_err(|source| LinesError::Parse {
+            origin: origin.to_string(),
+            source,
+        })
     }
 
     /// Builds every strip and patch.

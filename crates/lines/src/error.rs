@@ -16,8 +16,13 @@ pub enum LinesError {
         reason: String,
     },
     /// The JSON does not parse into the expected shape (serde names the key, line and column).
-    #[error("{0}")]
-    Parse(String),
+    #[error("{origin}: {source}")]
+    Parse {
+        /// The document, as the caller named it.
+        origin: String,
+        /// serde's reason.
+        source: serde_json::Error,
+    },
     /// A file could not be read or written.
     #[error("{path}: {source}")]
     Io {
@@ -26,13 +31,24 @@ pub enum LinesError {
         /// The cause.
         source: std::io::Error,
     },
-    /// An image could not be decoded or encoded.
-    #[error("{path}: {reason}")]
+    /// An image could not be read or decoded.
+    #[error("{}: {source}", path.display())]
     Image {
         /// The file.
         path: PathBuf,
-        /// What went wrong.
-        reason: String,
+        /// The decoder's reason.
+        source: image::ImageError,
+    },
+    /// The scene could not give what the check needs (a texture's image).
+    #[error(transparent)]
+    Scene(#[from] cel_scene::SceneError),
+    /// No primitive of the scene has a line texture to check against.
+    #[error("{}: no line texture: no material names one (extras.celkit.{field})", path.display())]
+    NoLineTexture {
+        /// The scene's file.
+        path: PathBuf,
+        /// The material extras field that would name it (`ilmTexture` or `lineTexture`).
+        field: &'static str,
     },
     /// The triangulation of a closed patch failed.
     #[error("{place}: triangulation failed: {reason}")]

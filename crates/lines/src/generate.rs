@@ -1,7 +1,7 @@
 //! The line-texture generator: paints the checked boxes of a
 //! [`TextureSpec`] into a [`LineMask`], texel-exact (no filtering, so every
 //! value is exactly paper or an ink value). Its checker is
-//! [`crate::texels::non_axis_texels`].
+//! `cel_ink::off_axis_texels`.
 
 use crate::{LineMask, LinesError, TextureSpec};
 

@@ -2,11 +2,14 @@
 //! a UV layout against its line texture (CONVENTIONS.md §6).
 //!
 //! - [`generate`] paints a [`TextureSpec`] (horizontal and vertical texel
-//!   lines only) into a [`LineMask`]; [`texels::non_axis_texels`] is its checker.
+//!   lines only) into a [`LineMask`]; `cel_ink::off_axis_texels` on its
+//!   [`LineMask::runs`] is its checker.
 //! - [`strip::build_strip`] carries a texel row onto a curve with the fewest
 //!   segments within a tolerance; [`patch::build_patch`] maps a rectangle's
 //!   border onto a closed curve with a constrained Delaunay interior.
-//! - [`check::check_primitive`] finds the UV-layout faults of a primitive.
+//! - [`check_scene`] checks the UV layout of every primitive of a scene
+//!   against its line texture, and the texture itself, by the rules of
+//!   [`RULES`]; [`check::check_primitive`] does it for one primitive.
 //!
 //! ```
 //! let spec = cel_lines::TextureSpec::from_json(
@@ -14,8 +17,7 @@
 //!     "spec.json",
 //! ).unwrap();
 //! let mask = cel_lines::generate(&spec).unwrap();
-//! let runs = cel_lines::runs::Runs::analyse(&mask);
-//! assert!(cel_lines::texels::non_axis_texels(&runs).is_empty());
+//! assert!(cel_ink::off_axis_texels(&mask.runs()).is_empty());
 //! ```
 
 pub mod adaptive;
@@ -27,11 +29,10 @@ mod generate;
 mod mask;
 pub mod overlay;
 pub mod patch;
-pub mod runs;
 mod spec;
 pub mod strip;
-pub mod texels;
 
+pub use check::{check_scene, MaskOptions, SceneCheck, RULES};
 pub use error::LinesError;
 pub use generate::generate;
 pub use mask::{encode_png, LineMask};

@@ -37,13 +37,23 @@ impl LineMask {
         self.values[y as usize * self.width as usize + x as usize] = value;
     }
 
-    /// True where the texel carries ink (is darker than halfway between paper 1 and ink 0).
+    /// True where the texel carries ink (`cel_ink::is_ink`); false outside the mask.
     pub fn is_ink(&self, x: i64, y: i64) -> bool {
         x >= 0
             && y >= 0
             && (x as u32) < self.width
             && (y as u32) < self.height
-            && self.get(x as u32, y as u32) < 0.5
+            && cel_ink::is_ink(self.get(x as u32, y as u32))
+    }
+
+    /// Which texels are ink.
+    pub fn ink(&self) -> cel_ink::InkMap {
+        cel_ink::InkMap::from_values(&self.values, self.width, self.height)
+    }
+
+    /// The ink's runs and lines.
+    pub fn runs(&self) -> cel_ink::Runs {
+        cel_ink::Runs::analyse(self.ink())
     }
 
     /// Number of texels.
@@ -72,9 +82,9 @@ impl LineMask {
 
     /// Reads channel `channel` of the image file at `path`.
     pub fn read(path: &Path, channel: usize) -> Result<Self, LinesError> {
-        let image = image::open(path).map_err(|e| LinesError::Image {
+        let image = image::open(path).map_err(|source| LinesError::Image {
             path: path.to_path_buf(),
-            reason: e.to_string(),
+            source,
         })?;
         Ok(Self::from_image(&image, channel))
     }

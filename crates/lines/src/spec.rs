@@ -94,7 +94,10 @@ fn unit(place: &str, value: f32) -> Result<f32, LinesError> {
 impl TextureSpec {
     /// Parses a spec from JSON text; `origin` names the file in errors.
     pub fn from_json(text: &str, origin: &str) -> Result<Self, LinesError> {
-        serde_json::from_str(text).map_err(|e| LinesError::Parse(format!("{origin}: {e}")))
+        serde_json::from_str(text).map_err(|source| LinesError::Parse {
+            origin: origin.to_string(),
+            source,
+        })
     }
 
     /// Checks every item and turns it into texel boxes, in drawing order

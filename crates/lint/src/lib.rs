@@ -29,7 +29,7 @@ pub mod stats;
 mod table;
 mod view;
 
-pub use table::{rule, rules_markdown, RULES};
+pub use table::{rule, Check, RULES};
 pub use view::PrimitiveView;
 
 use cel_profile::Profile;
@@ -44,9 +44,9 @@ pub fn lint_primitive(prim: &Primitive, profile: &Profile) -> (Vec<Finding>, ser
     // Rules are independent; collecting keeps the rule-table order.
     let (findings, stats) = rayon::join(
         || -> Vec<Finding> {
-            rules::CHECKS
+            RULES
                 .par_iter()
-                .map(|check| check(&view, profile))
+                .map(|rule| (rule.check)(&view, profile))
                 .collect::<Vec<_>>()
                 .into_iter()
                 .flatten()

@@ -1,13 +1,25 @@
-//! The rule table: every code the lint emits, its default severity, and what
-//! it means. `celkit lint --explain CODE` prints an entry; `docs/RULES.md` is
-//! generated from this table by [`rules_markdown`].
+//! The rule table: every code the lint emits, its default severity, what
+//! it means, and the rule that looks for it. `celkit lint --explain CODE`
+//! prints an entry; `docs/RULES.md` is generated from this table.
 
-use cel_report::{RuleInfo, Severity};
+use cel_profile::Profile;
+use cel_report::{Finding, Rule, Severity};
+
+use crate::rules::{
+    always_shadow, color_format, color_missing, color_no_alpha, color_range, color_srgb_suspect,
+    color_unpainted, control_seam, hull_crack, no_outline, normal_invalid, outline_buried,
+    outline_normal_split, outline_subpixel, thickness_jump,
+};
+use crate::PrimitiveView;
+
+/// A lint rule's check: a prepared primitive and the profile in, at most
+/// one finding out (one finding per accessor per rule).
+pub type Check = fn(&PrimitiveView, &Profile) -> Option<Finding>;
 
 /// Every lint rule, in the order the lint runs them.
-pub const RULES: &[RuleInfo] = &[
+pub const RULES: &[Rule<Check>] = &[
     // ── Is there vertex-colour data, in a form glTF allows? ─────────────────
-    RuleInfo {
+    Rule {
         code: "COLOR_MISSING",
         default_severity: Severity::Error,
         summary: "A triangle primitive has no `COLOR_0`.",
@@ -15,8 +27,9 @@ pub const RULES: &[RuleInfo] = &[
             G = 1 (outline fixed on screen), B = 1 (hull pushed back as far as it goes) and \
             A = 1 (the thickest outline everywhere). Paint `COLOR_0` with the standard \
             values of the profile (ggxrd: R 1, G 0.5, B 0, A 0.5) and export it.",
+        check: color_missing::check,
     },
-    RuleInfo {
+    Rule {
         code: "COLOR_FORMAT",
         default_severity: Severity::Error,
         summary: "`COLOR_0` has a type or component type that glTF does not allow.",
@@ -24,16 +37,18 @@ pub const RULES: &[RuleInfo] = &[
             UNSIGNED_BYTE / UNSIGNED_SHORT. Anything else (VEC2, non-normalized integers, \
             signed types) is invalid and engines read it differently. Re-export as VEC4 \
             FLOAT or VEC4 normalized UNSIGNED_BYTE.",
+        check: color_format::check,
     },
-    RuleInfo {
+    Rule {
         code: "COLOR_NO_ALPHA",
         default_severity: Severity::Error,
         summary: "`COLOR_0` is VEC3, so A reads as 1.0: the thickest outline everywhere.",
         explanation: "Readers fill a missing alpha with 1.0, and A is the outline thickness \
             (0.5 standard, 1 thickest, 0 none). Exporters often drop alpha unless asked \
             (Blender: export the colour attribute with alpha). Re-export `COLOR_0` as VEC4.",
+        check: color_no_alpha::check,
     },
-    RuleInfo {
+    Rule {
         code: "COLOR_RANGE",
         default_severity: Severity::Error,
         summary: "Float `COLOR_0` values outside [0, 1], NaN or infinity.",
@@ -41,9 +56,10 @@ pub const RULES: &[RuleInfo] = &[
             or wrapped differently by every engine, and NaN poisons the vertex shader. \
             Clamp the painted values to [0, 1] in the DCC tool, or look for a broken \
             conversion in the export.",
+        check: color_range::check,
     },
     // ── Does the data look painted, and painted as data? ────────────────────
-    RuleInfo {
+    Rule {
         code: "COLOR_UNPAINTED",
         default_severity: Severity::Warning,
         summary: "Every vertex carries the same RGBA.",
@@ -51,8 +67,9 @@ pub const RULES: &[RuleInfo] = &[
             or the exporter wrote its default (white: thickest outline, no controls). \
             Paint the controls (at least the standard values and the taper of A), or \
             ignore this rule for props that really use one value.",
+        check: color_unpainted::check,
     },
-    RuleInfo {
+    Rule {
         code: "COLOR_SRGB_SUSPECT",
         default_severity: Severity::Warning,
         summary: "A channel clusters on the sRGB-decoded images of conventional values \
@@ -62,9 +79,10 @@ pub const RULES: &[RuleInfo] = &[
             0.522: outlines get thinner, the shadow threshold moves. The finding names the \
             channels. Fix the export setting, or repair the file with \
             `celkit bake fix-srgb IN -o OUT --channels …`.",
+        check: color_srgb_suspect::check,
     },
     // ── Seams and edges ──────────────────────────────────────────────────────
-    RuleInfo {
+    Rule {
         code: "CONTROL_SEAM",
         default_severity: Severity::Error,
         summary: "Coincident corners (split by a UV seam or a hard edge) disagree on a \
@@ -75,17 +93,19 @@ pub const RULES: &[RuleInfo] = &[
             colours across the seam in the DCC tool. Position tolerance: \
             `tolerances.seam_position` × the mesh's bounding-box diagonal; value \
             tolerance: `tolerances.seam_value`.",
+        check: control_seam::check,
     },
-    RuleInfo {
+    Rule {
         code: "THICKNESS_JUMP",
         default_severity: Severity::Warning,
         summary: "Across a mesh edge, A changes by more than the profile's tolerance.",
         explanation: "A is painted to taper lines like a pen. A jump larger than \
             `tolerances.thickness_jump` along one edge makes the line weight pop instead of \
             taper. Smooth the A gradient over more edges.",
+        check: thickness_jump::check,
     },
     // ── Outline geometry, by the profile's formulas ──────────────────────────
-    RuleInfo {
+    Rule {
         code: "OUTLINE_BURIED",
         default_severity: Severity::Warning,
         summary: "B pushes the hull deeper than its width can show while A > 0.",
@@ -93,8 +113,9 @@ pub const RULES: &[RuleInfo] = &[
             outline width (`W·2A·…` of the profile) at one of the profile's target camera \
             distances, the line disappears into the neighbouring surface there, although A \
             asks for one. Erase the line with A = 0, or lower B.",
+        check: outline_buried::check,
     },
-    RuleInfo {
+    Rule {
         code: "OUTLINE_SUBPIXEL",
         default_severity: Severity::Warning,
         summary: "At the profile's target view, the outline is under the minimum width in \
@@ -103,8 +124,9 @@ pub const RULES: &[RuleInfo] = &[
             projected width of the hull (by A and G) falls below \
             `target.min_outline_pixels`; such lines flicker. The finding gives the camera \
             distance where that starts. Raise A or G there, or set A = 0 to drop the line.",
+        check: outline_subpixel::check,
     },
-    RuleInfo {
+    Rule {
         code: "HULL_CRACK",
         default_severity: Severity::Warning,
         summary: "Coincident corners with split shading normals, where A > 0 and the mesh \
@@ -113,8 +135,9 @@ pub const RULES: &[RuleInfo] = &[
             copies move apart and the hull cracks open. Bake an averaged outline normal \
             with `celkit bake outline-normals IN -o OUT` (the shading normals stay \
             untouched). Angle: `tolerances.hull_crack_angle_deg`.",
+        check: hull_crack::check,
     },
-    RuleInfo {
+    Rule {
         code: "NORMAL_INVALID",
         default_severity: Severity::Error,
         summary: "Missing, zero-length or non-finite normals on a primitive that needs \
@@ -122,8 +145,9 @@ pub const RULES: &[RuleInfo] = &[
         explanation: "The hull expands along the normal (or `_OUTLINE_NORMAL`), and the \
             toon shading thresholds N·L. Export normals; never let the exporter write \
             zero or NaN normals for degenerate faces.",
+        check: normal_invalid::check,
     },
-    RuleInfo {
+    Rule {
         code: "OUTLINE_NORMAL_SPLIT",
         default_severity: Severity::Warning,
         summary: "`_OUTLINE_NORMAL` is zero-length, non-finite, or differs between \
@@ -132,9 +156,10 @@ pub const RULES: &[RuleInfo] = &[
             must share one direction. A baked outline normal that differs across a split \
             corner cracks the hull just like split shading normals. Re-bake with \
             `celkit bake outline-normals`.",
+        check: outline_normal_split::check,
     },
     // ── Where the controls switch things off ─────────────────────────────────
-    RuleInfo {
+    Rule {
         code: "ALWAYS_SHADOW",
         default_severity: Severity::Info,
         summary: "Share of the surface that no light direction can light (by R, with \
@@ -143,41 +168,19 @@ pub const RULES: &[RuleInfo] = &[
             (0 always) keeps a vertex in shadow whatever the light. This is how \
             self-occlusion is hand-painted; the finding says how much and where, so an \
             accident stands out.",
+        check: always_shadow::check,
     },
-    RuleInfo {
+    Rule {
         code: "NO_OUTLINE",
         default_severity: Severity::Info,
         summary: "Share of the surface with A = 0 (no outline).",
         explanation: "A = 0 erases the outline (under the nose, in hair). The finding says \
             how much and where, so an accidental erase stands out.",
+        check: no_outline::check,
     },
 ];
 
 /// The entry for `code`, if it is a lint rule.
-pub fn rule(code: &str) -> Option<&'static RuleInfo> {
-    RULES.iter().find(|r| r.code.eq_ignore_ascii_case(code))
-}
-
-/// `docs/RULES.md`: a summary table, then every rule's entry.
-pub fn rules_markdown() -> String {
-    let mut text = String::from(
-        "# celkit lint rules\n\n\
-         Generated from `crates/lint/src/table.rs`; do not edit by hand \
-         (`CELKIT_BLESS=1 cargo test --test tests lint_rules_doc` regenerates it).\n\n\
-         | code | default severity | what it finds |\n|---|---|---|\n",
-    );
-    for r in RULES {
-        text.push_str(&format!(
-            "| `{}` | {} | {} |\n",
-            r.code,
-            r.default_severity.name(),
-            r.summary
-        ));
-    }
-    text.push('\n');
-    for r in RULES {
-        text.push_str(&r.to_markdown());
-        text.push('\n');
-    }
-    text
+pub fn rule(code: &str) -> Option<&'static Rule<Check>> {
+    cel_report::rule(RULES, code)
 }

@@ -3,7 +3,7 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 
-use crate::{Report, RuleInfo, Severity};
+use crate::{Report, Rule, Severity};
 
 /// A code or level the user named that does not exist.
 #[derive(Debug, thiserror::Error, PartialEq, Eq)]
@@ -43,11 +43,11 @@ pub struct FilterOptions {
 impl FilterOptions {
     /// Builds the options from the CLI's raw lists (comma-separated codes, `CODE=LEVEL` pairs),
     /// checking every code against `rules`.
-    pub fn parse(
+    pub fn parse<C>(
         ignore: &[String],
         only: &[String],
         severity: &[String],
-        rules: &[RuleInfo],
+        rules: &[Rule<C>],
     ) -> Result<Self, FilterError> {
         let known = |code: &str, field: &'static str| {
             if rules.iter().any(|r| r.code == code) {
@@ -110,18 +110,20 @@ mod tests {
     use super::*;
     use crate::Finding;
 
-    const RULES: &[RuleInfo] = &[
-        RuleInfo {
+    const RULES: &[Rule] = &[
+        Rule {
             code: "A_RULE",
             default_severity: Severity::Error,
             summary: "",
             explanation: "",
+            check: (),
         },
-        RuleInfo {
+        Rule {
             code: "B_RULE",
             default_severity: Severity::Warning,
             summary: "",
             explanation: "",
+            check: (),
         },
     ];
 

@@ -20,4 +20,4 @@ mod rules;
 
 pub use filter::{FilterError, FilterOptions};
 pub use finding::{Counts, Finding, Location, LocationKind, Report, Sample, Severity};
-pub use rules::RuleInfo;
+pub use rules::{finding, rule, Rule, RulesDoc};

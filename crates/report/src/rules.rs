@@ -1,20 +1,56 @@
-//! Rule descriptions, so every checker can print its table (`--explain`).
+//! How every checker declares its rules: one [`Rule`] per code, with its
+//! default severity, its documentation and the function that looks for it,
+//! in one table per checker. The filters, the renderers, `--explain` and the
+//! generated `docs/RULES.md` ([`RulesDoc`]) read the same tables, so a rule's
+//! code, severity and text live in one place.
 
-/// The documentation of one rule code.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct RuleInfo {
+use crate::{Finding, Severity};
+
+/// One rule of a checker.
+///
+/// `C` is the checker's check: a function (or an enum of functions, where a
+/// checker runs rules at different scopes) that the checker's driver calls.
+/// Everything else reads only the code and the text, so the functions here
+/// accept a table of any `C`; a rule emitted by its producer directly (with
+/// no check of its own) uses the default `()`.
+///
+/// ```
+/// use cel_report::{rule, Rule, Severity};
+/// type Check = fn(&[f32]) -> Option<cel_report::Finding>;
+/// const RULES: &[Rule<Check>] = &[Rule {
+///     code: "NEGATIVE",
+///     default_severity: Severity::Error,
+///     summary: "a value below zero",
+///     explanation: "Values are shares; none is below zero.",
+///     check: |values| {
+///         let rule = rule(RULES, "NEGATIVE")?;
+///         values.iter().any(|v| *v < 0.0).then(|| rule.finding("a value is below zero"))
+///     },
+/// }];
+/// let findings: Vec<_> = RULES.iter().filter_map(|r| (r.check)(&[1.0, -2.0])).collect();
+/// assert_eq!(findings[0].severity, Severity::Error);
+/// ```
+#[derive(Debug, Clone, Copy)]
+pub struct Rule<C = ()> {
     /// The stable code.
     pub code: &'static str,
     /// Severity before user overrides.
-    pub default_severity: crate::Severity,
+    pub default_severity: Severity,
     /// One line: what the rule finds.
     pub summary: &'static str,
     /// A paragraph: why it matters and how to fix it.
     pub explanation: &'static str,
+    /// What looks for it.
+    pub check: C,
 }
 
-impl RuleInfo {
-    /// The rule's entry as Markdown, for generated rule tables.
+impl<C> Rule<C> {
+    /// A finding of this rule at its default severity.
+    pub fn finding(&self, message: impl Into<String>) -> Finding {
+        Finding::new(self.code, self.default_severity, message)
+    }
+
+    /// The rule's entry as Markdown, for `--explain` and generated rule tables.
     pub fn to_markdown(&self) -> String {
         format!(
             "### `{}` ({})\n\n{}\n\n{}\n",
@@ -23,5 +59,105 @@ impl RuleInfo {
             self.summary,
             self.explanation
         )
+    }
+}
+
+/// The rule of `rules` with `code` (any case).
+pub fn rule<'a, C>(rules: &'a [Rule<C>], code: &str) -> Option<&'a Rule<C>> {
+    rules.iter().find(|r| r.code.eq_ignore_ascii_case(code))
+}
+
+/// A finding of the rule `code` of `rules`, at the rule's default severity.
+/// A code missing from the table is a mistake in the checker (debug builds
+/// panic); release builds report it as an error.
+pub fn finding<C>(rules: &[Rule<C>], code: &str, message: impl Into<String>) -> Finding {
+    let known = rule(rules, code);
+    debug_assert!(
+        known.is_some(),
+        "`{code}` is not in the checker's rule table"
+    );
+    let severity = known.map_or(Severity::Error, |r| r.default_severity);
+    Finding::new(code, severity, message)
+}
+
+/// A generated Markdown reference of the rules of several checkers
+/// (`docs/RULES.md`): per checker a section with a summary table, then
+/// every rule's entry as `--explain` prints it.
+///
+/// ```
+/// use cel_report::{Rule, RulesDoc, Severity};
+/// let rules = [Rule { code: "A", default_severity: Severity::Info, summary: "s", explanation: "e", check: () }];
+/// let doc = RulesDoc::new("# Rules\n").checker("tool check", "What it checks.", &rules).finish();
+/// assert!(doc.contains("## `tool check`") && doc.contains("| `A` | info | s |") && doc.contains("### `A` (info)"));
+/// ```
+#[derive(Debug, Clone, Default)]
+pub struct RulesDoc {
+    text: String,
+}
+
+impl RulesDoc {
+    /// A document that opens with `preamble` (Markdown).
+    pub fn new(preamble: &str) -> Self {
+        RulesDoc {
+            text: preamble.to_string(),
+        }
+    }
+
+    /// Adds the section of the checker run as `command`; `about` opens it.
+    pub fn checker<C>(mut self, command: &str, about: &str, rules: &[Rule<C>]) -> Self {
+        self.text.push_str(&format!(
+            "\n## `{command}`\n\n{about}\n\n| code | default severity | what it finds |\n|---|---|---|\n"
+        ));
+        for r in rules {
+            self.text.push_str(&format!(
+                "| `{}` | {} | {} |\n",
+                r.code,
+                r.default_severity.name(),
+                r.summary
+            ));
+        }
+        for r in rules {
+            self.text.push('\n');
+            self.text.push_str(&r.to_markdown());
+        }
+        self
+    }
+
+    /// The Markdown.
+    pub fn finish(self) -> String {
+        self.text
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const RULES: &[Rule] = &[Rule {
+        code: "A_RULE",
+        default_severity: Severity::Warning,
+        summary: "s",
+        explanation: "e",
+        check: (),
+    }];
+
+    #[test]
+    fn findings_take_the_tables_severity_and_lookups_ignore_case() {
+        assert_eq!(rule(RULES, "a_rule").map(|r| r.code), Some("A_RULE"));
+        assert!(rule(RULES, "B_RULE").is_none());
+        let f = finding(RULES, "A_RULE", "m");
+        assert_eq!((f.code.as_str(), f.severity), ("A_RULE", Severity::Warning));
+    }
+
+    #[test]
+    fn the_doc_lists_each_checker_with_its_table_and_entries() {
+        let doc = RulesDoc::new("# R\n")
+            .checker("x", "About x.", RULES)
+            .checker("y", "About y.", RULES)
+            .finish();
+        assert_eq!(doc.matches("### `A_RULE` (warning)").count(), 2);
+        let x = doc.find("## `x`").unwrap();
+        let y = doc.find("## `y`").unwrap();
+        assert!(x < y && doc[x..y].contains("About x.\n\n| code |"));
     }
 }

@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 use crate::preset::{Preset, Slot, Source};
 use crate::read::{read_image, ReadLimits};
 use crate::resize::{resize_plane, ResizeFilter};
-use crate::{Depth, Layout, Pixels, Plane, Raster, TexError};
+use crate::{ChannelLayout, Depth, Pixels, Plane, Raster, TexError};
 
 /// What fills one output channel.
 #[derive(Debug, Clone, PartialEq)]
@@ -172,7 +172,7 @@ pub fn pack_rasters(
         planes.push(plane);
     }
     let refs: Vec<&Plane> = planes.iter().collect();
-    Ok(Pixels::interleave(&refs, Layout::Rgba))
+    Ok(Pixels::interleave(&refs, ChannelLayout::Rgba))
 }
 
 fn empty_slot(ch: char, slot: &Slot) -> TexError {

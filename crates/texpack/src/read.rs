@@ -204,14 +204,14 @@ fn image_error(path: &Path, error: ImageError) -> TexError {
 mod tests {
     use super::*;
     use crate::write::{encode_png, Compression};
-    use crate::{Depth, Layout, Pixels};
+    use crate::{ChannelLayout, Depth, Pixels};
 
     fn grey_png(width: u32, height: u32) -> Vec<u8> {
         let px = Pixels {
             width,
             height,
             depth: Depth::Eight,
-            layout: Layout::Grey,
+            layout: ChannelLayout::Grey,
             bytes: (0..width * height).map(|i| i as u8).collect(),
         };
         encode_png(&px, Compression::Fast).unwrap()

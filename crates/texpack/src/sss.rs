@@ -6,24 +6,26 @@
 //! an sRGB `#rrggbb` colour. Where the design needs a value above 1 (a shadow
 //! brighter than base × ambient), the texel is clamped to 1 and reported.
 
-use cel_report::{Finding, Report, RuleInfo, Severity};
+use cel_report::{Report, Rule, Severity};
 
 use crate::check::{first_texel, texel_location, Marks};
 use crate::preset::Source;
 use crate::srgb::{linear_to_srgb, srgb_to_linear};
-use crate::{Depth, Layout, Pixels, Raster, TexError};
+use crate::{ChannelLayout, Depth, Pixels, Raster, TexError};
 
 /// Code: the design needs an SSS value outside [0, 1].
 pub const SSS_OUT_OF_RANGE: &str = "SSS_OUT_OF_RANGE";
 
-/// The rule table of `celkit sss derive`.
-pub const SSS_RULES: &[RuleInfo] = &[RuleInfo {
+/// The rule table of `celkit sss derive`. The derivation itself finds it,
+/// so the rule has no check of its own.
+pub const SSS_RULES: &[Rule] = &[Rule {
     code: SSS_OUT_OF_RANGE,
     default_severity: Severity::Error,
     summary: "the shadow design needs an SSS value outside [0, 1]",
     explanation: "Where a designed shadow colour is brighter than base × ambient in some \
                   channel, no SSS texel reproduces it: the texel is clamped to 1. Darken the \
                   design there, brighten the ambient, or accept the clamp.",
+    check: (),
 }];
 
 /// The derived texture and its findings.
@@ -111,7 +113,7 @@ pub fn derive_sss(
         });
     }
     let refs: Vec<&crate::Plane> = planes.iter().collect();
-    let pixels = Pixels::interleave(&refs, Layout::Rgb);
+    let pixels = Pixels::interleave(&refs, ChannelLayout::Rgb);
     let mut report = Report::new(uri);
     let mut marks = Marks::new(width, height);
     let location = texel_location(&hit, width);
@@ -128,9 +130,9 @@ pub fn derive_sss(
             serde_json::json!("infinite (black base)")
         };
         report.push(
-            Finding::new(
+            cel_report::finding(
+                SSS_RULES,
                 SSS_OUT_OF_RANGE,
-                Severity::Error,
                 format!(
                     "{} of {} texels need an SSS value above 1 (the design is brighter than base × ambient), clamped to 1, {}",
                     location.count,

@@ -3,7 +3,7 @@
 //! so that unpacking a pack gives the packed samples back bit for bit.
 
 use crate::preset::{Preset, Source};
-use crate::{Depth, Layout, Pixels, Raster, TexError};
+use crate::{ChannelLayout, Depth, Pixels, Raster, TexError};
 
 /// One unpacked map.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -57,7 +57,7 @@ pub fn unpack(
         maps.push(UnpackedMap {
             channel,
             name: slot.name.clone(),
-            pixels: Pixels::interleave(&[&plane], Layout::Grey),
+            pixels: Pixels::interleave(&[&plane], ChannelLayout::Grey),
         });
     }
     Ok(maps)

@@ -4,7 +4,7 @@
 //! different bytes. The samples are written as given: no premultiplication,
 //! no reduction to grey, no palette.
 
-use crate::{Depth, Layout, Pixels, TexError};
+use crate::{ChannelLayout, Depth, Pixels, TexError};
 
 /// PNG compression effort. The `png` crate's levels; [`Compression::default`]
 /// is the one celkit uses (see the README for the size and speed measured).
@@ -64,8 +64,8 @@ impl Compression {
 /// Encodes `pixels` as a PNG file in memory.
 ///
 /// ```
-/// use cel_texpack::{encode_png, Compression, Depth, Layout, Pixels};
-/// let px = Pixels { width: 1, height: 1, depth: Depth::Eight, layout: Layout::Rgba, bytes: vec![1, 2, 3, 4] };
+/// use cel_texpack::{encode_png, Compression, Depth, ChannelLayout, Pixels};
+/// let px = Pixels { width: 1, height: 1, depth: Depth::Eight, layout: ChannelLayout::Rgba, bytes: vec![1, 2, 3, 4] };
 /// let png = encode_png(&px, Compression::default()).unwrap();
 /// assert_eq!(&png[1..4], b"PNG");
 /// ```
@@ -73,9 +73,9 @@ pub fn encode_png(pixels: &Pixels, compression: Compression) -> Result<Vec<u8>, 
     let mut out = Vec::new();
     let mut encoder = png::Encoder::new(&mut out, pixels.width, pixels.height);
     encoder.set_color(match pixels.layout {
-        Layout::Grey => png::ColorType::Grayscale,
-        Layout::Rgb => png::ColorType::Rgb,
-        Layout::Rgba => png::ColorType::Rgba,
+        ChannelLayout::Grey => png::ColorType::Grayscale,
+        ChannelLayout::Rgb => png::ColorType::Rgb,
+        ChannelLayout::Rgba => png::ColorType::Rgba,
     });
     encoder.set_depth(match pixels.depth {
         Depth::Eight => png::BitDepth::Eight,
@@ -97,8 +97,8 @@ pub fn encode_png(pixels: &Pixels, compression: Compression) -> Result<Vec<u8>, 
 /// checking what a file carries besides its samples.
 ///
 /// ```
-/// use cel_texpack::{encode_png, png_chunk_types, Compression, Depth, Layout, Pixels};
-/// let px = Pixels { width: 1, height: 1, depth: Depth::Eight, layout: Layout::Grey, bytes: vec![0] };
+/// use cel_texpack::{encode_png, png_chunk_types, Compression, Depth, ChannelLayout, Pixels};
+/// let px = Pixels { width: 1, height: 1, depth: Depth::Eight, layout: ChannelLayout::Grey, bytes: vec![0] };
 /// let png = encode_png(&px, Compression::default()).unwrap();
 /// assert_eq!(png_chunk_types(&png), ["IHDR", "IDAT", "IEND"]);
 /// ```
@@ -117,7 +117,7 @@ pub fn png_chunk_types(png: &[u8]) -> Vec<String> {
 mod tests {
     use super::*;
 
-    fn pixels(layout: Layout, depth: Depth) -> Pixels {
+    fn pixels(layout: ChannelLayout, depth: Depth) -> Pixels {
         let n = 3 * 2 * layout.channels() * usize::from(depth.bits() / 8);
         Pixels {
             width: 3,
@@ -131,7 +131,7 @@ mod tests {
     #[test]
     fn only_ihdr_idat_iend_at_every_level() {
         for level in Compression::ALL {
-            let png = encode_png(&pixels(Layout::Rgba, Depth::Eight), level).unwrap();
+            let png = encode_png(&pixels(ChannelLayout::Rgba, Depth::Eight), level).unwrap();
             let types = png_chunk_types(&png);
             assert_eq!(types.first().map(String::as_str), Some("IHDR"));
             assert_eq!(types.last().map(String::as_str), Some("IEND"));
@@ -144,7 +144,7 @@ mod tests {
 
     #[test]
     fn round_trips_through_the_image_crate_for_every_layout_and_depth() {
-        for layout in [Layout::Grey, Layout::Rgb, Layout::Rgba] {
+        for layout in [ChannelLayout::Grey, ChannelLayout::Rgb, ChannelLayout::Rgba] {
             for depth in [Depth::Eight, Depth::Sixteen] {
                 let px = pixels(layout, depth);
                 let png = encode_png(&px, Compression::default()).unwrap();
@@ -165,7 +165,7 @@ mod tests {
 
     #[test]
     fn same_pixels_same_bytes() {
-        let px = pixels(Layout::Rgba, Depth::Sixteen);
+        let px = pixels(ChannelLayout::Rgba, Depth::Sixteen);
         assert_eq!(
             encode_png(&px, Compression::default()).unwrap(),
             encode_png(&px, Compression::default()).unwrap()

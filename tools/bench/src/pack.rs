@@ -11,7 +11,7 @@ use std::process::Command;
 
 use anyhow::{bail, ensure, Context, Result};
 use cel_texpack::{
-    encode_png, pack_files, Compression, Depth, Layout, PackOptions, Pixels, Preset, SlotInput,
+    encode_png, pack_files, Compression, Depth, ChannelLayout, PackOptions, Pixels, Preset, SlotInput,
 };
 
 use crate::chart::{self, Chart};
@@ -85,7 +85,7 @@ fn map(size: u32, seed: u32) -> Pixels {
         width: size,
         height: size,
         depth: Depth::Eight,
-        layout: Layout::Grey,
+        layout: ChannelLayout::Grey,
         bytes,
     }
 }

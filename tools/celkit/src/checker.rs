@@ -8,7 +8,7 @@ use std::process::ExitCode;
 
 use anyhow::{anyhow, bail, Result};
 use cel_report::render::{render, Format};
-use cel_report::{FilterOptions, Report, RuleInfo};
+use cel_report::{FilterOptions, Report, Rule};
 
 use crate::common::{self, FileStatus};
 use crate::progress::Progress;
@@ -44,13 +44,13 @@ pub struct ReportArgs {
 
 impl ReportArgs {
     /// With `--explain`, prints the rule (or every rule) and gives the exit code.
-    pub fn explain(&self, rules: &[RuleInfo]) -> Option<Result<ExitCode>> {
+    pub fn explain<C>(&self, rules: &[Rule<C>]) -> Option<Result<ExitCode>> {
         let code = self.explain.as_deref()?;
         Some(explain(code, rules))
     }
 
     /// The user's `--ignore`/`--only`/`--severity`, checked against `rules`.
-    pub fn filter(&self, rules: &[RuleInfo]) -> Result<FilterOptions> {
+    pub fn filter<C>(&self, rules: &[Rule<C>]) -> Result<FilterOptions> {
         FilterOptions::parse(&self.ignore, &self.only, &self.severity, rules)
             .map_err(|e| anyhow!(e))
     }
@@ -72,11 +72,11 @@ impl ReportArgs {
     /// `finish` in input order (to write per-file extras such as overlays)
     /// for its report; prints all reports and the summary, and returns
     /// 0 clean, 1 failing findings, 2 any file unreadable.
-    pub fn run_batch<T: Send>(
+    pub fn run_batch<T: Send, C>(
         &self,
         label: &'static str,
         files: &[PathBuf],
-        rules: &[RuleInfo],
+        rules: &[Rule<C>],
         check: impl Fn(&Path) -> Result<T> + Sync + Send,
         mut finish: impl FnMut(&Path, T) -> Result<Report>,
     ) -> Result<ExitCode> {
@@ -122,8 +122,8 @@ impl ReportArgs {
 }
 
 /// Prints rule `code` (or every rule, for an empty code) as Markdown.
-fn explain(code: &str, rules: &[RuleInfo]) -> Result<ExitCode> {
-    let chosen: Vec<&RuleInfo> = rules
+fn explain<C>(code: &str, rules: &[Rule<C>]) -> Result<ExitCode> {
+    let chosen: Vec<&Rule<C>> = rules
         .iter()
         .filter(|r| code.is_empty() || r.code.eq_ignore_ascii_case(code))
         .collect();

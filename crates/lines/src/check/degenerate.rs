@@ -2,9 +2,9 @@
 //! UV (under [`MIN_UV_AREA`] square texels) or on the model (under
 //! [`MIN_WORLD_AREA`] of the squared bounding-box diagonal).
 
-use cel_report::{Finding, Severity};
+use cel_report::Finding;
 
-use super::{rules, Layout};
+use super::{rules, UvLayout};
 
 /// Smallest UV area that counts, in square texels.
 pub const MIN_UV_AREA: f64 = 1e-4;
@@ -12,7 +12,7 @@ pub const MIN_UV_AREA: f64 = 1e-4;
 pub const MIN_WORLD_AREA: f64 = 1e-12;
 
 /// Runs the rule.
-pub fn check(layout: &Layout) -> Option<Finding> {
+pub fn check(layout: &UvLayout) -> Option<Finding> {
     let (min, max) = layout.primitive.bounds()?;
     let d2: f64 = (0..3).map(|k| ((max[k] - min[k]) as f64).powi(2)).sum();
     let bad: Vec<_> = layout
@@ -23,9 +23,7 @@ pub fn check(layout: &Layout) -> Option<Finding> {
         .collect();
     let first = bad.first()?;
     Some(
-        Finding::new(
-            rules::DEGENERATE,
-            Severity::Error,
+        rules::finding(rules::DEGENERATE,
             format!(
                 "{} triangle(s) under a line have zero area in UV or on the model (first: triangle {})",
                 bad.len(),
@@ -45,7 +43,7 @@ mod tests {
     use super::super::*;
 
     fn run(p: &cel_scene::Primitive) -> Vec<Finding> {
-        testmesh::run(p, |l: &Layout| super::check(l).into_iter().collect())
+        testmesh::run(p, |l: &UvLayout| super::check(l).into_iter().collect())
     }
 
     #[test]

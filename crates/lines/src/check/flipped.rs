@@ -4,9 +4,9 @@
 //! wind against their island's majority are folded (mirrored islands, as
 //! on symmetric characters, are their own islands and are not flagged).
 
-use cel_report::{Finding, Severity};
+use cel_report::Finding;
 
-use super::{rules, Layout};
+use super::{rules, UvLayout};
 
 fn find(parent: &mut [usize], i: usize) -> usize {
     let mut r = i;
@@ -23,7 +23,7 @@ fn find(parent: &mut [usize], i: usize) -> usize {
 }
 
 /// Runs the rule.
-pub fn check(layout: &Layout) -> Option<Finding> {
+pub fn check(layout: &UvLayout) -> Option<Finding> {
     let tris = &layout.triangles;
     let mut parent: Vec<usize> = (0..tris.len()).collect();
     let mut by_edge: std::collections::HashMap<(u32, u32), usize> =
@@ -65,9 +65,8 @@ pub fn check(layout: &Layout) -> Option<Finding> {
         .collect();
     let first = &tris[*bad.first()?];
     Some(
-        Finding::new(
+        rules::finding(
             rules::FLIPPED,
-            Severity::Error,
             format!(
                 "{} triangle(s) under a line are folded in UV, wound against their UV island \
                  (first: triangle {}): the line doubles or vanishes there",
@@ -90,7 +89,7 @@ mod tests {
     use super::super::*;
 
     fn run(p: &cel_scene::Primitive) -> Vec<Finding> {
-        testmesh::run(p, |l: &Layout| super::check(l).into_iter().collect())
+        testmesh::run(p, |l: &UvLayout| super::check(l).into_iter().collect())
     }
 
     #[test]

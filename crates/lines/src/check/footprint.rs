@@ -7,7 +7,7 @@
 use cel_scene::Primitive;
 
 use crate::curve::{norm, sub};
-use crate::runs::Runs;
+use cel_ink::Runs;
 
 /// One triangle of a primitive with what it samples.
 #[derive(Debug, Clone, PartialEq)]

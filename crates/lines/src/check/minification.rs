@@ -7,13 +7,13 @@
 //! nearer than the farthest target distance are reported, with the nearest `d*`.
 
 use cel_profile::formulas::world_to_pixels;
-use cel_report::{Finding, Severity};
+use cel_report::Finding;
 
 use super::footprint::TriangleInk;
-use super::{rules, Layout};
+use super::{rules, UvLayout};
 
 /// Runs the rule.
-pub fn check(layout: &Layout) -> Option<Finding> {
+pub fn check(layout: &UvLayout) -> Option<Finding> {
     let target = &layout.profile.target;
     let far = target.distances.iter().copied().fold(0.0, f32::max) as f64;
     let fov = target.fov_deg.to_radians();
@@ -33,9 +33,7 @@ pub fn check(layout: &Layout) -> Option<Finding> {
     let nearest = bad.iter().map(|b| b.1).fold(f64::INFINITY, f64::min);
     let first = bad.first()?;
     Some(
-        Finding::new(
-            rules::MINIFIED,
-            Severity::Warning,
+        rules::finding(rules::MINIFIED,
             format!(
                 "{} of {under} triangles under a line have texels smaller than a pixel at the \
                  target view from a camera distance of {nearest:.2} (farthest target distance \
@@ -62,7 +60,7 @@ mod tests {
     use super::super::*;
 
     fn run(p: &cel_scene::Primitive) -> Vec<Finding> {
-        testmesh::run(p, |l: &Layout| super::check(l).into_iter().collect())
+        testmesh::run(p, |l: &UvLayout| super::check(l).into_iter().collect())
     }
 
     #[test]

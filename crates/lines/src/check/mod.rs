@@ -1,28 +1,36 @@
 //! The UV-layout check (`celkit lines check`): which triangles sample line
-//! ink, and the faults of the layout under those lines, one rule per file.
-//! Findings point at the primitive's `TEXCOORD_n` attribute and list
-//! triangle indices with a texel each; the texture rule points at the texture.
+//! ink, and the faults of the layout under those lines, one rule per file,
+//! with the rule table in `rules.rs`. Findings point at the primitive's
+//! `TEXCOORD_n` attribute and list triangle indices with a texel each; the
+//! texture rule points at the texture. [`check_scene`] runs it all on a
+//! scene; the functions here run it on one primitive or one texture.
 
 mod degenerate;
+mod diagonal;
 mod flipped;
 pub mod footprint;
 mod minification;
+mod no_texcoord;
 mod oblique;
+mod placement;
 pub mod rules;
+mod scene;
 mod seam;
 mod width;
 
+use cel_ink::Runs;
 use cel_profile::Profile;
 use cel_report::{Finding, Location, LocationKind, Sample};
 use cel_scene::Primitive;
 
-use crate::runs::Runs;
 use footprint::TriangleInk;
 
-pub use rules::RULES;
+pub use placement::place_in_world;
+pub use rules::{LinesCheck, RULES};
+pub use scene::{check_scene, MaskOptions, SceneCheck};
 
-/// What every layout rule reads.
-pub struct Layout<'a> {
+/// What every layout rule reads: a primitive's UV layout over the line mask.
+pub struct UvLayout<'a> {
     /// The primitive.
     pub primitive: &'a Primitive,
     /// Its triangles with the ink they sample.
@@ -37,7 +45,24 @@ pub struct Layout<'a> {
     pub texcoord: usize,
 }
 
-impl Layout<'_> {
+impl<'a> UvLayout<'a> {
+    /// The layout of `primitive`'s UV set `texcoord` over the mask analysed in `runs`.
+    pub fn new(
+        primitive: &'a Primitive,
+        texcoord: usize,
+        runs: &'a Runs,
+        profile: &'a Profile,
+    ) -> Self {
+        UvLayout {
+            primitive,
+            triangles: footprint::triangles(primitive, texcoord, runs),
+            runs,
+            profile,
+            pointer: primitive.attribute_pointer(&format!("TEXCOORD_{texcoord}")),
+            texcoord,
+        }
+    }
+
     /// The triangles that sample ink (within half a texel).
     pub fn under_lines(&self) -> impl Iterator<Item = &TriangleInk> {
         self.triangles.iter().filter(|t| !t.near.is_empty())
@@ -61,36 +86,55 @@ impl Layout<'_> {
     }
 }
 
-/// Checks the layout of `primitive` (UV set `texcoord`) against the line mask
-/// analysed in `runs`. Returns no finding when the primitive has no such UV set.
+/// The findings of the primitive rules on `primitive` (UV set `texcoord`):
+/// when there are any, its layout cannot be checked.
+pub fn check_preconditions(primitive: &Primitive, texcoord: usize) -> Vec<Finding> {
+    RULES
+        .iter()
+        .filter_map(|rule| match rule.check {
+            LinesCheck::Primitive(check) => check(primitive, texcoord),
+            _ => None,
+        })
+        .collect()
+}
+
+/// The findings of the layout rules on `layout`, in rule order.
+pub fn check_layout(layout: &UvLayout) -> Vec<Finding> {
+    let mut findings = Vec::new();
+    for rule in RULES {
+        match rule.check {
+            LinesCheck::Layout(check) => findings.extend(check(layout)),
+            LinesCheck::LayoutPerLine(check) => findings.extend(check(layout)),
+            LinesCheck::Texture(_) | LinesCheck::Primitive(_) => {}
+        }
+    }
+    findings
+}
+
+/// Checks `primitive` (UV set `texcoord`, positions as they are) against
+/// the line mask analysed in `runs`: the primitive rules, then, when they
+/// find nothing, the layout rules.
 pub fn check_primitive(
     primitive: &Primitive,
     texcoord: usize,
     runs: &Runs,
     profile: &Profile,
 ) -> Vec<Finding> {
-    let layout = Layout {
-        primitive,
-        triangles: footprint::triangles(primitive, texcoord, runs),
-        runs,
-        profile,
-        pointer: primitive.attribute_pointer(&format!("TEXCOORD_{texcoord}")),
-        texcoord,
-    };
-    let mut findings = Vec::new();
-    findings.extend(oblique::check(&layout));
-    findings.extend(width::check(&layout));
-    findings.extend(seam::check(&layout));
-    findings.extend(minification::check(&layout));
-    findings.extend(flipped::check(&layout));
-    findings.extend(degenerate::check(&layout));
-    findings
+    let blocked = check_preconditions(primitive, texcoord);
+    if !blocked.is_empty() {
+        return blocked;
+    }
+    check_layout(&UvLayout::new(primitive, texcoord, runs, profile))
 }
 
 /// Checks the line texture itself (`pointer` names it; empty for an image file).
 pub fn check_texture(runs: &Runs, pointer: &str) -> Vec<Finding> {
-    crate::texels::diagonal_finding(runs, pointer)
-        .into_iter()
+    RULES
+        .iter()
+        .filter_map(|rule| match rule.check {
+            LinesCheck::Texture(check) => check(runs, pointer),
+            _ => None,
+        })
         .collect()
 }
 
@@ -102,23 +146,15 @@ pub(crate) mod testmesh {
     use cel_profile::Profile;
     use cel_report::Finding;
 
-    use super::{footprint, Layout};
-    use crate::runs::Runs;
+    use super::UvLayout;
     use crate::LineMask;
+    use cel_ink::Runs;
 
     /// Runs one rule on `p` against [`mask`] under the default profile.
-    pub fn run(p: &Primitive, rule: impl Fn(&Layout) -> Vec<Finding>) -> Vec<Finding> {
+    pub fn run(p: &Primitive, rule: impl Fn(&UvLayout) -> Vec<Finding>) -> Vec<Finding> {
         let runs = mask();
         let profile = Profile::ggxrd();
-        let layout = Layout {
-            primitive: p,
-            triangles: footprint::triangles(p, 0, &runs),
-            runs: &runs,
-            profile: &profile,
-            pointer: "/p".into(),
-            texcoord: 0,
-        };
-        rule(&layout)
+        rule(&UvLayout::new(p, 0, &runs, &profile))
     }
 
     /// A 64×64 mask with one horizontal line of 2 rows at rows 30..32, columns 8..56.
@@ -129,7 +165,7 @@ pub(crate) mod testmesh {
                 m.set(x, y, 0.0);
             }
         }
-        Runs::analyse(&m)
+        m.runs()
     }
 
     /// A strip of `n` quads along the line: UV rails at rows 29 and 33, model

@@ -5,16 +5,16 @@
 //! column for vertical ones. A line crossing a triangle with no such edge
 //! runs across unrelated topology.
 
-use cel_report::{Finding, Severity};
+use cel_report::Finding;
 
 use super::footprint::TriangleInk;
-use super::{rules, Layout};
-use crate::runs::Orientation;
+use super::{rules, UvLayout};
+use cel_ink::Orientation;
 
 /// How far from the line's direction an edge may turn and still run along it.
 pub const ANGLE_TOLERANCE_DEG: f64 = 15.0;
 
-fn follows(t: &TriangleInk, layout: &Layout) -> bool {
+fn follows(t: &TriangleInk, layout: &UvLayout) -> bool {
     let tan = ANGLE_TOLERANCE_DEG.to_radians().tan();
     let mut present = [false; 2];
     for &[x, y] in &t.inside {
@@ -36,7 +36,7 @@ fn follows(t: &TriangleInk, layout: &Layout) -> bool {
 }
 
 /// Runs the rule.
-pub fn check(layout: &Layout) -> Option<Finding> {
+pub fn check(layout: &UvLayout) -> Option<Finding> {
     let bad: Vec<&TriangleInk> = layout
         .triangles
         .iter()
@@ -49,9 +49,7 @@ pub fn check(layout: &Layout) -> Option<Finding> {
         .filter(|t| !t.inside.is_empty())
         .count();
     Some(
-        Finding::new(
-            rules::OBLIQUE,
-            Severity::Warning,
+        rules::finding(rules::OBLIQUE,
             format!(
                 "{} of {under} triangles under a line have no edge along it (first: triangle {}, \
                  texel {:?}): the line crosses unrelated topology",
@@ -73,7 +71,7 @@ mod tests {
     use super::super::*;
 
     fn run(p: &cel_scene::Primitive) -> Vec<Finding> {
-        testmesh::run(p, |l: &Layout| super::check(l).into_iter().collect())
+        testmesh::run(p, |l: &UvLayout| super::check(l).into_iter().collect())
     }
 
     #[test]

@@ -1,10 +1,17 @@
-//! The rule table of `celkit lines check`: codes, default severities, and
-//! what each finds.
+//! The rule table of `celkit lines check`: codes, default severities, what
+//! each finds, and the rule that looks for it.
 
-use cel_report::{RuleInfo, Severity};
+use cel_ink::Runs;
+use cel_report::{Finding, Rule, Severity};
+use cel_scene::Primitive;
 
-/// Ink texels off any horizontal or vertical run.
-pub const DIAGONAL: &str = "LINE_TEXEL_DIAGONAL";
+use super::{
+    degenerate, diagonal, flipped, minification, no_texcoord, oblique, seam, width, UvLayout,
+};
+
+/// Ink texels off any horizontal or vertical run (the code `celkit texcheck`
+/// gives ink that touches only at corners).
+pub const DIAGONAL: &str = "LINE_DIAGONAL";
 /// Triangles under a line with no edge along it.
 pub const OBLIQUE: &str = "LINE_OBLIQUE_TOPOLOGY";
 /// A line's width on the model.
@@ -21,32 +28,57 @@ pub const DEGENERATE: &str = "LINE_UV_DEGENERATE";
 /// A primitive with a line texture but without the UV set that samples it.
 pub const NO_TEXCOORD: &str = "LINE_NO_TEXCOORD";
 
-/// Every rule of the layout check.
-pub const RULES: &[RuleInfo] = &[
-    RuleInfo {
+/// What a rule of the layout check looks at. The texture rules run once per
+/// line texture; per primitive, the primitive rules run first, and only a
+/// primitive they find nothing on has its UV layout checked.
+#[derive(Debug, Clone, Copy)]
+pub enum LinesCheck {
+    /// Once per line texture: its ink analysis and the pointer naming it
+    /// (empty for a plain image file).
+    Texture(fn(&Runs, &str) -> Option<Finding>),
+    /// Once per primitive, given `n` of the `TEXCOORD_n` that samples the
+    /// line texture: a finding means its layout cannot be checked.
+    Primitive(fn(&Primitive, usize) -> Option<Finding>),
+    /// Once per primitive's UV layout, at most one finding.
+    Layout(fn(&UvLayout) -> Option<Finding>),
+    /// Once per primitive's UV layout, one finding per line on it.
+    LayoutPerLine(fn(&UvLayout) -> Vec<Finding>),
+}
+
+/// A finding of `code` at its default severity.
+pub(crate) fn finding(code: &str, message: impl Into<String>) -> Finding {
+    cel_report::finding(RULES, code, message)
+}
+
+/// Every rule of the layout check, in the order they run.
+pub const RULES: &[Rule<LinesCheck>] = &[
+    Rule {
         code: DIAGONAL,
         default_severity: Severity::Error,
         summary: "ink texels that are not on a horizontal or vertical run",
         explanation: "A single texel, or texels touching only at corners, shows its square shape \
                       when magnified. Draw only horizontal and vertical texel lines; curves and \
                       diagonals come from the UV layout.",
+        check: LinesCheck::Texture(diagonal::check),
     },
-    RuleInfo {
+    Rule {
         code: OBLIQUE,
         default_severity: Severity::Warning,
         summary: "triangles a texel line crosses with no edge along the line",
         explanation: "On Motomura's method the topology follows the drawn lines: every triangle \
                       under a line has an edge along it in UV space (within 15°). Unrelated \
                       topology is the mark of a plain line texture; the line will not bend with the mesh.",
+        check: LinesCheck::Layout(oblique::check),
     },
-    RuleInfo {
+    Rule {
         code: WIDTH,
         default_severity: Severity::Info,
         summary: "each line's width on the model: min, max and variation, in world units and pixels",
         explanation: "Line weight comes from the UV layout: a line is thicker where its texels \
                       cover more surface. Check that the weights match the drawing.",
+        check: LinesCheck::LayoutPerLine(width::check),
     },
-    RuleInfo {
+    Rule {
         code: SEAM,
         default_severity: Severity::Warning,
         summary: "UV seams that cut a line",
@@ -55,35 +87,40 @@ pub const RULES: &[RuleInfo] = &[
                       the line breaks or jumps. Sides over the same ink (a seam moved along the \
                       line's own row) are fine. Move the seam off the line or make the line \
                       continue across it in the texture.",
+        check: LinesCheck::Layout(seam::check),
     },
-    RuleInfo {
+    Rule {
         code: MINIFIED,
         default_severity: Severity::Warning,
         summary: "texels under a line that cover less than one pixel at the target view",
         explanation: "Bilinear anti-aliasing of texel lines holds while one texel covers at least \
                       about one pixel; below that the line flickers under sub-pixel motion. Give \
                       the line more surface per texel, or use mip-aware or analytic line sampling.",
+        check: LinesCheck::Layout(minification::check),
     },
-    RuleInfo {
+    Rule {
         code: FLIPPED,
         default_severity: Severity::Error,
         summary: "UV triangles under a line wound against the rest of their UV island (folded)",
         explanation: "A folded UV triangle maps the line mirrored and overlapping its neighbours: \
                       the line doubles or vanishes there.",
+        check: LinesCheck::Layout(flipped::check),
     },
-    RuleInfo {
+    Rule {
         code: DEGENERATE,
         default_severity: Severity::Error,
         summary: "triangles under a line with zero area in UV or on the model",
         explanation: "A zero-area UV triangle smears one texel over a face; a zero-area face \
                       hides the line. Both break the line's weight.",
+        check: LinesCheck::Layout(degenerate::check),
     },
-    RuleInfo {
+    Rule {
         code: NO_TEXCOORD,
         default_severity: Severity::Error,
         summary: "a primitive whose material has a line texture but no UV set to sample it",
         explanation: "The line mask is sampled with TEXCOORD_n (the profile's `lines.texcoord`, or \
                       --texcoord). Without it the lines cannot appear; add the UV set or point the \
                       check at the one that carries the lines.",
+        check: LinesCheck::Primitive(no_texcoord::check),
     },
 ];

@@ -10,16 +10,16 @@
 
 use std::collections::BTreeMap;
 
-use cel_report::{Finding, Location, LocationKind, Sample, Severity};
+use cel_report::{Finding, Location, LocationKind, Sample};
 
-use super::{rules, Layout};
+use super::{rules, UvLayout};
 
 fn length(a: [f64; 2], b: [f64; 2]) -> f64 {
     ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt()
 }
 
 /// The ink texel (or `None`) under each of `steps + 1` points from `a` to `b`.
-fn ink_along(layout: &Layout, a: [f64; 2], b: [f64; 2], steps: usize) -> Vec<Option<[u32; 2]>> {
+fn ink_along(layout: &UvLayout, a: [f64; 2], b: [f64; 2], steps: usize) -> Vec<Option<[u32; 2]>> {
     let (w, h) = (layout.runs.width as i64, layout.runs.height as i64);
     (0..=steps)
         .map(|k| {
@@ -35,7 +35,7 @@ fn ink_along(layout: &Layout, a: [f64; 2], b: [f64; 2], steps: usize) -> Vec<Opt
 }
 
 /// Runs the rule.
-pub fn check(layout: &Layout) -> Option<Finding> {
+pub fn check(layout: &UvLayout) -> Option<Finding> {
     let p = layout.primitive;
     let (min, max) = p.bounds()?;
     let diagonal =
@@ -114,9 +114,7 @@ pub fn check(layout: &Layout) -> Option<Finding> {
     }
     let (triangle, texel) = first?;
     Some(
-        Finding::new(
-            rules::SEAM,
-            Severity::Warning,
+        rules::finding(rules::SEAM,
             format!(
                 "{} UV seam edge(s) cut a line (first in triangle {triangle}, over texel {texel:?}): \
                  the line breaks or jumps there",
@@ -136,7 +134,7 @@ mod tests {
     use super::super::*;
 
     fn run(p: &cel_scene::Primitive) -> Vec<Finding> {
-        testmesh::run(p, |l: &Layout| super::check(l).into_iter().collect())
+        testmesh::run(p, |l: &UvLayout| super::check(l).into_iter().collect())
     }
 
     /// Splits the strip's vertices at station `at` and moves the second half's UVs by `shift`.

@@ -11,11 +11,11 @@
 use std::collections::BTreeMap;
 
 use cel_profile::formulas::world_to_pixels;
-use cel_report::{Finding, Severity};
+use cel_report::Finding;
 
 use super::footprint::TriangleInk;
-use super::{rules, Layout};
-use crate::runs::Orientation;
+use super::{rules, UvLayout};
+use cel_ink::Orientation;
 
 struct LineWidths<'a> {
     first_texel: [u32; 2],
@@ -23,7 +23,7 @@ struct LineWidths<'a> {
 }
 
 /// The width of line `line` where triangle `t` carries it, and a texel of it there.
-fn width_in(t: &TriangleInk, layout: &Layout, line: u32) -> Option<([u32; 2], f64)> {
+fn width_in(t: &TriangleInk, layout: &UvLayout, line: u32) -> Option<([u32; 2], f64)> {
     let (lx, ly) = t.texel_spacing()?;
     let mut h = Vec::new();
     let mut v = Vec::new();
@@ -47,7 +47,7 @@ fn width_in(t: &TriangleInk, layout: &Layout, line: u32) -> Option<([u32; 2], f6
 }
 
 /// Runs the rule: one finding per line that lies on the primitive.
-pub fn check(layout: &Layout) -> Vec<Finding> {
+pub fn check(layout: &UvLayout) -> Vec<Finding> {
     let mut lines: BTreeMap<u32, LineWidths> = BTreeMap::new();
     for t in &layout.triangles {
         let mut seen: Vec<u32> = t
@@ -89,9 +89,7 @@ pub fn check(layout: &Layout) -> Vec<Finding> {
         let px = |w: f64, d: f32| world_to_pixels(w as f32, d, fov, height) as f64;
         let [x, y] = widths.first_texel;
         out.push(
-            Finding::new(
-                rules::WIDTH,
-                Severity::Info,
+            rules::finding(rules::WIDTH,
                 format!(
                     "line at texel ({x}, {y}): width on the model {min:.4}–{max:.4} (variation {:.0}%), \
                      {:.2}–{:.2} px at {near} and {:.2}–{:.2} px at {far} (target view)",
@@ -126,7 +124,7 @@ mod tests {
     use super::super::*;
 
     fn widths(p: &cel_scene::Primitive) -> Vec<Finding> {
-        testmesh::run(p, |l: &Layout| super::check(l).into_iter().collect())
+        testmesh::run(p, |l: &UvLayout| super::check(l).into_iter().collect())
     }
 
     #[test]
@@ -172,7 +170,7 @@ mod tests {
             "t",
         )
         .unwrap();
-        let runs = crate::runs::Runs::analyse(&crate::generate(&spec).unwrap());
+        let runs = crate::generate(&spec).unwrap().runs();
         let rect = RectTarget {
             texture: [64, 64],
             min: [8, 8],
@@ -198,14 +196,7 @@ mod tests {
         .unwrap();
         let p = patch.mesh.to_primitive();
         let profile = Profile::ggxrd();
-        let layout = Layout {
-            primitive: &p,
-            triangles: footprint::triangles(&p, 0, &runs),
-            runs: &runs,
-            profile: &profile,
-            pointer: "/p".into(),
-            texcoord: 0,
-        };
+        let layout = UvLayout::new(&p, 0, &runs, &profile);
         let f = super::check(&layout);
         assert_eq!(f.len(), 1);
         let v = f[0].values.as_ref().unwrap();

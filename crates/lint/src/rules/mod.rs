@@ -1,55 +1,29 @@
 //! The rules, one per file, each a function from a prepared primitive to at
 //! most one finding (one finding per accessor per rule).
 
-use cel_profile::Profile;
 use cel_report::Finding;
 
 use crate::PrimitiveView;
 
-mod always_shadow;
-mod color_format;
-mod color_missing;
-mod color_no_alpha;
-mod color_range;
+pub(crate) mod always_shadow;
+pub(crate) mod color_format;
+pub(crate) mod color_missing;
+pub(crate) mod color_no_alpha;
+pub(crate) mod color_range;
 pub(crate) mod color_srgb_suspect;
-mod color_unpainted;
-mod control_seam;
-mod hull_crack;
-mod no_outline;
-mod normal_invalid;
-mod outline_buried;
-mod outline_normal_split;
-mod outline_subpixel;
-mod thickness_jump;
-
-/// A rule: a prepared primitive and the profile in, at most one finding out.
-pub type Check = fn(&PrimitiveView, &Profile) -> Option<Finding>;
-
-/// Every rule, in the order of the rule table.
-pub const CHECKS: &[Check] = &[
-    color_missing::check,
-    color_format::check,
-    color_no_alpha::check,
-    color_range::check,
-    color_unpainted::check,
-    color_srgb_suspect::check,
-    control_seam::check,
-    thickness_jump::check,
-    outline_buried::check,
-    outline_subpixel::check,
-    hull_crack::check,
-    normal_invalid::check,
-    outline_normal_split::check,
-    always_shadow::check,
-    no_outline::check,
-];
+pub(crate) mod color_unpainted;
+pub(crate) mod control_seam;
+pub(crate) mod hull_crack;
+pub(crate) mod no_outline;
+pub(crate) mod normal_invalid;
+pub(crate) mod outline_buried;
+pub(crate) mod outline_normal_split;
+pub(crate) mod outline_subpixel;
+pub(crate) mod thickness_jump;
 
 /// A finding of `code` at its default severity.
 fn finding(code: &str, message: impl Into<String>) -> Finding {
-    let severity = crate::rule(code)
-        .map(|r| r.default_severity)
-        .unwrap_or(cel_report::Severity::Error);
-    Finding::new(code, severity, message)
+    cel_report::finding(crate::RULES, code, message)
 }
 
 /// An `f32` as the `f64` of its shortest decimal form, so JSON shows `0.02`, not `0.0199999995`.
@@ -169,4 +143,4 @@ fn share_finding(
 }
 
 #[cfg(test)]
-pub(crate) mod testing;
+mod testing;

@@ -93,7 +93,7 @@ pub fn split_column(prim: &mut Primitive, size: usize, column: usize) -> Vec<u32
 }
 
 /// Runs one rule on `prim` under ggxrd.
-pub fn run(check: super::Check, prim: &Primitive) -> Option<Finding> {
+pub fn run(check: crate::Check, prim: &Primitive) -> Option<Finding> {
     let profile = Profile::ggxrd();
     check(&crate::PrimitiveView::new(prim, &profile), &profile)
 }

@@ -36,10 +36,10 @@ impl std::str::FromStr for Format {
 
 /// Renders `reports` in `format`. JSON gives one object for one report and an
 /// array for several; SARIF gives one log with one run.
-pub fn render(
+pub fn render<C>(
     format: Format,
     reports: &[crate::Report],
-    rules: &[crate::RuleInfo],
+    rules: &[crate::Rule<C>],
     tool: &str,
     color: bool,
 ) -> String {

@@ -4,7 +4,7 @@
 
 use serde_json::{json, Value};
 
-use crate::{Report, RuleInfo, Severity};
+use crate::{Report, Rule, Severity};
 
 fn level(severity: Severity) -> &'static str {
     match severity {
@@ -15,7 +15,7 @@ fn level(severity: Severity) -> &'static str {
 }
 
 /// All reports as one SARIF log.
-pub fn sarif(reports: &[Report], rules: &[RuleInfo], tool: &str) -> Value {
+pub fn sarif<C>(reports: &[Report], rules: &[Rule<C>], tool: &str) -> Value {
     let rule_list: Vec<Value> = rules
         .iter()
         .map(|r| {
@@ -73,11 +73,12 @@ mod tests {
 
     #[test]
     fn sarif_has_rules_results_and_levels() {
-        let rules = [RuleInfo {
+        let rules = [Rule {
             code: "C",
             default_severity: Severity::Error,
             summary: "s",
             explanation: "e",
+            check: (),
         }];
         let mut r = Report::new("f.gltf");
         r.push(Finding::new("C", Severity::Error, "m").at_pointer("/x"));

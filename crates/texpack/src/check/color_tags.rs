@@ -2,13 +2,17 @@
 //! chunk that makes an importer treat its channels as sRGB colour: `sRGB`,
 //! `iCCP`, or `gAMA` with a gamma other than 1 (PNG spec §11.3.3).
 
-use cel_report::{Finding, Severity};
+use cel_report::Finding;
 
-use super::codes;
+use super::{codes, rules, CheckInput};
 use crate::ColorTags;
 
-/// The finding, if any such chunk is present.
-pub fn check(tags: &ColorTags) -> Option<Finding> {
+/// The finding, if the file carries any such chunk.
+pub fn check(input: &CheckInput) -> Option<Finding> {
+    tagged(&input.decoded.tags)
+}
+
+fn tagged(tags: &ColorTags) -> Option<Finding> {
     let mut found = Vec::new();
     if tags.srgb {
         found.push("sRGB".to_string());
@@ -25,9 +29,8 @@ pub fn check(tags: &ColorTags) -> Option<Finding> {
         return None;
     }
     Some(
-        Finding::new(
+        rules::finding(
             codes::COLOR_TAG,
-            Severity::Warning,
             format!(
                 "the PNG carries {}: tools that honour it read this data texture as sRGB colour",
                 found.join(", ")
@@ -46,12 +49,12 @@ mod tests {
 
     #[test]
     fn each_tag_is_found_and_linear_gamma_is_fine() {
-        assert!(check(&ColorTags::default()).is_none());
+        assert!(tagged(&ColorTags::default()).is_none());
         let linear = ColorTags {
             gamma: Some(1.0),
             ..ColorTags::default()
         };
-        assert!(check(&linear).is_none());
+        assert!(tagged(&linear).is_none());
         for tags in [
             ColorTags {
                 srgb: true,
@@ -66,7 +69,7 @@ mod tests {
                 ..ColorTags::default()
             },
         ] {
-            assert_eq!(check(&tags).unwrap().code, codes::COLOR_TAG);
+            assert_eq!(tagged(&tags).unwrap().code, codes::COLOR_TAG);
         }
     }
 }

@@ -1,20 +1,24 @@
 //! Rule `TEX_NOT_POWER_OF_TWO`: width and height should be powers of two,
 //! for full mipmap chains and block compression without an import rescale.
 
-use cel_report::{Finding, Severity};
+use cel_report::Finding;
 
-use super::codes;
+use super::{codes, rules, CheckInput};
 
-/// The finding, if either side is not a power of two.
-pub fn check(width: u32, height: u32) -> Option<Finding> {
+/// The finding, if either side of the texture is not a power of two.
+pub fn check(input: &CheckInput) -> Option<Finding> {
+    let raster = &input.decoded.raster;
+    sides(raster.width(), raster.height())
+}
+
+fn sides(width: u32, height: u32) -> Option<Finding> {
     if width.is_power_of_two() && height.is_power_of_two() {
         return None;
     }
     let up = |v: u32| v.checked_next_power_of_two().unwrap_or(v);
     Some(
-        Finding::new(
+        rules::finding(
             codes::NOT_POWER_OF_TWO,
-            Severity::Warning,
             format!("the texture is {width}×{height}; a side that is not a power of two"),
         )
         .with_values(serde_json::json!({ "width": width, "height": height }))
@@ -32,10 +36,10 @@ mod tests {
 
     #[test]
     fn powers_of_two_pass_and_others_do_not() {
-        assert!(check(256, 1024).is_none());
-        assert!(check(1, 1).is_none());
-        assert!(check(300, 256).is_some());
-        let f = check(256, 100).unwrap();
+        assert!(sides(256, 1024).is_none());
+        assert!(sides(1, 1).is_none());
+        assert!(sides(300, 256).is_some());
+        let f = sides(256, 100).unwrap();
         assert_eq!(f.code, codes::NOT_POWER_OF_TWO);
         assert!(f.hint.unwrap().contains("256×128"));
     }

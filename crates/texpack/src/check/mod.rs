@@ -1,7 +1,7 @@
 //! The texture check (`celkit texcheck`): every rule over a decoded texture
 //! and its preset, giving one [`Report`] of findings (one per rule per
 //! channel, with texel places) and the [`Marks`] an overlay paints. One rule
-//! per file; this module holds the rule table and runs them in order.
+//! per file; `rules.rs` holds the rule table, this module runs it in order.
 
 mod color_tags;
 mod dimensions;
@@ -9,103 +9,24 @@ mod line_diagonal;
 mod line_isolated;
 mod line_thin;
 mod lines;
+mod missing_channel;
 mod overlay;
 mod range;
+mod rules;
 mod shadow_share;
+#[cfg(test)]
+mod testing;
 
+use cel_ink::InkMap;
 use cel_profile::Profile;
-use cel_report::{Location, LocationKind, Report, RuleInfo, Severity};
+use cel_report::{Location, LocationKind, Report};
 
-use crate::preset::{Preset, Role, Source};
+use crate::preset::{Preset, Role, Slot, Source};
 use crate::{Decoded, Plane};
 
 pub use overlay::{render_overlay, texture_overlay, PALETTE};
-
-/// Rule codes of the texture check.
-pub mod codes {
-    /// Width or height not a power of two.
-    pub const NOT_POWER_OF_TWO: &str = "TEX_NOT_POWER_OF_TWO";
-    /// A PNG colour-space chunk on a data texture.
-    pub const COLOR_TAG: &str = "TEX_COLOR_TAG";
-    /// A channel the preset needs is not in the file.
-    pub const MISSING_CHANNEL: &str = "TEX_MISSING_CHANNEL";
-    /// Values outside the slot's expected range.
-    pub const OUT_OF_RANGE: &str = "TEX_OUT_OF_RANGE";
-    /// Shadow-threshold texels that are permanently shadowed or always lit.
-    pub const SHADOW_SHARE: &str = "TEX_SHADOW_SHARE";
-    /// Line ink connected only at a corner.
-    pub const LINE_DIAGONAL: &str = "LINE_DIAGONAL";
-    /// A line that never reaches full ink: thinner than one texel.
-    pub const LINE_THIN: &str = "LINE_THIN";
-    /// An ink texel with no ink around it.
-    pub const LINE_ISOLATED: &str = "LINE_ISOLATED";
-}
-
-/// The rule table (`texcheck --explain`).
-pub const RULES: &[RuleInfo] = &[
-    RuleInfo {
-        code: codes::NOT_POWER_OF_TWO,
-        default_severity: Severity::Warning,
-        summary: "width or height is not a power of two",
-        explanation: "Mipmap chains and block compression want power-of-two sizes; some engines \
-                      rescale other sizes on import, which blurs data and moves line texels.",
-    },
-    RuleInfo {
-        code: codes::COLOR_TAG,
-        default_severity: Severity::Warning,
-        summary: "a data texture carries a colour-space tag (sRGB, iCCP or a gamma other than 1)",
-        explanation: "Image tools and some engine importers read sRGB, iCCP and gAMA chunks and \
-                      then treat the channels as sRGB colour, turning the standard 0.5 into \
-                      about 0.214. Re-save without the chunk (celkit pack writes none).",
-    },
-    RuleInfo {
-        code: codes::MISSING_CHANNEL,
-        default_severity: Severity::Error,
-        summary: "a channel the preset needs is not in the file",
-        explanation: "An RGB file read as RGBA gives A = 1 everywhere: for the ilm that means no \
-                      inner lines at all. Save the texture as RGBA.",
-    },
-    RuleInfo {
-        code: codes::OUT_OF_RANGE,
-        default_severity: Severity::Error,
-        summary: "values outside the preset's expected range for the channel",
-        explanation: "Each preset slot declares the range its values live in (an opaque alpha \
-                      is exactly 1). Values outside it are usually the wrong map in the slot \
-                      or a channel that was colour-converted.",
-    },
-    RuleInfo {
-        code: codes::SHADOW_SHARE,
-        default_severity: Severity::Info,
-        summary: "share of shadow-threshold texels in permanent shadow or always lit",
-        explanation: "Under the profile's shade formula (CONVENTIONS §5) a low ilm.G puts a \
-                      texel in shadow for every light direction and a high one lights it for \
-                      every direction. Both are legitimate paint, but large shares are worth \
-                      knowing; the overlay shows where.",
-    },
-    RuleInfo {
-        code: codes::LINE_DIAGONAL,
-        default_severity: Severity::Warning,
-        summary: "line ink whose texels touch only at a corner",
-        explanation: "Motomura lines are horizontal and vertical texel runs; a diagonal staircase \
-                      shows its square texels when magnified (CONVENTIONS §6). Draw the line \
-                      straight in the texture and bend it with the UV layout instead.",
-    },
-    RuleInfo {
-        code: codes::LINE_THIN,
-        default_severity: Severity::Warning,
-        summary: "a line that never reaches full ink: drawn thinner than one texel",
-        explanation: "A line under one texel wide is stored as pale, anti-aliased texels. \
-                      Bilinear filtering then fades and breaks it; a Motomura line is at least \
-                      one full-ink texel wide and gets its weight from the UV layout.",
-    },
-    RuleInfo {
-        code: codes::LINE_ISOLATED,
-        default_severity: Severity::Warning,
-        summary: "an ink texel with no ink among its eight neighbours",
-        explanation: "A single texel shows its square shape when magnified and is usually a \
-                      stray brush mark. Remove it, or extend it into a straight run.",
-    },
-];
+pub use rules::{codes, TexCheck, RULES};
+pub use shadow_share::ShadowShares;
 
 /// Per-texel flags for the overlay, one byte per texel, row-major.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -188,7 +109,67 @@ pub struct CheckInput<'a> {
     pub uri: &'a str,
 }
 
-/// Runs every texture rule. The report holds the findings in rule order,
+/// One channel of the texture as the channel rules see it, with the
+/// analyses that several rules share.
+#[derive(Debug, Clone)]
+pub struct ChannelView<'a> {
+    /// The output channel: `r`, `g`, `b` or `a`.
+    pub ch: char,
+    /// The preset's slot for it.
+    pub slot: &'a Slot,
+    /// Its samples; `None` when the file has no such channel.
+    pub plane: Option<Plane>,
+    /// The samples as numbers in [0, 1] (empty without a plane).
+    pub values: Vec<f32>,
+    /// Width in texels.
+    pub width: u32,
+    /// Height in texels.
+    pub height: u32,
+    /// How many channels the file has.
+    pub channels: usize,
+    /// The profile whose shade formula judges a shadow threshold.
+    pub profile: &'a Profile,
+    /// The line ink, for a channel whose slot holds lines.
+    pub ink: Option<InkMap>,
+    /// Permanent shadow and always-lit texels, for a shadow-threshold channel.
+    pub shadow: Option<ShadowShares>,
+}
+
+impl<'a> ChannelView<'a> {
+    /// The view of channel `ch` (its samples in `plane`, if the file has
+    /// them) of a file with `channels` channels.
+    pub fn new(
+        ch: char,
+        slot: &'a Slot,
+        plane: Option<Plane>,
+        channels: usize,
+        profile: &'a Profile,
+    ) -> Self {
+        // A grey file answers R, G and B with its one channel; that is what
+        // an engine samples too, so the checks run on it as it is.
+        let values = plane.as_ref().map(Plane::normalized).unwrap_or_default();
+        let (width, height) = plane.as_ref().map_or((0, 0), |p| (p.width, p.height));
+        let ink = (plane.is_some() && slot.role == Role::Lines)
+            .then(|| InkMap::from_values(&values, width, height));
+        let shadow = (plane.is_some() && slot.role == Role::ShadowThreshold)
+            .then(|| ShadowShares::measure(ch, &values, profile));
+        ChannelView {
+            ch,
+            slot,
+            plane,
+            values,
+            width,
+            height,
+            channels,
+            profile,
+            ink,
+            shadow,
+        }
+    }
+}
+
+/// Runs every texture rule of [`RULES`]: the texture rules, then channel by
+/// channel the channel rules. The report holds the findings in that order,
 /// plus `info` statistics; the marks are for [`render_overlay`].
 ///
 /// ```
@@ -216,64 +197,30 @@ pub fn check_texture(input: CheckInput) -> (Report, Marks) {
     report
         .info
         .insert("channels".into(), raster.channel_count().into());
-
-    report.findings.extend(dimensions::check(width, height));
-    report
-        .findings
-        .extend(color_tags::check(&input.decoded.tags));
-
+    for rule in RULES {
+        if let TexCheck::Texture(check) = rule.check {
+            report.findings.extend(check(&input));
+        }
+    }
     let sources = [Source::R, Source::G, Source::B, Source::A];
-    for (i, (ch, slot)) in input.preset.slots().into_iter().enumerate() {
-        let plane: Plane = match raster.plane(sources[i]) {
-            Some(p) => p,
-            None => {
-                if slot.constant.is_none() {
-                    report.push(missing_channel(ch, &slot.name, raster.channel_count()));
-                }
-                continue;
-            }
-        };
-        // A grey file answers R, G and B with its one channel; that is what
-        // an engine samples too, so the checks run on it as it is.
-        let values = plane.normalized();
-        report
-            .findings
-            .extend(range::check(ch, slot, &plane, &values, &mut marks));
-        match slot.role {
-            Role::Data => {}
-            Role::ShadowThreshold => {
-                let (finding, stats) =
-                    shadow_share::check(ch, &values, width, input.profile, &mut marks);
-                report.findings.extend(finding);
-                report.info.insert("shadowThreshold".into(), stats);
-            }
-            Role::Lines => {
-                let ink = lines::ink(&values);
-                report
-                    .findings
-                    .extend(line_diagonal::check(ch, &ink, width, height, &mut marks));
-                report
-                    .findings
-                    .extend(line_thin::check(ch, &values, width, height, &mut marks));
-                report
-                    .findings
-                    .extend(line_isolated::check(ch, &ink, width, height, &mut marks));
+    for ((ch, slot), source) in input.preset.slots().into_iter().zip(sources) {
+        let view = ChannelView::new(
+            ch,
+            slot,
+            raster.plane(source),
+            raster.channel_count(),
+            input.profile,
+        );
+        if let Some(shares) = &view.shadow {
+            report
+                .info
+                .insert("shadowThreshold".into(), shares.stats.clone());
+        }
+        for rule in RULES {
+            if let TexCheck::Channel(check) = rule.check {
+                report.findings.extend(check(&view, &mut marks));
             }
         }
     }
     (report, marks)
-}
-
-fn missing_channel(ch: char, name: &str, channels: usize) -> cel_report::Finding {
-    cel_report::Finding::new(
-        codes::MISSING_CHANNEL,
-        Severity::Error,
-        format!(
-            "the preset puts `{name}` in channel {}, but the file has {channels} channel(s) and no {}",
-            ch.to_ascii_uppercase(),
-            ch.to_ascii_uppercase()
-        ),
-    )
-    .with_values(serde_json::json!({ "channel": ch.to_string(), "slot": name, "channels": channels }))
-    .with_hint("save the texture as RGBA")
 }

@@ -3,7 +3,7 @@
 //! a whole number (nearest) so that single texels stay visible.
 
 use super::Marks;
-use crate::{Depth, Layout, Pixels};
+use crate::{ChannelLayout, Depth, Pixels};
 
 /// Rule colours, in priority order (the first flag set on a texel wins).
 pub const PALETTE: &[(u8, [u8; 3], &str)] = &[
@@ -72,7 +72,7 @@ pub fn render_overlay(background: &[[u8; 3]], marks: &Marks) -> Pixels {
         width: ow as u32,
         height: oh as u32,
         depth: Depth::Eight,
-        layout: Layout::Rgb,
+        layout: ChannelLayout::Rgb,
         bytes,
     }
 }

@@ -2,19 +2,14 @@
 //! declared range, with half a sample step of slack for quantisation. One
 //! finding per channel, listing the texels.
 
-use cel_report::{Finding, Severity};
+use cel_report::Finding;
 
-use super::{codes, first_texel, texel_location, Marks};
-use crate::{Plane, Slot};
+use super::{codes, first_texel, rules, texel_location, ChannelView, Marks};
 
-/// The finding for channel `ch`, if any value is out of range.
-pub fn check(
-    ch: char,
-    slot: &Slot,
-    plane: &Plane,
-    values: &[f32],
-    marks: &mut Marks,
-) -> Option<Finding> {
+/// The finding for the channel, if any value is out of its slot's range.
+pub fn check(view: &ChannelView, marks: &mut Marks) -> Option<Finding> {
+    let (ch, slot, values) = (view.ch, view.slot, &view.values);
+    let plane = view.plane.as_ref()?;
     let slack = 0.5 / f32::from(plane.depth.max());
     let [lo, hi] = slot.range;
     let hit: Vec<bool> = values
@@ -32,9 +27,8 @@ pub fn check(
         .filter(|(_, &h)| h)
         .fold((f32::MAX, f32::MIN), |(a, b), (&v, _)| (a.min(v), b.max(v)));
     Some(
-        Finding::new(
+        rules::finding(
             codes::OUT_OF_RANGE,
-            Severity::Error,
             format!(
                 "channel {} ({}): {} of {} texels outside [{lo}, {hi}], {}",
                 ch.to_ascii_uppercase(),
@@ -58,11 +52,12 @@ pub fn check(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{Depth, Preset};
+    use crate::{Depth, Plane, Preset};
 
     #[test]
     fn opaque_alpha_slot_flags_only_translucent_texels() {
         let preset = Preset::builtin("orm").unwrap();
+        let profile = cel_profile::Profile::ggxrd();
         let plane = Plane {
             width: 3,
             height: 1,
@@ -70,19 +65,14 @@ mod tests {
             values: vec![255, 254, 255],
         };
         let mut marks = Marks::new(3, 1);
-        let f = check(
-            'a',
-            &preset.slots.a,
-            &plane,
-            &plane.normalized(),
-            &mut marks,
-        )
-        .unwrap();
+        let view = ChannelView::new('a', &preset.slots.a, Some(plane), 4, &profile);
+        let f = check(&view, &mut marks).unwrap();
         let location = f.location.unwrap();
         assert_eq!((location.count, location.total), (1, 3));
         assert_eq!(location.first[0].texel, Some([1, 0]));
         assert_eq!(marks.count(Marks::OUT_OF_RANGE), 1);
         let full = Plane::filled(3, 1, Depth::Eight, 255);
-        assert!(check('a', &preset.slots.a, &full, &full.normalized(), &mut marks).is_none());
+        let view = ChannelView::new('a', &preset.slots.a, Some(full), 4, &profile);
+        assert!(check(&view, &mut marks).is_none());
     }
 }

@@ -3,20 +3,16 @@
 //! its line texture (`check`).
 
 use crate::checker::ReportArgs;
-use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::{anyhow, bail, Context, Result};
-use cel_lines::check::{check_primitive, check_texture, footprint, RULES};
 use cel_lines::curves_file::CurvesFile;
-use cel_lines::overlay::Overlay;
-use cel_lines::runs::Runs;
-use cel_lines::{LineMask, TextureSpec};
-use cel_profile::{Channel, LineTexture, Profile};
+use cel_lines::{check_scene, LineMask, LinesError, MaskOptions, SceneCheck, TextureSpec, RULES};
+use cel_profile::{Channel, Profile};
 use cel_report::render::{render, Format};
-use cel_report::{FilterOptions, Report};
-use cel_scene::{CelTexture, Scene};
+use cel_report::FilterOptions;
+use cel_scene::Scene;
 
 use super::demo::DemoContext;
 use crate::common;
@@ -152,12 +148,12 @@ fn generate_file(spec: &Path) -> Result<LineMask> {
 fn texture(args: TextureArgs) -> Result<ExitCode> {
     common::check_not_input(&args.output, &[&args.spec], args.overwrite)?;
     let mask = generate_file(&args.spec)?;
-    let short = cel_lines::texels::non_axis_texels(&Runs::analyse(&mask));
+    let short = cel_ink::off_axis_texels(&mask.runs());
     if let Some([x, y]) = short.first() {
         eprintln!(
             "celkit: warning: {} ink texel(s) are on runs shorter than {} texels (first at ({x}, {y})); they will show as squares when magnified",
             short.len(),
-            cel_lines::texels::MIN_RUN
+            cel_ink::MIN_RUN
         );
     }
     common::write_atomic(&args.output, &mask.png_bytes())?;
@@ -218,201 +214,39 @@ fn strip(args: StripArgs) -> Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-/// Where the line mask of a check comes from.
-#[derive(Clone)]
-struct MaskChoice {
-    file: Option<PathBuf>,
-    channel: Channel,
-    texcoord: u32,
-}
-
-/// A decoded mask with its analysis and the pointer its texture findings use.
-struct LoadedMask {
-    mask: LineMask,
-    runs: Runs,
-    pointer: String,
-}
-
-fn load_mask(path: &Path, channel: Channel, pointer: String) -> Result<LoadedMask> {
-    let mask = LineMask::read(path, channel.index()).map_err(|e| anyhow!(e))?;
-    let runs = Runs::analyse(&mask);
-    Ok(LoadedMask {
-        mask,
-        runs,
-        pointer,
-    })
-}
-
-/// The result of checking one file: its report and what an overlay needs.
-struct Checked {
-    report: Report,
-    overlay: Option<(LineMask, Overlay)>,
-}
-
+/// Checks the file at `path` and applies the user's filter to its report.
 fn check_file(
     path: &Path,
     profile: &Profile,
-    choice: &MaskChoice,
+    options: &MaskOptions,
     filter: &FilterOptions,
-) -> Result<Checked> {
+) -> Result<SceneCheck> {
     let scene = Scene::load(path).map_err(|e| anyhow!(e))?;
-    let mut report = Report::new(path.display().to_string());
-    let mut masks: BTreeMap<String, LoadedMask> = BTreeMap::new();
-    if let Some(file) = &choice.file {
-        masks.insert(
-            String::new(),
-            load_mask(file, choice.channel, String::new())?,
-        );
-    }
-    let mut overlay = Overlay::default();
-    let mut first_mask: Option<String> = choice.file.as_ref().map(|_| String::new());
-    let mut checked = 0;
-    for primitive in scene.primitives().filter(|p| p.mode.is_triangles()) {
-        let (key, transform) = if choice.file.is_some() {
-            (String::new(), None)
-        } else {
-            let Some(material) = primitive.material.and_then(|m| scene.materials.get(m)) else {
-                continue;
-            };
-            let source = match profile.lines.texture {
-                LineTexture::Ilm => &material.ilm_texture,
-                LineTexture::Separate => &material.line_texture,
-            };
-            let Some(source) = source else { continue };
-            let key = match source {
-                CelTexture::Extras(r) => format!("/textures/{}", r.texture),
-                CelTexture::Sidecar(p) => p.display().to_string(),
-            };
-            if !masks.contains_key(&key) {
-                let loaded = match source {
-                    CelTexture::Extras(r) => {
-                        let image = scene.decode_texture(r.texture).map_err(|e| anyhow!(e))?;
-                        let mask = LineMask::from_image(&image, choice.channel.index());
-                        let runs = Runs::analyse(&mask);
-                        LoadedMask {
-                            mask,
-                            runs,
-                            pointer: key.clone(),
-                        }
-                    }
-                    CelTexture::Sidecar(p) => {
-                        eprintln!(
-                            "celkit: {}: using the sidecar line texture {}",
-                            path.display(),
-                            p.display()
-                        );
-                        load_mask(p, choice.channel, String::new())?
-                    }
-                };
-                masks.insert(key.clone(), loaded);
-            }
-            let transform = match source {
-                CelTexture::Extras(r) => r.transform,
-                CelTexture::Sidecar(_) => None,
-            };
-            (key, transform)
-        };
-        let loaded = &masks[&key];
-        first_mask.get_or_insert(key.clone());
-        if primitive.texcoord(choice.texcoord as usize).is_none() {
-            report.push(
-                cel_report::Finding::new(
-                    cel_lines::check::rules::NO_TEXCOORD,
-                    cel_report::Severity::Error,
-                    format!(
-                        "the primitive has no TEXCOORD_{} to sample its line texture with",
-                        choice.texcoord
-                    ),
-                )
-                .at_pointer(primitive.pointer.clone()),
-            );
-            continue;
-        }
-        checked += 1;
-        let placed = in_world(&scene, primitive, transform, choice.texcoord as usize);
-        let primitive = &placed;
-        report.findings.extend(check_primitive(
-            primitive,
-            choice.texcoord as usize,
-            &loaded.runs,
-            profile,
-        ));
-        if first_mask.as_deref() == Some(key.as_str()) {
-            let tris = footprint::triangles(primitive, choice.texcoord as usize, &loaded.runs);
-            overlay.add_primitive(
-                &primitive.attribute_pointer(&format!("TEXCOORD_{}", choice.texcoord)),
-                tris.iter().map(|t| t.texel).collect(),
-            );
-        }
-    }
-    if masks.is_empty() {
-        bail!(
-            "{}: no line texture: no material names one (extras.celkit.{}); pass --texture FILE",
+    let mut checked = check_scene(&scene, profile, options, &path.display().to_string())
+        .map_err(|e| match e {
+            LinesError::NoLineTexture { .. } => anyhow!("{e}; pass --texture FILE"),
+            e => anyhow!(e),
+        })?;
+    for sidecar in &checked.sidecars {
+        eprintln!(
+            "celkit: {}: using the sidecar line texture {}",
             path.display(),
-            match profile.lines.texture {
-                LineTexture::Ilm => "ilmTexture",
-                LineTexture::Separate => "lineTexture",
-            }
+            sidecar.display()
         );
     }
-    for loaded in masks.values() {
-        report
-            .findings
-            .extend(check_texture(&loaded.runs, &loaded.pointer));
-    }
-    report
-        .info
-        .insert("primitives_checked".into(), checked.into());
-    report.info.insert(
-        "line_textures".into(),
-        masks
-            .iter()
-            .map(|(k, m)| serde_json::json!({ "texture": k, "size": [m.mask.width, m.mask.height], "lines": m.runs.lines }))
-            .collect::<Vec<_>>()
-            .into(),
-    );
-    filter.apply(&mut report);
-    report.sort();
-    let overlay = first_mask
-        .and_then(|k| masks.remove(&k))
-        .map(|m| (m.mask, overlay));
-    Ok(Checked { report, overlay })
+    filter.apply(&mut checked.report);
+    Ok(checked)
 }
 
-/// The primitive with its positions in world space, placed by the first node
-/// that instances its mesh (widths and pixel sizes are then in world units);
-/// unchanged when no node instances it.
-/// The primitive as the check sees it: placed by the first node that
-/// instances its mesh (posed by its skin if it has one, as the renderer
-/// does), and UV set `texcoord` through the line texture's
-/// `KHR_texture_transform`, so UVs and texels line up as the renderer
-/// samples them.
-fn in_world(
-    scene: &Scene,
-    primitive: &cel_scene::Primitive,
-    transform: Option<cel_scene::UvTransform>,
-    texcoord: usize,
-) -> cel_scene::Primitive {
-    let placement = scene
-        .first_instance_of(primitive.mesh)
-        .map(|instance| instance.place(primitive));
-    let mut placed = match placement {
-        Some(cel_scene::Placement::Posed(posed)) => *posed,
-        Some(cel_scene::Placement::Rigid { world, .. }) => {
-            let mut placed = primitive.clone();
-            for p in &mut placed.positions {
-                *p = world.transform_point3(glam::Vec3::from(*p)).to_array();
-            }
-            placed
-        }
-        None => primitive.clone(),
+/// Paints the findings of `checked` on its first line texture into `out`
+/// (nothing when no primitive was checked against a texture).
+fn write_overlay(out: &Path, checked: &SceneCheck) -> Result<bool> {
+    let Some((mask, overlay)) = &checked.overlay else {
+        return Ok(false);
     };
-    if let (Some(t), Some(uvs)) = (transform, placed.texcoords.get_mut(texcoord)) {
-        for uv in uvs.iter_mut() {
-            *uv = t.apply(*uv);
-        }
-    }
-    placed
+    let image = image::DynamicImage::ImageRgb8(overlay.paint(mask, &checked.report.findings));
+    common::write_atomic(out, &cel_lines::encode_png(&image))?;
+    Ok(true)
 }
 
 fn check(args: CheckArgs) -> Result<ExitCode> {
@@ -422,10 +256,10 @@ fn check(args: CheckArgs) -> Result<ExitCode> {
     }
     let profile = Profile::resolve(&args.profile).map_err(|e| anyhow!("--profile: {e}"))?;
     let filter = report.filter(RULES)?;
-    let choice = MaskChoice {
-        file: args.texture.clone(),
-        channel: args.channel.unwrap_or(profile.lines.channel),
-        texcoord: args.texcoord.unwrap_or(profile.lines.texcoord),
+    let options = MaskOptions {
+        texture: args.texture.clone(),
+        channel: args.channel,
+        texcoord: args.texcoord,
     };
     let files = common::collect_inputs(&args.paths, &["gltf", "glb"])?;
     if args.overlay.is_some() && files.len() != 1 {
@@ -447,13 +281,12 @@ fn check(args: CheckArgs) -> Result<ExitCode> {
         "lines check",
         &files,
         RULES,
-        |path| check_file(path, &profile, &choice, &filter),
+        |path| check_file(path, &profile, &options, &filter),
         |_, checked| {
-            if let (Some(out), Some((mask, overlay))) = (&args.overlay, &checked.overlay) {
-                let image =
-                    image::DynamicImage::ImageRgb8(overlay.paint(mask, &checked.report.findings));
-                common::write_atomic(out, &cel_lines::encode_png(&image))?;
-                eprintln!("wrote {}", out.display());
+            if let Some(out) = &args.overlay {
+                if write_overlay(out, &checked)? {
+                    eprintln!("wrote {}", out.display());
+                }
             }
             Ok(checked.report)
         },
@@ -522,12 +355,12 @@ pub fn demo(ctx: &DemoContext) -> Result<Vec<PathBuf>> {
         Err(error) => eprintln!("lines strip: refused: {error:#}"),
     }
     let sample = need(ctx.clean_sample())?;
-    let choice = MaskChoice {
-        file: None,
-        channel: profile.lines.channel,
-        texcoord: profile.lines.texcoord,
-    };
-    let checked = check_file(&sample, &profile, &choice, &FilterOptions::default())?;
+    let checked = check_file(
+        &sample,
+        &profile,
+        &MaskOptions::default(),
+        &FilterOptions::default(),
+    )?;
     let reports = std::slice::from_ref(&checked.report);
     for (format, ext) in [(Format::Json, "json"), (Format::Human, "txt")] {
         let out = ctx.output(&format!("character.lines.{ext}"));
@@ -537,10 +370,8 @@ pub fn demo(ctx: &DemoContext) -> Result<Vec<PathBuf>> {
         )?;
         written.push(out);
     }
-    if let Some((mask, overlay)) = &checked.overlay {
-        let out = ctx.output("character.lines-overlay.png");
-        let image = image::DynamicImage::ImageRgb8(overlay.paint(mask, &checked.report.findings));
-        common::write_atomic(&out, &cel_lines::encode_png(&image))?;
+    let out = ctx.output("character.lines-overlay.png");
+    if write_overlay(&out, &checked)? {
         written.push(out);
     }
     let c = checked.report.counts();

@@ -1,4 +1,4 @@
-//! In-memory images: a decoded input ([`Raster`], any colour type the
+//! Pixel buffers in memory: a decoded input ([`Raster`], any colour type the
 //! `image` crate gives), one channel of it ([`Plane`], integer samples at
 //! their own bit depth), and an output in PNG sample order ([`Pixels`]).
 //! Samples stay integers end to end so that packing is exact.
@@ -114,7 +114,7 @@ impl Plane {
 
 /// How the channels of a [`Pixels`] buffer are laid out.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Layout {
+pub enum ChannelLayout {
     /// One grey channel.
     Grey,
     /// Red, green, blue.
@@ -123,13 +123,13 @@ pub enum Layout {
     Rgba,
 }
 
-impl Layout {
+impl ChannelLayout {
     /// Channels per texel.
     pub fn channels(self) -> usize {
         match self {
-            Layout::Grey => 1,
-            Layout::Rgb => 3,
-            Layout::Rgba => 4,
+            ChannelLayout::Grey => 1,
+            ChannelLayout::Rgb => 3,
+            ChannelLayout::Rgba => 4,
         }
     }
 }
@@ -145,14 +145,14 @@ pub struct Pixels {
     /// Bit depth.
     pub depth: Depth,
     /// Channel layout.
-    pub layout: Layout,
+    pub layout: ChannelLayout,
     /// The sample bytes.
     pub bytes: Vec<u8>,
 }
 
 impl Pixels {
     /// Interleaves planes of one size and depth (1, 3 or 4 of them).
-    pub fn interleave(planes: &[&Plane], layout: Layout) -> Pixels {
+    pub fn interleave(planes: &[&Plane], layout: ChannelLayout) -> Pixels {
         assert_eq!(planes.len(), layout.channels(), "one plane per channel");
         let first = planes[0];
         let (width, height, depth) = (first.width, first.height, first.depth);
@@ -384,7 +384,7 @@ mod tests {
         let a = Plane::filled(1, 1, Depth::Sixteen, 0x0102);
         let b = Plane::filled(1, 1, Depth::Sixteen, 0x0304);
         let c = Plane::filled(1, 1, Depth::Sixteen, 0x0506);
-        let px = Pixels::interleave(&[&a, &b, &c], Layout::Rgb);
+        let px = Pixels::interleave(&[&a, &b, &c], ChannelLayout::Rgb);
         assert_eq!(px.bytes, vec![1, 2, 3, 4, 5, 6]);
     }
 

@@ -4,9 +4,7 @@
 //! horizontal line has a long horizontal run, and its vertical run is the
 //! line's thickness.
 
-use std::collections::VecDeque;
-
-use crate::LineMask;
+use crate::{label_components, InkMap};
 
 /// How a line runs through a texel.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -37,72 +35,43 @@ pub struct Runs {
     pub lines: u32,
     /// Each line's thickness in texels: the median over its texels of the shorter run.
     pub thickness: Vec<u32>,
+    ink: InkMap,
+}
+
+/// Lengths of the runs of true values along `count` texels starting at
+/// `first`, `step` apart, written into `out` at the same places.
+fn runs_along(ink: &[bool], first: usize, step: usize, count: usize, out: &mut [u32]) {
+    let mut k = 0;
+    while k < count {
+        if !ink[first + k * step] {
+            k += 1;
+            continue;
+        }
+        let start = k;
+        while k < count && ink[first + k * step] {
+            k += 1;
+        }
+        for j in start..k {
+            out[first + j * step] = (k - start) as u32;
+        }
+    }
 }
 
 impl Runs {
-    /// Analyses `mask`.
-    pub fn analyse(mask: &LineMask) -> Self {
-        let (w, h) = (mask.width as usize, mask.height as usize);
-        let ink: Vec<bool> = mask.values.iter().map(|&v| v < 0.5).collect();
+    /// Analyses the ink of a mask.
+    pub fn analyse(ink: InkMap) -> Self {
+        let (w, h) = (ink.width as usize, ink.height as usize);
+        let flags = ink.as_slice();
         let mut h_run = vec![0u32; w * h];
         let mut v_run = vec![0u32; w * h];
         for y in 0..h {
-            let mut x = 0;
-            while x < w {
-                if !ink[y * w + x] {
-                    x += 1;
-                    continue;
-                }
-                let start = x;
-                while x < w && ink[y * w + x] {
-                    x += 1;
-                }
-                h_run[y * w + start..y * w + x].fill((x - start) as u32);
-            }
+            runs_along(flags, y * w, 1, w, &mut h_run);
         }
         for x in 0..w {
-            let mut y = 0;
-            while y < h {
-                if !ink[y * w + x] {
-                    y += 1;
-                    continue;
-                }
-                let start = y;
-                while y < h && ink[y * w + x] {
-                    y += 1;
-                }
-                for yy in start..y {
-                    v_run[yy * w + x] = (y - start) as u32;
-                }
-            }
+            runs_along(flags, x, w, h, &mut v_run);
         }
-        let mut line = vec![u32::MAX; w * h];
-        let mut lines = 0;
-        let mut queue = VecDeque::new();
-        for start in 0..w * h {
-            if !ink[start] || line[start] != u32::MAX {
-                continue;
-            }
-            line[start] = lines;
-            queue.push_back(start);
-            while let Some(i) = queue.pop_front() {
-                let (x, y) = ((i % w) as i64, (i / w) as i64);
-                for dy in -1..=1 {
-                    for dx in -1..=1 {
-                        let (nx, ny) = (x + dx, y + dy);
-                        if nx < 0 || ny < 0 || nx >= w as i64 || ny >= h as i64 {
-                            continue;
-                        }
-                        let j = ny as usize * w + nx as usize;
-                        if ink[j] && line[j] == u32::MAX {
-                            line[j] = lines;
-                            queue.push_back(j);
-                        }
-                    }
-                }
-            }
-            lines += 1;
-        }
+        let components = label_components(flags, ink.width, ink.height);
+        let (line, lines) = (components.labels, components.count);
         let mut shorter: Vec<Vec<u32>> = vec![Vec::new(); lines as usize];
         for i in 0..w * h {
             if line[i] != u32::MAX {
@@ -117,18 +86,24 @@ impl Runs {
             })
             .collect();
         Runs {
-            width: mask.width,
-            height: mask.height,
+            width: ink.width,
+            height: ink.height,
             h_run,
             v_run,
             line,
             lines,
             thickness,
+            ink,
         }
     }
 
     fn index(&self, x: u32, y: u32) -> usize {
         y as usize * self.width as usize + x as usize
+    }
+
+    /// The ink the runs were measured on.
+    pub fn ink(&self) -> &InkMap {
+        &self.ink
     }
 
     /// True for an ink texel.
@@ -162,40 +137,40 @@ impl Runs {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
+
+    /// A `width × height` mask of paper with ink where `inked` says.
+    pub fn mask(width: u32, height: u32, inked: impl Fn(u32, u32) -> bool) -> InkMap {
+        let values: Vec<f32> = (0..height)
+            .flat_map(|y| (0..width).map(move |x| (x, y)))
+            .map(|(x, y)| if inked(x, y) { 0.0 } else { 1.0 })
+            .collect();
+        InkMap::from_values(&values, width, height)
+    }
 
     #[test]
     fn runs_thickness_and_lines() {
-        let mut mask = LineMask::filled(10, 10, 1.0);
-        for x in 1..9 {
-            mask.set(x, 2, 0.0);
-            mask.set(x, 3, 0.0);
-        }
-        for y in 5..10 {
-            mask.set(4, y, 0.0);
-        }
-        let runs = Runs::analyse(&mask);
+        let runs = Runs::analyse(mask(10, 10, |x, y| {
+            ((1..9).contains(&x) && (2..4).contains(&y)) || (x == 4 && y >= 5)
+        }));
         assert_eq!(runs.lines, 2);
         assert_eq!(runs.orientation(3, 2), Some((Orientation::Horizontal, 2)));
         assert_eq!(runs.orientation(4, 7), Some((Orientation::Vertical, 1)));
         assert_eq!(runs.orientation(0, 0), None);
         assert_ne!(runs.line_at(3, 2), runs.line_at(4, 7));
         assert_eq!(runs.thickness, vec![2, 1]);
+        assert_eq!(runs.h_run[2 * 10 + 1], 8);
+        assert_eq!(runs.v_run[9 * 10 + 4], 5);
     }
 
     #[test]
     fn corners_of_a_box_border_are_junctions() {
-        let mut mask = LineMask::filled(20, 20, 1.0);
-        for i in 2..18 {
-            for t in 0..2 {
-                mask.set(i, 2 + t, 0.0);
-                mask.set(i, 16 + t, 0.0);
-                mask.set(2 + t, i, 0.0);
-                mask.set(16 + t, i, 0.0);
-            }
-        }
-        let runs = Runs::analyse(&mask);
+        let band = |i: u32| (2..18).contains(&i);
+        let edge = |t: u32| (2..4).contains(&t) || (16..18).contains(&t);
+        let runs = Runs::analyse(mask(20, 20, |x, y| {
+            (band(x) && edge(y)) || (band(y) && edge(x))
+        }));
         assert_eq!(runs.lines, 1);
         assert_eq!(runs.orientation(2, 2), Some((Orientation::Junction, 2)));
         assert_eq!(runs.orientation(9, 3), Some((Orientation::Horizontal, 2)));
