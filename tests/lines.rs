@@ -239,7 +239,7 @@ fn strips_carrying_their_texture_check_without_errors() {
     );
     assert!(image::open(&overlay).is_ok());
     // The stray vertical segment of the spec is on no mesh, and the texture has no diagonal.
-    assert!(!codes.contains(&"LINE_TEXEL_DIAGONAL"));
+    assert!(!codes.contains(&"LINE_DIAGONAL"));
 }
 
 /// A one-mesh asset with an RGBA ilm whose A carries `ink` texels, written into `dir`.
@@ -383,7 +383,7 @@ fn diagonal_texels_in_the_material_texture_are_an_error_at_the_texture() {
         .as_array()
         .unwrap()
         .iter()
-        .find(|m| m["code"] == "LINE_TEXEL_DIAGONAL")
+        .find(|m| m["code"] == "LINE_DIAGONAL")
         .expect("diagonal finding");
     assert_eq!(diag["pointer"], "/textures/0");
 }
@@ -438,6 +438,55 @@ fn texture_flag_and_separate_profile_choose_the_mask() {
     ]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("lineTexture"), "{}", stderr(&o));
+}
+
+#[test]
+fn a_sidecar_ilm_next_to_the_base_colour_is_checked_and_named_on_stderr() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut ilm = image::RgbaImage::from_pixel(64, 64, image::Rgba([128, 128, 128, 255]));
+    for (x, y) in line_texels() {
+        ilm.get_pixel_mut(x, y).0[3] = 0;
+    }
+    ilm.save(dir.path().join("body_ilm.png")).unwrap();
+    image::RgbImage::from_pixel(4, 4, image::Rgb([200, 150, 120]))
+        .save(dir.path().join("body.png"))
+        .unwrap();
+    let asset = NewAsset {
+        generator: "test".into(),
+        meshes: vec![NewMesh {
+            material: Some(0),
+            ..strip_mesh(false)
+        }],
+        materials: vec![NewMaterial {
+            name: "skin".into(),
+            base_color_factor: [1.0; 4],
+            base_color: Some(NewTexture {
+                uri: "body.png".into(),
+                texcoord: 0,
+                nearest: false,
+            }),
+            ..Default::default()
+        }],
+    };
+    let file = dir.path().join("model.gltf");
+    cel_scene::write_new_asset(&asset, &file).unwrap();
+    let o = celkit(&["lines", "check", path(&file), "--format", "json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("using the sidecar line texture")
+            && stderr(&o).contains("body_ilm.png"),
+        "{}",
+        stderr(&o)
+    );
+    let report: Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(report["info"]["primitives_checked"], 1);
+    let textures = report["info"]["line_textures"].as_array().unwrap();
+    assert_eq!(textures.len(), 1);
+    assert!(textures[0]["texture"]
+        .as_str()
+        .unwrap()
+        .ends_with("body_ilm.png"));
+    assert_eq!(textures[0]["lines"], 1);
 }
 
 #[test]

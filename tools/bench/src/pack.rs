@@ -11,7 +11,8 @@ use std::process::Command;
 
 use anyhow::{bail, ensure, Context, Result};
 use cel_texpack::{
-    encode_png, pack_files, Compression, Depth, ChannelLayout, PackOptions, Pixels, Preset, SlotInput,
+    encode_png, pack_files, ChannelLayout, Compression, Depth, PackOptions, Pixels, Preset,
+    SlotInput,
 };
 
 use crate::chart::{self, Chart};

@@ -166,7 +166,7 @@ fn inked(lines: &[f32], x: f32, y: f32) -> bool {
         (x.floor() as i64).rem_euclid(size),
         (y.floor() as i64).rem_euclid(size),
     );
-    lines[(ty * size + tx) as usize] < 0.5
+    cel_ink::is_ink(lines[(ty * size + tx) as usize])
 }
 
 /// The smallest world distance between neighbouring texel rows or columns

@@ -222,11 +222,12 @@ fn check_file(
     filter: &FilterOptions,
 ) -> Result<SceneCheck> {
     let scene = Scene::load(path).map_err(|e| anyhow!(e))?;
-    let mut checked = check_scene(&scene, profile, options, &path.display().to_string())
-        .map_err(|e| match e {
+    let mut checked = check_scene(&scene, profile, options, &path.display().to_string()).map_err(
+        |e| match e {
             LinesError::NoLineTexture { .. } => anyhow!("{e}; pass --texture FILE"),
             e => anyhow!(e),
-        })?;
+        },
+    )?;
     for sidecar in &checked.sidecars {
         eprintln!(
             "celkit: {}: using the sidecar line texture {}",

@@ -1,0 +1,116 @@
+//! `docs/RULES.md` is generated from the rule tables of every checker
+//! (`cel_report::RulesDoc` over `cel_lint::RULES`, `cel_texpack::RULES`,
+//! `cel_lines::RULES` and `cel_texpack::SSS_RULES`). This test fails when the
+//! committed file is stale; `CELKIT_BLESS=1` rewrites it. `--explain` prints
+//! the same entries, for every code of every checker.
+
+use std::path::Path;
+
+use cel_report::{Rule, RulesDoc};
+
+use crate::support::{celkit, code, stderr, stdout};
+
+const PREAMBLE: &str = "# celkit rules\n\n\
+    Every finding code of celkit's checkers, with its default severity, what it finds, \
+    why it matters and how to fix it. `--explain CODE` on a checker prints one entry, \
+    `--explain` all of them. Generated from the checkers' rule tables; do not edit by \
+    hand (`CELKIT_BLESS=1 cargo test --test tests rules_doc` regenerates it).\n\n\
+    Renamed codes (one code per fault in every checker):\n\n\
+    | was | is | checker |\n|---|---|---|\n\
+    | `LINE_TEXEL_DIAGONAL` | `LINE_DIAGONAL` | `celkit lines check` (`celkit texcheck` gives the same code) |\n";
+
+fn rules_md() -> String {
+    RulesDoc::new(PREAMBLE)
+        .checker(
+            "celkit lint",
+            "Vertex-colour conventions and outline geometry of glTF assets. \
+             Rule table: `crates/lint/src/table.rs`.",
+            cel_lint::RULES,
+        )
+        .checker(
+            "celkit texcheck",
+            "Channel-packed textures against their preset, and the Motomura lines of a \
+             line channel. Rule table: `crates/texpack/src/check/rules.rs`.",
+            cel_texpack::RULES,
+        )
+        .checker(
+            "celkit lines check",
+            "UV layouts against their line texture, and the line texture itself. \
+             Rule table: `crates/lines/src/check/rules.rs`.",
+            cel_lines::RULES,
+        )
+        .checker(
+            "celkit sss derive",
+            "The SSS texture derived from a colour designer's shadow colours (no \
+             `--explain`). Rule table: `crates/texpack/src/sss.rs`.",
+            cel_texpack::SSS_RULES,
+        )
+        .finish()
+}
+
+#[test]
+fn rules_md_matches_the_rule_tables() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/RULES.md");
+    let expected = rules_md();
+    if std::env::var_os("CELKIT_BLESS").is_some_and(|v| v == "1") {
+        std::fs::write(&path, &expected).expect("write docs/RULES.md");
+        return;
+    }
+    let actual = std::fs::read_to_string(&path).unwrap_or_default();
+    assert!(
+        actual == expected,
+        "docs/RULES.md is stale: run `CELKIT_BLESS=1 cargo test --test tests rules_doc`"
+    );
+    for code in cel_lint::RULES
+        .iter()
+        .map(|r| r.code)
+        .chain(cel_texpack::RULES.iter().map(|r| r.code))
+        .chain(cel_lines::RULES.iter().map(|r| r.code))
+    {
+        assert!(actual.contains(&format!("### `{code}`")), "{code}");
+    }
+}
+
+/// Runs `command --explain CODE` (the code in lower case) for every rule.
+fn explains_every_rule<C>(command: &[&str], rules: &[Rule<C>]) {
+    for rule in rules {
+        let lower = rule.code.to_ascii_lowercase();
+        let out = celkit(&[command, &["--explain", &lower]].concat());
+        assert_eq!(code(&out), 0, "{command:?} {}: {}", rule.code, stderr(&out));
+        assert_eq!(
+            stdout(&out),
+            rule.to_markdown(),
+            "{command:?} {}",
+            rule.code
+        );
+    }
+}
+
+#[test]
+fn explain_prints_every_code_of_every_checker() {
+    explains_every_rule(&["lint"], cel_lint::RULES);
+    explains_every_rule(&["texcheck"], cel_texpack::RULES);
+    explains_every_rule(&["lines", "check"], cel_lines::RULES);
+}
+
+#[test]
+fn the_diagonal_fault_has_one_code_in_both_checkers() {
+    assert!(cel_report::rule(cel_texpack::RULES, "LINE_DIAGONAL").is_some());
+    assert!(cel_report::rule(cel_lines::RULES, "LINE_DIAGONAL").is_some());
+    for command in [&["texcheck"][..], &["lines", "check"]] {
+        let out = celkit(&[command, &["--explain", "LINE_TEXEL_DIAGONAL"]].concat());
+        assert_eq!(code(&out), 2, "{command:?}");
+    }
+}
+
+#[test]
+fn explain_prints_one_rule_and_rejects_unknown_codes() {
+    let out = celkit(&["lint", "--explain", "hull_crack"]);
+    assert_eq!(code(&out), 0);
+    let text = stdout(&out);
+    assert!(text.starts_with("### `HULL_CRACK` (warning)"), "{text}");
+    assert!(text.contains("bake outline-normals"));
+    let out = celkit(&["lint", "--explain", "NOPE"]);
+    assert_eq!(code(&out), 2);
+    assert!(stderr(&out).contains("unknown rule code `NOPE`"));
+}
