@@ -242,13 +242,26 @@ fn strips_carrying_their_texture_check_without_errors() {
     assert!(!codes.contains(&"LINE_DIAGONAL"));
 }
 
-/// A one-mesh asset with an RGBA ilm whose A carries `ink` texels, written into `dir`.
-fn asset_with_ilm(dir: &Path, mesh: NewMesh, ink: &[(u32, u32)]) -> PathBuf {
+/// Writes a 64² RGBA ilm whose A carries `ink` texels to `path`.
+fn write_ilm(path: &Path, ink: &[(u32, u32)]) {
     let mut ilm = image::RgbaImage::from_pixel(64, 64, image::Rgba([128, 128, 128, 255]));
     for &(x, y) in ink {
         ilm.get_pixel_mut(x, y).0[3] = 0;
     }
-    ilm.save(dir.join("ilm.png")).unwrap();
+    ilm.save(path).unwrap();
+}
+
+/// A texture reference to `uri` on `TEXCOORD_0`.
+fn texture(uri: &str) -> NewTexture {
+    NewTexture {
+        uri: uri.into(),
+        texcoord: 0,
+        nearest: false,
+    }
+}
+
+/// Writes `dir/model.gltf`: `mesh` with `material`.
+fn write_model(dir: &Path, mesh: NewMesh, material: NewMaterial) -> PathBuf {
     let asset = NewAsset {
         generator: "test".into(),
         meshes: vec![NewMesh {
@@ -258,17 +271,22 @@ fn asset_with_ilm(dir: &Path, mesh: NewMesh, ink: &[(u32, u32)]) -> PathBuf {
         materials: vec![NewMaterial {
             name: "skin".into(),
             base_color_factor: [1.0; 4],
-            ilm: Some(NewTexture {
-                uri: "ilm.png".into(),
-                texcoord: 0,
-                nearest: false,
-            }),
-            ..Default::default()
+            ..material
         }],
     };
     let file = dir.join("model.gltf");
     cel_scene::write_new_asset(&asset, &file).unwrap();
     file
+}
+
+/// A one-mesh asset with an RGBA ilm whose A carries `ink` texels, written into `dir`.
+fn asset_with_ilm(dir: &Path, mesh: NewMesh, ink: &[(u32, u32)]) -> PathBuf {
+    write_ilm(&dir.join("ilm.png"), ink);
+    let material = NewMaterial {
+        ilm: Some(texture("ilm.png")),
+        ..Default::default()
+    };
+    write_model(dir, mesh, material)
 }
 
 /// A strip of quads over texel rows 29..33, columns 4..60, of a 64² texture.
@@ -443,33 +461,15 @@ fn texture_flag_and_separate_profile_choose_the_mask() {
 #[test]
 fn a_sidecar_ilm_next_to_the_base_colour_is_checked_and_named_on_stderr() {
     let dir = tempfile::tempdir().unwrap();
-    let mut ilm = image::RgbaImage::from_pixel(64, 64, image::Rgba([128, 128, 128, 255]));
-    for (x, y) in line_texels() {
-        ilm.get_pixel_mut(x, y).0[3] = 0;
-    }
-    ilm.save(dir.path().join("body_ilm.png")).unwrap();
+    write_ilm(&dir.path().join("body_ilm.png"), &line_texels());
     image::RgbImage::from_pixel(4, 4, image::Rgb([200, 150, 120]))
         .save(dir.path().join("body.png"))
         .unwrap();
-    let asset = NewAsset {
-        generator: "test".into(),
-        meshes: vec![NewMesh {
-            material: Some(0),
-            ..strip_mesh(false)
-        }],
-        materials: vec![NewMaterial {
-            name: "skin".into(),
-            base_color_factor: [1.0; 4],
-            base_color: Some(NewTexture {
-                uri: "body.png".into(),
-                texcoord: 0,
-                nearest: false,
-            }),
-            ..Default::default()
-        }],
+    let material = NewMaterial {
+        base_color: Some(texture("body.png")),
+        ..Default::default()
     };
-    let file = dir.path().join("model.gltf");
-    cel_scene::write_new_asset(&asset, &file).unwrap();
+    let file = write_model(dir.path(), strip_mesh(false), material);
     let o = celkit(&["lines", "check", path(&file), "--format", "json"]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert!(

@@ -202,19 +202,28 @@ impl Raster {
     /// given here directly is quantised to 16-bit RGBA so that every channel
     /// query has integer samples.
     pub fn new(image: DynamicImage) -> Raster {
-        use DynamicImage as D;
-        let image = match image {
-            D::ImageLuma8(_)
-            | D::ImageLumaA8(_)
-            | D::ImageRgb8(_)
-            | D::ImageRgba8(_)
-            | D::ImageLuma16(_)
-            | D::ImageLumaA16(_)
-            | D::ImageRgb16(_)
-            | D::ImageRgba16(_) => image,
-            other => D::ImageRgba16(other.to_rgba16()),
+        let image = if Raster::has_integer_samples(&image) {
+            image
+        } else {
+            DynamicImage::ImageRgba16(image.to_rgba16())
         };
         Raster { image }
+    }
+
+    /// True for the images a raster holds as they are: 8- or 16-bit integer samples.
+    pub fn has_integer_samples(image: &DynamicImage) -> bool {
+        use DynamicImage as D;
+        matches!(
+            image,
+            D::ImageLuma8(_)
+                | D::ImageLumaA8(_)
+                | D::ImageRgb8(_)
+                | D::ImageRgba8(_)
+                | D::ImageLuma16(_)
+                | D::ImageLumaA16(_)
+                | D::ImageRgb16(_)
+                | D::ImageRgba16(_)
+        )
     }
 
     /// The decoded image.

@@ -128,18 +128,7 @@ pub fn decode_image(bytes: &[u8], path: &Path, limits: ReadLimits) -> Result<Dec
             reason: "the decoded size differs from the header".into(),
         });
     }
-    use image::DynamicImage as D;
-    if !matches!(
-        image,
-        D::ImageLuma8(_)
-            | D::ImageLumaA8(_)
-            | D::ImageRgb8(_)
-            | D::ImageRgba8(_)
-            | D::ImageLuma16(_)
-            | D::ImageLumaA16(_)
-            | D::ImageRgb16(_)
-            | D::ImageRgba16(_)
-    ) {
+    if !Raster::has_integer_samples(&image) {
         return Err(TexError::Unsupported {
             path: path.to_path_buf(),
             reason: format!(
