@@ -56,6 +56,31 @@ impl LineMask {
         cel_ink::Runs::analyse(self.ink())
     }
 
+    /// How many texels of `self` and `other` differ once stored as 8-bit
+    /// greyscale (as [`LineMask::png_bytes`] writes them); every texel (at
+    /// least one) when the sizes differ.
+    ///
+    /// ```
+    /// let a = cel_lines::LineMask::filled(2, 2, 1.0);
+    /// let mut b = a.clone();
+    /// b.set(1, 0, 0.999);
+    /// assert_eq!(a.texels_differing_in_8_bits(&b), 0);
+    /// b.set(1, 1, 0.5);
+    /// assert_eq!(a.texels_differing_in_8_bits(&b), 1);
+    /// assert_eq!(a.texels_differing_in_8_bits(&cel_lines::LineMask::filled(1, 2, 1.0)), 4);
+    /// ```
+    pub fn texels_differing_in_8_bits(&self, other: &LineMask) -> usize {
+        if (self.width, self.height) != (other.width, other.height) {
+            return self.len().max(1);
+        }
+        let q = |v: f32| (v * 255.0).round() as u8;
+        self.values
+            .iter()
+            .zip(&other.values)
+            .filter(|(a, b)| q(**a) != q(**b))
+            .count()
+    }
+
     /// Number of texels.
     pub fn len(&self) -> usize {
         self.values.len()

@@ -12,7 +12,6 @@ pub mod footprint;
 mod minification;
 mod no_texcoord;
 mod oblique;
-mod placement;
 pub mod rules;
 mod scene;
 mod seam;
@@ -25,7 +24,6 @@ use cel_scene::Primitive;
 
 use footprint::TriangleInk;
 
-pub use placement::place_in_world;
 pub use rules::{LinesCheck, RULES};
 pub use scene::{check_scene, MaskOptions, SceneCheck};
 

@@ -2,10 +2,12 @@
 //! primitive samples (the one file given for all, or its material's ilm or
 //! line texture as the profile says), each texture decoded and analysed
 //! once, the primitive rules (`LINE_NO_TEXCOORD`), each checked primitive
-//! placed in the world ([`place_in_world`]) with its UVs taken through the
-//! texture's `KHR_texture_transform` (so UVs and texels line up as the
-//! renderer samples them), the layout rules per primitive and the texture
-//! rules per texture.
+//! placed in the world where the renderer draws it (`cel_scene`'s
+//! placement of the first instance of its mesh: posed by its skin, else
+//! moved by its node's world matrix, so widths and pixel sizes are in world
+//! units) with its UVs taken through the texture's `KHR_texture_transform`
+//! (so UVs and texels line up as the renderer samples them), the layout
+//! rules per primitive and the texture rules per texture.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -13,9 +15,9 @@ use std::path::{Path, PathBuf};
 use cel_ink::Runs;
 use cel_profile::{Channel, LineTexture, Profile};
 use cel_report::Report;
-use cel_scene::{CelTexture, Primitive, Scene, UvTransform};
+use cel_scene::{CelTexture, Placement, Primitive, Scene, UvTransform};
 
-use super::{check_layout, check_preconditions, check_texture, place_in_world, UvLayout};
+use super::{check_layout, check_preconditions, check_texture, UvLayout};
 use crate::overlay::Overlay;
 use crate::{LineMask, LinesError};
 
@@ -92,15 +94,29 @@ fn line_texture<'s>(
     }
 }
 
-/// `primitive` as the layout check sees it: in the world, and UV set
-/// `texcoord` through the line texture's transform.
+/// `primitive` as the layout check sees it: in the world as the first
+/// instance of its mesh places it (unchanged when no node instances it),
+/// and UV set `texcoord` through the line texture's transform.
 fn as_checked(
     scene: &Scene,
     primitive: &Primitive,
     transform: Option<UvTransform>,
     texcoord: usize,
 ) -> Primitive {
-    let mut placed = place_in_world(scene, primitive);
+    let placement = scene
+        .first_instance_of(primitive.mesh)
+        .map(|instance| instance.place(primitive));
+    let mut placed = match placement {
+        Some(Placement::Posed(posed)) => *posed,
+        Some(Placement::Rigid { world, .. }) => {
+            let mut moved = primitive.clone();
+            for p in &mut moved.positions {
+                *p = world.transform_point3(glam::Vec3::from(*p)).to_array();
+            }
+            moved
+        }
+        None => primitive.clone(),
+    };
     if let (Some(t), Some(uvs)) = (transform, placed.texcoords.get_mut(texcoord)) {
         for uv in uvs.iter_mut() {
             *uv = t.apply(*uv);

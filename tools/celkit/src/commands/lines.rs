@@ -317,16 +317,7 @@ pub fn demo(ctx: &DemoContext) -> Result<Vec<PathBuf>> {
     written.push(out);
     let committed = need(ctx.samples.join("textures/ilm_lines.png"))?;
     let reference = LineMask::read(&committed, 0).map_err(|e| anyhow!(e))?;
-    let differing = if (reference.width, reference.height) == (mask.width, mask.height) {
-        let q = |v: f32| (v * 255.0).round() as u8;
-        mask.values
-            .iter()
-            .zip(&reference.values)
-            .filter(|(a, b)| q(**a) != q(**b))
-            .count()
-    } else {
-        mask.len().max(1)
-    };
+    let differing = mask.texels_differing_in_8_bits(&reference);
     if differing == 0 {
         eprintln!(
             "lines texture: {} matches {}",
