@@ -12,7 +12,7 @@ bl_info = {
     "version": (0, 1, 0),
     "blender": (3, 4, 0),
     "location": "3D Viewport > Sidebar (N) > celkit",
-    "description": "Lint cel-shading vertex-colour controls and outlines with celkit, paint controls as data",
+    "description": "Lint cel-shading vertex-colour controls with celkit; paint them as data",
     "category": "Import-Export",
 }
 

@@ -49,12 +49,12 @@ def _profile_args(profile: str) -> List[str]:
 
 
 def lint_json(binary: str, model: str, profile: str) -> str:
-    """`celkit lint MODEL --format json`: the report text (exit 1, findings at error level, is not a failure)."""
+    """`celkit lint MODEL --format json`: the report (exit 1, error findings, is no failure)."""
     return run(binary, ["lint", model, "--format", "json", *_profile_args(profile)], (0, 1)).stdout
 
 
 def bake_outline_normals(binary: str, model: str, profile: str) -> None:
-    """`celkit bake outline-normals MODEL --overwrite`: `_OUTLINE_NORMAL` written into the file in place."""
+    """`celkit bake outline-normals MODEL --overwrite`: `_OUTLINE_NORMAL` written in place."""
     run(binary, ["bake", "outline-normals", model, "--overwrite", *_profile_args(profile)])
 
 
@@ -67,7 +67,7 @@ def render(
     view: str,
     debug: Optional[str],
 ) -> None:
-    """`celkit render MODEL -o OUTPUT.png`, a debug view (with the lint painted for `findings`) when given."""
+    """`celkit render MODEL -o OUTPUT.png`, in a debug view when given (`findings`: linted)."""
     args = ["render", model, "-o", output, "--size", f"{size}x{size}", "--view", view]
     if debug:
         args += ["--debug", debug]

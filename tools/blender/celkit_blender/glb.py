@@ -55,7 +55,7 @@ class Glb:
             raise GlbError(f"{path}: GLB without a JSON chunk")
 
     def node_names_of_mesh(self, mesh: int) -> List[str]:
-        """Names of the nodes that instance mesh `mesh` (Blender's exporter names them after the objects)."""
+        """Names of the nodes that instance mesh `mesh` (the exporter names them after objects)."""
         return [
             node.get("name", "")
             for node in self.document.get("nodes", [])
@@ -78,7 +78,8 @@ class Glb:
             raise GlbError(f"{self.path}: accessor {accessor_index} is sparse or has no data")
         if not 0 <= index < accessor["count"]:
             raise GlbError(
-                f"{self.path}: accessor {accessor_index} has no element {index} (count {accessor['count']})"
+                f"{self.path}: accessor {accessor_index} has no element {index}"
+                f" (count {accessor['count']})"
             )
         code, size, divisor = _COMPONENT_TYPES[accessor["componentType"]]
         components = _COMPONENTS[accessor["type"]]
@@ -113,4 +114,3 @@ def yup_to_zup(v: Tuple[float, float, float]) -> Tuple[float, float, float]:
 def gltf_uv_to_blender(uv: Tuple[float, float]) -> Tuple[float, float]:
     """A glTF UV in Blender's convention (v grows upwards)."""
     return (uv[0], 1.0 - uv[1])
-

@@ -50,7 +50,9 @@ class MeshArrays:
                 return found
         return found
 
-    def corner_distance(self, corners: np.ndarray, vertex: Dict[str, Tuple[float, ...]]) -> np.ndarray:
+    def corner_distance(
+        self, corners: np.ndarray, vertex: Dict[str, Tuple[float, ...]]
+    ) -> np.ndarray:
         """How far each of `corners` is from the exported vertex in normal, UVs and colour."""
         distance = np.zeros(corners.size)
         normal = vertex.get("NORMAL")
@@ -67,7 +69,9 @@ class MeshArrays:
         return distance
 
 
-def blender_vertices(arrays: MeshArrays, vertex: Dict[str, Tuple[float, ...]], every_copy: bool) -> Set[int]:
+def blender_vertices(
+    arrays: MeshArrays, vertex: Dict[str, Tuple[float, ...]], every_copy: bool
+) -> Set[int]:
     """The Blender vertices an exported vertex came from: every vertex at its position when
     `every_copy` (a place of a corner rule stands for all copies of the corner), otherwise
     the vertex of the closest matching corner (more than one only on an exact tie)."""

@@ -48,7 +48,10 @@ def _suspect_channels(context):
         if item.code == "COLOR_SRGB_SUSPECT":
             for name in item.objects():
                 named.setdefault(name, set()).update(item.channels)
-    return {name: "".join(c for c in controls.CHANNELS if c in letters) for name, letters in named.items()}
+    return {
+        name: "".join(c for c in controls.CHANNELS if c in letters)
+        for name, letters in named.items()
+    }
 
 
 class CELKIT_OT_repair_srgb(bpy.types.Operator):
@@ -68,7 +71,11 @@ class CELKIT_OT_repair_srgb(bpy.types.Operator):
         with pipeline.object_mode(context):
             for name, channels in sorted(_suspect_channels(context).items()):
                 obj = bpy.data.objects.get(name)
-                if obj is not None and obj.type == "MESH" and controls.repair_srgb(obj.data, channels):
+                if (
+                    obj is not None
+                    and obj.type == "MESH"
+                    and controls.repair_srgb(obj.data, channels)
+                ):
                     repaired.append(f"{name} ({','.join(channels)})")
         if not repaired:
             self.report({"WARNING"}, "nothing to repair: the objects of the finding are gone")
@@ -89,7 +96,11 @@ class CELKIT_OT_convert_corner_colours(bpy.types.Operator):
     @classmethod
     def poll(cls, context):
         obj = context.active_object
-        return obj is not None and obj.type == "MESH" and controls.control_attribute(obj.data) is not None
+        return (
+            obj is not None
+            and obj.type == "MESH"
+            and controls.control_attribute(obj.data) is not None
+        )
 
     def execute(self, context):
         mesh = context.active_object.data
@@ -97,7 +108,9 @@ class CELKIT_OT_convert_corner_colours(bpy.types.Operator):
         name = attribute.name
         mesh.attributes.active = mesh.attributes[name]
         with pipeline.object_mode(context):
-            bpy.ops.geometry.attribute_convert(mode="GENERIC", domain="POINT", data_type="FLOAT_COLOR")
+            bpy.ops.geometry.attribute_convert(
+                mode="GENERIC", domain="POINT", data_type="FLOAT_COLOR"
+            )
         # The converted attribute replaces the old one under the same name; it stays what exports.
         colors = mesh.color_attributes
         colors.active_color = colors[name]

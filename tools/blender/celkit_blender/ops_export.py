@@ -38,7 +38,7 @@ class CELKIT_OT_export(bpy.types.Operator, ExportHelper):
 
 
 def show_image(context, image) -> bool:
-    """Shows `image` in an image editor: one already open, else a new window; False in background mode."""
+    """Shows `image` in an open image editor, else in a new window; False in background mode."""
     wm = context.window_manager
     for window in wm.windows:
         for area in window.screen.areas:

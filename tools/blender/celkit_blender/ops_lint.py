@@ -98,7 +98,9 @@ class CELKIT_OT_show_finding(bpy.types.Operator):
     bl_label = "Select places"
     bl_options = {"REGISTER", "UNDO"}
 
-    index: bpy.props.IntProperty(name="Finding", default=-1, description="-1: the one highlighted in the list")
+    index: bpy.props.IntProperty(
+        name="Finding", default=-1, description="-1: the one highlighted in the list"
+    )
 
     @classmethod
     def poll(cls, context):
@@ -111,7 +113,9 @@ class CELKIT_OT_show_finding(bpy.types.Operator):
         item = results.active_finding()
         finding = item.as_finding()
         if finding.primitive is None or not finding.places:
-            self.report({"WARNING"}, f"{finding.code} has no vertex places to select. {finding.hint}")
+            self.report(
+                {"WARNING"}, f"{finding.code} has no vertex places to select. {finding.hint}"
+            )
             return {"CANCELLED"}
         objects = [bpy.data.objects.get(name) for name in item.objects()]
         objects = [o for o in objects if o is not None and o.type == "MESH"]
@@ -143,7 +147,9 @@ class CELKIT_OT_show_finding(bpy.types.Operator):
         results.selected_count = total
         shown = f"{len(finding.places)} of {finding.count} places" if finding.count else "places"
         note = f"; {missing} made by a modifier, not in the mesh" if missing else ""
-        self.report({"INFO"}, f"{finding.code}: {total} vertices selected ({shown}{note}). {finding.hint}")
+        self.report(
+            {"INFO"}, f"{finding.code}: {total} vertices selected ({shown}{note}). {finding.hint}"
+        )
         return {"FINISHED"}
 
 

@@ -40,7 +40,9 @@ class CelkitFinding(bpy.types.PropertyGroup):
     total: bpy.props.IntProperty()
     kind: bpy.props.StringProperty()
     places_json: bpy.props.StringProperty(description="The finding's first places, as JSON")
-    objects_json: bpy.props.StringProperty(description="The Blender objects of the finding's mesh, as JSON")
+    objects_json: bpy.props.StringProperty(
+        description="The Blender objects of the finding's mesh, as JSON"
+    )
     channels: bpy.props.StringProperty(description="Channel letters the finding names")
 
     def fill(self, finding: report.Finding, objects):
@@ -59,7 +61,10 @@ class CelkitFinding(bpy.types.PropertyGroup):
 
     def as_finding(self) -> report.Finding:
         """The parsed finding back (places, pointer) for mapping it onto the mesh."""
-        places = [report.Place(i, tuple(p) if p else None) for i, p in json.loads(self.places_json or "[]")]
+        places = [
+            report.Place(i, tuple(p) if p else None)
+            for i, p in json.loads(self.places_json or "[]")
+        ]
         return report.Finding(
             uri="",
             code=self.code,
@@ -100,7 +105,10 @@ class CelkitOptions(bpy.types.PropertyGroup):
 
     bake_outline_normals: bpy.props.BoolProperty(
         name="Bake outline normals",
-        description="Write _OUTLINE_NORMAL with `celkit bake outline-normals` into every export (and so into what the lint checks)",
+        description=(
+            "Write _OUTLINE_NORMAL with `celkit bake outline-normals` into every export "
+            "(and so into what the lint checks)"
+        ),
         default=True,
     )
     channel: bpy.props.EnumProperty(

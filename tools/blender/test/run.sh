@@ -17,6 +17,7 @@ skip() {
     echo "SKIPPED: the Blender add-on test did not run: $1"
     echo "Install Blender 3.4+ with numpy (apt-get install -y blender python3-numpy)."
     echo "=================================================================="
+    echo "blender: 0 passed, 0 failed, 1 skipped"
     exit 0
 }
 
@@ -49,7 +50,8 @@ export BLENDER_USER_DATAFILES="$work/datafiles"
 set +e
 blender -b --factory-startup --python-exit-code 1 \
     --python "$here/test_addon.py" -- "$celkit" "$work" 2>&1 |
-    grep -v -e '^$' -e 'Draco mesh compression is not available' -e '| INFO: '
+    grep -v -e '^$' -e 'Draco mesh compression is not available' -e '| INFO: ' \
+        -e '^Blender quit$' -e 'celkit_blender not disabled'
 status="${PIPESTATUS[0]}"
 set -e
 exit "$status"

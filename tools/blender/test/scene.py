@@ -49,13 +49,13 @@ def build():
     mesh.from_pydata(verts, [], faces)
     mesh.update()
     layer = mesh.uv_layers.new(name="UVMap")
-    for polygon, face_uvs in zip(mesh.polygons, uvs):
-        for loop_index, uv in zip(polygon.loop_indices, face_uvs):
+    for polygon, face_uvs in zip(mesh.polygons, uvs, strict=True):
+        for loop_index, uv in zip(polygon.loop_indices, face_uvs, strict=True):
             layer.data[loop_index].uv = uv
     controls = mesh.color_attributes.new("Controls", "FLOAT_COLOR", "POINT")
     mesh.color_attributes.active_color = controls
     mesh.color_attributes.render_color_index = mesh.color_attributes.find("Controls")
-    for vertex, value in zip(mesh.vertices, controls.data):
+    for vertex, value in zip(mesh.vertices, controls.data, strict=True):
         # Typed into the colour picker: RGB go through the sRGB decode, A does not.
         value.color_srgb = (1.0, 0.5, 0.0, A_AT_SEAM - 0.125 * abs(vertex.co.z))
     n = QUADS + 1

@@ -11,9 +11,9 @@ and the vertices they select, repairs both, and lints clean. Ends with
 import importlib.util
 import json
 import os
+import shutil
 import subprocess
 import sys
-import shutil
 import tempfile
 import traceback
 
@@ -25,7 +25,9 @@ import scene  # noqa: E402
 
 # build_zip by path: tools/blender itself must not be on sys.path, or Blender would enable
 # the add-on from the source folder instead of the installed zip.
-_spec = importlib.util.spec_from_file_location("build_zip", os.path.join(os.path.dirname(HERE), "build_zip.py"))
+_spec = importlib.util.spec_from_file_location(
+    "build_zip", os.path.join(os.path.dirname(HERE), "build_zip.py")
+)
 build_zip = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(build_zip)
 
@@ -115,7 +117,10 @@ def install():
     bpy.ops.preferences.addon_enable(module=ADDON)
     expect(ADDON in bpy.context.preferences.addons, "not enabled")
     installed = sys.modules[ADDON].__file__
-    expect(installed.startswith(os.environ.get("BLENDER_USER_SCRIPTS", WORK)), f"enabled from {installed}")
+    expect(
+        installed.startswith(os.environ.get("BLENDER_USER_SCRIPTS", WORK)),
+        f"enabled from {installed}",
+    )
     bpy.context.preferences.addons[ADDON].preferences.celkit_path = CELKIT
     results = bpy.context.window_manager.celkit
     for op in ("lint", "show_finding", "set_control", "repair_srgb", "export", "preview"):
@@ -163,7 +168,9 @@ def mapping_is_exact():
         vertex = data.vertex(0, 0, i)
         expected = brute_force_vertices(seamed.data, vertex)
         got = blender_vertices(arrays, vertex, every_copy=False)
-        expect(len(expected) == 1 and got == expected, f"vertex {i}: add-on {got}, expected {expected}")
+        expect(
+            len(expected) == 1 and got == expected, f"vertex {i}: add-on {got}, expected {expected}"
+        )
 
 
 @check("selecting the seam finding selects both copies of the seeded corner, in edit mode")
@@ -185,7 +192,10 @@ def select_srgb():
     for index in places:
         expected |= brute_force_vertices(seamed.data, data.vertex(0, 0, index))
     expect(len(places) == 8, f"{len(places)} places listed, the report keeps 8")
-    expect(got == expected and len(got) == len(places), f"selected {sorted(got)}, want {sorted(expected)}")
+    expect(
+        got == expected and len(got) == len(places),
+        f"selected {sorted(got)}, want {sorted(expected)}",
+    )
 
 
 @check("repair sRGB-converted controls brings G back to the typed 0.5, nothing else changes")
@@ -195,13 +205,18 @@ def repair():
     before = controls.read(controls.control_attribute(seamed.data)).copy()
     expect(bpy.ops.celkit.repair_srgb() == {"FINISHED"}, "repair did not finish")
     after = controls.read(controls.control_attribute(seamed.data))
-    expect(abs(after[:, 1] - 0.5).max() < 1e-4, f"G after repair {sorted(set(after[:, 1].round(4)))}")
+    expect(
+        abs(after[:, 1] - 0.5).max() < 1e-4, f"G after repair {sorted(set(after[:, 1].round(4)))}"
+    )
     unchanged = (before[:, [0, 2, 3]] == after[:, [0, 2, 3]]).all()
     expect(unchanged, "repair changed R, B or A")
     expect(results.stale, "results not marked stale after the repair")
 
 
-@check("setting A of the selected seam corner to the left copy's 0.75 writes it linear, on the right copy only")
+@check(
+    "setting A of the selected seam corner to the left copy's 0.75 writes it linear,"
+    " on the right copy only"
+)
 def paint_seam():
     from celkit_blender import controls
 
@@ -218,15 +233,24 @@ def paint_seam():
     expect(after[corner[1], 3] == scene.A_AT_SEAM, f"A = {after[corner[1], 3]}")
 
 
-@check("after both repairs the lint is clean, and 0.5 exports as 0.5 with _OUTLINE_NORMAL baked")
+@check("after both repairs the lint is clean; typed values export exactly; _OUTLINE_NORMAL baked")
 def lints_clean():
+    bpy.ops.object.mode_set(mode="EDIT")  # lint from edit mode: the export still sees the paint
     expect(bpy.ops.celkit.lint() == {"FINISHED"}, "lint did not finish")
+    expect(seamed.mode == "EDIT", f"the lint left edit mode for {seamed.mode}")
+    bpy.ops.object.mode_set(mode="OBJECT")
     expect(not serious(results.findings), f"still {serious(results.findings)}")
     expect(not results.stale, "a fresh lint is still marked stale")
     data = glb()
-    expect("_OUTLINE_NORMAL" in data.attributes(0, 0), f"attributes {sorted(data.attributes(0, 0))}")
-    g = {data.vertex(0, 0, i)["COLOR_0"][1] for i in range(data.vertex_count(0, 0))}
+    expect(
+        "_OUTLINE_NORMAL" in data.attributes(0, 0), f"attributes {sorted(data.attributes(0, 0))}"
+    )
+    exported = [data.vertex(0, 0, i) for i in range(data.vertex_count(0, 0))]
+    g = {v["COLOR_0"][1] for v in exported}
     expect(g == {0.5}, f"exported G values {g}")
+    at_seam = [v for v in exported if brute_force_vertices(seamed.data, v) & set(corner)]
+    a = [v["COLOR_0"][3] for v in at_seam]
+    expect(len(at_seam) == 2 and a == [scene.A_AT_SEAM] * 2, f"A exported at the seam: {a}")
 
 
 @check("the export button writes a baked glTF that celkit lints clean")
@@ -237,7 +261,9 @@ def export():
     from celkit_blender.glb import Glb
 
     expect("_OUTLINE_NORMAL" in Glb(path).attributes(0, 0), "no _OUTLINE_NORMAL in the export")
-    done = subprocess.run([CELKIT, "lint", path, "--deny", "warnings"], capture_output=True, text=True)
+    done = subprocess.run(
+        [CELKIT, "lint", path, "--deny", "warnings"], capture_output=True, text=True
+    )
     expect(done.returncode == 0, f"celkit lint exit {done.returncode}: {done.stdout}{done.stderr}")
 
 
@@ -248,7 +274,9 @@ def preview():
     options.preview_debug = "vc-a"
     expect(bpy.ops.celkit.preview() == {"FINISHED"}, "preview did not finish")
     image = bpy.data.images.get("celkit preview")
-    expect(image is not None and tuple(image.size) == (96, 96), f"image {image and tuple(image.size)}")
+    expect(
+        image is not None and tuple(image.size) == (96, 96), f"image {image and tuple(image.size)}"
+    )
     # A = 0.5 everywhere now: the vc-a view is one grey over the model, not the background.
     pixels = list(image.pixels)
     greys = {round(pixels[i], 2) for i in range(0, len(pixels), 4)}
@@ -262,18 +290,31 @@ def both_shapes():
     exported = os.path.join(WORK, "exported", "seamed.glb")
 
     def lint(*paths):
-        return subprocess.run([CELKIT, "lint", "--format", "json", *paths], capture_output=True, text=True).stdout
+        return subprocess.run(
+            [CELKIT, "lint", "--format", "json", *paths], capture_output=True, text=True
+        ).stdout
 
     mistakes, clean, both = lint(MISTAKES), lint(exported), lint(MISTAKES, exported)
     expect(isinstance(json.loads(both), list), "two inputs did not give an array")
     single = report.findings(mistakes)
-    expect(serious(single) == {"COLOR_SRGB_SUSPECT", "CONTROL_SEAM"}, f"one input: {serious(single)}")
+    expect(
+        serious(single) == {"COLOR_SRGB_SUSPECT", "CONTROL_SEAM"}, f"one input: {serious(single)}"
+    )
     together = report.findings(both)
-    expect(len(together) == len(single) + len(report.findings(clean)), "the array lost or added findings")
-    expect({f.uri for f in together if f.code == "CONTROL_SEAM"} == {MISTAKES}, "findings under the wrong uri")
+    expect(
+        len(together) == len(single) + len(report.findings(clean)),
+        "the array lost or added findings",
+    )
+    expect(
+        {f.uri for f in together if f.code == "CONTROL_SEAM"} == {MISTAKES},
+        "findings under the wrong uri",
+    )
     one = json.loads(mistakes)
     as_array = json.dumps(one if isinstance(one, list) else [one])
-    expect([f.code for f in report.findings(as_array)] == [f.code for f in single], "[one report] differs from it")
+    expect(
+        [f.code for f in report.findings(as_array)] == [f.code for f in single],
+        "[one report] differs from it",
+    )
     try:
         report.findings('{"no": "issues"}')
     except report.ReportError:
@@ -282,7 +323,9 @@ def both_shapes():
         raise AssertionError("a JSON document without issues was accepted")
 
 
-@check("face-corner controls are flagged where the exporter misplaces them, and convert to per-vertex")
+@check(
+    "face-corner controls are flagged where the exporter misplaces them, and convert to per-vertex"
+)
 def corner_colours():
     from celkit_blender import controls
 
@@ -292,10 +335,16 @@ def corner_colours():
     colors.active_color = added
     colors.render_color_index = colors.find(added.name)
     misplaces = controls.exporter_version()[:2] == (3, 4)
-    expect(controls.corner_colours_misexported(mesh) == misplaces, f"exporter {controls.exporter_version()}")
+    expect(
+        controls.corner_colours_misexported(mesh) == misplaces,
+        f"exporter {controls.exporter_version()}",
+    )
     expect(bpy.ops.celkit.convert_corner_colours() == {"FINISHED"}, "convert did not finish")
     converted = controls.control_attribute(mesh)
-    expect(converted.name == "CornerControls" and converted.domain == "POINT", f"{converted.name} {converted.domain}")
+    expect(
+        converted.name == "CornerControls" and converted.domain == "POINT",
+        f"{converted.name} {converted.domain}",
+    )
     expect(not controls.corner_colours_misexported(mesh), "still flagged after the conversion")
 
 
