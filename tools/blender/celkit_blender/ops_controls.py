@@ -6,11 +6,7 @@ import bpy
 from . import controls, pipeline, state
 
 
-def _meshes_for_paint(context):
-    return [o for o in context.selected_objects if o.type == "MESH"]
-
-
-class CELKIT_OT_set_control(bpy.types.Operator):
+class CELKIT_OT_set_control(pipeline.OnSelectedMeshes, bpy.types.Operator):
     """Set one control channel of the selected vertices (edit mode) or of the selected objects
     (object mode) to a number, stored linear so it exports unchanged"""
 
@@ -25,19 +21,18 @@ class CELKIT_OT_set_control(bpy.types.Operator):
     )
     value: bpy.props.FloatProperty(name="Value", min=0.0, max=1.0, default=0.5, precision=3)
 
-    @classmethod
-    def poll(cls, context):
-        return bool(_meshes_for_paint(context))
-
     def execute(self, context):
         in_edit_mode = context.mode == "EDIT_MESH"
         changed = 0
         with pipeline.object_mode(context):
-            for obj in _meshes_for_paint(context):
+            for obj in pipeline.meshes_in_selection(context):
                 changed += controls.set_channel(obj.data, self.channel, self.value, in_edit_mode)
         state.results(context).stale = True
-        where = "selected vertices' corners" if in_edit_mode else "elements of the selected objects"
-        self.report({"INFO"}, f"{self.channel} = {self.value:g} (linear) on {changed} {where}")
+        where = "the selected vertices" if in_edit_mode else "the selected objects"
+        self.report(
+            {"INFO"},
+            f"{self.channel} = {self.value:g} (linear): {changed} values written on {where}",
+        )
         return {"FINISHED"}
 
 

@@ -10,7 +10,7 @@ from . import cli, pipeline, preferences, state
 PREVIEW_IMAGE = "celkit preview"
 
 
-class CELKIT_OT_export(bpy.types.Operator, ExportHelper):
+class CELKIT_OT_export(pipeline.OnSelectedMeshes, bpy.types.Operator, ExportHelper):
     """Export the selection as glTF with Blender's exporter (vertex colours and custom
     attributes kept) and bake _OUTLINE_NORMAL into it with celkit"""
 
@@ -20,10 +20,6 @@ class CELKIT_OT_export(bpy.types.Operator, ExportHelper):
 
     filename_ext = ".glb"
     filter_glob: bpy.props.StringProperty(default="*.glb;*.gltf", options={"HIDDEN"})
-
-    @classmethod
-    def poll(cls, context):
-        return any(o.type == "MESH" for o in context.selected_objects)
 
     def execute(self, context):
         bake = state.options(context).bake_outline_normals
@@ -54,16 +50,12 @@ def show_image(context, image) -> bool:
     return True
 
 
-class CELKIT_OT_preview(bpy.types.Operator):
+class CELKIT_OT_preview(pipeline.OnSelectedMeshes, bpy.types.Operator):
     """Render the selection as it exports now with `celkit render` and show it in an image editor"""
 
     bl_idname = "celkit.preview"
     bl_label = "Render preview"
     bl_options = {"REGISTER"}
-
-    @classmethod
-    def poll(cls, context):
-        return any(o.type == "MESH" for o in context.selected_objects)
 
     def execute(self, context):
         options = state.options(context)

@@ -10,16 +10,12 @@ from .mapping import MeshArrays, blender_vertices
 _FAILURES = (cli.CelkitError, pipeline.PipelineError, report.ReportError, GlbError, OSError)
 
 
-class CELKIT_OT_lint(bpy.types.Operator):
+class CELKIT_OT_lint(pipeline.OnSelectedMeshes, bpy.types.Operator):
     """Export the selection with Blender's glTF exporter and lint it with celkit"""
 
     bl_idname = "celkit.lint"
     bl_label = "Lint selection"
     bl_options = {"REGISTER"}
-
-    @classmethod
-    def poll(cls, context):
-        return any(o.type == "MESH" for o in context.selected_objects)
 
     def execute(self, context):
         results = state.results(context)
@@ -45,7 +41,8 @@ class CELKIT_OT_lint(bpy.types.Operator):
         results.stale = False
         serious = sum(f.severity in ("error", "warning") for f in found)
         if report.is_clean(found):
-            self.report({"INFO"}, f"celkit: clean ({len(found)} statistics)")
+            infos = f" ({len(found)} info finding(s))" if found else ""
+            self.report({"INFO"}, f"celkit: clean{infos}")
         else:
             self.report({"WARNING"}, f"celkit: {serious} finding(s) at warning level or worse")
         return {"FINISHED"}
@@ -144,11 +141,11 @@ class CELKIT_OT_show_finding(bpy.types.Operator):
         context.tool_settings.mesh_select_mode = (True, False, False)
         bpy.ops.object.mode_set(mode="EDIT")
         _frame_selected(context)
-        results.selected_count = total
-        shown = f"{len(finding.places)} of {finding.count} places" if finding.count else "places"
+        listed = f"the {len(finding.places)} place(s) listed of {finding.count}"
         note = f"; {missing} made by a modifier, not in the mesh" if missing else ""
         self.report(
-            {"INFO"}, f"{finding.code}: {total} vertices selected ({shown}{note}). {finding.hint}"
+            {"INFO"},
+            f"{finding.code}: {total} vertices selected for {listed}{note}. {finding.hint}",
         )
         return {"FINISHED"}
 

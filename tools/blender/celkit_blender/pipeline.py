@@ -22,9 +22,22 @@ def work_dir() -> str:
     return folder
 
 
+def meshes_in_selection(context):
+    """The selected mesh objects (the poll of every button that exports or paints)."""
+    return [o for o in context.selected_objects if o.type == "MESH"]
+
+
+class OnSelectedMeshes:
+    """Operator mixin: available while at least one mesh object is selected."""
+
+    @classmethod
+    def poll(cls, context):
+        return bool(meshes_in_selection(context))
+
+
 def selected_meshes(context):
     """The selected mesh objects, or an error saying what to select."""
-    meshes = [o for o in context.selected_objects if o.type == "MESH"]
+    meshes = meshes_in_selection(context)
     if not meshes:
         raise PipelineError("select the mesh objects to check first")
     return meshes

@@ -91,7 +91,6 @@ class CelkitResults(bpy.types.PropertyGroup):
     export_path: bpy.props.StringProperty(description="The file the findings were made on")
     checked: bpy.props.BoolProperty(description="A lint has run")
     stale: bpy.props.BoolProperty(description="The controls changed after the lint")
-    selected_count: bpy.props.IntProperty(description="Vertices the last Select selected")
 
     def active_finding(self):
         """The finding highlighted in the list, or None."""
