@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::support::{celkit, s as path, stderr};
+use crate::support::{celkit, s as path, standard_color, stderr};
 use cel_scene::{NewAsset, NewColor, NewMaterial, NewMesh, NewTexture, Scene};
 use serde_json::Value;
 
@@ -311,7 +311,7 @@ fn strip_mesh(fold: bool) -> NewMesh {
     }
     NewMesh {
         name: "strip".into(),
-        color: Some(NewColor::F32(vec![[1.0, 0.5, 0.0, 0.5]; positions.len()])),
+        color: Some(NewColor::F32(vec![standard_color(0.5); positions.len()])),
         positions,
         texcoords: vec![uvs],
         indices,

@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Output;
 
-use crate::support::{celkit, s, sample, stderr};
+use crate::support::{celkit, s, sample, standard_color, stderr};
 use cel_scene::{write_new_asset, NewAsset, NewColor, NewMesh};
 use cel_testassets::assets_or_skip;
 
@@ -32,7 +32,7 @@ fn sphere_file(dir: &Path, name: &str, a: f32) -> PathBuf {
         positions: sphere.positions.clone(),
         normals: sphere.normals.clone(),
         color: Some(NewColor::F32(vec![
-            [1.0, 0.5, 0.0, a];
+            standard_color(a);
             sphere.positions.len()
         ])),
         indices: sphere.indices.clone().unwrap(),

@@ -5,6 +5,7 @@
 use std::path::{Path, PathBuf};
 
 pub use super::celkit;
+use super::standard_color;
 use cel_scene::{write_new_asset, NewAsset, NewColor, NewMesh};
 
 /// A `size`×`size` quad grid, painted with the ggxrd standard values and a
@@ -17,7 +18,7 @@ pub fn grid(size: usize) -> NewMesh {
     for y in 0..n {
         for x in 0..n {
             positions.push([x as f32 / size as f32, y as f32 / size as f32, 0.0]);
-            colors.push([1.0, 0.5, 0.0, 0.4 + 0.2 * x as f32 / size as f32]);
+            colors.push(standard_color(0.4 + 0.2 * x as f32 / size as f32));
         }
     }
     let mut indices = Vec::new();

@@ -1,6 +1,6 @@
 //! What every integration test shares: running the built binary, reading
-//! its output, and finding the bundled samples. Area-specific helpers live
-//! in the submodules.
+//! its output, finding the bundled samples, and the standard vertex colour.
+//! Area-specific helpers live in the submodules.
 
 pub mod lint;
 pub mod texture;
@@ -8,6 +8,8 @@ pub mod texture;
 use std::ffi::OsStr;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
+
+use cel_profile::{Profile, VertexColor};
 
 /// Runs the built `celkit` with `args` (colour off) and waits for it.
 pub fn celkit<S: AsRef<OsStr>>(args: &[S]) -> Output {
@@ -46,4 +48,15 @@ pub fn samples_dir() -> PathBuf {
 /// A file in `samples/`, as a string argument.
 pub fn sample(name: &str) -> String {
     samples_dir().join(name).to_string_lossy().into_owned()
+}
+
+/// `COLOR_0` at the ggxrd profile's standard values, with outline thickness
+/// `outline_thickness` (the standard one is 0.5).
+pub fn standard_color(outline_thickness: f32) -> [f32; 4] {
+    let layout = Profile::ggxrd().vertex_color;
+    let color = VertexColor {
+        outline_thickness,
+        ..VertexColor::standard(&layout)
+    };
+    color.to_rgba(&layout)
 }

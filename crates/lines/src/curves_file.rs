@@ -16,7 +16,7 @@
 //! The tolerance is in pixels at the profile's target view (nearest target
 //! distance) or in world units (`{ "world": 0.001 }`).
 
-use cel_profile::Profile;
+use cel_profile::{Profile, VertexColor};
 use cel_scene::{NewAsset, NewColor, NewMaterial, NewMesh, NewTexture};
 use serde::Deserialize;
 
@@ -217,15 +217,6 @@ fn points(raw: &[Vec<f64>], place: &str) -> Result<Vec<[f64; 3]>, LinesError> {
         .collect()
 }
 
-/// The profile's standard `COLOR_0` (each control at its standard value in its channel).
-pub fn standard_color(profile: &Profile) -> [f32; 4] {
-    let mut c = [0.0; 4];
-    for (_, control) in profile.vertex_color.controls() {
-        c[control.channel.index()] = control.standard;
-    }
-    c
-}
-
 impl CurvesFile {
     /// Parses a curve file; `origin` names it in errors.
     pub fn from_json(text: &str, origin: &str) -> Result<Self, LinesError> {
@@ -330,7 +321,8 @@ impl CurvesFile {
             )?;
             meshes.push((p.name.clone(), "patch", built.mesh));
         }
-        let color = standard_color(profile);
+        let layout = &profile.vertex_color;
+        let color = VertexColor::standard(layout).to_rgba(layout);
         let material = self.texture.as_ref().map(|uri| NewMaterial {
             name: "lines".into(),
             base_color_factor: [1.0; 4],
@@ -398,7 +390,11 @@ mod tests {
         assert_eq!(built.asset.meshes.len(), 3);
         assert_eq!(built.summary[0].kind, "strip");
         assert_eq!(built.summary[2].kind, "patch");
-        assert_eq!(standard_color(&profile), [1.0, 0.5, 0.0, 0.5]);
+        let layout = &profile.vertex_color;
+        assert_eq!(
+            VertexColor::standard(layout).to_rgba(layout),
+            [1.0, 0.5, 0.0, 0.5]
+        );
         for (mesh, s) in built.asset.meshes.iter().zip(&built.summary) {
             assert_eq!(mesh.texcoords[0].len(), mesh.positions.len());
             assert_eq!(

@@ -2,7 +2,10 @@
 //! of a texture or made by the generator, and its exact 8-bit greyscale PNG
 //! encoding (no gamma, ICC or time chunks, so the same mask gives the same bytes).
 
+use std::borrow::Cow;
 use std::path::Path;
+
+use cel_sampling::{encode_png as encode_png_bytes, Compression, PngColor, PngDepth, PngImage};
 
 use crate::LinesError;
 
@@ -137,16 +140,23 @@ impl LineMask {
     }
 }
 
-/// PNG bytes of `image` with only the chunks the pixels need.
+/// PNG bytes of `image` through celkit's one PNG writer (IHDR, IDAT and
+/// IEND only) at the fast level. 8-bit grey and RGB images are written as
+/// they are, any other kind as 8-bit RGBA.
 pub fn encode_png(image: &image::DynamicImage) -> Vec<u8> {
-    let mut bytes = Vec::new();
-    image
-        .write_to(
-            &mut std::io::Cursor::new(&mut bytes),
-            image::ImageFormat::Png,
-        )
-        .expect("encoding a PNG into memory cannot fail");
-    bytes
+    let (color, samples) = match image {
+        image::DynamicImage::ImageLuma8(grey) => (PngColor::Grey, Cow::Borrowed(grey.as_raw())),
+        image::DynamicImage::ImageRgb8(rgb) => (PngColor::Rgb, Cow::Borrowed(rgb.as_raw())),
+        other => (PngColor::Rgba, Cow::Owned(other.to_rgba8().into_raw())),
+    };
+    let png = PngImage {
+        width: image.width(),
+        height: image.height(),
+        color,
+        depth: PngDepth::Eight,
+        samples: &samples,
+    };
+    encode_png_bytes(&png, Compression::Fast).expect("an image's samples always match its size")
 }
 
 #[cfg(test)]

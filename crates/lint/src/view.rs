@@ -1,10 +1,11 @@
 //! What every rule reads about one primitive, computed once: its triangles,
 //! the coincident-corner groups, per-vertex surface area, and the vertex
-//! colour as the shader reads it (glTF's white when `COLOR_0` is absent).
+//! colour as the shader reads it ([`VertexColor::read_rgba`], the reading the
+//! preview renders with).
 
 use std::borrow::Cow;
 
-use cel_profile::{Control, Profile};
+use cel_profile::{Control, Profile, VertexColor, VertexColorLayout};
 use cel_report::{Location, LocationKind};
 use cel_scene::{ColorSet, Primitive};
 
@@ -27,10 +28,11 @@ pub struct PrimitiveView<'a> {
     vertex_area: std::sync::OnceLock<Vec<f32>>,
     /// `COLOR_0` values when usable (see [`PrimitiveView::painted`]).
     painted: Option<&'a [[f32; 4]]>,
+    /// Whether the usable `COLOR_0` has an alpha channel.
+    painted_alpha: bool,
+    /// The profile's vertex-colour channels and standard values.
+    layout: VertexColorLayout,
 }
-
-/// The value a shader reads for a vertex without `COLOR_0` (glTF: white).
-const DEFAULT_RGBA: [f32; 4] = [1.0; 4];
 
 impl<'a> PrimitiveView<'a> {
     /// Prepares `prim` under `profile`'s tolerances.
@@ -55,6 +57,8 @@ impl<'a> PrimitiveView<'a> {
             corners,
             vertex_area: std::sync::OnceLock::new(),
             painted,
+            painted_alpha: color.is_some_and(|c| c.has_alpha()),
+            layout: profile.vertex_color,
         }
     }
 
@@ -79,12 +83,14 @@ impl<'a> PrimitiveView<'a> {
         self.painted
     }
 
-    /// The RGBA a shader reads at vertex `i` (white without usable `COLOR_0`).
+    /// The RGBA a shader reads at vertex `i` ([`VertexColor::read_rgba`];
+    /// a `COLOR_0` the rules cannot use reads as none).
     pub fn rgba(&self, i: usize) -> [f32; 4] {
-        match self.painted {
-            Some(values) => values[i],
-            None => DEFAULT_RGBA,
-        }
+        VertexColor::read_rgba(
+            self.painted.map(|values| values[i]),
+            self.painted_alpha,
+            &self.layout,
+        )
     }
 
     /// The value of `control` at vertex `i`.

@@ -8,7 +8,7 @@
 
 use std::path::Path;
 
-use cel_profile::Profile;
+use cel_profile::{Profile, VertexColor};
 use cel_scene::{Placement, Primitive, Scene};
 use glam::{Mat3, Mat4, Vec3};
 
@@ -36,7 +36,7 @@ pub struct Geometry {
     pub normals: Vec<Vec3>,
     /// World hull directions: `_OUTLINE_NORMAL` when present, else the shading normal.
     pub outline_normals: Vec<Vec3>,
-    /// Raw `COLOR_0` RGBA (profile standard values where the primitive has none).
+    /// `COLOR_0` RGBA as the shader reads it ([`VertexColor::read_rgba`]).
     pub controls: Vec<[f32; 4]>,
     /// `TEXCOORD_0` and `TEXCOORD_1` (zero where absent).
     pub uvs: Vec<[[f32; 2]; 2]>,
@@ -50,15 +50,6 @@ pub struct Geometry {
     pub items: Vec<DrawItem>,
     /// What was tolerated (flat normals made, primitives skipped).
     pub notes: Vec<String>,
-}
-
-/// The standard `COLOR_0` of an unpainted vertex under `profile`.
-pub fn standard_controls(profile: &Profile) -> [f32; 4] {
-    let mut raw = [1.0; 4];
-    for (_, control) in profile.vertex_color.controls() {
-        raw[control.channel.index()] = control.standard;
-    }
-    raw
 }
 
 impl Geometry {
@@ -151,8 +142,8 @@ impl Geometry {
         let item = self.items.len() as u32;
         let normal_matrix = Mat3::from_mat4(world).inverse().transpose();
         let mirrored = world.determinant() < 0.0;
-        let standard = standard_controls(profile);
         let color = primitive.color0();
+        let has_alpha = color.is_some_and(|c| c.has_alpha());
         let uv = |set: usize, v: usize| {
             primitive
                 .texcoord(set)
@@ -183,11 +174,11 @@ impl Geometry {
                 .map(|o| unit(normal_matrix * Vec3::from(*o)))
                 .unwrap_or(normal);
             self.outline_normals.push(outline);
-            self.controls.push(
-                color
-                    .and_then(|c| c.values.get(v).copied())
-                    .unwrap_or(standard),
-            );
+            self.controls.push(VertexColor::read_rgba(
+                color.and_then(|c| c.values.get(v).copied()),
+                has_alpha,
+                &profile.vertex_color,
+            ));
             self.uvs.push([uv(0, v), uv(1, v)]);
             self.source_vertex.push(v as u32);
             self.vertex_item.push(item);
@@ -249,6 +240,8 @@ mod tests {
 
     #[test]
     fn missing_colours_take_the_profile_standard() {
-        assert_eq!(standard_controls(&Profile::ggxrd()), [1.0, 0.5, 0.0, 0.5]);
+        let p = Primitive::from_positions(vec![[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]);
+        let g = Geometry::from_primitives(&[p], &Profile::ggxrd());
+        assert_eq!(g.controls, vec![[1.0, 0.5, 0.0, 0.5]; 3]);
     }
 }

@@ -5,37 +5,32 @@
 //! so the depth push does not change the line's screen width). The hull is
 //! drawn with front faces culled after the model, so only its rim shows.
 
-use cel_profile::Profile;
+use cel_profile::{Profile, VertexColor};
 use glam::{Vec3, Vec4};
 use rayon::prelude::*;
 
 use crate::camera::Camera;
 use crate::geometry::Geometry;
 
-/// The outline controls of a raw `COLOR_0` under `profile`: `(A, G, B)`.
-pub fn outline_controls(profile: &Profile, raw: [f32; 4]) -> (f32, f32, f32) {
-    let vc = &profile.vertex_color;
-    (
-        raw[vc.outline_thickness.channel.index()],
-        raw[vc.outline_distance.channel.index()],
-        raw[vc.outline_z_offset.channel.index()],
-    )
-}
-
-/// The world-space position of a hull vertex.
+/// The world-space position of a hull vertex with `COLOR_0` `rgba`.
 pub fn hull_position(
     profile: &Profile,
     camera: &Camera,
     position: Vec3,
     outline_normal: Vec3,
-    raw: [f32; 4],
+    rgba: [f32; 4],
 ) -> Vec3 {
-    let (a, g, b) = outline_controls(profile, raw);
+    let controls = VertexColor::from_rgba(rgba, &profile.vertex_color);
     let depth = camera.view_depth(position).max(camera.near);
-    let width = profile.outline_width_world(a, g, depth, camera.fov);
+    let width = profile.outline_width_world(
+        controls.outline_thickness,
+        controls.outline_distance,
+        depth,
+        camera.fov,
+    );
     let expanded = position + outline_normal * width;
     let ray = (expanded - camera.eye).normalize_or_zero();
-    expanded + ray * profile.outline_z_offset(b)
+    expanded + ray * profile.outline_z_offset(controls.outline_z_offset)
 }
 
 /// Clip-space positions of every hull vertex of `geometry`.

@@ -1,6 +1,8 @@
-//! The rendered picture: 8-bit sRGB RGBA, encoded as a PNG with no
-//! timestamp, gamma or text chunk, so the same picture is the same bytes;
-//! and contact sheets that lay several pictures out on a grid.
+//! The rendered picture: 8-bit sRGB RGBA, encoded as a PNG by celkit's one
+//! PNG writer (no timestamp, gamma or text chunk, so the same picture is the
+//! same bytes); and contact sheets that lay several pictures out on a grid.
+
+use cel_sampling::{encode_png, Compression, PngColor, PngDepth, PngImage};
 
 use crate::PreviewError;
 
@@ -43,21 +45,14 @@ impl Image {
     /// assert_eq!(&png[1..4], b"PNG");
     /// ```
     pub fn to_png(&self) -> Result<Vec<u8>, PreviewError> {
-        let mut bytes = Vec::new();
-        let mut encoder = png::Encoder::new(&mut bytes, self.width, self.height);
-        encoder.set_color(png::ColorType::Rgba);
-        encoder.set_depth(png::BitDepth::Eight);
-        encoder.set_compression(png::Compression::Balanced);
-        let mut writer = encoder
-            .write_header()
-            .map_err(|e| PreviewError::Encode(e.to_string()))?;
-        writer
-            .write_image_data(&self.rgba)
-            .map_err(|e| PreviewError::Encode(e.to_string()))?;
-        writer
-            .finish()
-            .map_err(|e| PreviewError::Encode(e.to_string()))?;
-        Ok(bytes)
+        let image = PngImage {
+            width: self.width,
+            height: self.height,
+            color: PngColor::Rgba,
+            depth: PngDepth::Eight,
+            samples: &self.rgba,
+        };
+        encode_png(&image, Compression::Balanced).map_err(|e| PreviewError::Encode(e.to_string()))
     }
 
     /// Lays `images` (all one size) out left to right, top to bottom,

@@ -7,7 +7,7 @@ use crate::debug_views::DebugView;
 use crate::inner_lines::LineFilter;
 use crate::materials::DEFAULT_OUTLINE;
 use crate::post_outline::PostOutline;
-use crate::shade::Lighting;
+use crate::toon::Lighting;
 use crate::PreviewError;
 
 /// Which outline to draw.

@@ -5,16 +5,20 @@
 //! `r = 1 + bump·sin(6φ)·sin(5θ)`, `COLOR_0` = (1, 0.5, 0, 0.5 + 0.25·sin(4φ + 3θ))),
 //! so the same triangle count is timed against the llvmpipe rival.
 
+use cel_profile::{Profile, VertexColor};
 use cel_scene::{AccessorFormat, ColorSet, ComponentType, Dimensions, Primitive};
 
-/// A sphere of `radius` with smooth normals and standard `COLOR_0` (1, 0.5, 0, 0.5).
+/// A sphere of `radius` with smooth normals and `COLOR_0` at the ggxrd
+/// standard values (1, 0.5, 0, 0.5).
 pub fn uv_sphere(segments: u32, rings: u32, radius: f32) -> Primitive {
     let mut p = bumpy_sphere(segments, rings, 0.0);
     for v in &mut p.positions {
         *v = v.map(|c| c * radius);
     }
+    let layout = Profile::ggxrd().vertex_color;
+    let standard = VertexColor::standard(&layout).to_rgba(&layout);
     if let Some(c) = p.colors.first_mut() {
-        c.values.iter_mut().for_each(|v| *v = [1.0, 0.5, 0.0, 0.5]);
+        c.values.iter_mut().for_each(|v| *v = standard);
     }
     p
 }

@@ -15,6 +15,8 @@
 pub mod formulas;
 mod load;
 mod model;
+mod vertex_color;
 
 pub use load::ProfileError;
 pub use model::*;
+pub use vertex_color::VertexColor;

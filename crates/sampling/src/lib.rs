@@ -1,6 +1,8 @@
-//! Texture sampling shared by the preview renderer and the line-method
-//! measurements: a linear `f32` RGBA texture, nearest and bilinear lookups
-//! with glTF's wrap modes, and box-filtered mipmaps with trilinear lookup. Sampling follows the GL convention: texel `(x, y)`
+//! Textures shared by celkit's crates. Sampling, for the preview renderer
+//! and the line-method measurements: a linear `f32` RGBA texture, nearest
+//! and bilinear lookups with glTF's wrap modes, and box-filtered mipmaps with
+//! trilinear lookup. And writing: the one deterministic PNG encoder
+//! ([`encode_png`]). Sampling follows the GL convention: texel `(x, y)`
 //! has its centre at `((x + 0.5) / w, (y + 0.5) / h)` in UV space, and `v`
 //! grows downward through the image rows, as glTF's UVs do.
 //!
@@ -13,9 +15,13 @@
 
 pub mod line_filter;
 mod mip;
+mod png_file;
 mod srgb;
 
 pub use mip::MipChain;
+pub use png_file::{
+    encode_png, png_chunk_types, Compression, PngColor, PngDepth, PngError, PngImage,
+};
 pub use srgb::{linear_to_srgb, srgb_to_linear};
 
 /// How coordinates outside [0, 1] map back into the texture.

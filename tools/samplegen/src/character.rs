@@ -58,7 +58,7 @@ pub fn clean_piece(piece: Piece, profile: &Profile) -> PieceData {
         .positions
         .iter()
         .zip(&surface.t)
-        .map(|(&p, &t)| paint(piece, p, t, profile).rgba(profile))
+        .map(|(&p, &t)| paint(piece, p, t, profile).to_rgba(&profile.vertex_color))
         .collect();
     // The head shows a float accessor; everything else the u8 most exporters write.
     let format = if piece == Piece::Head {

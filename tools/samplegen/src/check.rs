@@ -5,11 +5,11 @@
 
 use std::collections::HashMap;
 
-use cel_profile::Profile;
+use cel_profile::{Profile, VertexColor};
 
 use crate::character::{to_byte, ColorFormat, PieceData};
 use crate::normals::position_key;
-use crate::paint::{b_limit, Controls};
+use crate::paint::b_limit;
 
 /// Figures for one piece.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -55,9 +55,9 @@ pub fn stored_colors(data: &PieceData) -> Option<Vec<[f32; 4]>> {
 /// Measures one piece.
 pub fn measure(data: &PieceData, profile: &Profile) -> Figures {
     let colors = stored_colors(data).unwrap_or_default();
-    let controls: Vec<Controls> = colors
+    let controls: Vec<VertexColor> = colors
         .iter()
-        .map(|&c| Controls::from_rgba(c, profile))
+        .map(|&c| VertexColor::from_rgba(c, &profile.vertex_color))
         .collect();
     let mut f = Figures {
         min_a: f32::INFINITY,
@@ -69,7 +69,9 @@ pub fn measure(data: &PieceData, profile: &Profile) -> Figures {
         for k in 0..3 {
             let (i, j) = (tri[k], tri[(k + 1) % 3]);
             if let (Some(a), Some(b)) = (controls.get(i), controls.get(j)) {
-                f.max_jump = f.max_jump.max((a.thickness - b.thickness).abs());
+                f.max_jump = f
+                    .max_jump
+                    .max((a.outline_thickness - b.outline_thickness).abs());
             }
         }
     }
@@ -88,12 +90,18 @@ pub fn measure(data: &PieceData, profile: &Profile) -> Figures {
             .max(dot.clamp(-1.0, 1.0).acos().to_degrees());
     }
     for c in &controls {
-        f.min_a = f.min_a.min(c.thickness);
-        f.max_b = f.max_b.max(c.z_offset);
-        let limit = b_limit(profile, c.thickness, c.distance);
-        f.max_b_share = f.max_b_share.max(c.z_offset / limit);
-        f.r_range = [f.r_range[0].min(c.shadow), f.r_range[1].max(c.shadow)];
-        f.g_range = [f.g_range[0].min(c.distance), f.g_range[1].max(c.distance)];
+        f.min_a = f.min_a.min(c.outline_thickness);
+        f.max_b = f.max_b.max(c.outline_z_offset);
+        let limit = b_limit(profile, c.outline_thickness, c.outline_distance);
+        f.max_b_share = f.max_b_share.max(c.outline_z_offset / limit);
+        f.r_range = [
+            f.r_range[0].min(c.shadow_offset),
+            f.r_range[1].max(c.shadow_offset),
+        ];
+        f.g_range = [
+            f.g_range[0].min(c.outline_distance),
+            f.g_range[1].max(c.outline_distance),
+        ];
     }
     f
 }

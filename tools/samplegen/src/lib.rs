@@ -47,7 +47,7 @@ pub enum SampleError {
         /// The image path.
         path: PathBuf,
         /// The cause.
-        source: png::EncodingError,
+        source: cel_sampling::PngError,
     },
     /// The glTF writer failed.
     #[error(transparent)]
@@ -83,8 +83,8 @@ pub fn generate(out: &Path) -> Result<Vec<PathBuf>, SampleError> {
 
     let t = textures::paint();
     let size = grid::ATLAS;
-    use png_out::Layout::{Grey, Rgb, Rgba};
-    for (name, layout, pixels) in [
+    use cel_sampling::PngColor::{Grey, Rgb, Rgba};
+    for (name, color, pixels) in [
         ("base.png", Rgb, &t.base),
         ("sss.png", Rgb, &t.sss),
         ("ilm.png", Rgba, &t.ilm),
@@ -95,7 +95,7 @@ pub fn generate(out: &Path) -> Result<Vec<PathBuf>, SampleError> {
         ("shadow_design.png", Rgb, &t.shadow_design),
     ] {
         let path = textures_dir.join(name);
-        png_out::write(&path, size, layout, pixels)?;
+        png_out::write(&path, size, color, pixels)?;
         written.push(path);
     }
 

@@ -3,13 +3,12 @@
 //! confined to one piece so that each finding points at its own accessor.
 //! The table in samples/README.md is generated from [`MISTAKES`].
 
-use cel_profile::Profile;
+use cel_profile::{Profile, VertexColor};
 use glam::Vec3;
 
 use crate::atlas;
 use crate::body::{smoothstep, Piece, HEAD_CENTRE};
 use crate::character::{ColorFormat, PieceData};
-use crate::paint::Controls;
 
 /// One seeded mistake.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -112,12 +111,13 @@ pub fn srgb_to_linear(v: f32) -> f32 {
 
 /// Seeds the mistake of `data`'s piece into it.
 pub fn apply(data: &mut PieceData, profile: &Profile) {
-    let vc = profile.vertex_color;
-    let (r, b, a) = (
-        vc.shadow_offset.channel.index(),
-        vc.outline_z_offset.channel.index(),
-        vc.outline_thickness.channel.index(),
-    );
+    let layout = &profile.vertex_color;
+    // Changes the controls of one stored colour.
+    let edit = |c: &mut [f32; 4], change: &dyn Fn(&mut VertexColor)| {
+        let mut controls = VertexColor::from_rgba(*c, layout);
+        change(&mut controls);
+        *c = controls.to_rgba(layout);
+    };
     let s = &data.surface;
     match data.piece {
         Piece::Head => {
@@ -131,7 +131,7 @@ pub fn apply(data: &mut PieceData, profile: &Profile) {
                     .fold(0.0f32, f32::max);
                 // Only the brush's footprint, not its far-reaching tail.
                 if cheek > 0.1 {
-                    c[r] += 0.3 * cheek;
+                    edit(c, &|k| k.shadow_offset += 0.3 * cheek);
                 }
             }
         }
@@ -144,18 +144,20 @@ pub fn apply(data: &mut PieceData, profile: &Profile) {
         }
         Piece::Bangs => {
             for (c, &t) in data.colors.iter_mut().zip(&s.t) {
-                c[b] = 0.8 * (1.0 - smoothstep(0.6, 1.0, t));
+                edit(c, &|k| {
+                    k.outline_z_offset = 0.8 * (1.0 - smoothstep(0.6, 1.0, t))
+                });
             }
         }
         Piece::BackHair => {
-            let standard = Controls::standard(profile).rgba(profile);
+            let standard = VertexColor::standard(layout).to_rgba(layout);
             data.colors.iter_mut().for_each(|c| *c = standard);
         }
         Piece::Torso => {
             let seam_u = (atlas::TORSO.x + atlas::TORSO.w) / crate::grid::ATLAS as f32;
             for (c, uv) in data.colors.iter_mut().zip(&s.uvs) {
                 if uv[0] == seam_u {
-                    c[a] += 0.15;
+                    edit(c, &|k| k.outline_thickness += 0.15);
                 }
             }
         }
@@ -164,13 +166,16 @@ pub fn apply(data: &mut PieceData, profile: &Profile) {
             let h = atlas::arm_region(-1.0).h;
             for (c, &t) in data.colors.iter_mut().zip(&s.t) {
                 if t * h > 56.0 {
-                    c[a] += 0.4;
+                    edit(c, &|k| k.outline_thickness += 0.4);
                 }
             }
         }
         Piece::HandLeft => data.format = ColorFormat::FloatRgb,
         Piece::HandRight => data.format = ColorFormat::Missing,
-        Piece::HairTuft => data.colors.iter_mut().for_each(|c| c[a] = 0.25),
+        Piece::HairTuft => data
+            .colors
+            .iter_mut()
+            .for_each(|c| edit(c, &|k| k.outline_thickness = 0.25)),
     }
 }
 
@@ -241,8 +246,8 @@ mod tests {
             .iter()
             .fold(0.0f32, |m, &d| m.max(d));
         for c in stored_colors(&bad[Piece::Hair.mesh()]).unwrap() {
-            let k = Controls::from_rgba(c, &profile);
-            let d = profile.outline_subpixel_distance(k.thickness, k.distance, 1.0);
+            let k = VertexColor::from_rgba(c, &profile.vertex_color);
+            let d = profile.outline_subpixel_distance(k.outline_thickness, k.outline_distance, 1.0);
             assert!(d.is_none_or(|d| d > far), "{k:?} goes sub-pixel at {d:?}");
         }
     }

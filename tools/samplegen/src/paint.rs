@@ -9,7 +9,7 @@
 //! - A never falls below [`a_floor`], so the outline stays at least one pixel
 //!   wide at every target distance.
 
-use cel_profile::Profile;
+use cel_profile::{Profile, VertexColor};
 use glam::Vec3;
 
 use crate::body::{self, smoothstep, Piece, ARMPIT, HEAD_CENTRE, HEAD_RADII, UNDER_NOSE};
@@ -17,54 +17,6 @@ use crate::det;
 
 /// The share of the outline's width that the hull's depth offset may use.
 pub const BURY_MARGIN: f32 = 0.5;
-
-/// Vertex-colour controls of one vertex, in profile terms.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Controls {
-    /// Shadow offset (R by default).
-    pub shadow: f32,
-    /// Outline distance (G).
-    pub distance: f32,
-    /// Outline z-offset (B).
-    pub z_offset: f32,
-    /// Outline thickness (A).
-    pub thickness: f32,
-}
-
-impl Controls {
-    /// The profile's standard values.
-    pub fn standard(profile: &Profile) -> Controls {
-        let vc = &profile.vertex_color;
-        Controls {
-            shadow: vc.shadow_offset.standard,
-            distance: vc.outline_distance.standard,
-            z_offset: vc.outline_z_offset.standard,
-            thickness: vc.outline_thickness.standard,
-        }
-    }
-
-    /// RGBA in the profile's channel layout.
-    pub fn rgba(&self, profile: &Profile) -> [f32; 4] {
-        let vc = &profile.vertex_color;
-        let mut c = [0.0; 4];
-        c[vc.shadow_offset.channel.index()] = self.shadow;
-        c[vc.outline_distance.channel.index()] = self.distance;
-        c[vc.outline_z_offset.channel.index()] = self.z_offset;
-        c[vc.outline_thickness.channel.index()] = self.thickness;
-        c
-    }
-
-    /// Reads RGBA in the profile's channel layout.
-    pub fn from_rgba(c: [f32; 4], profile: &Profile) -> Controls {
-        let vc = &profile.vertex_color;
-        Controls {
-            shadow: c[vc.shadow_offset.channel.index()],
-            distance: c[vc.outline_distance.channel.index()],
-            z_offset: c[vc.outline_z_offset.channel.index()],
-            thickness: c[vc.outline_thickness.channel.index()],
-        }
-    }
-}
 
 /// Largest B whose hull offset stays within [`BURY_MARGIN`] of the outline's
 /// world width at every target distance, for thickness `a` and distance `g`.
@@ -112,58 +64,62 @@ fn armpit(p: Vec3) -> f32 {
 }
 
 /// The controls of the clean character at position `p`, lattice row `t`.
-pub fn paint(piece: Piece, p: Vec3, t: f32, profile: &Profile) -> Controls {
-    let mut c = Controls::standard(profile);
-    let g = c.distance;
+pub fn paint(piece: Piece, p: Vec3, t: f32, profile: &Profile) -> VertexColor {
+    let mut c = VertexColor::standard(&profile.vertex_color);
+    let g = c.outline_distance;
     match piece {
         Piece::Head => {
             let h = ((p.y - HEAD_CENTRE.y) / HEAD_RADII.y).clamp(-1.0, 1.0);
             // Thick at the cheek, tapering like a pen stroke to the chin.
-            c.thickness = if h >= 0.0 {
+            c.outline_thickness = if h >= 0.0 {
                 lerp(0.62, 0.5, smoothstep(0.0, 0.7, h))
             } else {
                 lerp(0.62, 0.4, smoothstep(-0.15, -0.95, h))
             };
             // Self-shadow under the jaw.
-            c.shadow = 1.0 - 0.45 * smoothstep(-0.5, -0.9, h);
+            c.shadow_offset = 1.0 - 0.45 * smoothstep(-0.5, -0.9, h);
             // Erase the crease line under the nose.
-            c.z_offset = 0.35 * bump(p, UNDER_NOSE, 0.018);
+            c.outline_z_offset = 0.35 * bump(p, UNDER_NOSE, 0.018);
         }
         Piece::Hair => {
             let dir = ((p - HEAD_CENTRE) / HEAD_RADII).normalize();
-            c.shadow = 1.0 - 0.2 * body::face_mask(dir);
-            c.thickness = 0.55 + 0.08 * smoothstep(0.0, 0.8, dir.y);
+            c.shadow_offset = 1.0 - 0.2 * body::face_mask(dir);
+            c.outline_thickness = 0.55 + 0.08 * smoothstep(0.0, 0.8, dir.y);
         }
         Piece::Bangs | Piece::BackHair | Piece::HairTuft => {
-            c.shadow = 1.0 - 0.25 * (1.0 - smoothstep(0.0, 0.3, t));
-            c.thickness = lerp(0.56, 0.42, t);
+            c.shadow_offset = 1.0 - 0.25 * (1.0 - smoothstep(0.0, 0.3, t));
+            c.outline_thickness = lerp(0.56, 0.42, t);
             // Erase the crease lines where the strands leave the cap (the
             // tuft stands clear of the cap and keeps its line).
             if piece != Piece::HairTuft {
-                c.z_offset = 0.3 * (1.0 - smoothstep(0.05, 0.55, t));
+                c.outline_z_offset = 0.3 * (1.0 - smoothstep(0.05, 0.55, t));
             }
         }
         Piece::Torso => {
-            c.shadow = 1.0 - 0.4 * bump(Vec3::Y * p.y, Vec3::Y * 0.51, 0.015) - 0.45 * armpit(p);
-            c.thickness = 0.5 + 0.1 * bump(Vec3::Y * p.y, Vec3::Y * 0.50, 0.02);
+            c.shadow_offset =
+                1.0 - 0.4 * bump(Vec3::Y * p.y, Vec3::Y * 0.51, 0.015) - 0.45 * armpit(p);
+            c.outline_thickness = 0.5 + 0.1 * bump(Vec3::Y * p.y, Vec3::Y * 0.50, 0.02);
         }
         Piece::ArmLeft | Piece::ArmRight => {
-            c.shadow = 1.0 - 0.45 * armpit(p);
+            c.shadow_offset = 1.0 - 0.45 * armpit(p);
             let row = t * crate::atlas::arm_region(1.0).h;
-            c.thickness = 0.5 + 0.08 * det::exp(-((row - body::CUFF_RIMS[1]) / 6.0).powi(2));
+            c.outline_thickness =
+                0.5 + 0.08 * det::exp(-((row - body::CUFF_RIMS[1]) / 6.0).powi(2));
         }
         Piece::HandLeft | Piece::HandRight => {
             let side = if piece == Piece::HandLeft { 1.0 } else { -1.0 };
             let centre = body::hand_centre(side);
             let inward = (p - centre).normalize_or_zero().dot(Vec3::X * -side);
             let palm = smoothstep(0.2, 0.9, inward);
-            c.shadow = 1.0 - 0.4 * palm;
-            c.thickness = 0.5 - 0.06 * palm;
+            c.shadow_offset = 1.0 - 0.4 * palm;
+            c.outline_thickness = 0.5 - 0.06 * palm;
         }
     }
-    c.thickness = c.thickness.max(a_floor(profile, g));
+    c.outline_thickness = c.outline_thickness.max(a_floor(profile, g));
     // Keep clear of the limit by more than 8-bit rounding of A and B can move it.
-    c.z_offset = c.z_offset.min(0.97 * b_limit(profile, c.thickness, g));
+    c.outline_z_offset = c
+        .outline_z_offset
+        .min(0.97 * b_limit(profile, c.outline_thickness, g));
     c
 }
 
@@ -208,9 +164,9 @@ mod tests {
             0.95,
             &p,
         );
-        assert!(cheek.thickness > chin.thickness + 0.15);
+        assert!(cheek.outline_thickness > chin.outline_thickness + 0.15);
         let nose = paint(Piece::Head, UNDER_NOSE, 0.55, &p);
-        assert!(nose.z_offset > 0.05);
-        assert_eq!(cheek.distance, 0.5);
+        assert!(nose.outline_z_offset > 0.05);
+        assert_eq!(cheek.outline_distance, 0.5);
     }
 }

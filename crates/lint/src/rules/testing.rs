@@ -1,16 +1,15 @@
 //! Meshes built in code for the rule tests: a clean, painted, smooth quad
 //! grid that every rule passes, and helpers to seed one mistake into it.
 
-use cel_profile::Profile;
+use cel_profile::{Profile, VertexColor};
 use cel_report::Finding;
 use cel_scene::{AccessorFormat, ColorSet, ComponentType, Dimensions, Primitive};
-
-/// The standard values of the ggxrd profile.
-pub const STANDARD: [f32; 4] = [1.0, 0.5, 0.0, 0.5];
 
 /// A `size`×`size` grid of quads on the XY plane (one vertex per grid point,
 /// normals +Z), with A tapering gently from 0.4 to 0.6 so it is painted.
 pub fn clean_grid(size: usize) -> Primitive {
+    let layout = Profile::ggxrd().vertex_color;
+    let standard = VertexColor::standard(&layout);
     let n = size + 1;
     let mut positions = Vec::new();
     let mut colors = Vec::new();
@@ -18,7 +17,11 @@ pub fn clean_grid(size: usize) -> Primitive {
         for x in 0..n {
             positions.push([x as f32 / size as f32, y as f32 / size as f32, 0.0]);
             let a = 0.4 + 0.2 * x as f32 / size as f32;
-            colors.push([STANDARD[0], STANDARD[1], STANDARD[2], a]);
+            let painted = VertexColor {
+                outline_thickness: a,
+                ..standard
+            };
+            colors.push(painted.to_rgba(&layout));
         }
     }
     let mut indices = Vec::new();

@@ -39,8 +39,8 @@ pub struct SurfaceSample {
     pub normal: Vec3,
     /// Unit vector towards the eye.
     pub to_eye: Vec3,
-    /// Raw `COLOR_0`.
-    pub controls: [f32; 4],
+    /// The shadow-offset control of `COLOR_0` (R by default).
+    pub shadow_offset: f32,
     /// Base colour (texture × factor), linear.
     pub base: [f32; 4],
     /// ilm texel.
@@ -67,9 +67,8 @@ pub fn toon(
     s: &SurfaceSample,
     line_colour: [f32; 3],
 ) -> Shaded {
-    let r_vc = s.controls[profile.vertex_color.shadow_offset.channel.index()];
     let ilm_g = s.ilm[profile.ilm.shadow_threshold.index()];
-    let lit = profile.is_lit(r_vc, s.normal.dot(light.direction), ilm_g);
+    let lit = profile.is_lit(s.shadow_offset, s.normal.dot(light.direction), ilm_g);
     Shaded {
         colour: toon_colour(profile, light, lit, s, line_colour),
         lit,
@@ -122,7 +121,7 @@ mod tests {
         SurfaceSample {
             normal,
             to_eye: Vec3::Z,
-            controls: [1.0, 0.5, 0.0, 0.5],
+            shadow_offset: 1.0,
             base: [0.8, 0.6, 0.4, 1.0],
             ilm: [0.0, 0.5, 0.0, 1.0],
             sss: [0.5, 0.25, 1.0, 1.0],
@@ -151,7 +150,7 @@ mod tests {
         let p = Profile::ggxrd();
         let light = Lighting::default();
         let mut s = sample(light.direction);
-        s.controls[0] = 0.0;
+        s.shadow_offset = 0.0;
         assert!(!toon(&p, &light, &s, [0.0; 3]).lit);
         let mut s = sample(light.direction);
         s.line_mask = 0.0;

@@ -1,0 +1,198 @@
+//! The resolve: every pixel as the box-filtered mean of its samples in
+//! linear light (background samples weighted by the background's alpha),
+//! encoded to 8-bit sRGB through a table. A frame is resolved whole after
+//! rasterizing it whole, or band by band, each band rasterized and resolved
+//! while its buffers are in cache; both give the same bytes.
+
+use cel_sampling::linear_to_srgb;
+use rayon::prelude::*;
+
+use crate::frame::Frame;
+use crate::image_out::Image;
+use crate::raster::{bin_by_band, draw_band, Visibility, BAND_ROWS, EMPTY};
+use crate::shading::{Prepared, Shading};
+
+/// 14-bit linear → 8-bit sRGB table.
+fn srgb_lut() -> Vec<u8> {
+    (0..16384)
+        .map(|i| (linear_to_srgb(i as f32 / 16383.0) * 255.0).round() as u8)
+        .collect()
+}
+
+/// Shades and resolves output row `py` into `row` (RGBA8). `ids` holds
+/// the visibility of sample rows from `ids_row0` on; `edges` (post
+/// outline), when given, covers the whole frame.
+fn resolve_row(
+    frame: &Frame,
+    shading: &Shading,
+    py: u32,
+    row: &mut [u8],
+    (ids, ids_row0): (&[u32], u32),
+    edges: Option<&[bool]>,
+    lut: &[u8],
+) {
+    let options = frame.options;
+    let f = options.samples_per_side();
+    let encode = |v: f32| lut[((v.clamp(0.0, 1.0) * 16383.0) + 0.5) as usize];
+    let bg = options.background;
+    let inv = 1.0 / (f * f) as f32;
+    let w = frame.grid.width;
+    // One prepared triangle per sample row of the pixel row: the samples
+    // of one row usually stay on a triangle for several pixels, where the
+    // rows of one pixel often do not.
+    let mut cache: [Option<Prepared>; 4] = [None, None, None, None];
+    for px in 0..options.width {
+        let mut acc = [0.0f32; 4];
+        for sy in 0..f {
+            let y = py * f + sy;
+            let line = ((y - ids_row0) * w) as usize;
+            for sx in 0..f {
+                let x = px * f + sx;
+                let id = ids[line + x as usize];
+                if id == EMPTY {
+                    for c in 0..3 {
+                        acc[c] += bg[c] * bg[3];
+                    }
+                    acc[3] += bg[3];
+                    continue;
+                }
+                let edge = edges.is_some_and(|e| e[(y * w + x) as usize]);
+                let slot = &mut cache[sy as usize];
+                if slot.as_ref().map(|p| p.id) != Some(id) {
+                    *slot = Some(shading.prepare(id));
+                }
+                let c = shading.shade_prepared(slot.as_ref().expect("prepared"), x, y, edge);
+                acc[0] += c[0];
+                acc[1] += c[1];
+                acc[2] += c[2];
+                acc[3] += 1.0;
+            }
+        }
+        let alpha = acc[3] * inv;
+        let o = px as usize * 4;
+        for c in 0..3 {
+            let premultiplied = acc[c] * inv;
+            row[o + c] = encode(if alpha > 0.0 {
+                premultiplied / alpha
+            } else {
+                0.0
+            });
+        }
+        row[o + 3] = (alpha.clamp(0.0, 1.0) * 255.0).round() as u8;
+    }
+}
+
+fn image(frame: &Frame, rgba: Vec<u8>) -> Image {
+    Image {
+        width: frame.options.width,
+        height: frame.options.height,
+        rgba,
+    }
+}
+
+/// Resolves a frame rasterized whole (the post outline needs every
+/// sample's neighbours before any pixel can be shaded).
+pub(crate) fn resolve(
+    frame: &Frame,
+    shading: &Shading,
+    visibility: &Visibility,
+    edges: Option<&[bool]>,
+) -> Image {
+    let lut = srgb_lut();
+    let options = frame.options;
+    let mut rgba = vec![0u8; options.width as usize * options.height as usize * 4];
+    rgba.par_chunks_mut(options.width as usize * 4)
+        .enumerate()
+        .for_each(|(py, row)| {
+            resolve_row(
+                frame,
+                shading,
+                py as u32,
+                row,
+                (&visibility.ids, 0),
+                edges,
+                &lut,
+            );
+        });
+    image(frame, rgba)
+}
+
+/// Rasterizes and resolves band by band: each band's visibility is
+/// shaded while it is still in cache, and the frame never holds a
+/// whole-frame depth or id buffer. Same bytes as [`resolve`] after
+/// [`crate::raster::rasterize`].
+pub(crate) fn render_in_bands(frame: &Frame, shading: &Shading) -> Image {
+    let lut = srgb_lut();
+    let options = frame.options;
+    let f = options.samples_per_side() as usize;
+    let width = frame.grid.width as usize;
+    let bins = bin_by_band(frame.grid, &frame.triangles);
+    let row_bytes = options.width as usize * 4;
+    let mut rgba = vec![0u8; row_bytes * options.height as usize];
+    rgba.par_chunks_mut(row_bytes * BAND_ROWS / f)
+        .zip(bins.par_iter())
+        .enumerate()
+        .for_each_init(
+            || (Vec::new(), Vec::new()),
+            |(depth, ids): &mut (Vec<f32>, Vec<u32>), (band, (pixels, bin))| {
+                let sample_rows = pixels.len() / row_bytes * f;
+                depth.resize(sample_rows * width, 0.0);
+                ids.resize(sample_rows * width, 0);
+                draw_band(width, band, &frame.triangles, bin, frame.late, depth, ids);
+                let row0 = (band * BAND_ROWS) as u32;
+                for (k, row) in pixels.chunks_mut(row_bytes).enumerate() {
+                    let py = row0 / f as u32 + k as u32;
+                    resolve_row(frame, shading, py, row, (ids, row0), None, &lut);
+                }
+            },
+        );
+    image(frame, rgba)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::Geometry;
+    use crate::options::{OutlineMode, RenderOptions};
+    use crate::raster::rasterize;
+    use crate::render_model::Model;
+    use crate::shapes::bumpy_sphere;
+    use cel_profile::Profile;
+
+    #[test]
+    fn band_by_band_gives_the_bytes_of_the_whole_frame_path() {
+        let profile = Profile::ggxrd();
+        let model = Model::from_geometry(Geometry::from_primitives(
+            &[bumpy_sphere(60, 41, 0.04)],
+            &profile,
+        ));
+        for (ssaa, outline) in [
+            (1, OutlineMode::Hull),
+            (4, OutlineMode::Hull),
+            (16, OutlineMode::None),
+        ] {
+            // 77 rows: the last band is a partial one at every ssaa.
+            let options = RenderOptions {
+                width: 90,
+                height: 77,
+                ssaa,
+                outline,
+                ..RenderOptions::default()
+            };
+            let frame = Frame::new(&model, &profile, &options).unwrap();
+            let shading = Shading::new(&frame);
+            let whole = rasterize(frame.grid, &frame.triangles, frame.late);
+            let expected = resolve(&frame, &shading, &whole, None);
+            let banded = render_in_bands(&frame, &shading);
+            assert!(banded == expected, "ssaa {ssaa}, {outline:?}");
+            assert!(whole.ids.contains(&EMPTY));
+            assert!(
+                whole
+                    .ids
+                    .iter()
+                    .any(|&id| id as usize >= frame.late && id != EMPTY)
+                    == (outline == OutlineMode::Hull)
+            );
+        }
+    }
+}
