@@ -23,17 +23,6 @@ pub enum View {
 }
 
 impl View {
-    /// Parses `front`, `side`, `back`, `three-quarter`.
-    pub fn parse(text: &str) -> Option<View> {
-        Some(match text {
-            "front" => View::Front,
-            "side" => View::Side,
-            "back" => View::Back,
-            "three-quarter" | "3/4" => View::ThreeQuarter,
-            _ => return None,
-        })
-    }
-
     /// The view's yaw about +Y in degrees.
     pub fn yaw_deg(self) -> f32 {
         match self {

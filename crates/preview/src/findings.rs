@@ -1,14 +1,13 @@
-//! Findings painted on the model: reads the validator-shaped JSON report the
-//! lint writes (one report object, or an array of them), and marks, for each
-//! message, the primitive its `pointer` names (`/meshes/M/primitives/P/…`,
-//! or every primitive of a mesh or material) and the vertices its
-//! `location.first[].index` lists (triangle locations mark the triangle's
-//! corners). The renderer paints marked vertices in the finding's severity
+//! Findings painted on the model: the lint's reports (read back from its
+//! JSON by `cel_report`, or straight from the lint), marking, for each
+//! finding, the primitive its `pointer` names (`/meshes/M/primitives/P/…`,
+//! or every primitive of a mesh or material) and the vertices its location
+//! samples list (triangle locations mark the triangle's corners). The renderer paints marked vertices in the finding's severity
 //! colour and tints the rest of a marked primitive.
 
 use std::path::Path;
 
-use serde_json::Value;
+use cel_report::{LocationKind, Report, Severity};
 
 use crate::geometry::Geometry;
 use crate::PreviewError;
@@ -29,9 +28,9 @@ pub struct FindingMarks {
     pub unplaced: usize,
 }
 
-/// The validator's numeric severity (0 error … 3 hint) as a mark level.
-fn level(severity: u64) -> Level {
-    4u8.saturating_sub(severity.min(3) as u8)
+/// A severity as a mark level.
+fn level(severity: Severity) -> Level {
+    4 - severity.as_number()
 }
 
 /// Linear RGB of a mark level.
@@ -50,109 +49,56 @@ fn under(pointer: &str, prefix: &str) -> bool {
 }
 
 impl FindingMarks {
-    /// Reads the report at `path` and places its findings on `geometry`.
+    /// Reads the JSON report at `path` and places its findings on `geometry`.
     pub fn from_file(
         path: &Path,
         geometry: &Geometry,
         materials: &[Option<usize>],
     ) -> Result<FindingMarks, PreviewError> {
-        let text = std::fs::read_to_string(path).map_err(|e| PreviewError::Findings {
+        let error = |pointer: &str, reason: String| PreviewError::Findings {
             path: path.to_path_buf(),
-            pointer: String::new(),
-            reason: e.to_string(),
-        })?;
-        let value: Value = serde_json::from_str(&text).map_err(|e| PreviewError::Findings {
-            path: path.to_path_buf(),
-            pointer: String::new(),
-            reason: format!("line {}, column {}: {e}", e.line(), e.column()),
-        })?;
-        FindingMarks::from_report(&value, geometry, materials).map_err(|(pointer, reason)| {
-            PreviewError::Findings {
-                path: path.to_path_buf(),
-                pointer,
-                reason,
-            }
-        })
+            pointer: pointer.to_string(),
+            reason,
+        };
+        let text = std::fs::read_to_string(path).map_err(|e| error("", e.to_string()))?;
+        let reports =
+            cel_report::reports_from_json(&text).map_err(|e| error(e.pointer(), e.reason()))?;
+        Ok(FindingMarks::from_reports(&reports, geometry, materials))
     }
 
-    /// Places the findings of a parsed report; `materials[i]` is item i's material.
-    /// Errors give the JSON pointer inside the report and the reason.
-    pub fn from_report(
-        report: &Value,
+    /// Places the findings of `reports`; `materials[i]` is item i's material.
+    pub fn from_reports(
+        reports: &[Report],
         geometry: &Geometry,
         materials: &[Option<usize>],
-    ) -> Result<FindingMarks, (String, String)> {
+    ) -> FindingMarks {
         let mut marks = FindingMarks {
             vertex: vec![0; geometry.positions.len()],
             item: vec![0; geometry.items.len()],
             ..FindingMarks::default()
         };
-        let reports: Vec<(String, &Value)> = match report {
-            Value::Array(list) => list
-                .iter()
-                .enumerate()
-                .map(|(i, r)| (format!("/{i}"), r))
-                .collect(),
-            one => vec![(String::new(), one)],
-        };
-        for (base, r) in reports {
-            let messages = r
-                .pointer("/issues/messages")
-                .and_then(Value::as_array)
-                .ok_or_else(|| {
-                    (
-                        format!("{base}/issues/messages"),
-                        "missing: not a celkit lint report".to_string(),
-                    )
-                })?;
-            for (m, message) in messages.iter().enumerate() {
-                let at = format!("{base}/issues/messages/{m}");
-                let pointer = message.get("pointer").and_then(Value::as_str).unwrap_or("");
-                let severity =
-                    message
-                        .get("severity")
-                        .and_then(Value::as_u64)
-                        .ok_or_else(|| {
-                            (
-                                format!("{at}/severity"),
-                                "missing or not a number".to_string(),
-                            )
-                        })?;
-                marks.place(
-                    geometry,
-                    materials,
-                    pointer,
-                    level(severity),
-                    message.get("location"),
-                );
-            }
+        for finding in reports.iter().flat_map(|r| &r.findings) {
+            marks.place(geometry, materials, finding);
         }
-        Ok(marks)
+        marks
     }
 
     fn place(
         &mut self,
         geometry: &Geometry,
         materials: &[Option<usize>],
-        pointer: &str,
-        level: Level,
-        location: Option<&Value>,
+        finding: &cel_report::Finding,
     ) {
         self.messages += 1;
-        let kind = location
-            .and_then(|l| l.get("kind"))
-            .and_then(Value::as_str)
-            .unwrap_or("vertex");
-        let indices: Vec<u64> = location
-            .and_then(|l| l.get("first"))
-            .and_then(Value::as_array)
-            .map(|first| {
-                first
-                    .iter()
-                    .filter_map(|s| s.get("index").and_then(Value::as_u64))
-                    .collect()
-            })
-            .unwrap_or_default();
+        let pointer = finding.pointer.as_str();
+        let level = level(finding.severity);
+        let (kind, indices) = match &finding.location {
+            Some(location) => (
+                location.kind,
+                location.first.iter().filter_map(|s| s.index).collect(),
+            ),
+            None => (LocationKind::Vertex, Vec::new()),
+        };
         let mut placed = false;
         for (i, item) in geometry.items.iter().enumerate() {
             let mesh_pointer = item
@@ -181,7 +127,7 @@ impl FindingMarks {
                 }
             };
             match kind {
-                "triangle" => {
+                LocationKind::Triangle => {
                     let item_tris: Vec<&[u32; 3]> = geometry
                         .triangles
                         .iter()
@@ -195,8 +141,8 @@ impl FindingMarks {
                         }
                     }
                 }
-                "texel" => {}
-                _ => indices.iter().for_each(|&v| mark(v)),
+                LocationKind::Texel => {}
+                LocationKind::Vertex | LocationKind::Edge => indices.iter().for_each(|&v| mark(v)),
             }
         }
         if !placed {
@@ -209,6 +155,7 @@ impl FindingMarks {
 mod tests {
     use super::*;
     use cel_profile::Profile;
+    use cel_report::reports_from_value;
     use cel_scene::Primitive;
     use serde_json::json;
 
@@ -223,7 +170,8 @@ mod tests {
              "location": {"kind": "vertex", "count": 1, "total": 3, "first": [{"index": 2}]}},
             {"code": "Y", "severity": 0, "pointer": "/meshes/5"}
         ]}});
-        let marks = FindingMarks::from_report(&report, &g, &[None]).unwrap();
+        let reports = reports_from_value(&report).unwrap();
+        let marks = FindingMarks::from_reports(&reports, &g, &[None]);
         assert_eq!(marks.vertex, vec![0, 0, 3]);
         assert_eq!(marks.item, vec![3]);
         assert_eq!((marks.messages, marks.unplaced), (2, 1));
@@ -231,8 +179,16 @@ mod tests {
 
     #[test]
     fn a_file_that_is_not_a_report_names_the_place() {
-        let err =
-            FindingMarks::from_report(&json!({"uri": "x"}), &Geometry::default(), &[]).unwrap_err();
-        assert_eq!(err.0, "/issues/messages");
+        let path = std::env::temp_dir().join(format!(
+            "cel-preview-not-a-report-{}.json",
+            std::process::id()
+        ));
+        std::fs::write(&path, r#"{"uri": "x"}"#).unwrap();
+        let err = FindingMarks::from_file(&path, &Geometry::default(), &[]).unwrap_err();
+        std::fs::remove_file(&path).unwrap();
+        let PreviewError::Findings { pointer, .. } = err else {
+            panic!("{err}");
+        };
+        assert_eq!(pointer, "/issues/messages");
     }
 }

@@ -23,18 +23,6 @@ pub enum LineFilter {
     Area,
 }
 
-impl LineFilter {
-    /// Parses `nearest`, `bilinear` or `area`.
-    pub fn parse(text: &str) -> Option<LineFilter> {
-        match text {
-            "nearest" => Some(LineFilter::Nearest),
-            "bilinear" => Some(LineFilter::Bilinear),
-            "area" => Some(LineFilter::Area),
-            _ => None,
-        }
-    }
-}
-
 /// Samples a bound texture at the interpolated UV sets.
 pub fn sample(bound: &BoundTexture, uvs: &[[f32; 2]; 2], filter: LineFilter) -> [f32; 4] {
     let uv = bound.uv(uvs);

@@ -22,18 +22,6 @@ pub enum OutlineMode {
     None,
 }
 
-impl OutlineMode {
-    /// Parses `hull`, `post`, `none`.
-    pub fn parse(text: &str) -> Option<OutlineMode> {
-        match text {
-            "hull" => Some(OutlineMode::Hull),
-            "post" => Some(OutlineMode::Post),
-            "none" => Some(OutlineMode::None),
-            _ => None,
-        }
-    }
-}
-
 /// Everything a frame depends on besides the model and profile.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RenderOptions {

@@ -5,8 +5,8 @@
 use std::path::Path;
 
 use cel_profile::Profile;
+use cel_report::Report;
 use cel_scene::Scene;
-use serde_json::Value;
 
 use crate::findings::FindingMarks;
 use crate::geometry::Geometry;
@@ -60,17 +60,16 @@ impl Model {
             .unwrap_or(&self.default_material)
     }
 
-    /// Reads a lint report and marks its findings on the model.
+    /// Reads a lint report (its JSON) and marks its findings on the model.
     pub fn load_findings(&mut self, report: &Path) -> Result<&FindingMarks, PreviewError> {
         let marks = FindingMarks::from_file(report, &self.geometry, &self.item_materials())?;
         Ok(self.marks.insert(marks))
     }
 
-    /// Marks the findings of a parsed lint report (validator-shaped JSON) on
-    /// the model; an error gives the JSON pointer in the report and the reason.
-    pub fn mark_findings(&mut self, report: &Value) -> Result<&FindingMarks, (String, String)> {
-        let marks = FindingMarks::from_report(report, &self.geometry, &self.item_materials())?;
-        Ok(self.marks.insert(marks))
+    /// Marks the findings of lint reports on the model.
+    pub fn mark_findings(&mut self, reports: &[Report]) -> &FindingMarks {
+        let marks = FindingMarks::from_reports(reports, &self.geometry, &self.item_materials());
+        self.marks.insert(marks)
     }
 
     fn item_materials(&self) -> Vec<Option<usize>> {

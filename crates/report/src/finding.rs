@@ -24,6 +24,18 @@ impl Severity {
         self as u8
     }
 
+    /// The severity of a validator number (`0` error … `3` hint).
+    pub fn from_number(number: u8) -> Option<Severity> {
+        [
+            Severity::Error,
+            Severity::Warning,
+            Severity::Info,
+            Severity::Hint,
+        ]
+        .into_iter()
+        .find(|s| s.as_number() == number)
+    }
+
     /// Lower-case name: `error`, `warning`, `info`, `hint`.
     pub fn name(self) -> &'static str {
         match self {

@@ -1,7 +1,8 @@
 //! The one finding type that every celkit checker emits (the vertex-colour
 //! lint, the texture check, the UV-layout check), the filters a user applies
 //! to findings, and the renderers that print them as human text, JSON in the
-//! shape of the Khronos glTF-Validator report, or SARIF 2.1.0.
+//! shape of the Khronos glTF-Validator report, or SARIF 2.1.0; and the
+//! reader that turns that JSON back into reports.
 //!
 //! ```
 //! use cel_report::{Finding, Report, Severity};
@@ -15,9 +16,11 @@
 
 mod filter;
 mod finding;
+mod read;
 pub mod render;
 mod rules;
 
 pub use filter::{FilterError, FilterOptions};
 pub use finding::{Counts, Finding, Location, LocationKind, Report, Sample, Severity};
+pub use read::{reports_from_json, reports_from_value, ReadError};
 pub use rules::{finding, rule, Rule, RulesDoc};

@@ -5,6 +5,7 @@
 mod checker;
 mod commands;
 mod common;
+mod demo;
 mod progress;
 
 use std::process::ExitCode;
@@ -22,7 +23,7 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     /// Run every stage on the bundled sample, writing into ./celkit-demo/.
-    Demo(commands::demo::Args),
+    Demo(demo::Args),
     /// Describe glTF assets: meshes, attributes and formats, materials, extensions.
     Info(commands::info::Args),
     /// Check vertex-colour conventions and outline geometry.
@@ -41,15 +42,25 @@ enum Command {
     Sss(commands::texture::SssCommand),
     /// Motomura line textures, UV strips, and UV-layout checks.
     #[command(subcommand)]
-    Lines(commands::lines::Command),
+    Lines(LinesCommand),
     /// Render a preview on the CPU: toon shading, outlines, inner lines, debug views.
     Render(Box<commands::render::Args>),
+}
+
+/// `celkit lines`: the line commands, and the demo's `lines` stage alone.
+#[derive(Subcommand)]
+enum LinesCommand {
+    #[command(flatten)]
+    Lines(Box<commands::lines::Command>),
+    /// Run only the `celkit demo` stage of `lines` on a samples folder.
+    #[command(hide = true)]
+    DemoStage(demo::StageArgs),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Demo(args) => commands::demo::run(args),
+        Command::Demo(args) => demo::run(args),
         Command::Info(args) => commands::info::run(args),
         Command::Lint(args) => commands::lint::run(args),
         Command::Bake(cmd) => commands::bake::run(cmd),
@@ -57,7 +68,8 @@ fn main() -> ExitCode {
         Command::Unpack(args) => commands::texture::unpack(args),
         Command::Texcheck(args) => commands::texture::texcheck(args),
         Command::Sss(cmd) => commands::texture::sss(cmd),
-        Command::Lines(cmd) => commands::lines::run(cmd),
+        Command::Lines(LinesCommand::Lines(cmd)) => commands::lines::run(*cmd),
+        Command::Lines(LinesCommand::DemoStage(args)) => demo::run_lines_stage(args),
         Command::Render(args) => commands::render::run(*args),
     };
     match result {

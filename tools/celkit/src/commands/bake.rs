@@ -6,10 +6,8 @@ use std::process::ExitCode;
 
 use anyhow::{anyhow, bail, Result};
 use cel_profile::{Channel, Profile};
-use cel_report::FilterOptions;
 use cel_scene::{AttributeEdit, Scene};
 
-use super::demo::DemoContext;
 use crate::common;
 
 /// Input, output and overwrite flags every bake shares.
@@ -134,30 +132,4 @@ pub fn run(cmd: Command) -> Result<ExitCode> {
         }
     }
     Ok(ExitCode::SUCCESS)
-}
-
-/// The demo stage: bake outline normals and repair sRGB on the mistakes
-/// sample, lint again, and print which findings went away.
-pub fn demo(ctx: &DemoContext) -> Result<Vec<PathBuf>> {
-    let input = ctx.mistakes_sample();
-    let profile = Profile::ggxrd();
-    let filter = FilterOptions::default();
-    let before = super::lint::lint_file(&input, &profile, &filter)?;
-    let outlined = ctx.output("character_mistakes_outline.gltf");
-    outline_normals(&input, &outlined, &profile)?;
-    let baked = ctx.output("character_mistakes_baked.gltf");
-    for line in fix_srgb(&outlined, &baked, None)? {
-        eprintln!("bake fix-srgb: converted {line}");
-    }
-    let (after, mut written) = super::lint::demo_reports(ctx, &baked)?;
-    eprintln!("before bake: {}", super::lint::summary_line(&before));
-    eprintln!("after bake:  {}", super::lint::summary_line(&after));
-    let codes = |r: &cel_report::Report| -> std::collections::BTreeSet<String> {
-        r.findings.iter().map(|f| f.code.clone()).collect()
-    };
-    let gone: Vec<String> = codes(&before).difference(&codes(&after)).cloned().collect();
-    eprintln!("gone after bake: {}", gone.join(", "));
-    written.insert(0, outlined);
-    written.insert(1, baked);
-    Ok(written)
 }

@@ -9,7 +9,6 @@ use anyhow::Result;
 use cel_scene::{CelTexture, ImageSource, Scene, TextureRef};
 use serde_json::{json, Value};
 
-use super::demo::DemoContext;
 use crate::common::{collect_inputs, emit, run_parallel, summarise, FileStatus};
 
 /// Output format of `celkit info`.
@@ -330,18 +329,4 @@ pub fn run(args: Args) -> Result<ExitCode> {
     }
     emit(None, &text)?;
     Ok(summarise(&statuses))
-}
-
-/// The demo stage: the clean sample's description as `info.json` and `info.txt`.
-pub fn demo(ctx: &DemoContext) -> Result<Vec<PathBuf>> {
-    let scene = Scene::load(&ctx.clean_sample())?;
-    let d = describe(&scene);
-    let json_path = ctx.output("info.json");
-    let text_path = ctx.output("info.txt");
-    crate::common::write_atomic(
-        &json_path,
-        format!("{}\n", serde_json::to_string_pretty(&d)?).as_bytes(),
-    )?;
-    crate::common::write_atomic(&text_path, human(&d).as_bytes())?;
-    Ok(vec![json_path, text_path])
 }

@@ -10,11 +10,9 @@ use anyhow::{anyhow, bail, Context, Result};
 use cel_lines::curves_file::CurvesFile;
 use cel_lines::{check_scene, LineMask, LinesError, MaskOptions, SceneCheck, TextureSpec, RULES};
 use cel_profile::{Channel, Profile};
-use cel_report::render::{render, Format};
 use cel_report::FilterOptions;
 use cel_scene::Scene;
 
-use super::demo::DemoContext;
 use crate::common;
 
 /// `celkit lines` subcommands.
@@ -48,16 +46,6 @@ By default the line mask is the material's ilm texture (extras.celkit.ilmTexture
 TEXCOORD_0, or what the profile's `lines` section names.
 Exit codes: 0 no errors, 1 errors (or warnings under --deny warnings), 2 a file could not be read.")]
     Check(CheckArgs),
-    /// Run only the `celkit demo` stage of `lines` on a samples folder.
-    #[command(hide = true)]
-    DemoStage {
-        /// Folder holding the samples.
-        #[arg(long)]
-        samples: PathBuf,
-        /// Output folder.
-        #[arg(long)]
-        out: PathBuf,
-    },
 }
 
 /// `celkit lines texture` arguments.
@@ -123,14 +111,6 @@ pub fn run(cmd: Command) -> Result<ExitCode> {
         Command::Texture(args) => texture(args),
         Command::Strip(args) => strip(args),
         Command::Check(args) => check(args),
-        Command::DemoStage { samples, out } => {
-            std::fs::create_dir_all(&out)
-                .with_context(|| format!("{}: cannot create", out.display()))?;
-            for file in demo(&DemoContext { samples, out })? {
-                println!("{}", file.display());
-            }
-            Ok(ExitCode::SUCCESS)
-        }
     }
 }
 
@@ -139,7 +119,7 @@ fn read_text(path: &Path) -> Result<String> {
 }
 
 /// Generates the mask of the spec file at `spec`.
-fn generate_file(spec: &Path) -> Result<LineMask> {
+pub(crate) fn generate_file(spec: &Path) -> Result<LineMask> {
     let origin = spec.display().to_string();
     let spec_value = TextureSpec::from_json(&read_text(spec)?, &origin).map_err(|e| anyhow!(e))?;
     cel_lines::generate(&spec_value).map_err(|e| anyhow!("{origin}: {e}"))
@@ -167,7 +147,7 @@ fn texture(args: TextureArgs) -> Result<ExitCode> {
 }
 
 /// Builds the strips of the curve file at `curves` and writes them to `output`.
-fn build_strips(
+pub(crate) fn build_strips(
     curves: &Path,
     output: &Path,
     profile: &Profile,
@@ -215,7 +195,7 @@ fn strip(args: StripArgs) -> Result<ExitCode> {
 }
 
 /// Checks the file at `path` and applies the user's filter to its report.
-fn check_file(
+pub(crate) fn check_file(
     path: &Path,
     profile: &Profile,
     options: &MaskOptions,
@@ -241,7 +221,7 @@ fn check_file(
 
 /// Paints the findings of `checked` on its first line texture into `out`
 /// (nothing when no primitive was checked against a texture).
-fn write_overlay(out: &Path, checked: &SceneCheck) -> Result<bool> {
+pub(crate) fn write_overlay(out: &Path, checked: &SceneCheck) -> Result<bool> {
     let Some((mask, overlay)) = &checked.overlay else {
         return Ok(false);
     };
@@ -292,87 +272,4 @@ fn check(args: CheckArgs) -> Result<ExitCode> {
             Ok(checked.report)
         },
     )
-}
-
-fn need(path: PathBuf) -> Result<PathBuf> {
-    if path.exists() {
-        Ok(path)
-    } else {
-        bail!(
-            "{}: missing from the bundled samples (run the sample generator first)",
-            path.display()
-        )
-    }
-}
-
-/// The demo stage: the sample's line texture from `lines.json` (compared with
-/// the committed `textures/ilm_lines.png`), strips from `curves.json`, and
-/// the check of the clean sample's layout with an overlay.
-pub fn demo(ctx: &DemoContext) -> Result<Vec<PathBuf>> {
-    let mut written = Vec::new();
-    let spec = need(ctx.samples.join("lines.json"))?;
-    let mask = generate_file(&spec)?;
-    let out = ctx.output("ilm_lines.png");
-    common::write_atomic(&out, &mask.png_bytes())?;
-    written.push(out);
-    let committed = need(ctx.samples.join("textures/ilm_lines.png"))?;
-    let reference = LineMask::read(&committed, 0).map_err(|e| anyhow!(e))?;
-    let differing = mask.texels_differing_in_8_bits(&reference);
-    if differing == 0 {
-        eprintln!(
-            "lines texture: {} matches {}",
-            spec.display(),
-            committed.display()
-        );
-    } else {
-        eprintln!(
-            "lines texture: {differing} texel(s) of {} differ from {}",
-            spec.display(),
-            committed.display()
-        );
-    }
-    let profile = Profile::ggxrd();
-    let strips = ctx.output("strips.gltf");
-    // A refused curve file is reported and the stage goes on to the layout check.
-    match build_strips(&need(ctx.samples.join("curves.json"))?, &strips, &profile) {
-        Ok(built) => {
-            eprintln!(
-                "lines strip: {} mesh(es), {} segment(s) in all",
-                built.summary.len(),
-                built.summary.iter().map(|s| s.segments).sum::<usize>()
-            );
-            written.push(strips.clone());
-            written.push(strips.with_extension("bin"));
-        }
-        Err(error) => eprintln!("lines strip: refused: {error:#}"),
-    }
-    let sample = need(ctx.clean_sample())?;
-    let checked = check_file(
-        &sample,
-        &profile,
-        &MaskOptions::default(),
-        &FilterOptions::default(),
-    )?;
-    let reports = std::slice::from_ref(&checked.report);
-    for (format, ext) in [(Format::Json, "json"), (Format::Human, "txt")] {
-        let out = ctx.output(&format!("character.lines.{ext}"));
-        common::write_atomic(
-            &out,
-            render(format, reports, RULES, "celkit lines check", false).as_bytes(),
-        )?;
-        written.push(out);
-    }
-    let out = ctx.output("character.lines-overlay.png");
-    if write_overlay(&out, &checked)? {
-        written.push(out);
-    }
-    let c = checked.report.counts();
-    eprintln!(
-        "lines check {}: {} error(s), {} warning(s), {} info(s)",
-        sample.display(),
-        c.errors,
-        c.warnings,
-        c.infos
-    );
-    Ok(written)
 }

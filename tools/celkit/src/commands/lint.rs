@@ -4,13 +4,11 @@ use crate::checker::ReportArgs;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use anyhow::{anyhow, Context, Result};
+use anyhow::{anyhow, Result};
 use cel_profile::Profile;
-use cel_report::render::{render, Format};
 use cel_report::{FilterOptions, Report};
 use cel_scene::Scene;
 
-use super::demo::DemoContext;
 use crate::common;
 
 /// `celkit lint` arguments.
@@ -60,65 +58,4 @@ pub fn run(args: Args) -> Result<ExitCode> {
         |path| lint_file(path, &profile, &filter),
         |_, report| Ok(report),
     )
-}
-
-/// Lints `path` with the default profile and writes the report in every
-/// format into `ctx.out` as `<stem>.lint.{json,sarif,txt}`.
-pub fn demo_reports(ctx: &DemoContext, path: &Path) -> Result<(Report, Vec<PathBuf>)> {
-    let profile = Profile::ggxrd();
-    let report = lint_file(path, &profile, &FilterOptions::default())
-        .with_context(|| format!("linting {}", path.display()))?;
-    let stem = path
-        .file_stem()
-        .and_then(|s| s.to_str())
-        .unwrap_or("model")
-        .to_string();
-    let mut written = Vec::new();
-    let reports = std::slice::from_ref(&report);
-    for (format, ext) in [
-        (Format::Json, "json"),
-        (Format::Sarif, "sarif"),
-        (Format::Human, "txt"),
-    ] {
-        let out = ctx.output(&format!("{stem}.lint.{ext}"));
-        let text = render(format, reports, cel_lint::RULES, "celkit lint", false);
-        common::write_atomic(&out, text.as_bytes())?;
-        written.push(out);
-    }
-    Ok((report, written))
-}
-
-/// One line per finding code with its count, for the demo's console.
-pub fn summary_line(report: &Report) -> String {
-    let c = report.counts();
-    let mut codes: Vec<&str> = report
-        .findings
-        .iter()
-        .filter(|f| f.severity <= cel_report::Severity::Warning)
-        .map(|f| f.code.as_str())
-        .collect();
-    codes.sort_unstable();
-    codes.dedup();
-    format!(
-        "{} error(s), {} warning(s), {} info(s){}",
-        c.errors,
-        c.warnings,
-        c.infos,
-        if codes.is_empty() {
-            String::new()
-        } else {
-            format!(": {}", codes.join(", "))
-        }
-    )
-}
-
-/// The demo stage: lint both samples, reports in JSON, SARIF and text.
-pub fn demo(ctx: &DemoContext) -> Result<Vec<PathBuf>> {
-    let mut written = Vec::new();
-    for path in [ctx.clean_sample(), ctx.mistakes_sample()] {
-        let (report, files) = demo_reports(ctx, &path)?;
-        eprintln!("lint {}: {}", path.display(), summary_line(&report));
-        written.extend(files);
-    }
-    Ok(written)
 }

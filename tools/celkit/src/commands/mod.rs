@@ -1,8 +1,8 @@
 //! One module per command (or group of commands). Each exposes its clap
-//! arguments and a `run` that returns the exit code, and a `demo` stage.
+//! arguments, a `run` that returns the exit code, and the per-file entry
+//! points that `celkit demo` (crate::demo) calls.
 
 pub mod bake;
-pub mod demo;
 pub mod info;
 pub mod lines;
 pub mod lint;

@@ -7,14 +7,17 @@ use std::process::ExitCode;
 
 use anyhow::{anyhow, bail, Context, Result};
 use cel_preview::{
-    render, render_sheet, CameraOptions, DebugView, Image, Lighting, LineFilter, Model,
-    OutlineMode, PreviewError, RenderOptions, View,
+    render, render_sheet, CameraOptions, DebugView, Image, Lighting, Model, PreviewError,
+    RenderOptions,
 };
 use cel_profile::Profile;
 use cel_scene::Scene;
 use glam::Vec3;
 
-use super::demo::DemoContext;
+mod flags;
+
+use flags::{DebugFlag, LineFilterFlag, OutlineFlag, ViewFlag};
+
 use crate::common::{check_not_input, collect_inputs, summarise, write_atomic, FileStatus};
 
 /// `celkit render` arguments.
@@ -39,15 +42,15 @@ pub struct Args {
     /// Samples per pixel: 1, 4 or 16.
     #[arg(long, default_value_t = 4)]
     ssaa: u32,
-    /// Outline method: hull (inverted hull, per-vertex control), post (edge detection), none.
-    #[arg(long, default_value = "hull")]
-    outline: String,
-    /// Line-mask filter: nearest, bilinear, or area (minification-safe: the box filter over the pixel's footprint).
-    #[arg(long, default_value = "bilinear")]
-    line_filter: String,
-    /// Camera direction: front, side, back, three-quarter.
-    #[arg(long, default_value = "front")]
-    view: String,
+    /// Outline method.
+    #[arg(long, value_enum, default_value = "hull")]
+    outline: OutlineFlag,
+    /// Line-mask filter.
+    #[arg(long, value_enum, default_value = "bilinear")]
+    line_filter: LineFilterFlag,
+    /// Camera direction.
+    #[arg(long, value_enum, default_value = "front")]
+    view: ViewFlag,
     /// Extra yaw about +Y, degrees.
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     yaw: f32,
@@ -72,10 +75,9 @@ pub struct Args {
     /// A turntable of N views on one contact sheet.
     #[arg(long)]
     sheet: Option<u32>,
-    /// Debug view (vc-r|vc-g|vc-b|vc-a|ilm-r|ilm-g|ilm-b|ilm-a|normals|outline-normals|outline-width|lit|findings),
-    /// or `all` for every view as OUTPUT-<view>.png.
-    #[arg(long)]
-    debug: Option<String>,
+    /// Debug view, or `all` for every view as OUTPUT-<view>.png.
+    #[arg(long, value_enum)]
+    debug: Option<DebugFlag>,
     /// A lint JSON report whose findings the `findings` view paints.
     #[arg(long, conflicts_with = "lint")]
     findings: Option<PathBuf>,
@@ -128,21 +130,10 @@ fn options(args: &Args) -> Result<RenderOptions> {
         width,
         height,
         ssaa: args.ssaa,
-        outline: OutlineMode::parse(&args.outline)
-            .ok_or_else(|| anyhow!("--outline {}: expected hull, post or none", args.outline))?,
-        line_filter: LineFilter::parse(&args.line_filter).ok_or_else(|| {
-            anyhow!(
-                "--line-filter {}: expected nearest, bilinear or area",
-                args.line_filter
-            )
-        })?,
+        outline: args.outline.into(),
+        line_filter: args.line_filter.into(),
         camera: CameraOptions {
-            view: View::parse(&args.view).ok_or_else(|| {
-                anyhow!(
-                    "--view {}: expected front, side, back or three-quarter",
-                    args.view
-                )
-            })?,
+            view: args.view.into(),
             yaw_deg: args.yaw,
             pitch_deg: args.pitch,
             fov_deg: args.fov,
@@ -182,14 +173,11 @@ fn flag_error(error: PreviewError) -> anyhow::Error {
     anyhow!(error)
 }
 
-fn debug_views(args: &Args) -> Result<Vec<Option<DebugView>>> {
-    Ok(match args.debug.as_deref() {
+fn debug_views(args: &Args) -> Vec<Option<DebugView>> {
+    match args.debug {
         None => vec![None],
-        Some("all") => DebugView::ALL.into_iter().map(Some).collect(),
-        Some(name) => vec![Some(DebugView::parse(name).ok_or_else(|| {
-            anyhow!("--debug {name}: unknown view (see --help for the names, or `all`)")
-        })?)],
-    })
+        Some(flag) => flag.views().into_iter().map(Some).collect(),
+    }
 }
 
 /// `out.png` + `normals` → `out-normals.png`.
@@ -219,7 +207,7 @@ fn batch_name(input: &Path, roots: &[PathBuf]) -> String {
 
 /// Where the `findings` view's findings come from.
 #[derive(Clone, Copy)]
-enum Findings<'a> {
+pub(crate) enum Findings<'a> {
     /// No findings: the view shows lit and shadow only.
     None,
     /// A lint report file (`--findings`).
@@ -229,7 +217,7 @@ enum Findings<'a> {
 }
 
 /// Renders one model into the PNG(s) under `output`; returns what it wrote.
-fn render_one(
+pub(crate) fn render_one(
     path: &Path,
     output: &Path,
     profile: &Profile,
@@ -257,10 +245,7 @@ fn render_one(
         }
         Findings::Lint => {
             let report = cel_lint::lint_scene(&scene, profile, &path.display().to_string());
-            let json = cel_report::render::report_json(&report, "celkit");
-            let marks = model
-                .mark_findings(&json)
-                .map_err(|(pointer, reason)| anyhow!("lint report {pointer}: {reason}"))?;
+            let marks = model.mark_findings(std::slice::from_ref(&report));
             eprintln!(
                 "{}: lint found {} finding(s), {} not on a drawn primitive",
                 path.display(),
@@ -298,7 +283,7 @@ fn render_one(
 /// Runs the command.
 pub fn run(args: Args) -> Result<ExitCode> {
     let options = options(&args)?;
-    let views = debug_views(&args)?;
+    let views = debug_views(&args);
     let profile =
         Profile::resolve(&args.profile).with_context(|| format!("--profile {}", args.profile))?;
     if let Some(report) = &args.findings {
@@ -356,81 +341,4 @@ pub fn run(args: Args) -> Result<ExitCode> {
         }
     }
     Ok(summarise(&results))
-}
-
-/// The lint's JSON report for the mistakes sample, if the lint stage wrote one.
-fn demo_report(ctx: &DemoContext) -> Option<PathBuf> {
-    let exact = ctx.output("character_mistakes.lint.json");
-    if exact.is_file() {
-        return Some(exact);
-    }
-    let mut candidates: Vec<PathBuf> = std::fs::read_dir(&ctx.out)
-        .ok()?
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| {
-            let name = p.file_name().and_then(|n| n.to_str()).unwrap_or("");
-            name.ends_with(".json") && name.contains("mistakes") && !name.contains("sarif")
-        })
-        .collect();
-    candidates.sort();
-    candidates.into_iter().next()
-}
-
-/// The demo stage: the clean sample shaded and as an 8-view sheet, and
-/// every debug view of the mistakes sample with the lint's findings.
-pub fn demo(ctx: &DemoContext) -> Result<Vec<PathBuf>> {
-    let profile = Profile::ggxrd();
-    let options = RenderOptions {
-        width: 512,
-        height: 512,
-        ..RenderOptions::default()
-    };
-    let mut written = render_one(
-        &ctx.clean_sample(),
-        &ctx.output("render_character.png"),
-        &profile,
-        &options,
-        &[None],
-        None,
-        Findings::None,
-    )?;
-    let small = RenderOptions {
-        width: 256,
-        height: 256,
-        ..options.clone()
-    };
-    written.extend(render_one(
-        &ctx.clean_sample(),
-        &ctx.output("render_character_sheet.png"),
-        &profile,
-        &small,
-        &[None],
-        Some(8),
-        Findings::None,
-    )?);
-    let report = demo_report(ctx);
-    let findings = match &report {
-        Some(r) => {
-            eprintln!("render: painting the findings of {}", r.display());
-            Findings::Report(r)
-        }
-        None => {
-            eprintln!(
-                "render: no lint report in {}; linting the sample here",
-                ctx.out.display()
-            );
-            Findings::Lint
-        }
-    };
-    let views: Vec<_> = DebugView::ALL.into_iter().map(Some).collect();
-    written.extend(render_one(
-        &ctx.mistakes_sample(),
-        &ctx.output("render_mistakes.png"),
-        &profile,
-        &options,
-        &views,
-        None,
-        findings,
-    )?);
-    Ok(written)
 }

@@ -1,7 +1,7 @@
 //! `celkit pack`, `unpack`, `texcheck` and `sss derive`: glue between the
-//! flags and `cel-texpack`. One file per command under `texture/`.
+//! flags and `cel-texpack`. One file per command under `texture/`; the
+//! per-file entry points are public for `celkit demo`.
 
-mod demo_stage;
 mod pack;
 mod sss;
 mod texcheck;
@@ -14,17 +14,16 @@ use cel_texpack::{encode_png, Compression, Pixels};
 
 use crate::common;
 
-pub use demo_stage::demo;
 pub use pack::{pack, PackArgs};
-pub use sss::{sss, SssCommand};
-pub use texcheck::{texcheck, TexcheckArgs};
-pub use unpack::{unpack, UnpackArgs};
+pub use sss::{design_rgb8, sss, SssCommand};
+pub use texcheck::{check_file, texcheck, TexcheckArgs};
+pub use unpack::{unpack, unpack_file, UnpackArgs};
 
 /// Image extensions taken from folders.
 const IMAGE_EXTENSIONS: &[&str] = &["png", "tga", "bmp", "jpg", "jpeg", "webp"];
 
 /// Encodes `pixels` and writes them to `path` atomically.
-fn write_png(path: &Path, pixels: &Pixels, compression: Compression) -> Result<()> {
+pub fn write_png(path: &Path, pixels: &Pixels, compression: Compression) -> Result<()> {
     let bytes = encode_png(pixels, compression).map_err(|e| anyhow!("{}: {e}", path.display()))?;
     common::write_atomic(path, &bytes)
 }

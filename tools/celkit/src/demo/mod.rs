@@ -1,4 +1,14 @@
-//! `celkit demo`: every stage on the bundled samples, outputs in `./celkit-demo/`.
+//! `celkit demo`: every stage on the bundled samples, outputs in
+//! `./celkit-demo/`. Each stage is a file here that calls the libraries, or
+//! a command's public entry point, on the samples; the commands know
+//! nothing of the demo.
+
+mod bake;
+mod info;
+mod lines;
+mod lint;
+mod pack;
+mod render;
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -17,15 +27,33 @@ pub struct Args {
     samples: Option<PathBuf>,
 }
 
+/// The arguments of a hidden `demo-stage` command that runs one stage alone.
+#[derive(clap::Args)]
+pub struct StageArgs {
+    /// Folder holding the samples.
+    #[arg(long)]
+    samples: PathBuf,
+    /// Output folder.
+    #[arg(long)]
+    out: PathBuf,
+}
+
 /// Where a demo stage reads and writes.
-pub struct DemoContext {
+pub struct DemoPaths {
     /// The bundled samples folder.
     pub samples: PathBuf,
     /// The output folder (exists).
     pub out: PathBuf,
 }
 
-impl DemoContext {
+impl DemoPaths {
+    /// Creates the output folder.
+    fn new(samples: PathBuf, out: PathBuf) -> Result<DemoPaths> {
+        std::fs::create_dir_all(&out)
+            .with_context(|| format!("{}: cannot create", out.display()))?;
+        Ok(DemoPaths { samples, out })
+    }
+
     /// The clean sample character.
     pub fn clean_sample(&self) -> PathBuf {
         self.samples.join("character.gltf")
@@ -50,36 +78,39 @@ fn default_samples() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("samples")
 }
 
-type Stage = fn(&DemoContext) -> Result<Vec<PathBuf>>;
+type Stage = fn(&DemoPaths) -> Result<Vec<PathBuf>>;
 
 /// The stages in pipeline order; each returns the files it wrote.
 const STAGES: &[(&str, Stage)] = &[
-    ("info", super::info::demo),
-    ("lint", super::lint::demo),
-    ("bake", super::bake::demo),
-    ("pack", super::texture::demo),
-    ("lines", super::lines::demo),
-    ("render", super::render::demo),
+    ("info", info::stage),
+    ("lint", lint::stage),
+    ("bake", bake::stage),
+    ("pack", pack::stage),
+    ("lines", lines::stage),
+    ("render", render::stage),
 ];
 
 /// Runs the demo.
 pub fn run(args: Args) -> Result<ExitCode> {
-    let samples = args.samples.unwrap_or_else(default_samples);
-    std::fs::create_dir_all(&args.out)
-        .with_context(|| format!("{}: cannot create", args.out.display()))?;
-    let ctx = DemoContext {
-        samples,
-        out: args.out,
-    };
+    let paths = DemoPaths::new(args.samples.unwrap_or_else(default_samples), args.out)?;
     let mut written = Vec::new();
     for (name, stage) in STAGES {
         eprintln!("== {name}");
-        let files = stage(&ctx).with_context(|| format!("demo stage `{name}`"))?;
+        let files = stage(&paths).with_context(|| format!("demo stage `{name}`"))?;
         written.extend(files);
     }
     println!("celkit demo wrote {} file(s):", written.len());
     for file in &written {
         println!("  {}", file.display());
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// Runs the `lines` stage alone, listing the files it wrote.
+pub fn run_lines_stage(args: StageArgs) -> Result<ExitCode> {
+    let paths = DemoPaths::new(args.samples, args.out)?;
+    for file in lines::stage(&paths)? {
+        println!("{}", file.display());
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -1,5 +1,4 @@
-//! The `pack` stage of `celkit demo`: pack the sample's ilm from its separate
-//! maps, compare it with the bundled `ilm.png`, texcheck it with an overlay,
+//! The `pack` stage: pack the sample's ilm from its separate maps, compare it with the bundled `ilm.png`, texcheck it with an overlay,
 //! unpack it again, and derive an SSS texture from the base colour and the
 //! designer's shadow colours.
 
@@ -14,7 +13,8 @@ use cel_texpack::{
     ReadLimits, SlotInput, RULES, SSS_RULES,
 };
 
-use super::super::demo::DemoContext;
+use super::DemoPaths;
+use crate::commands::texture::{check_file, design_rgb8, unpack_file, write_png};
 use crate::common;
 
 /// The ambient light the demo derives the SSS texture under (sRGB).
@@ -28,8 +28,8 @@ const ILM_MAPS: [&str; 4] = [
     "ilm_lines.png",
 ];
 
-fn sample(ctx: &DemoContext, name: &str) -> Result<PathBuf> {
-    let path = ctx.samples.join("textures").join(name);
+fn sample(paths: &DemoPaths, name: &str) -> Result<PathBuf> {
+    let path = paths.samples.join("textures").join(name);
     if !path.is_file() {
         bail!(
             "{}: missing; the bundled sample textures are not there (expected samples/textures/{name})",
@@ -39,16 +39,16 @@ fn sample(ctx: &DemoContext, name: &str) -> Result<PathBuf> {
     Ok(path)
 }
 
-/// The demo stage.
-pub fn demo(ctx: &DemoContext) -> Result<Vec<PathBuf>> {
+/// The stage.
+pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
     let preset = Preset::builtin("ggxrd-ilm").expect("built in");
     let maps: Vec<PathBuf> = ILM_MAPS
         .iter()
-        .map(|name| sample(ctx, name))
+        .map(|name| sample(paths, name))
         .collect::<Result<_>>()?;
-    let reference = sample(ctx, "ilm.png")?;
-    let base = sample(ctx, "base.png")?;
-    let design = sample(ctx, "shadow_design.png")?;
+    let reference = sample(paths, "ilm.png")?;
+    let base = sample(paths, "base.png")?;
+    let design = sample(paths, "shadow_design.png")?;
     let mut written = Vec::new();
 
     // Pack, and compare with the bundled ilm.png.
@@ -59,8 +59,8 @@ pub fn demo(ctx: &DemoContext) -> Result<Vec<PathBuf>> {
         })
     });
     let packed = pack_files(&preset, &inputs, &PackOptions::default()).map_err(|e| anyhow!(e))?;
-    let ilm = ctx.output("ilm_packed.png");
-    super::write_png(&ilm, &packed, Compression::default())?;
+    let ilm = paths.output("ilm_packed.png");
+    write_png(&ilm, &packed, Compression::default())?;
     written.push(ilm.clone());
     compare(&ilm, &reference)?;
     eprintln!(
@@ -70,8 +70,8 @@ pub fn demo(ctx: &DemoContext) -> Result<Vec<PathBuf>> {
     );
 
     // Texcheck with an overlay, the report in every format.
-    let overlay = ctx.output("ilm_overlay.png");
-    let report = super::texcheck::check_file(
+    let overlay = paths.output("ilm_overlay.png");
+    let report = check_file(
         &ilm,
         &preset,
         &Profile::ggxrd(),
@@ -80,7 +80,7 @@ pub fn demo(ctx: &DemoContext) -> Result<Vec<PathBuf>> {
     )?;
     written.push(overlay);
     for (format, ext) in [(Format::Json, "json"), (Format::Human, "txt")] {
-        let out = ctx.output(&format!("ilm.texcheck.{ext}"));
+        let out = paths.output(&format!("ilm.texcheck.{ext}"));
         let text = render(
             format,
             std::slice::from_ref(&report),
@@ -94,8 +94,8 @@ pub fn demo(ctx: &DemoContext) -> Result<Vec<PathBuf>> {
     eprintln!("pack: texcheck found {} finding(s)", report.findings.len());
 
     // Unpack.
-    let dir = ctx.output("ilm_unpacked");
-    written.extend(super::unpack::unpack_file(
+    let dir = paths.output("ilm_unpacked");
+    written.extend(unpack_file(
         &ilm,
         &dir,
         &preset,
@@ -108,7 +108,7 @@ pub fn demo(ctx: &DemoContext) -> Result<Vec<PathBuf>> {
     let ambient = parse_hex_colour(DEMO_AMBIENT).expect("a valid colour");
     let base_image = read_image(&base, ReadLimits::default()).map_err(|e| anyhow!(e))?;
     let design_image = read_image(&design, ReadLimits::default()).map_err(|e| anyhow!(e))?;
-    let sss_path = ctx.output("sss_derived.png");
+    let sss_path = paths.output("sss_derived.png");
     let result = derive_sss(
         &base_image.raster,
         &design_image.raster,
@@ -117,11 +117,11 @@ pub fn demo(ctx: &DemoContext) -> Result<Vec<PathBuf>> {
         &sss_path.display().to_string(),
     )
     .map_err(|e| anyhow!(e))?;
-    super::write_png(&sss_path, &result.pixels, Compression::default())?;
-    let bundled = ctx.samples.join("textures").join("sss.png");
+    write_png(&sss_path, &result.pixels, Compression::default())?;
+    let bundled = paths.samples.join("textures").join("sss.png");
     if bundled.is_file() {
         let theirs = read_image(&bundled, ReadLimits::default()).map_err(|e| anyhow!(e))?;
-        let theirs = super::sss::design_rgb8(&theirs.raster);
+        let theirs = design_rgb8(&theirs.raster);
         let worst = theirs
             .iter()
             .flatten()
@@ -135,12 +135,12 @@ pub fn demo(ctx: &DemoContext) -> Result<Vec<PathBuf>> {
         );
     }
     written.push(sss_path);
-    let sss_overlay = ctx.output("sss_overlay.png");
-    let background = super::sss::design_rgb8(&design_image.raster);
+    let sss_overlay = paths.output("sss_overlay.png");
+    let background = design_rgb8(&design_image.raster);
     let pixels = cel_texpack::check::render_overlay(&background, &result.marks);
-    super::write_png(&sss_overlay, &pixels, Compression::default())?;
+    write_png(&sss_overlay, &pixels, Compression::default())?;
     written.push(sss_overlay);
-    let out = ctx.output("sss.derive.json");
+    let out = paths.output("sss.derive.json");
     let text = render(
         Format::Json,
         std::slice::from_ref(&result.report),
@@ -228,11 +228,11 @@ mod tests {
         let samples_dir = tempfile::tempdir().unwrap();
         let out = tempfile::tempdir().unwrap();
         samples(samples_dir.path());
-        let ctx = DemoContext {
+        let paths = DemoPaths {
             samples: samples_dir.path().to_path_buf(),
             out: out.path().to_path_buf(),
         };
-        let written = demo(&ctx).unwrap();
+        let written = stage(&paths).unwrap();
         for name in [
             "ilm_packed.png",
             "ilm_overlay.png",
@@ -266,11 +266,11 @@ mod tests {
         let out = tempfile::tempdir().unwrap();
         samples(samples_dir.path());
         std::fs::remove_file(samples_dir.path().join("textures/ilm_ease.png")).unwrap();
-        let ctx = DemoContext {
+        let paths = DemoPaths {
             samples: samples_dir.path().to_path_buf(),
             out: out.path().to_path_buf(),
         };
-        let e = demo(&ctx).unwrap_err().to_string();
+        let e = stage(&paths).unwrap_err().to_string();
         assert!(e.contains("ilm_ease.png") && e.contains("missing"), "{e}");
     }
 
@@ -283,11 +283,11 @@ mod tests {
         image::RgbaImage::from_pixel(16, 16, image::Rgba([1, 2, 3, 4]))
             .save(t.join("ilm.png"))
             .unwrap();
-        let ctx = DemoContext {
+        let paths = DemoPaths {
             samples: samples_dir.path().to_path_buf(),
             out: out.path().to_path_buf(),
         };
-        let e = demo(&ctx).unwrap_err().to_string();
+        let e = stage(&paths).unwrap_err().to_string();
         assert!(e.contains("differs") && e.contains("(0, 0)"), "{e}");
     }
 }
