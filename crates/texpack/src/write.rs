@@ -11,7 +11,7 @@ use crate::{ChannelLayout, Depth, Pixels, TexError};
 /// Encodes `pixels` as a PNG file in memory.
 ///
 /// ```
-/// use cel_texpack::{encode_png, png_chunk_types, Compression, Depth, Layout, Pixels};
+/// use cel_texpack::{encode_png, png_chunk_types, ChannelLayout, Compression, Depth, Pixels};
 /// let px = Pixels { width: 1, height: 1, depth: Depth::Eight, layout: ChannelLayout::Rgba, bytes: vec![1, 2, 3, 4] };
 /// let png = encode_png(&px, Compression::default()).unwrap();
 /// assert_eq!(&png[1..4], b"PNG");
@@ -37,6 +37,8 @@ pub fn encode_png(pixels: &Pixels, compression: Compression) -> Result<Vec<u8>, 
     })
 }
 
+// The chunk list and determinism are tested with the writer, in cel-sampling.
+// The chunk list and determinism are tested with the writer, in cel-sampling.
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -49,20 +51,6 @@ mod tests {
             depth,
             layout,
             bytes: (0..n).map(|i| (i * 37) as u8).collect(),
-        }
-    }
-
-    #[test]
-    fn only_ihdr_idat_iend_at_every_level() {
-        for level in Compression::ALL {
-            let png = encode_png(&pixels(ChannelLayout::Rgba, Depth::Eight), level).unwrap();
-            let types = png_chunk_types(&png);
-            assert_eq!(types.first().map(String::as_str), Some("IHDR"));
-            assert_eq!(types.last().map(String::as_str), Some("IEND"));
-            assert!(
-                types[1..types.len() - 1].iter().all(|t| t == "IDAT"),
-                "{types:?}"
-            );
         }
     }
 
@@ -85,14 +73,5 @@ mod tests {
                 assert_eq!(bytes, px.bytes, "{layout:?} {depth:?}");
             }
         }
-    }
-
-    #[test]
-    fn same_pixels_same_bytes() {
-        let px = pixels(ChannelLayout::Rgba, Depth::Sixteen);
-        assert_eq!(
-            encode_png(&px, Compression::default()).unwrap(),
-            encode_png(&px, Compression::default()).unwrap()
-        );
     }
 }
