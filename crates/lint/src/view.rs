@@ -95,7 +95,7 @@ impl<'a> PrimitiveView<'a> {
 
     /// The value of `control` at vertex `i`.
     pub fn control(&self, i: usize, control: Control) -> f32 {
-        self.rgba(i)[control.channel.index()]
+        control.read(self.rgba(i))
     }
 
     /// True when the shader draws an outline at vertex `i` (thickness above 0).

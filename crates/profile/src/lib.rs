@@ -2,8 +2,9 @@
 //! vertex-colour channel holds which control, the ilm layout, where the line
 //! mask lives, the constants of every formula), and the formulas themselves.
 //!
-//! Lint, lines and preview all call the functions in [`formulas`], so a model
-//! that lints clean renders the way the lint assumed.
+//! Lint, lines and preview all call the functions in [`formulas`], and read
+//! vertex colours through [`VertexColor`], so a model that lints clean
+//! renders the way the lint assumed.
 //!
 //! ```
 //! let profile = cel_profile::Profile::builtin("ggxrd").unwrap();

@@ -58,6 +58,13 @@ pub struct Control {
     pub standard: f32,
 }
 
+impl Control {
+    /// This control's value in a `COLOR_0` RGBA.
+    pub fn read(self, rgba: [f32; 4]) -> f32 {
+        rgba[self.channel.index()]
+    }
+}
+
 /// The four vertex-colour controls (CONVENTIONS.md §1).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]

@@ -47,10 +47,10 @@ impl VertexColor {
     /// Reads the controls out of an RGBA in `layout`'s channels.
     pub fn from_rgba(rgba: [f32; 4], layout: &VertexColorLayout) -> VertexColor {
         VertexColor {
-            shadow_offset: rgba[layout.shadow_offset.channel.index()],
-            outline_distance: rgba[layout.outline_distance.channel.index()],
-            outline_z_offset: rgba[layout.outline_z_offset.channel.index()],
-            outline_thickness: rgba[layout.outline_thickness.channel.index()],
+            shadow_offset: layout.shadow_offset.read(rgba),
+            outline_distance: layout.outline_distance.read(rgba),
+            outline_z_offset: layout.outline_z_offset.read(rgba),
+            outline_thickness: layout.outline_thickness.read(rgba),
         }
     }
 
