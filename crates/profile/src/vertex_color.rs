@@ -70,7 +70,9 @@ impl VertexColor {
     /// `COLOR_0` as decoded, `None` where the primitive has none; `has_alpha`
     /// says whether the stored colour had an A channel. A colour without
     /// alpha reads A = 1, as glTF readers fill it. A vertex without a colour
-    /// reads the profile's standard values.
+    /// reads the profile's standard values here, where a glTF renderer reads
+    /// white (1, 1, 1, 1) (CONVENTIONS.md §1): the `None` arm below is the
+    /// one place that decides it.
     ///
     /// The lint and the preview both read vertex colours through this one
     /// function, so the preview shows what the lint assumed.
