@@ -11,6 +11,12 @@ fn mistakes() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("samples/character_mistakes.gltf")
 }
 
+/// A copy of the samples in `dir` (so a bake beside the mistakes sample
+/// refers to its textures inside the asset root) and the copied sample.
+fn mistakes_in(dir: &Path) -> PathBuf {
+    crate::support::files::copy_samples(dir).join("character_mistakes.gltf")
+}
+
 fn without(list: &[(String, String)], code: &str) -> Vec<(String, String)> {
     list.iter().filter(|(c, _)| c != code).cloned().collect()
 }
@@ -49,8 +55,9 @@ fn bake_removes(
 #[test]
 fn outline_normals_remove_hull_crack_and_nothing_else_changes() {
     let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("outlined.gltf");
-    bake_removes("outline-normals", &mistakes(), &out, "HULL_CRACK");
+    let input = mistakes_in(dir.path());
+    let out = input.with_file_name("outlined.gltf");
+    bake_removes("outline-normals", &input, &out, "HULL_CRACK");
     let original = Scene::load(&mistakes()).unwrap();
     let baked = Scene::load(&out).unwrap();
     for (a, b) in original.primitives().zip(baked.primitives()) {
@@ -71,8 +78,9 @@ fn outline_normals_remove_hull_crack_and_nothing_else_changes() {
 #[test]
 fn fix_srgb_removes_the_suspect_finding_and_restores_the_standard_value() {
     let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("fixed.gltf");
-    let (stderr, after) = bake_removes("fix-srgb", &mistakes(), &out, "COLOR_SRGB_SUSPECT");
+    let input = mistakes_in(dir.path());
+    let out = input.with_file_name("fixed.gltf");
+    let (stderr, after) = bake_removes("fix-srgb", &input, &out, "COLOR_SRGB_SUSPECT");
     assert!(stderr.contains("COLOR_0 channels G"), "{stderr}");
     // The hair cap's G reads the standard 0.5 again (one 8-bit step of slack).
     let g = &after["info"]["primitives"][1]["color"]["channels"]["G"];

@@ -253,7 +253,8 @@ fn every_real_model_renders_in_one_batch() {
         "--ssaa",
         "1",
     ]);
-    let written: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
+    // One PNG per model, mirroring the models' folders.
+    let written = crate::support::files::tree(dir.path());
     let inputs = stderr(&o)
         .lines()
         .filter(|l| l.contains(": wrote "))
@@ -266,8 +267,8 @@ fn every_real_model_renders_in_one_batch() {
     );
     // Each shows something: not every pixel is background.
     let image_name_is_edge_on = |name: &str| name.starts_with("TwoSidedPlane");
-    for entry in written {
-        let path = entry.unwrap().path();
+    for name in written {
+        let path = dir.path().join(&name);
         let entry_name = path.file_name().unwrap().to_string_lossy().into_owned();
         let image = decode(&path);
         let bg = image.get_pixel(0, 0).0;

@@ -7,7 +7,9 @@
 
 mod support;
 
+mod asset_root;
 mod bake_cli;
+mod bake_output;
 mod corpus;
 mod info;
 mod lines;
@@ -15,6 +17,7 @@ mod lint_cli;
 mod lint_demo;
 mod lint_real;
 mod lint_samples;
+mod output_safety;
 mod render_cli;
 mod render_golden;
 mod rules_doc;
