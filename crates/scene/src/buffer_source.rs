@@ -12,6 +12,7 @@ use std::io::{Read, Seek, SeekFrom};
 use std::path::{Path, PathBuf};
 use std::time::SystemTime;
 
+use crate::asset_root::open_regular;
 use crate::SceneError;
 
 const SAMPLES: u64 = 64;
@@ -127,7 +128,7 @@ impl BufferSource {
                 self.length
             ))));
         }
-        let file = File::open(&self.path).map_err(io)?;
+        let file = open_regular(&self.path).map_err(io)?;
         let meta = file.metadata().map_err(io)?;
         let changed = meta.len() != self.file_length
             || meta.modified().ok() != self.modified

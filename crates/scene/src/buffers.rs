@@ -8,15 +8,15 @@
 
 use std::cell::{RefCell, RefMut};
 use std::fs::File;
-use std::path::Path;
 
 use serde_json::Value;
 
+use crate::asset_root::open_regular;
 use crate::buffer_source::{read_at, BufferSource};
 use crate::json::Fields;
 use crate::meshopt_decode::decode_view;
 use crate::uri::{resolve, Resolved};
-use crate::SceneError;
+use crate::{AssetRoot, SceneError};
 
 /// One buffer view, resolved.
 pub(crate) struct View {
@@ -87,28 +87,30 @@ impl std::ops::Deref for ViewBytes<'_> {
 pub(crate) type RawBuffers = (Vec<Vec<u8>>, Vec<Option<Backing>>);
 
 /// Reads every buffer of `doc` (file-backed ones are opened and
-/// fingerprinted, not read). `bin` is the GLB BIN chunk, if any.
-pub(crate) fn read_buffers(f: Fields<'_>, doc: &Value, bin: Bin) -> Result<RawBuffers, SceneError> {
-    let base = f.path.parent().unwrap_or(Path::new(""));
+/// fingerprinted, not read; their files must lie inside `root`). `bin` is
+/// the GLB BIN chunk, if any.
+pub(crate) fn read_buffers(
+    f: Fields<'_>,
+    doc: &Value,
+    bin: Bin,
+    root: &AssetRoot,
+) -> Result<RawBuffers, SceneError> {
     let mut bin = Some(bin);
     let (mut data, mut files) = (Vec::new(), Vec::new());
     for (i, buffer) in f.list(doc, "buffers", "")?.iter().enumerate() {
         let at = format!("/buffers/{i}");
         let (bytes, backing) = match f.opt_str(buffer, "uri", &at)? {
-            Some(uri) => match resolve(uri, base).map_err(|r| f.invalid(format!("{at}/uri"), r))? {
+            Some(uri) => match resolve(f, &format!("{at}/uri"), uri, root)? {
                 Resolved::Data(bytes) => (bytes, None),
                 Resolved::File(file) => {
                     let cannot = |e: std::io::Error| {
                         f.invalid(
                             format!("{at}/uri"),
-                            format!("cannot read {}: {e}", file.display()),
+                            format!("cannot read `{uri}` ({}): {e}", file.display()),
                         )
                     };
-                    let open = File::open(&file).map_err(cannot)?;
+                    let open = open_regular(&file).map_err(cannot)?;
                     let meta = open.metadata().map_err(cannot)?;
-                    if !meta.is_file() {
-                        return Err(cannot(std::io::Error::other("not a regular file")));
-                    }
                     let source = BufferSource::new(&file, &open, 0, meta.len()).map_err(cannot)?;
                     (Vec::new(), Some(Backing { file: open, source }))
                 }

@@ -56,6 +56,19 @@ pub enum SceneError {
         /// Why it does not decode.
         reason: ImageDecodeError,
     },
+    /// A file the document refers to (a buffer or image URI, a sidecar
+    /// texture) resolves outside the asset root, so it is not read.
+    #[error("{path}: {pointer}: `{uri}` resolves outside the asset root {root}")]
+    OutsideRoot {
+        /// The file.
+        path: PathBuf,
+        /// RFC 6901 JSON pointer of the URI (or of the material, for a sidecar).
+        pointer: String,
+        /// The URI as written (or the sidecar's file name).
+        uri: String,
+        /// The asset root.
+        root: PathBuf,
+    },
     /// A required extension that celkit cannot read.
     #[error("{path}: /extensionsRequired: extension `{extension}` is required but not supported")]
     UnsupportedExtension {

@@ -2,8 +2,10 @@
 //! read first and checked against a cap, and the decoder runs under
 //! `image::Limits`, so a hostile image cannot allocate without bound.
 
-use std::io::Cursor;
+use std::io::{Cursor, Read};
+use std::path::Path;
 
+use crate::asset_root::open_regular;
 use crate::{ImageDecodeError, ImageSource, Scene, SceneError};
 
 /// Largest width or height decoded.
@@ -25,10 +27,7 @@ impl Scene {
             .get(index)
             .ok_or_else(|| self.image_error(index, "image does not exist"))?;
         match &image.source {
-            ImageSource::File(path) => std::fs::read(path).map_err(|source| SceneError::Io {
-                path: path.clone(),
-                source,
-            }),
+            ImageSource::File(path) => read_regular(path),
             ImageSource::Embedded(bytes) => Ok(bytes.clone()),
             ImageSource::BufferView(view) => {
                 let v = self
@@ -71,6 +70,16 @@ impl Scene {
         })
     }
 
+    /// Decodes a sidecar texture the loader found (a
+    /// [`crate::CelTexture::Sidecar`] path), read the way image files are.
+    pub fn decode_sidecar(&self, path: &Path) -> Result<image::DynamicImage, SceneError> {
+        let bytes = read_regular(path)?;
+        decode_image_bytes(&bytes).map_err(|reason| SceneError::Io {
+            path: path.to_path_buf(),
+            source: std::io::Error::other(reason),
+        })
+    }
+
     /// Decodes the image behind glTF texture `texture`.
     pub fn decode_texture(&self, texture: usize) -> Result<image::DynamicImage, SceneError> {
         let source = self
@@ -84,6 +93,19 @@ impl Scene {
             })?;
         self.decode_image(source)
     }
+}
+
+/// The bytes of the regular file at `path` (never a FIFO or a device).
+fn read_regular(path: &Path) -> Result<Vec<u8>, SceneError> {
+    let io = |source| SceneError::Io {
+        path: path.to_path_buf(),
+        source,
+    };
+    let mut bytes = Vec::new();
+    open_regular(path)
+        .and_then(|mut f| f.read_to_end(&mut bytes))
+        .map_err(io)?;
+    Ok(bytes)
 }
 
 /// Decodes encoded image bytes after checking the header's dimensions.

@@ -24,6 +24,21 @@ impl<'a> Fields<'a> {
         }
     }
 
+    /// A [`SceneError::OutsideRoot`]: `uri`, at `pointer`, resolves outside `root`.
+    pub fn outside_root(
+        &self,
+        pointer: impl Into<String>,
+        uri: &str,
+        root: &crate::AssetRoot,
+    ) -> SceneError {
+        SceneError::OutsideRoot {
+            path: self.path.to_path_buf(),
+            pointer: pointer.into(),
+            uri: uri.to_string(),
+            root: root.dir().to_path_buf(),
+        }
+    }
+
     /// Array `key` of `obj` (at `at`); missing is empty.
     pub fn list<'v>(&self, obj: &'v Value, key: &str, at: &str) -> Result<&'v [Value], SceneError> {
         match obj.get(key) {

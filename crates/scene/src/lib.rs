@@ -7,6 +7,8 @@
 //! u8 or u16, …), because the lint reports on both.
 
 mod accessor;
+mod asset_root;
+mod atomic_file;
 mod buffer_source;
 mod buffers;
 mod edit;
@@ -29,12 +31,15 @@ mod synthetic;
 mod uri;
 mod write;
 
+pub use asset_root::AssetRoot;
+pub use atomic_file::write_file_atomic;
 pub use buffer_source::BufferSource;
 pub use edit::{AttributeData, AttributeEdit};
 pub use error::{ImageDecodeError, SceneError};
 pub use images::{decode_image_bytes, MAX_IMAGE_SIDE};
-pub use load::SUPPORTED_EXTENSIONS;
+pub use load::{LoadOptions, SUPPORTED_EXTENSIONS};
 pub use new_asset::*;
 pub use objects::*;
 pub use placement::{MeshInstance, Placement};
 pub use synthetic::synthetic_grid;
+pub use write::SavePlan;

@@ -2,17 +2,19 @@
 //! document (kept whole), the required-extension check, then buffers,
 //! meshes, materials and nodes, each in its own module.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use serde_json::Value;
 
+use crate::asset_root::{open_regular, real_path};
 use crate::buffers::{read_buffers, read_views, Bin};
 use crate::json::Fields;
 use crate::materials::{read_images, read_materials, read_textures};
 use crate::meshes::read_meshes;
 use crate::nodes::read_nodes;
 use crate::skins::read_skins;
-use crate::{glb, Scene, SceneError};
+use crate::uri::{is_data, resolve, Resolved};
+use crate::{glb, AssetRoot, CelTexture, EncodedImage, ImageSource, Material, Scene, SceneError};
 
 /// Required extensions the loader reads.
 pub const SUPPORTED_EXTENSIONS: &[&str] = &[
@@ -61,8 +63,80 @@ fn names(f: Fields<'_>, doc: &Value, key: &str) -> Result<Vec<String>, SceneErro
         .collect()
 }
 
+/// The image files and sidecar textures of `images` and `materials`.
+fn image_files<'a>(
+    images: &'a [EncodedImage],
+    materials: &'a [Material],
+) -> impl Iterator<Item = PathBuf> + 'a {
+    let images = images.iter().filter_map(|i| match &i.source {
+        ImageSource::File(path) => Some(path.clone()),
+        _ => None,
+    });
+    let sidecars = materials
+        .iter()
+        .flat_map(|m| [&m.ilm_texture, &m.sss_texture, &m.line_texture])
+        .filter_map(|t| match t {
+            Some(CelTexture::Sidecar(path)) => Some(path.clone()),
+            _ => None,
+        });
+    images.chain(sidecars)
+}
+
+/// How [`Scene::load_with`] reads an asset.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct LoadOptions {
+    /// The folder every file the document refers to must resolve inside;
+    /// `None`: [`AssetRoot::for_input`] of the input, without a walked folder.
+    pub root: Option<AssetRoot>,
+}
+
+impl LoadOptions {
+    fn root_for(&self, path: &Path) -> AssetRoot {
+        self.root
+            .clone()
+            .unwrap_or_else(|| AssetRoot::for_input(path, None))
+    }
+}
+
+/// The container of `path` split: the JSON document, where the GLB BIN
+/// chunk is, and whether it is a GLB.
+fn read_container(path: &Path) -> Result<(Value, Bin, bool), SceneError> {
+    let io = |source| SceneError::Io {
+        path: path.to_path_buf(),
+        source,
+    };
+    let mut file = open_regular(path).map_err(io)?;
+    let total = file.metadata().map_err(io)?.len();
+    let mut magic = [0u8; 4];
+    let sniffed = std::io::Read::read(&mut file, &mut magic).map_err(io)?;
+    let binary = glb::is_glb(&magic[..sniffed])
+        || path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("glb"));
+    if binary {
+        let split = glb::split(path, glb::FileSource(&file, total))?;
+        let bin = match split.bin {
+            Some((offset, length)) => Bin::File(file, offset, length),
+            None => Bin::None,
+        };
+        return Ok((parse_json(path, &split.json)?, bin, true));
+    }
+    let mut bytes = magic[..sniffed].to_vec();
+    std::io::Read::read_to_end(&mut file, &mut bytes).map_err(io)?;
+    if bytes.is_empty() {
+        return Err(SceneError::Json {
+            path: path.to_path_buf(),
+            line: 1,
+            column: 1,
+            reason: "the file is empty".into(),
+        });
+    }
+    Ok((parse_json(path, &bytes)?, Bin::None, false))
+}
+
 impl Scene {
-    /// Reads a `.gltf` (external or `data:` buffers) or `.glb` file.
+    /// Reads a `.gltf` (external or `data:` buffers) or `.glb` file, with
+    /// the default asset root (see [`LoadOptions`]).
     ///
     /// ```
     /// # let dir = tempfile::tempdir().unwrap();
@@ -78,47 +152,85 @@ impl Scene {
     /// assert_eq!(scene.triangle_count(), 1);
     /// ```
     pub fn load(path: &Path) -> Result<Scene, SceneError> {
-        let io = |source| SceneError::Io {
-            path: path.to_path_buf(),
-            source,
-        };
-        let mut file = std::fs::File::open(path).map_err(io)?;
-        let meta = file.metadata().map_err(io)?;
-        if !meta.is_file() {
-            return Err(io(std::io::Error::other("not a regular file")));
-        }
-        let total = meta.len();
-        let mut magic = [0u8; 4];
-        let sniffed = std::io::Read::read(&mut file, &mut magic).map_err(io)?;
-        let binary = glb::is_glb(&magic[..sniffed])
-            || path
-                .extension()
-                .is_some_and(|e| e.eq_ignore_ascii_case("glb"));
-        let (doc, bin) = if binary {
-            let split = glb::split(path, glb::FileSource(&file, total))?;
-            let bin = match split.bin {
-                Some((offset, length)) => Bin::File(file, offset, length),
-                None => Bin::None,
-            };
-            (parse_json(path, &split.json)?, bin)
-        } else {
-            let mut bytes = magic[..sniffed].to_vec();
-            std::io::Read::read_to_end(&mut file, &mut bytes).map_err(io)?;
-            if bytes.is_empty() {
-                return Err(SceneError::Json {
-                    path: path.to_path_buf(),
-                    line: 1,
-                    column: 1,
-                    reason: "the file is empty".into(),
-                });
+        Scene::load_with(path, &LoadOptions::default())
+    }
+
+    /// Reads a `.gltf` or `.glb` file; every buffer, image and sidecar
+    /// texture it refers to must resolve inside the asset root of `options`.
+    ///
+    /// ```
+    /// # let dir = tempfile::tempdir().unwrap();
+    /// use cel_scene::{write_new_asset, AssetRoot, LoadOptions, NewAsset, NewMesh, Scene, SceneError};
+    /// let mesh = NewMesh {
+    ///     positions: vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+    ///     indices: vec![0, 1, 2],
+    ///     ..Default::default()
+    /// };
+    /// let path = dir.path().join("models/tri.gltf");
+    /// std::fs::create_dir(dir.path().join("models")).unwrap();
+    /// write_new_asset(&NewAsset { meshes: vec![mesh], ..Default::default() }, &path).unwrap();
+    /// // Its tri.bin is inside models/, but not inside an unrelated root.
+    /// std::fs::create_dir(dir.path().join("other")).unwrap();
+    /// let other = LoadOptions { root: Some(AssetRoot::new(&dir.path().join("other")).unwrap()) };
+    /// let e = Scene::load_with(&path, &other).unwrap_err();
+    /// assert!(matches!(e, SceneError::OutsideRoot { .. }), "{e}");
+    /// let models = LoadOptions { root: Some(AssetRoot::new(&dir.path().join("models")).unwrap()) };
+    /// assert_eq!(Scene::load_with(&path, &models).unwrap().triangle_count(), 1);
+    /// ```
+    pub fn load_with(path: &Path, options: &LoadOptions) -> Result<Scene, SceneError> {
+        let (doc, bin, binary) = read_container(path)?;
+        Scene::from_parts(path, binary, doc, bin, &options.root_for(path))
+    }
+
+    /// The files a load of `path` reads, by their real paths: the file
+    /// itself, external buffers, image files, sidecar textures — found
+    /// the way [`Scene::load_with`] finds them, under the same root checks,
+    /// without reading a buffer or decoding a mesh. Equal to
+    /// [`Scene::files`] of the loaded scene.
+    pub fn referenced_files(
+        path: &Path,
+        options: &LoadOptions,
+    ) -> Result<Vec<PathBuf>, SceneError> {
+        let (doc, _, _) = read_container(path)?;
+        let root = options.root_for(path);
+        let f = Fields { path };
+        let mut files = vec![real_path(path)];
+        for (i, buffer) in f.list(&doc, "buffers", "")?.iter().enumerate() {
+            let at = format!("/buffers/{i}");
+            match f.opt_str(buffer, "uri", &at)? {
+                Some(uri) if !is_data(uri) => {
+                    if let Resolved::File(file) = resolve(f, &format!("{at}/uri"), uri, &root)? {
+                        files.push(file);
+                    }
+                }
+                _ => {}
             }
-            (parse_json(path, &bytes)?, Bin::None)
-        };
-        Scene::from_parts(path, binary, doc, bin)
+        }
+        let textures = read_textures(f, &doc)?;
+        let images = read_images(f, &doc, &root)?;
+        let materials = read_materials(f, &doc, &textures, &images, &root, &mut Vec::new())?;
+        files.extend(image_files(&images, &materials));
+        Ok(files)
+    }
+
+    /// Every file this scene was read from, by their real paths: the file
+    /// itself, external buffers, image files and sidecar textures.
+    pub fn files(&self) -> Vec<PathBuf> {
+        let input = real_path(&self.path);
+        let buffers = self.buffer_sources.iter().flatten();
+        let external: Vec<PathBuf> = buffers
+            .map(|s| real_path(&s.path))
+            .filter(|p| *p != input)
+            .collect();
+        let mut files = vec![input];
+        files.extend(external);
+        files.extend(image_files(&self.images, &self.materials));
+        files
     }
 
     /// Builds a scene from a parsed document and the GLB BIN chunk (if any);
-    /// external buffers and images resolve against `path`'s folder.
+    /// external buffers and images resolve against `path`'s folder, inside
+    /// the default asset root of `path`.
     pub fn from_document(
         path: &Path,
         binary: bool,
@@ -126,7 +238,8 @@ impl Scene {
         bin: Option<Vec<u8>>,
     ) -> Result<Scene, SceneError> {
         let bin = bin.map_or(Bin::None, Bin::Memory);
-        Scene::from_parts(path, binary, document, bin)
+        let root = LoadOptions::default().root_for(path);
+        Scene::from_parts(path, binary, document, bin, &root)
     }
 
     fn from_parts(
@@ -134,6 +247,7 @@ impl Scene {
         binary: bool,
         document: Value,
         bin: Bin,
+        root: &AssetRoot,
     ) -> Result<Scene, SceneError> {
         let f = Fields { path };
         let doc = &document;
@@ -149,12 +263,12 @@ impl Scene {
             });
         }
         let mut notes = Vec::new();
-        let data = read_buffers(f, doc, bin)?;
+        let data = read_buffers(f, doc, bin, root)?;
         let bufs = read_views(f, doc, data)?;
         let meshes = read_meshes(f, doc, &bufs, &mut notes)?;
         let textures = read_textures(f, doc)?;
-        let images = read_images(f, doc)?;
-        let materials = read_materials(f, doc, &textures, &images, &mut notes)?;
+        let images = read_images(f, doc, root)?;
+        let materials = read_materials(f, doc, &textures, &images, root, &mut notes)?;
         let nodes = read_nodes(f, doc)?;
         let skins = read_skins(f, doc, &bufs, nodes.len())?;
         let animations = f.list(doc, "animations", "")?.len();

@@ -5,7 +5,7 @@
 //! `KHR_texture_transform`, textures' sources including `EXT_texture_webp`
 //! and their samplers, and where each image's bytes are.
 
-use std::path::Path;
+use std::path::PathBuf;
 
 use serde_json::Value;
 
@@ -14,8 +14,8 @@ use crate::uri::{resolve, Resolved};
 use cel_sampling::Wrap;
 
 use crate::{
-    CelTexture, EncodedImage, Filter, ImageSource, Material, SceneError, TextureRef, TextureSource,
-    UvTransform,
+    AssetRoot, CelTexture, EncodedImage, Filter, ImageSource, Material, SceneError, TextureRef,
+    TextureSource, UvTransform,
 };
 
 fn texture_ref(
@@ -102,9 +102,16 @@ pub(crate) fn read_textures(f: Fields<'_>, doc: &Value) -> Result<Vec<TextureSou
     Ok(out)
 }
 
-/// Reads `images`: where each one's bytes are (not decoded).
-pub(crate) fn read_images(f: Fields<'_>, doc: &Value) -> Result<Vec<EncodedImage>, SceneError> {
-    let base = f.path.parent().unwrap_or(Path::new(""));
+/// The reason a file that exists is not read as an image or texture.
+const NOT_REGULAR: &str = "is not a regular file (FIFOs, devices and folders are not read)";
+
+/// Reads `images`: where each one's bytes are (not decoded). Image files
+/// must lie inside `root`; one that exists must be a regular file.
+pub(crate) fn read_images(
+    f: Fields<'_>,
+    doc: &Value,
+    root: &AssetRoot,
+) -> Result<Vec<EncodedImage>, SceneError> {
     let views = f.list(doc, "bufferViews", "")?.len();
     let mut out = Vec::new();
     for (i, img) in f.list(doc, "images", "")?.iter().enumerate() {
@@ -113,12 +120,17 @@ pub(crate) fn read_images(f: Fields<'_>, doc: &Value) -> Result<Vec<EncodedImage
             f.opt_str(img, "uri", &at)?,
             f.opt_index(img, "bufferView", &at, views, "buffer view")?,
         ) {
-            (Some(uri), _) => {
-                match resolve(uri, base).map_err(|r| f.invalid(format!("{at}/uri"), r))? {
-                    Resolved::Data(bytes) => ImageSource::Embedded(bytes),
-                    Resolved::File(path) => ImageSource::File(path),
+            (Some(uri), _) => match resolve(f, &format!("{at}/uri"), uri, root)? {
+                Resolved::Data(bytes) => ImageSource::Embedded(bytes),
+                Resolved::File(path) => {
+                    if std::fs::metadata(&path).is_ok_and(|m| !m.is_file()) {
+                        return Err(
+                            f.invalid(format!("{at}/uri"), format!("`{uri}` {NOT_REGULAR}"))
+                        );
+                    }
+                    ImageSource::File(path)
                 }
-            }
+            },
             (None, Some(view)) => ImageSource::BufferView(view),
             (None, None) => return Err(f.invalid(at, "image has neither `uri` nor `bufferView`")),
         };
@@ -132,20 +144,40 @@ pub(crate) fn read_images(f: Fields<'_>, doc: &Value) -> Result<Vec<EncodedImage
     Ok(out)
 }
 
-/// The sidecar `<stem><suffix>.png` beside the base-colour image of `material`, if it exists.
+/// The sidecar `<stem><suffix>.png` beside the base-colour image `base`
+/// (material `at`), if one exists. It must lie inside `root` (a symlink out
+/// of it is refused, not skipped) and be a regular file.
 fn sidecar(
+    f: Fields<'_>,
+    at: &str,
     base: Option<&TextureRef>,
-    textures: &[TextureSource],
-    images: &[EncodedImage],
+    (textures, images): (&[TextureSource], &[EncodedImage]),
     suffix: &str,
-) -> Option<std::path::PathBuf> {
-    let image = textures.get(base?.texture)?.source?;
-    let ImageSource::File(path) = &images.get(image)?.source else {
-        return None;
+    root: &AssetRoot,
+) -> Result<Option<PathBuf>, SceneError> {
+    let image = base
+        .and_then(|b| textures.get(b.texture))
+        .and_then(|t| t.source)
+        .and_then(|i| images.get(i));
+    let Some(ImageSource::File(path)) = image.map(|i| &i.source) else {
+        return Ok(None);
     };
-    let stem = path.file_stem()?.to_str()?;
-    let candidate = path.with_file_name(format!("{stem}{suffix}.png"));
-    candidate.is_file().then_some(candidate)
+    let Some(stem) = path.file_stem().and_then(|s| s.to_str()) else {
+        return Ok(None);
+    };
+    let name = format!("{stem}{suffix}.png");
+    let candidate = path.with_file_name(&name);
+    if std::fs::symlink_metadata(&candidate).is_err() {
+        return Ok(None);
+    }
+    let real = root
+        .resolve(&candidate)
+        .ok_or_else(|| f.outside_root(at, &name, root))?;
+    match std::fs::metadata(&real) {
+        Err(_) => Ok(None),
+        Ok(m) if !m.is_file() => Err(f.invalid(at, format!("sidecar `{name}` {NOT_REGULAR}"))),
+        Ok(_) => Ok(Some(real)),
+    }
 }
 
 /// Reads `materials`.
@@ -154,6 +186,7 @@ pub(crate) fn read_materials(
     doc: &Value,
     textures: &[TextureSource],
     images: &[EncodedImage],
+    root: &AssetRoot,
     notes: &mut Vec<String>,
 ) -> Result<Vec<Material>, SceneError> {
     let mut out = Vec::new();
@@ -181,15 +214,21 @@ pub(crate) fn read_materials(
                     textures.len(),
                 )?)));
             }
-            Ok(
-                sidecar(base_color_texture.as_ref(), textures, images, suffix).map(|path| {
-                    notes.push(format!(
-                        "{at}: no extras.celkit.{key}; using the sidecar file {}",
-                        path.display()
-                    ));
-                    CelTexture::Sidecar(path)
-                }),
-            )
+            let found = sidecar(
+                f,
+                &at,
+                base_color_texture.as_ref(),
+                (textures, images),
+                suffix,
+                root,
+            )?;
+            Ok(found.map(|path| {
+                notes.push(format!(
+                    "{at}: no extras.celkit.{key}; using the sidecar file {}",
+                    path.display()
+                ));
+                CelTexture::Sidecar(path)
+            }))
         };
         let ilm_texture = cel_texture("ilmTexture", "_ilm")?;
         let sss_texture = cel_texture("sssTexture", "_sss")?;

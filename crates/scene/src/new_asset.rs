@@ -3,12 +3,11 @@
 //! one buffer view per attribute, accessors with min/max where glTF needs
 //! them; `.glb` gives one file, `.gltf` a JSON file plus `<stem>.bin`.
 
-use std::io::Write;
 use std::path::Path;
 
 use serde_json::{json, Map, Value};
 
-use crate::SceneError;
+use crate::{SavePlan, SceneError};
 
 /// Vertex colours to write, in any format glTF allows (and the ones it does
 /// not, so tests can build broken files).
@@ -334,51 +333,32 @@ pub fn glb_bytes(document: &Value, bin: &[u8]) -> Vec<u8> {
     out
 }
 
-/// Writes `bytes` to `path` through a temporary file and a rename.
-pub fn write_file_atomic(path: &Path, bytes: &[u8]) -> Result<(), SceneError> {
-    let io = |source| SceneError::Io {
-        path: path.to_path_buf(),
-        source,
-    };
-    let dir = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let mut tmp = tempfile::NamedTempFile::new_in(dir).map_err(io)?;
-    tmp.write_all(bytes).map_err(io)?;
-    // A temporary file is created private (0600); the output is an ordinary
-    // file, so give it the permissions of the file it replaces, or 0644.
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        let mode = std::fs::metadata(path)
-            .map(|m| m.permissions().mode() & 0o7777)
-            .unwrap_or(0o644);
-        tmp.as_file()
-            .set_permissions(std::fs::Permissions::from_mode(mode))
-            .map_err(io)?;
-    }
-    tmp.persist(path).map_err(|e| io(e.error))?;
-    Ok(())
+/// Writes `asset` to `path`: `.glb` as one file, anything else as glTF JSON
+/// with the buffer in `<stem>.bin` beside it, written first. Same input,
+/// same bytes.
+pub fn write_new_asset(asset: &NewAsset, path: &Path) -> Result<(), SceneError> {
+    new_asset_plan(asset, path).write()
 }
 
-/// Writes `asset` to `path`: `.glb` as one file, anything else as glTF JSON
-/// with the buffer in `<stem>.bin` beside it. Same input, same bytes.
-pub fn write_new_asset(asset: &NewAsset, path: &Path) -> Result<(), SceneError> {
+/// What [`write_new_asset`] would write, without writing it, so a caller
+/// can check every path first.
+pub fn new_asset_plan(asset: &NewAsset, path: &Path) -> SavePlan {
     let (mut doc, bin) = new_asset_document(asset);
     let is_glb = path
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("glb"));
     if is_glb {
-        return write_file_atomic(path, &glb_bytes(&doc, &bin));
+        return SavePlan::new(vec![(path.to_path_buf(), glb_bytes(&doc, &bin))]);
     }
     let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("asset");
     let bin_name = format!("{stem}.bin");
     doc["buffers"][0]["uri"] = json!(bin_name);
-    write_file_atomic(&path.with_file_name(&bin_name), &bin)?;
     let mut text = serde_json::to_string_pretty(&doc).expect("JSON values always serialise");
     text.push('\n');
-    write_file_atomic(path, text.as_bytes())
+    SavePlan::new(vec![
+        (path.with_file_name(&bin_name), bin),
+        (path.to_path_buf(), text.into_bytes()),
+    ])
 }
 
 #[cfg(test)]
@@ -421,25 +401,6 @@ mod tests {
         );
         assert_eq!(doc["buffers"][0]["byteLength"], bin.len());
         assert_eq!(bin.len() % 4, 2); // 36 + 12 + 6 bytes, views 4-aligned
-    }
-
-    #[cfg(unix)]
-    #[test]
-    fn atomic_writes_are_not_left_private() {
-        use std::os::unix::fs::PermissionsExt;
-        let dir = tempfile::tempdir().unwrap();
-        let path = dir.path().join("out.bin");
-        write_file_atomic(&path, b"x").unwrap();
-        assert_eq!(
-            std::fs::metadata(&path).unwrap().permissions().mode() & 0o777,
-            0o644
-        );
-        std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o664)).unwrap();
-        write_file_atomic(&path, b"y").unwrap();
-        assert_eq!(
-            std::fs::metadata(&path).unwrap().permissions().mode() & 0o777,
-            0o664
-        );
     }
 
     #[test]

@@ -5,7 +5,8 @@
 
 use std::path::{Component, Path, PathBuf};
 
-/// `target` relative to `base`; both must be absolute and normalised.
+/// `target` relative to `base`; both must be absolute and normalised (real
+/// paths, so that `..` climbs the folders that are really there).
 pub(crate) fn relative_path(target: &Path, base: &Path) -> PathBuf {
     let t: Vec<Component<'_>> = target.components().collect();
     let b: Vec<Component<'_>> = base.components().collect();
@@ -39,23 +40,6 @@ pub(crate) fn path_to_uri(path: &Path) -> String {
     out
 }
 
-/// Normalises `.` and `..` without touching the file system.
-pub(crate) fn normalise(path: &Path) -> PathBuf {
-    let mut out = PathBuf::new();
-    for c in path.components() {
-        match c {
-            Component::CurDir => {}
-            Component::ParentDir => {
-                if !out.pop() {
-                    out.push("..");
-                }
-            }
-            other => out.push(other.as_os_str()),
-        }
-    }
-    out
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -66,6 +50,5 @@ mod tests {
         assert_eq!(path_to_uri(&rel), "../models/tex/base.png");
         let rel = relative_path(Path::new("/a/b c.bin"), Path::new("/a"));
         assert_eq!(path_to_uri(&rel), "b%20c.bin");
-        assert_eq!(normalise(Path::new("/a/./b/../c")), Path::new("/a/c"));
     }
 }

@@ -2,18 +2,79 @@
 //! The JSON document is kept as it was, except: each edit appends one
 //! accessor and one buffer view and points the primitive's attribute at it;
 //! the new bytes are appended to the GLB BIN chunk (`.glb` out) or written
-//! to a new `.bin` beside the output (`.gltf` out, never over a file the
-//! document already uses); relative URIs are rewritten when the output is
-//! in another folder. Same scene and edits, same bytes; written atomically.
+//! to a new `.bin` beside the output (`.gltf` out); relative URIs are
+//! rewritten from the real paths of the files when the output is in
+//! another folder. Same scene and edits, same bytes.
+//!
+//! A `.gltf` and its new `.bin` are one output. The `.bin` is named by a
+//! hash of its bytes (`<stem>.<16 hex digits>.bin`), so it never replaces
+//! a file the document or an earlier output uses, and it is written (and
+//! synced) before the `.gltf` is renamed into place: after a crash at any
+//! moment, or two saves racing to one path, the old pair or a new pair is
+//! on disk, never an old `.gltf` with a new `.bin` (the scheme of git's
+//! content-addressed objects and cargo's lock-then-rename writers).
 
 use std::path::{Path, PathBuf};
 
 use serde_json::{json, Value};
+use sha2::{Digest, Sha256};
 
+use crate::asset_root::{parent_or_dot, real_path};
+use crate::atomic_file::write_atomic;
 use crate::new_asset::float_accessor;
-use crate::relative_uri::{normalise, path_to_uri, relative_path};
-use crate::uri::percent_decode;
-use crate::{glb_bytes, write_file_atomic, AttributeData, AttributeEdit, Scene, SceneError};
+use crate::relative_uri::{path_to_uri, relative_path};
+use crate::{
+    glb_bytes, write_file_atomic, AttributeData, AttributeEdit, ImageSource, Scene, SceneError,
+};
+
+/// The files one save writes, in the order it writes them: a `.gltf`
+/// output's new `.bin` first, the document last.
+#[derive(Debug, Clone)]
+pub struct SavePlan {
+    files: Vec<(PathBuf, Vec<u8>)>,
+}
+
+impl SavePlan {
+    /// A plan writing `files` in this order (the document last).
+    pub(crate) fn new(files: Vec<(PathBuf, Vec<u8>)>) -> SavePlan {
+        SavePlan { files }
+    }
+
+    /// Where the files go, in the order they are written (the document last).
+    pub fn paths(&self) -> impl Iterator<Item = &Path> {
+        self.files.iter().map(|(p, _)| p.as_path())
+    }
+
+    /// Writes every file through a temporary file and a rename, each
+    /// `.bin` synced to disk before the document is renamed into place. If
+    /// the document cannot be written, the `.bin` files this call created
+    /// are removed again.
+    pub fn write(&self) -> Result<(), SceneError> {
+        let Some(((document, text), bins)) = self.files.split_last() else {
+            return Ok(());
+        };
+        let mut created = Vec::new();
+        for (path, bytes) in bins {
+            let existed = std::fs::symlink_metadata(path).is_ok();
+            write_atomic(path, bytes, true)?;
+            if !existed {
+                created.push(path);
+            }
+        }
+        write_file_atomic(document, text).inspect_err(|_| {
+            for path in created {
+                std::fs::remove_file(path).ok();
+            }
+        })
+    }
+}
+
+/// `<stem>.<the first 16 hex digits of the SHA-256 of bytes>.bin`.
+fn content_name(stem: &str, bytes: &[u8]) -> String {
+    let digest = Sha256::digest(bytes);
+    let hex: String = digest[..8].iter().map(|b| format!("{b:02x}")).collect();
+    format!("{stem}.{hex}.bin")
+}
 
 /// The bytes and accessor fields of one edit.
 fn encode(data: &AttributeData, name: &str) -> (Vec<u8>, Value) {
@@ -36,11 +97,6 @@ fn encode(data: &AttributeData, name: &str) -> (Vec<u8>, Value) {
 fn is_glb_path(path: &Path) -> bool {
     path.extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("glb"))
-}
-
-fn absolute(path: &Path) -> PathBuf {
-    let abs = std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf());
-    normalise(&abs)
 }
 
 fn push_array(doc: &mut Value, key: &str, item: Value) -> usize {
@@ -77,65 +133,45 @@ impl Scene {
         }
     }
 
-    /// The document with every relative file URI re-expressed from `out_dir`.
+    /// The document with every file URI re-expressed relative to
+    /// `out_dir` (a real path), from the real paths the loader resolved.
     fn rebase_uris(&self, doc: &mut Value, out_dir: &Path) {
-        let in_dir = absolute(self.path.parent().unwrap_or(Path::new("")));
-        if in_dir == out_dir {
+        if real_path(parent_or_dot(&self.path)) == out_dir {
             return;
         }
-        for key in ["buffers", "images"] {
+        let targets = [
+            (
+                "buffers",
+                self.buffer_sources
+                    .iter()
+                    .map(|s| s.as_ref().map(|s| s.path.clone()))
+                    .collect::<Vec<_>>(),
+            ),
+            (
+                "images",
+                self.images
+                    .iter()
+                    .map(|i| match &i.source {
+                        ImageSource::File(path) => Some(path.clone()),
+                        _ => None,
+                    })
+                    .collect(),
+            ),
+        ];
+        for (key, paths) in targets {
             let Some(list) = doc.get_mut(key).and_then(Value::as_array_mut) else {
                 continue;
             };
-            for item in list {
-                let Some(uri) = item.get("uri").and_then(Value::as_str) else {
-                    continue;
-                };
-                if uri.starts_with("data:") || uri.contains("://") {
-                    continue;
-                }
-                let target = normalise(&in_dir.join(percent_decode(uri)));
-                item["uri"] = json!(path_to_uri(&relative_path(&target, out_dir)));
-            }
-        }
-    }
-
-    /// Every file the input document references, as absolute paths.
-    fn referenced_files(&self) -> Vec<PathBuf> {
-        let in_dir = absolute(self.path.parent().unwrap_or(Path::new("")));
-        let mut files = vec![absolute(&self.path)];
-        for key in ["buffers", "images"] {
-            for item in self
-                .document
-                .get(key)
-                .and_then(Value::as_array)
-                .into_iter()
-                .flatten()
-            {
-                if let Some(uri) = item.get("uri").and_then(Value::as_str) {
-                    if !uri.starts_with("data:") {
-                        files.push(normalise(&in_dir.join(percent_decode(uri))));
-                    }
+            for (item, target) in list.iter_mut().zip(paths) {
+                let has_file_uri = item
+                    .get("uri")
+                    .and_then(Value::as_str)
+                    .is_some_and(|u| !u.starts_with("data:"));
+                if let (true, Some(target)) = (has_file_uri, target) {
+                    item["uri"] = json!(path_to_uri(&relative_path(&target, out_dir)));
                 }
             }
         }
-        files
-    }
-
-    /// A `.bin` name beside `out` that no file of the input document uses.
-    fn new_bin_name(&self, out: &Path, out_dir: &Path) -> String {
-        let stem = out.file_stem().and_then(|s| s.to_str()).unwrap_or("asset");
-        let used = self.referenced_files();
-        (0..)
-            .map(|n| {
-                if n == 0 {
-                    format!("{stem}.bin")
-                } else {
-                    format!("{stem}_{n}.bin")
-                }
-            })
-            .find(|name| !used.contains(&out_dir.join(name)))
-            .expect("an unused name exists")
     }
 
     /// Writes the scene to `out` (`.gltf` or `.glb`, by its extension) with
@@ -164,12 +200,15 @@ impl Scene {
     /// assert_eq!(baked.meshes[0].primitives[0].color0().unwrap().values[0], [1.0, 128.0 / 255.0, 0.0, 1.0]);
     /// ```
     pub fn save(&self, edits: &[AttributeEdit], out: &Path) -> Result<(), SceneError> {
+        self.save_plan(edits, out)?.write()
+    }
+
+    /// What [`Scene::save`] would write, without writing it: the output and
+    /// (for a `.gltf` with new bytes) its content-named `.bin` beside it,
+    /// so a caller can check every path before [`SavePlan::write`].
+    pub fn save_plan(&self, edits: &[AttributeEdit], out: &Path) -> Result<SavePlan, SceneError> {
         let mut doc = self.document.clone();
-        let out_dir = absolute(
-            out.parent()
-                .filter(|p| !p.as_os_str().is_empty())
-                .unwrap_or(Path::new(".")),
-        );
+        let out_dir = real_path(parent_or_dot(out));
         self.rebase_uris(&mut doc, &out_dir);
         let binary_out = is_glb_path(out);
         // The buffer the new bytes go to, and the bytes it already holds.
@@ -255,15 +294,20 @@ impl Scene {
             } else {
                 Vec::new()
             };
-            return write_file_atomic(out, &glb_bytes(&doc, &bin));
+            return Ok(SavePlan {
+                files: vec![(out.to_path_buf(), glb_bytes(&doc, &bin))],
+            });
         }
+        let mut files = Vec::new();
         if let Some(b) = buffer_index {
-            let name = self.new_bin_name(out, &out_dir);
-            doc["buffers"][b]["uri"] = json!(name);
-            write_file_atomic(&out_dir.join(&name), &bytes)?;
+            let stem = out.file_stem().and_then(|s| s.to_str()).unwrap_or("asset");
+            let name = content_name(stem, &bytes);
+            doc["buffers"][b]["uri"] = json!(path_to_uri(Path::new(&name)));
+            files.push((parent_or_dot(out).join(&name), bytes));
         }
         let mut text = serde_json::to_string_pretty(&doc).expect("JSON values always serialise");
         text.push('\n');
-        write_file_atomic(out, text.as_bytes())
+        files.push((out.to_path_buf(), text.into_bytes()));
+        Ok(SavePlan { files })
     }
 }

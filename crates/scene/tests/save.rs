@@ -6,7 +6,8 @@
 use std::path::Path;
 
 use cel_scene::{
-    write_new_asset, AttributeData, AttributeEdit, NewAsset, NewMesh, Primitive, Scene,
+    write_new_asset, AssetRoot, AttributeData, AttributeEdit, LoadOptions, NewAsset, NewMesh,
+    Primitive, Scene,
 };
 use cel_testassets::assets_or_skip;
 use serde_json::Value;
@@ -122,8 +123,13 @@ fn gltf_saved_elsewhere_keeps_the_document_and_resolves_its_uris() {
 
     let saved = read_document(&out);
     assert_same_document(&saved, &scene.document, &edits);
-    assert!(tmp.path().join("nested/cube_baked.bin").is_file());
-    let baked = Scene::load(&out).unwrap_or_else(|e| panic!("{e}"));
+    let bin = content_named_bin(&tmp.path().join("nested"), "cube_baked");
+    assert_eq!(saved["buffers"][1]["uri"], bin);
+    // The output refers back into the asset folder: a root holding both.
+    let both = LoadOptions {
+        root: Some(AssetRoot::new(Path::new("/")).unwrap()),
+    };
+    let baked = Scene::load_with(&out, &both).unwrap_or_else(|e| panic!("{e}"));
     let (a, b) = (&first(&scene), &first(&baked));
     assert_eq!(a.positions, b.positions);
     assert_eq!(a.indices, b.indices);
@@ -171,6 +177,22 @@ fn glb_with_meshopt_round_trips_to_glb_deterministically() {
     );
 }
 
+/// The one `<stem>.<16 hex digits>.bin` in `dir`.
+fn content_named_bin(dir: &Path, stem: &str) -> String {
+    let names: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| {
+            let hash = n
+                .strip_prefix(&format!("{stem}."))
+                .and_then(|r| r.strip_suffix(".bin"));
+            hash.is_some_and(|h| h.len() == 16 && h.chars().all(|c| c.is_ascii_hexdigit()))
+        })
+        .collect();
+    assert_eq!(names.len(), 1, "{names:?}");
+    names[0].clone()
+}
+
 /// Primitive 0 of mesh 0.
 fn first(scene: &Scene) -> &Primitive {
     &scene.meshes[0].primitives[0]
@@ -212,7 +234,8 @@ fn saving_over_the_input_never_overwrites_its_buffer_file() {
         std::fs::read(tmp.path().join("a.bin")).unwrap(),
         original_bin
     );
-    assert!(tmp.path().join("a_1.bin").is_file());
+    let bin = content_named_bin(tmp.path(), "a");
+    assert_eq!(read_document(&path)["buffers"][1]["uri"], bin);
     let again = Scene::load(&path).unwrap();
     assert_eq!(first(&again).texcoord(0).unwrap(), &[[0.25, 0.75]; 3]);
     assert_eq!(first(&again).positions, first(&scene).positions);
@@ -288,4 +311,30 @@ fn a_glb_changed_after_loading_is_not_saved_from_stale_offsets() {
         "{e}"
     );
     assert!(!out.exists());
+}
+
+#[test]
+fn the_new_bin_is_written_first_and_removed_when_the_document_cannot_be() {
+    let tmp = tempfile::tempdir().unwrap();
+    let path = tmp.path().join("a.gltf");
+    small_asset(&path);
+    let scene = Scene::load(&path).unwrap();
+    let edits = [AttributeEdit {
+        mesh: 0,
+        primitive: 0,
+        name: "TEXCOORD_0".into(),
+        data: AttributeData::F32x2(vec![[0.5, 0.5]; 3]),
+    }];
+    let out = tmp.path().join("b.gltf");
+    let plan = scene.save_plan(&edits, &out).unwrap();
+    let paths: Vec<&Path> = plan.paths().collect();
+    assert_eq!(paths.len(), 2);
+    assert!(paths[0].to_string_lossy().ends_with(".bin"), "{paths:?}");
+    assert_eq!(paths[1], out);
+    // A folder where the document goes: the save fails and leaves no .bin.
+    std::fs::create_dir(&out).unwrap();
+    let before: Vec<_> = std::fs::read_dir(tmp.path()).unwrap().collect();
+    assert!(scene.save(&edits, &out).is_err());
+    let after: Vec<_> = std::fs::read_dir(tmp.path()).unwrap().collect();
+    assert_eq!(before.len(), after.len(), "no stray .bin or temporary file");
 }
