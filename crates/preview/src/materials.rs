@@ -150,7 +150,9 @@ fn bind_cel(
     match cel {
         CelTexture::Extras(r) => bind_ref(scene, r, srgb),
         CelTexture::Sidecar(path) => {
-            let image = image::open(path).map_err(|e| texture_error(path, pointer, e))?;
+            let image = scene
+                .decode_sidecar(path)
+                .map_err(|e| texture_error(&scene.path, pointer, e))?;
             let texture = to_texture(image, srgb)
                 .ok_or_else(|| texture_error(path, pointer, "empty image"))?;
             Ok(BoundTexture {

@@ -58,9 +58,13 @@ pub fn read_image(path: &Path, limits: ReadLimits) -> Result<Decoded, TexError> 
     // No image within the limits is stored larger than its raw RGBA16 samples
     // plus container overhead; refuse bigger files before reading them.
     let max_bytes = limits.max_texels * 8 + (1 << 20);
-    let size = std::fs::metadata(path)
-        .map_err(|e| TexError::io(path, e))?
-        .len();
+    let meta = std::fs::metadata(path).map_err(|e| TexError::io(path, e))?;
+    // A FIFO would block the read and a device never ends: regular files only.
+    if !meta.is_file() {
+        let reason = "not a regular file (FIFOs, devices and folders are not read)";
+        return Err(TexError::io(path, std::io::Error::other(reason)));
+    }
+    let size = meta.len();
     if size > max_bytes {
         return Err(TexError::FileTooLarge {
             path: path.to_path_buf(),

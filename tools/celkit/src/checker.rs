@@ -60,12 +60,12 @@ impl ReportArgs {
         self.deny.is_some()
     }
 
-    /// Refuses `-o FILE` when it names one of `inputs`.
+    /// Notes `inputs` as read, and refuses `-o FILE` when it names a folder
+    /// or a file the run reads so far (checked again, against everything
+    /// the run read, when the report is written).
     pub fn refuse_output_over(&self, inputs: &[&Path]) -> Result<()> {
-        match &self.output {
-            Some(out) => common::check_not_input(out, inputs, false),
-            None => Ok(()),
-        }
+        let outputs: Vec<&Path> = self.output.as_deref().into_iter().collect();
+        common::refuse_outputs_over(inputs, &outputs, false)
     }
 
     /// Checks `files` in parallel with `check`, then hands each result to

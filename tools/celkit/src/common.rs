@@ -1,11 +1,15 @@
 //! What every command shares: exit codes, input expansion, parallel runs
-//! with `--jobs`, colour detection, atomic output files, and the batch summary.
+//! with `--jobs`, colour detection, checked atomic output files, and the
+//! batch summary.
 
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use anyhow::{bail, Context, Result};
+use anyhow::{anyhow, bail, Context, Result};
+use cel_scene::SavePlan;
+
+use crate::guard;
 
 /// Exit code: nothing wrong.
 pub const EXIT_OK: u8 = 0;
@@ -77,34 +81,49 @@ where
     }
 }
 
-/// Writes `bytes` to `path` through a temporary file in the same folder and
-/// a rename, so a failure never leaves a half-written file; creates the folder.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+/// Creates the folder `path` goes in, if it is missing.
+fn create_parent(path: &Path) -> Result<()> {
     if let Some(dir) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir)
             .with_context(|| format!("{}: cannot create the folder", dir.display()))?;
     }
+    Ok(())
+}
+
+/// Writes `bytes` to `path` through a temporary file in the same folder and
+/// a rename, so a failure never leaves a half-written file; creates the
+/// folder. Refused when `path` is a folder, a file this run reads, or
+/// already written by this run (see [`guard`]).
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    guard::claim(path)?;
+    create_parent(path)?;
     cel_scene::write_file_atomic(path, bytes)?;
     Ok(())
 }
 
-/// Refuses an output path that is one of the inputs, unless `overwrite` was asked for.
-pub fn check_not_input(output: &Path, inputs: &[&Path], overwrite: bool) -> Result<()> {
-    if overwrite {
-        return Ok(());
+/// Writes the files of a glTF save (a `.gltf` and its new `.bin`, or a
+/// `.glb`), each checked as [`write_atomic`] checks one, the `.gltf` last.
+pub fn write_plan(plan: &SavePlan) -> Result<()> {
+    for path in plan.paths() {
+        guard::claim(path)?;
     }
-    let canon = |p: &Path| std::fs::canonicalize(p).ok();
-    if let Some(out) = canon(output) {
-        for input in inputs {
-            if canon(input).as_ref() == Some(&out) {
-                bail!(
-                    "{}: refusing to overwrite an input (pass --overwrite to allow it)",
-                    output.display()
-                );
-            }
+    if let Some(path) = plan.paths().last() {
+        create_parent(path)?;
+    }
+    plan.write().map_err(|e| anyhow!(e))
+}
+
+/// Notes `inputs` (named on the command line) as read by this run, and
+/// checks `outputs` against every file noted so far, before the work
+/// starts; with `overwrite`, an output may replace one of `inputs`.
+pub fn refuse_outputs_over(inputs: &[&Path], outputs: &[&Path], overwrite: bool) -> Result<()> {
+    for input in inputs {
+        guard::reading_input(input);
+        if overwrite {
+            guard::allow_replacing(input);
         }
     }
-    Ok(())
+    outputs.iter().try_for_each(|o| guard::check_output(o))
 }
 
 /// Writes `text` to `-o FILE` (atomically) or to stdout.

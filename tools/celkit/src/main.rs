@@ -2,10 +2,13 @@
 //! inputs, runs the library crates in parallel, prints, and picks exit codes
 //! (0 clean, 1 findings at error level, 2 could not run).
 
+mod batch_outputs;
 mod checker;
 mod commands;
 mod common;
 mod demo;
+mod guard;
+mod models;
 mod progress;
 
 use std::process::ExitCode;

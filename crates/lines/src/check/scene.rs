@@ -168,7 +168,12 @@ pub fn check_scene(
                     }
                     CelTexture::Sidecar(p) => {
                         sidecars.push(p.clone());
-                        AnalysedMask::read(p, channel)?
+                        // Read through the scene, under its checks, like every file it refers to.
+                        let image = scene.decode_sidecar(p)?;
+                        AnalysedMask::new(
+                            LineMask::from_image(&image, channel.index()),
+                            String::new(),
+                        )
                     }
                 };
                 masks.insert(key.clone(), analysed);

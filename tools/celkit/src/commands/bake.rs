@@ -8,30 +8,37 @@ use anyhow::{anyhow, bail, Result};
 use cel_profile::{Channel, Profile};
 use cel_scene::{AttributeEdit, Scene};
 
-use crate::common;
+use crate::{common, guard, models};
 
-/// Input, output and overwrite flags every bake shares.
+/// Input, output, overwrite and root flags every bake shares.
 #[derive(clap::Args)]
 pub struct InOut {
     /// The glTF / GLB to read.
     input: PathBuf,
-    /// Where to write the result (`.gltf` or `.glb`).
+    /// Where to write the result (`.gltf` or `.glb`; its folder is created).
     #[arg(short = 'o', long = "output", value_name = "OUT")]
     output: Option<PathBuf>,
     /// Allow writing over the input (also the default output when -o is left out).
     #[arg(long)]
     overwrite: bool,
+    #[command(flatten)]
+    root: models::RootArg,
 }
 
 impl InOut {
+    /// The output path, checked against the input before any work.
     fn output(&self) -> Result<PathBuf> {
         let out = match (&self.output, self.overwrite) {
             (Some(out), _) => out.clone(),
             (None, true) => self.input.clone(),
             (None, false) => bail!("give -o OUT (or --overwrite to write over the input)"),
         };
-        common::check_not_input(&out, &[&self.input], self.overwrite)?;
+        common::refuse_outputs_over(&[&self.input], &[&out], self.overwrite)?;
         Ok(out)
+    }
+
+    fn loader(&self) -> Result<models::ModelLoader> {
+        models::ModelLoader::new(&self.root, std::slice::from_ref(&self.input))
     }
 }
 
@@ -70,17 +77,14 @@ fn parse_channel(text: &str) -> Result<Channel, String> {
     Channel::parse(text).ok_or_else(|| format!("`{text}` is not a channel (use R, G, B or A)"))
 }
 
-fn load(path: &Path) -> Result<Scene> {
-    Scene::load(path).map_err(|e| anyhow!(e))
-}
-
-fn save(scene: &Scene, edits: &[AttributeEdit], out: &Path) -> Result<()> {
-    scene.save(edits, out).map_err(|e| anyhow!(e))
-}
-
 /// Bakes outline normals from `input` into `out`; returns how many primitives got one.
-pub fn outline_normals(input: &Path, out: &Path, profile: &Profile) -> Result<usize> {
-    let scene = load(input)?;
+pub fn outline_normals(
+    loader: &models::ModelLoader,
+    input: &Path,
+    out: &Path,
+    profile: &Profile,
+) -> Result<usize> {
+    let scene = loader.load(input)?;
     let edits = cel_lint::fix::bake_outline_normals(&scene, profile);
     save(&scene, &edits, out)?;
     Ok(edits.len())
@@ -88,8 +92,13 @@ pub fn outline_normals(input: &Path, out: &Path, profile: &Profile) -> Result<us
 
 /// Repairs sRGB-mangled channels from `input` into `out`; returns one line
 /// per changed primitive.
-pub fn fix_srgb(input: &Path, out: &Path, channels: Option<&[Channel]>) -> Result<Vec<String>> {
-    let scene = load(input)?;
+pub fn fix_srgb(
+    loader: &models::ModelLoader,
+    input: &Path,
+    out: &Path,
+    channels: Option<&[Channel]>,
+) -> Result<Vec<String>> {
+    let scene = loader.load(input)?;
     let repairs = cel_lint::fix::fix_srgb(&scene, channels);
     let edits: Vec<AttributeEdit> = repairs.iter().map(|r| r.edit.clone()).collect();
     save(&scene, &edits, out)?;
@@ -105,13 +114,19 @@ pub fn fix_srgb(input: &Path, out: &Path, channels: Option<&[Channel]>) -> Resul
         .collect())
 }
 
+fn save(scene: &Scene, edits: &[AttributeEdit], out: &Path) -> Result<()> {
+    let plan = scene.save_plan(edits, out).map_err(|e| anyhow!(e))?;
+    common::write_plan(&plan)
+}
+
 /// Runs the command.
 pub fn run(cmd: Command) -> Result<ExitCode> {
     match cmd {
-        Command::OutlineNormals { io, profile } => {
-            let profile = Profile::resolve(&profile).map_err(|e| anyhow!("--profile: {e}"))?;
+        Command::OutlineNormals { io, profile: name } => {
+            let profile = Profile::resolve(&name).map_err(|e| anyhow!("--profile: {e}"))?;
+            guard::reading_if_file(&name);
             let out = io.output()?;
-            let n = outline_normals(&io.input, &out, &profile)?;
+            let n = outline_normals(&io.loader()?, &io.input, &out, &profile)?;
             eprintln!(
                 "celkit: wrote _OUTLINE_NORMAL on {n} primitive(s) to {}",
                 out.display()
@@ -119,7 +134,7 @@ pub fn run(cmd: Command) -> Result<ExitCode> {
         }
         Command::FixSrgb { io, channels } => {
             let out = io.output()?;
-            let changed = fix_srgb(&io.input, &out, channels.as_deref())?;
+            let changed = fix_srgb(&io.loader()?, &io.input, &out, channels.as_deref())?;
             if changed.is_empty() {
                 eprintln!(
                     "celkit: nothing to convert; wrote {} unchanged",

@@ -10,6 +10,7 @@ use cel_scene::{CelTexture, ImageSource, Scene, TextureRef};
 use serde_json::{json, Value};
 
 use crate::common::{collect_inputs, emit, run_parallel, summarise, FileStatus};
+use crate::models::{ModelLoader, RootArg};
 
 /// Output format of `celkit info`.
 #[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -35,6 +36,8 @@ pub struct Args {
     /// Files read at once (0 = one per core).
     #[arg(long, short = 'j', default_value_t = 0)]
     jobs: usize,
+    #[command(flatten)]
+    root: RootArg,
 }
 
 fn image_label(scene: &Scene, image: usize) -> String {
@@ -297,9 +300,11 @@ pub fn human(d: &Value) -> String {
 
 /// Runs the command.
 pub fn run(args: Args) -> Result<ExitCode> {
+    let loader = ModelLoader::new(&args.root, &args.paths)?;
     let files = collect_inputs(&args.paths, &["gltf", "glb"])?;
     let results = run_parallel(&files, args.jobs, |path: &PathBuf| {
-        Scene::load(path)
+        loader
+            .load(path)
             .map(|scene| describe(&scene))
             .map_err(|e| e.to_string())
     });

@@ -11,9 +11,9 @@ use cel_lines::curves_file::CurvesFile;
 use cel_lines::{check_scene, LineMask, LinesError, MaskOptions, SceneCheck, TextureSpec, RULES};
 use cel_profile::{Channel, Profile};
 use cel_report::FilterOptions;
-use cel_scene::Scene;
+use cel_scene::AssetRoot;
 
-use crate::common;
+use crate::{common, guard, models};
 
 /// `celkit lines` subcommands.
 #[derive(clap::Subcommand)]
@@ -78,6 +78,10 @@ pub struct StripArgs {
     /// Allow the output to replace an input.
     #[arg(long)]
     overwrite: bool,
+    /// The asset root the curve file's `texture` must lie in (default: the
+    /// working directory when the curve file lies inside it, else its folder).
+    #[command(flatten)]
+    root: models::RootArg,
 }
 
 /// `celkit lines check` arguments.
@@ -103,6 +107,8 @@ pub struct CheckArgs {
     overlay: Option<PathBuf>,
     #[command(flatten)]
     report: ReportArgs,
+    #[command(flatten)]
+    root: models::RootArg,
 }
 
 /// Runs the command.
@@ -126,7 +132,7 @@ pub(crate) fn generate_file(spec: &Path) -> Result<LineMask> {
 }
 
 fn texture(args: TextureArgs) -> Result<ExitCode> {
-    common::check_not_input(&args.output, &[&args.spec], args.overwrite)?;
+    common::refuse_outputs_over(&[&args.spec], &[&args.output], args.overwrite)?;
     let mask = generate_file(&args.spec)?;
     let short = cel_ink::off_axis_texels(&mask.runs());
     if let Some([x, y]) = short.first() {
@@ -146,27 +152,34 @@ fn texture(args: TextureArgs) -> Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-/// Builds the strips of the curve file at `curves` and writes them to `output`.
+/// Builds the strips of the curve file at `curves` and writes them to
+/// `output`. The file's `texture` must lie inside `root`; it is written
+/// relative to the output's folder.
 pub(crate) fn build_strips(
     curves: &Path,
     output: &Path,
     profile: &Profile,
+    root: &AssetRoot,
 ) -> Result<cel_lines::curves_file::Built> {
     let origin = curves.display().to_string();
-    let file = CurvesFile::from_json(&read_text(curves)?, &origin).map_err(|e| anyhow!(e))?;
-    let built = file.build(profile).map_err(|e| anyhow!("{origin}: {e}"))?;
-    if let Some(dir) = output.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir)
-            .with_context(|| format!("{}: cannot create the folder", dir.display()))?;
+    let mut file = CurvesFile::from_json(&read_text(curves)?, &origin).map_err(|e| anyhow!(e))?;
+    if let Some(texture) = &file.texture {
+        let rebased = root
+            .rebase_uri(texture, curves, output, "/texture")
+            .map_err(|e| anyhow!(e))?;
+        file.texture = Some(rebased);
     }
-    cel_scene::write_new_asset(&built.asset, output).map_err(|e| anyhow!(e))?;
+    let built = file.build(profile).map_err(|e| anyhow!("{origin}: {e}"))?;
+    common::write_plan(&cel_scene::new_asset_plan(&built.asset, output))?;
     Ok(built)
 }
 
 fn strip(args: StripArgs) -> Result<ExitCode> {
-    common::check_not_input(&args.output, &[&args.curves], args.overwrite)?;
+    common::refuse_outputs_over(&[&args.curves], &[&args.output], args.overwrite)?;
     let profile = Profile::resolve(&args.profile).map_err(|e| anyhow!("--profile: {e}"))?;
-    let built = build_strips(&args.curves, &args.output, &profile)?;
+    guard::reading_if_file(&args.profile);
+    let root = models::ModelLoader::new(&args.root, &[])?.root_for(&args.curves);
+    let built = build_strips(&args.curves, &args.output, &profile, &root)?;
     let text = if args.format == "json" {
         let mut t = serde_json::to_string_pretty(&serde_json::json!({
             "output": args.output.display().to_string(),
@@ -196,12 +209,13 @@ fn strip(args: StripArgs) -> Result<ExitCode> {
 
 /// Checks the file at `path` and applies the user's filter to its report.
 pub(crate) fn check_file(
+    loader: &models::ModelLoader,
     path: &Path,
     profile: &Profile,
     options: &MaskOptions,
     filter: &FilterOptions,
 ) -> Result<SceneCheck> {
-    let scene = Scene::load(path).map_err(|e| anyhow!(e))?;
+    let scene = loader.load(path)?;
     let mut checked = check_scene(&scene, profile, options, &path.display().to_string()).map_err(
         |e| match e {
             LinesError::NoLineTexture { .. } => anyhow!("{e}; pass --texture FILE"),
@@ -236,7 +250,9 @@ fn check(args: CheckArgs) -> Result<ExitCode> {
         return done;
     }
     let profile = Profile::resolve(&args.profile).map_err(|e| anyhow!("--profile: {e}"))?;
+    guard::reading_if_file(&args.profile);
     let filter = report.filter(RULES)?;
+    let loader = models::ModelLoader::new(&args.root, &args.paths)?;
     let options = MaskOptions {
         texture: args.texture.clone(),
         channel: args.channel,
@@ -256,13 +272,13 @@ fn check(args: CheckArgs) -> Result<ExitCode> {
         .collect();
     report.refuse_output_over(&inputs)?;
     if let Some(out) = &args.overlay {
-        common::check_not_input(out, &inputs, false)?;
+        guard::check_output(out)?;
     }
     report.run_batch(
         "lines check",
         &files,
         RULES,
-        |path| check_file(path, &profile, &options, &filter),
+        |path| check_file(&loader, path, &profile, &options, &filter),
         |_, checked| {
             if let Some(out) = &args.overlay {
                 if write_overlay(out, &checked)? {

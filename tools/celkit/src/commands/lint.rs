@@ -7,9 +7,8 @@ use std::process::ExitCode;
 use anyhow::{anyhow, Result};
 use cel_profile::Profile;
 use cel_report::{FilterOptions, Report};
-use cel_scene::Scene;
 
-use crate::common;
+use crate::{common, guard, models};
 
 /// `celkit lint` arguments.
 #[derive(clap::Args)]
@@ -29,11 +28,18 @@ pub struct Args {
     profile: String,
     #[command(flatten)]
     report: ReportArgs,
+    #[command(flatten)]
+    root: models::RootArg,
 }
 
 /// Loads and lints one file under `profile`, with the user's filters applied.
-pub fn lint_file(path: &Path, profile: &Profile, filter: &FilterOptions) -> Result<Report> {
-    let mut scene = Scene::load(path).map_err(|e| anyhow!(e))?;
+pub fn lint_file(
+    loader: &models::ModelLoader,
+    path: &Path,
+    profile: &Profile,
+    filter: &FilterOptions,
+) -> Result<Report> {
+    let mut scene = loader.load(path)?;
     // The lint reads only the decoded attributes: free the raw buffers early.
     scene.buffers = Vec::new();
     let mut report = cel_lint::lint_scene(&scene, profile, &path.display().to_string());
@@ -48,14 +54,16 @@ pub fn run(args: Args) -> Result<ExitCode> {
         return done;
     }
     let profile = Profile::resolve(&args.profile).map_err(|e| anyhow!("--profile: {e}"))?;
+    guard::reading_if_file(&args.profile);
     let filter = report.filter(cel_lint::RULES)?;
+    let loader = models::ModelLoader::new(&args.root, &args.paths)?;
     let files = common::collect_inputs(&args.paths, &["gltf", "glb"])?;
     report.refuse_output_over(&files.iter().map(PathBuf::as_path).collect::<Vec<_>>())?;
     report.run_batch(
         "lint",
         &files,
         cel_lint::RULES,
-        |path| lint_file(path, &profile, &filter),
+        |path| lint_file(&loader, path, &profile, &filter),
         |_, report| Ok(report),
     )
 }

@@ -18,7 +18,10 @@ mod flags;
 
 use flags::{DebugFlag, LineFilterFlag, OutlineFlag, ViewFlag};
 
-use crate::common::{check_not_input, collect_inputs, summarise, write_atomic, FileStatus};
+use crate::batch_outputs::mirrored_outputs;
+use crate::common::{collect_inputs, refuse_outputs_over, summarise, write_atomic, FileStatus};
+use crate::guard;
+use crate::models::{ModelLoader, RootArg};
 
 /// `celkit render` arguments.
 #[derive(clap::Args)]
@@ -94,6 +97,8 @@ pub struct Args {
     /// Allow writing over an input file.
     #[arg(long)]
     overwrite: bool,
+    #[command(flatten)]
+    root: RootArg,
 }
 
 fn numbers(flag: &str, text: &str, counts: &[usize]) -> Result<Vec<f32>> {
@@ -189,20 +194,15 @@ fn with_suffix(path: &Path, suffix: &str) -> PathBuf {
     path.with_file_name(format!("{stem}-{suffix}.png"))
 }
 
-/// The output name of `input` in a batch: its path under the folder it was
-/// found in (or its file name), folders joined by `_`, plus `.png`, so
-/// `Box/glTF-Binary/Box.glb` and `Box/glTF/Box.gltf` do not collide.
-fn batch_name(input: &Path, roots: &[PathBuf]) -> String {
-    let relative = roots
+/// The PNG each of `views` of one model goes to, for the output `output`.
+fn targets(output: &Path, views: &[Option<DebugView>]) -> Vec<PathBuf> {
+    views
         .iter()
-        .filter(|r| r.is_dir())
-        .find_map(|r| input.strip_prefix(r).ok())
-        .unwrap_or_else(|| Path::new(input.file_name().unwrap_or_default()));
-    let parts: Vec<String> = relative
-        .iter()
-        .map(|c| c.to_string_lossy().into_owned())
-        .collect();
-    format!("{}.png", parts.join("_"))
+        .map(|view| match (views.len(), view) {
+            (1, _) | (_, None) => output.to_path_buf(),
+            (_, Some(v)) => with_suffix(output, &v.name()),
+        })
+        .collect()
 }
 
 /// Where the `findings` view's findings come from.
@@ -216,9 +216,9 @@ pub(crate) enum Findings<'a> {
     Lint,
 }
 
-/// Renders one model into the PNG(s) under `output`; returns what it wrote.
+/// Renders one loaded model into the PNG(s) under `output`; returns what it wrote.
 pub(crate) fn render_one(
-    path: &Path,
+    scene: &Scene,
     output: &Path,
     profile: &Profile,
     options: &RenderOptions,
@@ -226,8 +226,8 @@ pub(crate) fn render_one(
     sheet: Option<u32>,
     findings: Findings,
 ) -> Result<Vec<PathBuf>> {
-    let scene = Scene::load(path)?;
-    let mut model = Model::from_scene(&scene, profile)?;
+    let path = &scene.path;
+    let mut model = Model::from_scene(scene, profile)?;
     for note in scene.notes.iter().chain(&model.geometry.notes) {
         eprintln!("{}: note: {note}", path.display());
     }
@@ -244,7 +244,7 @@ pub(crate) fn render_one(
             );
         }
         Findings::Lint => {
-            let report = cel_lint::lint_scene(&scene, profile, &path.display().to_string());
+            let report = cel_lint::lint_scene(scene, profile, &path.display().to_string());
             let marks = model.mark_findings(std::slice::from_ref(&report));
             eprintln!(
                 "{}: lint found {} finding(s), {} not on a drawn primitive",
@@ -255,7 +255,7 @@ pub(crate) fn render_one(
         }
     }
     let mut written = Vec::new();
-    for view in views {
+    for (view, target) in views.iter().zip(targets(output, views)) {
         let o = RenderOptions {
             debug: *view,
             ..options.clone()
@@ -270,10 +270,6 @@ pub(crate) fn render_one(
             }
             other => flag_error(other),
         })?;
-        let target = match (views.len(), view) {
-            (1, _) | (_, None) => output.to_path_buf(),
-            (_, Some(v)) => with_suffix(output, &v.name()),
-        };
         write_atomic(&target, &image.to_png()?)?;
         written.push(target);
     }
@@ -290,42 +286,63 @@ pub fn run(args: Args) -> Result<ExitCode> {
         if !report.is_file() {
             bail!("--findings {}: no such file", report.display());
         }
+        guard::reading(report);
     }
+    guard::reading_if_file(&args.profile);
+    let loader = ModelLoader::new(&args.root, &args.paths)?;
     let inputs = collect_inputs(&args.paths, &["gltf", "glb"])?;
-    let batch = inputs.len() > 1 || args.paths.iter().any(|p| p.is_dir());
-    if batch && args.output.exists() && !args.output.is_dir() {
+    let text = args.output.as_os_str().to_string_lossy();
+    let to_folder = inputs.len() > 1
+        || args.paths.iter().any(|p| p.is_dir())
+        || args.output.is_dir()
+        || text.ends_with('/');
+    if to_folder && args.output.is_file() {
         bail!(
             "-o {}: several models need an output folder",
             args.output.display()
         );
+    }
+    let outputs = if to_folder {
+        // `Box/glTF/Box.gltf` → `Box/glTF/Box.gltf.png`: the model's own
+        // name, so `x.gltf` and `x.glb` beside it stay apart too.
+        mirrored_outputs(&inputs, &args.paths, &args.output, |rel| {
+            let mut name = rel.as_os_str().to_owned();
+            name.push(".png");
+            PathBuf::from(name)
+        })?
+    } else {
+        vec![args.output.clone()]
+    };
+    // Every file any model reads is known before the first PNG is written,
+    // and no PNG may land on one of them.
+    let refs: Vec<&Path> = inputs.iter().map(PathBuf::as_path).collect();
+    refuse_outputs_over(&refs, &[], args.overwrite)?;
+    loader.note_files_of(&inputs);
+    for output in &outputs {
+        for target in targets(output, &views) {
+            guard::check_output(&target)?;
+        }
     }
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.jobs)
         .build()
         .context("cannot start the worker threads")?;
     let mut results = Vec::new();
-    for input in &inputs {
-        let output = if batch {
-            args.output.join(batch_name(input, &args.paths))
-        } else {
-            args.output.clone()
-        };
-        let outcome = check_not_input(&output, &[input.as_path()], args.overwrite).and_then(|_| {
-            pool.install(|| {
-                render_one(
-                    input,
-                    &output,
-                    &profile,
-                    &options,
-                    &views,
-                    args.sheet,
-                    match (&args.findings, args.lint) {
-                        (Some(report), _) => Findings::Report(report),
-                        (None, true) => Findings::Lint,
-                        (None, false) => Findings::None,
-                    },
-                )
-            })
+    for (input, output) in inputs.iter().zip(&outputs) {
+        let outcome = pool.install(|| {
+            render_one(
+                &loader.load(input)?,
+                output,
+                &profile,
+                &options,
+                &views,
+                args.sheet,
+                match (&args.findings, args.lint) {
+                    (Some(report), _) => Findings::Report(report),
+                    (None, true) => Findings::Lint,
+                    (None, false) => Findings::None,
+                },
+            )
         });
         match outcome {
             Ok(files) => {

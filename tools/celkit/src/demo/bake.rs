@@ -17,11 +17,11 @@ use crate::commands::lint::lint_file;
 pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
     let input = paths.mistakes_sample();
     let profile = Profile::ggxrd();
-    let before = lint_file(&input, &profile, &FilterOptions::default())?;
+    let before = lint_file(&paths.loader, &input, &profile, &FilterOptions::default())?;
     let outlined = paths.output("character_mistakes_outline.gltf");
-    outline_normals(&input, &outlined, &profile)?;
+    outline_normals(&paths.loader, &input, &outlined, &profile)?;
     let baked = paths.output("character_mistakes_baked.gltf");
-    for line in fix_srgb(&outlined, &baked, None)? {
+    for line in fix_srgb(&paths.loader, &outlined, &baked, None)? {
         eprintln!("bake fix-srgb: converted {line}");
     }
     let (after, mut written) = lint_and_write(paths, &baked)?;

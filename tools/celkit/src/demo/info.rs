@@ -3,7 +3,6 @@
 use std::path::PathBuf;
 
 use anyhow::Result;
-use cel_scene::Scene;
 
 use super::DemoPaths;
 use crate::commands::info::{describe, human};
@@ -11,7 +10,7 @@ use crate::common::write_atomic;
 
 /// The stage.
 pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
-    let scene = Scene::load(&paths.clean_sample())?;
+    let scene = paths.loader.load(&paths.clean_sample())?;
     let d = describe(&scene);
     let json_path = paths.output("info.json");
     let text_path = paths.output("info.txt");

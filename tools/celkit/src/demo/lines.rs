@@ -52,7 +52,9 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
     let profile = Profile::ggxrd();
     let strips = paths.output("strips.gltf");
     // A refused curve file is reported and the stage goes on to the layout check.
-    match build_strips(&need(paths.samples.join("curves.json"))?, &strips, &profile) {
+    let curves = need(paths.samples.join("curves.json"))?;
+    let root = paths.loader.root_for(&curves);
+    match build_strips(&curves, &strips, &profile, &root) {
         Ok(built) => {
             eprintln!(
                 "lines strip: {} mesh(es), {} segment(s) in all",
@@ -66,6 +68,7 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
     }
     let sample = need(paths.clean_sample())?;
     let checked = check_file(
+        &paths.loader,
         &sample,
         &profile,
         &MaskOptions::default(),

@@ -15,7 +15,7 @@ use crate::common;
 /// format into the output folder as `<stem>.lint.{json,sarif,txt}`.
 pub fn lint_and_write(paths: &DemoPaths, path: &Path) -> Result<(Report, Vec<PathBuf>)> {
     let profile = Profile::ggxrd();
-    let report = lint_file(path, &profile, &FilterOptions::default())
+    let report = lint_file(&paths.loader, path, &profile, &FilterOptions::default())
         .with_context(|| format!("linting {}", path.display()))?;
     let stem = path
         .file_stem()

@@ -15,6 +15,10 @@ use std::process::ExitCode;
 
 use anyhow::{Context, Result};
 
+use crate::common::collect_inputs;
+use crate::guard;
+use crate::models::{ModelLoader, RootArg};
+
 /// `celkit demo` arguments.
 #[derive(clap::Args)]
 #[command(after_help = "Example:\n  celkit demo\n  celkit demo --out /tmp/celkit-demo")]
@@ -44,14 +48,37 @@ pub struct DemoPaths {
     pub samples: PathBuf,
     /// The output folder (exists).
     pub out: PathBuf,
+    /// Loads the samples and the stages' outputs, which refer back to the
+    /// samples: the asset root is the folder holding both.
+    pub loader: ModelLoader,
 }
 
 impl DemoPaths {
-    /// Creates the output folder.
+    /// Creates the output folder; notes every sample as read, so that no
+    /// stage writes over one (`--out samples/textures`).
     fn new(samples: PathBuf, out: PathBuf) -> Result<DemoPaths> {
         std::fs::create_dir_all(&out)
             .with_context(|| format!("{}: cannot create", out.display()))?;
-        Ok(DemoPaths { samples, out })
+        let real = |p: &Path| {
+            std::fs::canonicalize(p).with_context(|| format!("{}: cannot read", p.display()))
+        };
+        let (a, b) = (real(&samples)?, real(&out)?);
+        let both: PathBuf = a
+            .components()
+            .zip(b.components())
+            .take_while(|(x, y)| x == y)
+            .map(|(x, _)| x)
+            .collect();
+        let kinds = ["gltf", "bin", "png", "json"];
+        for file in collect_inputs(std::slice::from_ref(&samples), &kinds).unwrap_or_default() {
+            guard::reading_input(&file);
+        }
+        let root = RootArg { root: Some(both) };
+        Ok(DemoPaths {
+            loader: ModelLoader::new(&root, &[])?,
+            samples,
+            out,
+        })
     }
 
     /// The clean sample character.

@@ -101,7 +101,6 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
         &preset,
         None,
         Compression::default(),
-        false,
     )?);
 
     // SSS from the colour design.
@@ -228,10 +227,8 @@ mod tests {
         let samples_dir = tempfile::tempdir().unwrap();
         let out = tempfile::tempdir().unwrap();
         samples(samples_dir.path());
-        let paths = DemoPaths {
-            samples: samples_dir.path().to_path_buf(),
-            out: out.path().to_path_buf(),
-        };
+        let paths =
+            DemoPaths::new(samples_dir.path().to_path_buf(), out.path().to_path_buf()).unwrap();
         let written = stage(&paths).unwrap();
         for name in [
             "ilm_packed.png",
@@ -266,10 +263,8 @@ mod tests {
         let out = tempfile::tempdir().unwrap();
         samples(samples_dir.path());
         std::fs::remove_file(samples_dir.path().join("textures/ilm_ease.png")).unwrap();
-        let paths = DemoPaths {
-            samples: samples_dir.path().to_path_buf(),
-            out: out.path().to_path_buf(),
-        };
+        let paths =
+            DemoPaths::new(samples_dir.path().to_path_buf(), out.path().to_path_buf()).unwrap();
         let e = stage(&paths).unwrap_err().to_string();
         assert!(e.contains("ilm_ease.png") && e.contains("missing"), "{e}");
     }
@@ -283,10 +278,8 @@ mod tests {
         image::RgbaImage::from_pixel(16, 16, image::Rgba([1, 2, 3, 4]))
             .save(t.join("ilm.png"))
             .unwrap();
-        let paths = DemoPaths {
-            samples: samples_dir.path().to_path_buf(),
-            out: out.path().to_path_buf(),
-        };
+        let paths =
+            DemoPaths::new(samples_dir.path().to_path_buf(), out.path().to_path_buf()).unwrap();
         let e = stage(&paths).unwrap_err().to_string();
         assert!(e.contains("differs") && e.contains("(0, 0)"), "{e}");
     }

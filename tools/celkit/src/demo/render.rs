@@ -38,7 +38,7 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
         ..RenderOptions::default()
     };
     let mut written = render_one(
-        &paths.clean_sample(),
+        &paths.loader.load(&paths.clean_sample())?,
         &paths.output("render_character.png"),
         &profile,
         &options,
@@ -52,7 +52,7 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
         ..options.clone()
     };
     written.extend(render_one(
-        &paths.clean_sample(),
+        &paths.loader.load(&paths.clean_sample())?,
         &paths.output("render_character_sheet.png"),
         &profile,
         &small,
@@ -76,7 +76,7 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
     };
     let views: Vec<_> = DebugView::ALL.into_iter().map(Some).collect();
     written.extend(render_one(
-        &paths.mistakes_sample(),
+        &paths.loader.load(&paths.mistakes_sample())?,
         &paths.output("render_mistakes.png"),
         &profile,
         &options,

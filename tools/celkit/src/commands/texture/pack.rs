@@ -11,6 +11,7 @@ use cel_texpack::{
 };
 
 use crate::common::{self, FileStatus};
+use crate::guard;
 
 /// `celkit pack` arguments.
 #[derive(clap::Args)]
@@ -75,12 +76,28 @@ pub struct PackArgs {
 /// `celkit pack`.
 pub fn pack(args: PackArgs) -> Result<ExitCode> {
     let jobs = match &args.job {
-        Some(file) => read_job_file(file).map_err(|e| anyhow!(e))?,
+        Some(file) => {
+            guard::reading_input(file);
+            read_job_file(file).map_err(|e| anyhow!(e))?
+        }
         None => vec![job_from_flags(&args)?],
     };
+    // Every input of every pack is noted before any pack writes, and no two
+    // packs may share an output.
+    for (i, job) in jobs.iter().enumerate() {
+        common::refuse_outputs_over(&slot_files(job), &[], args.overwrite)?;
+        let same = |other: &PackJob| guard::same_output(&other.output, &job.output);
+        if let Some(earlier) = jobs[..i].iter().find(|o| same(o)) {
+            bail!(
+                "two packs write {} (also written as {}): give each pack its own output",
+                job.output.display(),
+                earlier.output.display()
+            );
+        }
+    }
     let progress = crate::progress::Progress::new("pack", jobs.len());
     let results = common::run_parallel(&jobs, args.jobs, |job| {
-        let result = run_job(job, args.compression, args.overwrite);
+        let result = run_job(job, args.compression);
         progress.tick();
         result
     });
@@ -101,16 +118,19 @@ pub fn pack(args: PackArgs) -> Result<ExitCode> {
     Ok(common::summarise(&statuses))
 }
 
-fn run_job(job: &PackJob, compression: Compression, overwrite: bool) -> Result<()> {
-    let inputs: Vec<&Path> = job
-        .inputs
+/// The files a pack reads.
+fn slot_files(job: &PackJob) -> Vec<&Path> {
+    job.inputs
         .iter()
         .filter_map(|i| match i {
             Some(SlotInput::File { path, .. }) => Some(path.as_path()),
             _ => None,
         })
-        .collect();
-    common::check_not_input(&job.output, &inputs, overwrite)?;
+        .collect()
+}
+
+fn run_job(job: &PackJob, compression: Compression) -> Result<()> {
+    guard::check_output(&job.output)?;
     let pixels = pack_files(&job.preset, &job.inputs, &job.options)
         .map_err(|e| anyhow!("packing {}: {e}", job.output.display()))?;
     super::write_png(&job.output, &pixels, compression)
@@ -122,6 +142,7 @@ fn job_from_flags(args: &PackArgs) -> Result<PackJob> {
         .as_deref()
         .expect("clap requires --preset without --job");
     let preset = Preset::resolve(name).map_err(|e| anyhow!("--preset: {e}"))?;
+    guard::reading_if_file(name);
     let mut inputs: [Option<SlotInput>; 4] =
         [&args.r, &args.g, &args.b, &args.a].map(|s| s.as_deref().map(parse_slot_file));
     for pair in &args.constants {

@@ -1,7 +1,7 @@
 //! `celkit sss derive`: the SSS texture that reproduces a colour designer's
 //! shadow colours under a given ambient light.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::{anyhow, Result};
@@ -67,10 +67,10 @@ fn derive(args: DeriveArgs) -> Result<ExitCode> {
         )
     })?;
     let inputs = [args.base.as_path(), args.shadow.as_path()];
-    common::check_not_input(&args.output, &inputs, args.overwrite)?;
-    if let Some(overlay) = &args.overlay {
-        common::check_not_input(overlay, &inputs, args.overwrite)?;
-    }
+    let outputs: Vec<&Path> = std::iter::once(args.output.as_path())
+        .chain(args.overlay.as_deref())
+        .collect();
+    common::refuse_outputs_over(&inputs, &outputs, args.overwrite)?;
     let base = read_image(&args.base, ReadLimits::default()).map_err(|e| anyhow!(e))?;
     let shadow = read_image(&args.shadow, ReadLimits::default()).map_err(|e| anyhow!(e))?;
     let uri = args.output.display().to_string();

@@ -13,7 +13,7 @@ use cel_texpack::check::texture_overlay;
 use cel_texpack::{check_texture, read_image, CheckInput, Compression, Preset, ReadLimits, RULES};
 
 use super::IMAGE_EXTENSIONS;
-use crate::common;
+use crate::{batch_outputs, common, guard};
 
 /// `celkit texcheck` arguments.
 #[derive(clap::Args)]
@@ -61,7 +61,6 @@ pub fn check_file(
     });
     filter.apply(&mut report);
     if let Some(out) = overlay {
-        common::check_not_input(out, &[path], false)?;
         let pixels = texture_overlay(&decoded.raster, preset, &marks);
         super::write_png(out, &pixels, Compression::default())?;
     }
@@ -76,34 +75,40 @@ pub fn texcheck(args: TexcheckArgs) -> Result<ExitCode> {
     }
     let preset = Preset::resolve(&args.preset).map_err(|e| anyhow!("--preset: {e}"))?;
     let profile = Profile::resolve(&args.profile).map_err(|e| anyhow!("--profile: {e}"))?;
+    guard::reading_if_file(&args.preset);
+    guard::reading_if_file(&args.profile);
     let filter = report.filter(RULES)?;
     let files = common::collect_inputs(&args.paths, IMAGE_EXTENSIONS)?;
     report.refuse_output_over(&files.iter().map(PathBuf::as_path).collect::<Vec<_>>())?;
-    let overlay_for = |path: &Path| -> Option<PathBuf> {
-        let overlay = args.overlay.as_ref()?;
-        if files.len() > 1 {
-            let stem = path.file_stem().unwrap_or_default().to_string_lossy();
-            Some(overlay.join(format!("{stem}.overlay.png")))
-        } else {
-            Some(overlay.clone())
+    // One overlay file for one texture; for several, a folder mirroring theirs.
+    let overlays: Vec<Option<PathBuf>> = match &args.overlay {
+        None => vec![None; files.len()],
+        Some(overlay) if files.len() == 1 => vec![Some(overlay.clone())],
+        Some(overlay) => {
+            if overlay.is_file() {
+                bail!("--overlay: checking several files needs a folder, not a file");
+            }
+            batch_outputs::mirrored_outputs(&files, &args.paths, overlay, |rel| {
+                let stem = rel.file_stem().unwrap_or_default().to_string_lossy();
+                rel.with_file_name(format!("{stem}.overlay.png"))
+            })?
+            .into_iter()
+            .map(Some)
+            .collect()
         }
     };
-    if files.len() > 1 && args.overlay.as_ref().is_some_and(|o| o.is_file()) {
-        bail!("--overlay: checking several files needs a folder, not a file");
+    for overlay in overlays.iter().flatten() {
+        guard::check_output(overlay)?;
     }
+    let overlay_for = |path: &Path| -> Option<&Path> {
+        let i = files.iter().position(|f| f == path)?;
+        overlays[i].as_deref()
+    };
     report.run_batch(
         "texcheck",
         &files,
         RULES,
-        |path| {
-            check_file(
-                path,
-                &preset,
-                &profile,
-                &filter,
-                overlay_for(path).as_deref(),
-            )
-        },
+        |path| check_file(path, &preset, &profile, &filter, overlay_for(path)),
         |_, report| Ok(report),
     )
 }

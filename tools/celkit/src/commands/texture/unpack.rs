@@ -8,7 +8,9 @@ use anyhow::{anyhow, Result};
 use cel_texpack::{read_image, unpack as split, Compression, Depth, Preset, ReadLimits};
 
 use super::IMAGE_EXTENSIONS;
+use crate::batch_outputs;
 use crate::common::{self, FileStatus};
+use crate::guard;
 
 /// `celkit unpack` arguments.
 #[derive(clap::Args)]
@@ -47,23 +49,23 @@ pub struct UnpackArgs {
 /// `celkit unpack`.
 pub fn unpack(args: UnpackArgs) -> Result<ExitCode> {
     let preset = Preset::resolve(&args.preset).map_err(|e| anyhow!("--preset: {e}"))?;
+    guard::reading_if_file(&args.preset);
     let files = common::collect_inputs(&args.paths, IMAGE_EXTENSIONS)?;
-    let several = files.len() > 1;
+    let inputs: Vec<&Path> = files.iter().map(PathBuf::as_path).collect();
+    common::refuse_outputs_over(&inputs, &[], args.overwrite)?;
+    // One texture: its maps in the folder; several: a folder per texture,
+    // mirroring where the textures are.
+    let dirs = if files.len() > 1 {
+        batch_outputs::mirrored_outputs(&files, &args.paths, &args.output, |rel| {
+            rel.with_extension("")
+        })?
+    } else {
+        vec![args.output.clone()]
+    };
+    let jobs: Vec<(&PathBuf, &PathBuf)> = files.iter().zip(&dirs).collect();
     let progress = crate::progress::Progress::new("unpack", files.len());
-    let results = common::run_parallel(&files, args.jobs, |path| {
-        let dir = if several {
-            args.output.join(path.file_stem().unwrap_or_default())
-        } else {
-            args.output.clone()
-        };
-        let result = unpack_file(
-            path,
-            &dir,
-            &preset,
-            args.depth,
-            args.compression,
-            args.overwrite,
-        );
+    let results = common::run_parallel(&jobs, args.jobs, |(path, dir)| {
+        let result = unpack_file(path, dir, &preset, args.depth, args.compression);
         progress.tick();
         result
     });
@@ -93,7 +95,6 @@ pub fn unpack_file(
     preset: &Preset,
     depth: Option<Depth>,
     compression: Compression,
-    overwrite: bool,
 ) -> Result<Vec<PathBuf>> {
     let decoded = read_image(path, ReadLimits::default()).map_err(|e| anyhow!(e))?;
     let maps = split(&decoded.raster, preset, depth, path).map_err(|e| anyhow!(e))?;
@@ -101,7 +102,7 @@ pub fn unpack_file(
     let mut outputs = Vec::new();
     for map in &maps {
         let out = dir.join(format!("{}.png", map.name));
-        common::check_not_input(&out, &[path], overwrite)?;
+        guard::check_output(&out)?;
         let bytes = cel_texpack::encode_png(&map.pixels, compression)
             .map_err(|e| anyhow!("{}: {e}", out.display()))?;
         outputs.push((out, bytes));
