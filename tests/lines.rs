@@ -3,6 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
+use crate::support::report::{json_reports, only_report, only_report_in, uris};
 use crate::support::{celkit, s as path, standard_color, stderr};
 use cel_scene::{NewAsset, NewColor, NewMaterial, NewMesh, NewTexture, Scene};
 use serde_json::Value;
@@ -215,7 +216,7 @@ fn strips_carrying_their_texture_check_without_errors() {
         path(&overlay),
     ]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    let report: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let report = only_report(&o);
     let messages = report["issues"]["messages"].as_array().unwrap();
     let codes: Vec<&str> = messages
         .iter()
@@ -327,7 +328,7 @@ fn line_texels() -> Vec<(u32, u32)> {
 fn the_check_applies_the_line_textures_texture_transform() {
     let report = |file: &Path| -> (Option<i32>, Value) {
         let o = celkit(&["lines", "check", path(file), "--format", "json"]);
-        let mut v: Value = serde_json::from_slice(&o.stdout).expect("json report");
+        let mut v = only_report(&o);
         v["uri"] = Value::Null;
         (o.status.code(), v)
     };
@@ -396,7 +397,7 @@ fn diagonal_texels_in_the_material_texture_are_an_error_at_the_texture() {
     let file = asset_with_ilm(dir.path(), strip_mesh(false), &ink);
     let o = celkit(&["lines", "check", path(&file), "--format", "json"]);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
-    let report: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let report = only_report(&o);
     let diag = report["issues"]["messages"]
         .as_array()
         .unwrap()
@@ -422,7 +423,7 @@ fn texture_flag_and_separate_profile_choose_the_mask() {
         all.extend_from_slice(args);
         let o = celkit(&all);
         assert!(o.status.code() == Some(0), "{}", stderr(&o));
-        let r: Value = serde_json::from_slice(&o.stdout).unwrap();
+        let r = only_report(&o);
         r["issues"]["messages"]
             .as_array()
             .unwrap()
@@ -499,8 +500,12 @@ fn unreadable_input_exits_2_and_the_batch_goes_on() {
     assert_eq!(o.status.code(), Some(2));
     let e = stderr(&o);
     assert!(e.contains("broken.gltf") && !e.contains("panicked"), "{e}");
-    let report: Value = serde_json::from_slice(&o.stdout).unwrap();
-    assert_eq!(report["uri"], path(&good));
+    let reports = json_reports(&o);
+    assert_eq!(uris(&reports), [path(&bad), path(&good)]);
+    assert_eq!(
+        reports[0]["issues"]["messages"][0]["code"], "IO_ERROR",
+        "{reports:?}"
+    );
 }
 
 #[test]
@@ -542,10 +547,7 @@ fn demo_stage_generates_texture_strips_and_checks_the_layout() {
     ] {
         assert!(out.path().join(name).exists(), "{name} missing");
     }
-    let report: Value = serde_json::from_str(
-        &std::fs::read_to_string(out.path().join("character.lines.json")).unwrap(),
-    )
-    .unwrap();
+    let report = only_report_in(&out.path().join("character.lines.json"));
     assert_eq!(report["issues"]["numErrors"], 0);
     // Missing samples: a clear message, exit 2.
     std::fs::remove_file(s.join("curves.json")).unwrap();
@@ -575,10 +577,7 @@ fn demo_stage_on_the_bundled_samples_matches_the_committed_texture_and_checks_cl
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stderr(&o).contains("matches"), "{}", stderr(&o));
-    let report: Value = serde_json::from_str(
-        &std::fs::read_to_string(out.path().join("character.lines.json")).unwrap(),
-    )
-    .unwrap();
+    let report = only_report_in(&out.path().join("character.lines.json"));
     assert_eq!(report["issues"]["numErrors"], 0, "{report}");
     assert!(report["info"]["primitives_checked"].as_u64().unwrap() > 0);
     assert!(out.path().join("character.lines-overlay.png").exists());

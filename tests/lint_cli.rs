@@ -4,6 +4,7 @@
 use crate::support::lint::{
     celkit, codes, colors_mut, grid, lint_json, problems, seam_copies, write,
 };
+use crate::support::report::{json_reports, only_report_in, uris};
 
 const COLOR: &str = "/meshes/0/primitives/0/attributes/COLOR_0";
 
@@ -150,13 +151,7 @@ fn a_folder_lints_every_asset_reports_in_order_and_an_unreadable_file_exits_2() 
         "2",
     ]);
     assert_eq!(out.status.code(), Some(1));
-    let reports: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    let uris: Vec<&str> = reports
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|r| r["uri"].as_str().unwrap())
-        .collect();
+    let uris = uris(&json_reports(&out));
     assert!(
         uris[0].ends_with("b_clean.gltf") && uris[1].ends_with("a_nocolor.glb"),
         "{uris:?}"
@@ -223,8 +218,7 @@ fn report_goes_to_the_output_file_and_never_over_an_input() {
     ]);
     assert_eq!(out.status.code(), Some(0));
     assert!(out.stdout.is_empty());
-    let report: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&out_file).unwrap()).unwrap();
+    let report = only_report_in(&out_file);
     assert_eq!(report["issues"]["numErrors"], 0);
     let before = std::fs::read(&path).unwrap();
     let out = celkit(&["lint", path.to_str().unwrap(), "-o", path.to_str().unwrap()]);

@@ -4,6 +4,7 @@
 //! findings the bakes fix).
 
 use crate::support::lint::{celkit, codes};
+use crate::support::report::only_report_in;
 
 #[test]
 fn demo_writes_lint_reports_and_the_bakes_remove_their_findings() {
@@ -21,11 +22,12 @@ fn demo_writes_lint_reports_and_the_bakes_remove_their_findings() {
     let read = |name: &str| -> serde_json::Value {
         serde_json::from_str(&std::fs::read_to_string(dir.path().join(name)).unwrap()).unwrap()
     };
-    let clean = read("character.lint.json");
+    let report = |name: &str| only_report_in(&dir.path().join(name));
+    let clean = report("character.lint.json");
     assert_eq!(clean["issues"]["numErrors"], 0);
     assert_eq!(clean["issues"]["numWarnings"], 0);
-    let before = codes(&read("character_mistakes.lint.json"));
-    let after = codes(&read("character_mistakes_baked.lint.json"));
+    let before = codes(&report("character_mistakes.lint.json"));
+    let after = codes(&report("character_mistakes_baked.lint.json"));
     assert!(before.contains(&"HULL_CRACK".to_string()));
     assert!(before.contains(&"COLOR_SRGB_SUSPECT".to_string()));
     let expected: Vec<String> = before

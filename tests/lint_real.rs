@@ -4,6 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use crate::support::lint::{celkit, codes, lint_json};
+use crate::support::report::json_reports;
 
 fn model(assets: &Path, rel: &str) -> PathBuf {
     assets.join("models").join(rel)
@@ -105,13 +106,11 @@ fn every_model_lints_without_a_panic_and_reads() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(!stderr.contains("panicked"), "{stderr}");
     assert!(stderr.contains("0 unreadable"), "{stderr}");
-    let reports: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert!(reports.as_array().unwrap().len() >= 30);
+    let reports = json_reports(&out);
+    assert!(reports.len() >= 30);
     // The vertex-colour test models carry colours as colour, not data: the
     // lint says so, at least by the missing alpha of VEC3 files.
     let vc = reports
-        .as_array()
-        .unwrap()
         .iter()
         .find(|r| r["uri"].as_str().unwrap().ends_with("BoxVertexColors.glb"))
         .unwrap();

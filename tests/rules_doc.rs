@@ -114,3 +114,46 @@ fn explain_prints_one_rule_and_rejects_unknown_codes() {
     assert_eq!(code(&out), 2);
     assert!(stderr(&out).contains("unknown rule code `NOPE`"));
 }
+
+/// GitHub's heading anchor: lower case, punctuation but `-` and `_`
+/// dropped, spaces as `-`.
+fn github_anchor(heading: &str) -> String {
+    heading
+        .to_lowercase()
+        .chars()
+        .filter_map(|c| match c {
+            ' ' => Some('-'),
+            c if c.is_alphanumeric() || c == '-' || c == '_' => Some(c),
+            _ => None,
+        })
+        .collect()
+}
+
+/// The `helpUri` of every rule in the SARIF output lands on its entry.
+fn help_links_land_on_their_entries<C>(anchors: &[String], rules: &[Rule<C>]) {
+    for rule in rules {
+        let uri = rule.help_uri();
+        let (page, anchor) = uri.split_once('#').expect("a fragment");
+        assert!(page.ends_with("/blob/main/docs/RULES.md"), "{uri}");
+        let entries = anchors.iter().filter(|a| *a == anchor).count();
+        assert_eq!(entries, 1, "{uri}: not one heading with that anchor");
+    }
+}
+
+#[test]
+fn every_rules_help_link_lands_on_its_entry() {
+    let doc = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/RULES.md"))
+        .unwrap();
+    let anchors: Vec<String> = doc
+        .lines()
+        .filter_map(|l| {
+            l.strip_prefix("#")
+                .map(|h| h.trim_start_matches('#').trim())
+        })
+        .map(github_anchor)
+        .collect();
+    help_links_land_on_their_entries(&anchors, cel_lint::RULES);
+    help_links_land_on_their_entries(&anchors, cel_texpack::RULES);
+    help_links_land_on_their_entries(&anchors, cel_lines::RULES);
+    help_links_land_on_their_entries(&anchors, cel_texpack::SSS_RULES);
+}

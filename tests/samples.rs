@@ -300,8 +300,7 @@ fn lint(file: &Path) -> (i32, std::collections::BTreeSet<(String, String)>) {
         .arg(file)
         .output()
         .unwrap();
-    let report: Value = serde_json::from_slice(&out.stdout)
-        .unwrap_or_else(|e| panic!("{e}: {}", String::from_utf8_lossy(&out.stderr)));
+    let report = crate::support::report::only_report(&out);
     let findings = report["issues"]["messages"]
         .as_array()
         .unwrap()

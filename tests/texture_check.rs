@@ -24,8 +24,7 @@ fn check(run: &Run, file: &str, preset: &str, extra: &[&str]) -> (i32, Vec<Seen>
     let mut args = vec!["texcheck", file, "--preset", preset, "--format", "json"];
     args.extend_from_slice(extra);
     let out = run.celkit(&args);
-    let json: serde_json::Value = serde_json::from_str(&stdout(&out))
-        .unwrap_or_else(|e| panic!("{e}: {} {}", stdout(&out), stderr(&out)));
+    let json = crate::support::report::only_report(&out);
     let findings = json["issues"]["messages"]
         .as_array()
         .unwrap()
@@ -148,7 +147,7 @@ fn permanent_shadow_and_always_lit_shares_are_reported() {
     );
     assert_eq!(exit, 0, "a statistic, not a failure");
     let out = run.cmd("texcheck ilm.png --format json");
-    let json: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
+    let json = crate::support::report::only_report(&out);
     let stats = &json["info"]["shadowThreshold"];
     assert_eq!(stats["permanentShadowTexels"], 64);
     assert_eq!(stats["alwaysLitTexels"], 16);

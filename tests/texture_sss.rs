@@ -87,7 +87,7 @@ fn a_design_brighter_than_base_times_ambient_is_reported_with_an_overlay() {
     .unwrap();
     let out = run.cmd("sss derive --base base.png --shadow design.png --ambient #808080 -o sss.png --overlay where.png --format json");
     assert_eq!(code(&out), 1, "{}", stderr(&out));
-    let json: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
+    let json = crate::support::report::only_report(&out);
     let messages = json["issues"]["messages"].as_array().unwrap();
     assert_eq!(messages.len(), 1);
     assert_eq!(messages[0]["code"], "SSS_OUT_OF_RANGE");

@@ -82,19 +82,13 @@ pub fn write(dir: &Path, name: &str, meshes: Vec<NewMesh>) -> PathBuf {
     path
 }
 
-/// Runs `celkit lint PATH --format json` and parses stdout.
+/// Runs `celkit lint PATH --format json` on one file and returns its exit
+/// code and its one report (the output must be an array of one report).
 pub fn lint_json(path: &Path, extra: &[&str]) -> (Option<i32>, serde_json::Value) {
     let mut args = vec!["lint", path.to_str().unwrap(), "--format", "json"];
     args.extend_from_slice(extra);
     let out = celkit(&args);
-    let text = String::from_utf8(out.stdout).expect("utf-8");
-    let value = serde_json::from_str(&text).unwrap_or_else(|e| {
-        panic!(
-            "not JSON ({e}): {text}\nstderr: {}",
-            String::from_utf8_lossy(&out.stderr)
-        )
-    });
-    (out.status.code(), value)
+    (out.status.code(), super::report::only_report(&out))
 }
 
 /// The `(code, pointer)` pairs of one validator-shaped report at warning level or worse.

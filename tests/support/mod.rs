@@ -4,6 +4,8 @@
 
 pub mod files;
 pub mod lint;
+pub mod report;
+pub mod schema;
 pub mod texture;
 
 use std::ffi::OsStr;
@@ -16,6 +18,17 @@ use cel_profile::{Profile, VertexColor};
 pub fn celkit<S: AsRef<OsStr>>(args: &[S]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_celkit"))
         .args(args)
+        .env("NO_COLOR", "1")
+        .output()
+        .expect("celkit runs")
+}
+
+/// Runs the built `celkit` with `args` (colour off) in the folder `dir`,
+/// the way a user runs it from the assets' own folder.
+pub fn celkit_in<S: AsRef<OsStr>>(dir: &Path, args: &[S]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_celkit"))
+        .args(args)
+        .current_dir(dir)
         .env("NO_COLOR", "1")
         .output()
         .expect("celkit runs")

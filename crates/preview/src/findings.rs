@@ -1,5 +1,6 @@
 //! Findings painted on the model: the lint's reports (read back from its
-//! JSON by `cel_report`, or straight from the lint), marking, for each
+//! JSON by `cel_report`, or straight from the lint; of a file's reports, one
+//! per linted input, the model's own, picked by its `uri`), marking, for each
 //! finding, the primitive its `pointer` names (`/meshes/M/primitives/P/…`,
 //! or every primitive of a mesh or material) and the vertices its location
 //! samples list (triangle locations mark the triangle's corners). The renderer paints marked vertices in the finding's severity
@@ -48,10 +49,42 @@ fn under(pointer: &str, prefix: &str) -> bool {
     pointer == prefix || (pointer.starts_with(prefix) && pointer[prefix.len()..].starts_with('/'))
 }
 
+/// True when a report's `uri` names the file `model`: the same text, or the
+/// same file reached from the working directory or from the report's folder.
+fn names_model(uri: &str, model: &Path, report_dir: &Path) -> bool {
+    if Path::new(uri) == model {
+        return true;
+    }
+    let Ok(model) = model.canonicalize() else {
+        return false;
+    };
+    [Path::new(uri).to_path_buf(), report_dir.join(uri)]
+        .iter()
+        .any(|candidate| candidate.canonicalize().is_ok_and(|c| c == model))
+}
+
+/// The index of the report for `model` among a file's `reports`: the only
+/// one (a single-input file, or an older file's lone report object, is
+/// taken as given), else the one whose `uri` names the model, else the one
+/// whose `uri` has the model's file name. `None` when no single one fits.
+fn report_for(reports: &[Report], model: &Path, report_dir: &Path) -> Option<usize> {
+    if reports.len() == 1 {
+        return Some(0);
+    }
+    let only = |fits: &dyn Fn(&str) -> bool| -> Option<usize> {
+        let mut matching = (0..reports.len()).filter(|&i| fits(&reports[i].uri));
+        matching.next().filter(|_| matching.next().is_none())
+    };
+    only(&|uri| names_model(uri, model, report_dir))
+        .or_else(|| only(&|uri| Path::new(uri).file_name() == model.file_name()))
+}
+
 impl FindingMarks {
-    /// Reads the JSON report at `path` and places its findings on `geometry`.
+    /// Reads the JSON report file at `path`, picks the report of the model
+    /// file `model` among its reports, and places its findings on `geometry`.
     pub fn from_file(
         path: &Path,
+        model: &Path,
         geometry: &Geometry,
         materials: &[Option<usize>],
     ) -> Result<FindingMarks, PreviewError> {
@@ -63,7 +96,24 @@ impl FindingMarks {
         let text = std::fs::read_to_string(path).map_err(|e| error("", e.to_string()))?;
         let reports =
             cel_report::reports_from_json(&text).map_err(|e| error(e.pointer(), e.reason()))?;
-        Ok(FindingMarks::from_reports(&reports, geometry, materials))
+        let report_dir = path.parent().unwrap_or(Path::new(""));
+        let Some(index) = report_for(&reports, model, report_dir) else {
+            let uris: Vec<&str> = reports.iter().map(|r| r.uri.as_str()).collect();
+            return Err(error(
+                "",
+                format!(
+                    "no single report for {} among its {} (uris: {})",
+                    model.display(),
+                    reports.len(),
+                    uris.join(", ")
+                ),
+            ));
+        };
+        Ok(FindingMarks::from_reports(
+            &reports[index..=index],
+            geometry,
+            materials,
+        ))
     }
 
     /// Places the findings of `reports`; `materials[i]` is item i's material.
@@ -178,13 +228,34 @@ mod tests {
     }
 
     #[test]
+    fn the_models_report_is_picked_by_its_uri() {
+        let reports: Vec<Report> = ["a/m.gltf", "b/m.gltf", "c/n.glb"]
+            .into_iter()
+            .map(Report::new)
+            .collect();
+        let here = Path::new("");
+        let pick = |model: &str| report_for(&reports, Path::new(model), here);
+        assert_eq!(pick("b/m.gltf"), Some(1));
+        // Another spelling of the path: the file name decides when it is unique.
+        assert_eq!(pick("elsewhere/n.glb"), Some(2));
+        assert_eq!(pick("elsewhere/m.gltf"), None);
+        assert_eq!(pick("x.gltf"), None);
+        // The one report of a single-input file is the model's, however it was named.
+        assert_eq!(
+            report_for(&reports[..1], Path::new("x.gltf"), here),
+            Some(0)
+        );
+    }
+
+    #[test]
     fn a_file_that_is_not_a_report_names_the_place() {
         let path = std::env::temp_dir().join(format!(
             "cel-preview-not-a-report-{}.json",
             std::process::id()
         ));
         std::fs::write(&path, r#"{"uri": "x"}"#).unwrap();
-        let err = FindingMarks::from_file(&path, &Geometry::default(), &[]).unwrap_err();
+        let err = FindingMarks::from_file(&path, Path::new("x.gltf"), &Geometry::default(), &[])
+            .unwrap_err();
         std::fs::remove_file(&path).unwrap();
         let PreviewError::Findings { pointer, .. } = err else {
             panic!("{err}");

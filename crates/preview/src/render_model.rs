@@ -60,9 +60,14 @@ impl Model {
             .unwrap_or(&self.default_material)
     }
 
-    /// Reads a lint report (its JSON) and marks its findings on the model.
-    pub fn load_findings(&mut self, report: &Path) -> Result<&FindingMarks, PreviewError> {
-        let marks = FindingMarks::from_file(report, &self.geometry, &self.item_materials())?;
+    /// Reads a lint report file, picks the report of the model file `model`
+    /// (a file holds one report per linted input), and marks its findings.
+    pub fn load_findings(
+        &mut self,
+        report: &Path,
+        model: &Path,
+    ) -> Result<&FindingMarks, PreviewError> {
+        let marks = FindingMarks::from_file(report, model, &self.geometry, &self.item_materials())?;
         Ok(self.marks.insert(marks))
     }
 

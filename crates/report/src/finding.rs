@@ -216,6 +216,10 @@ pub struct Counts {
     pub hints: usize,
 }
 
+/// The code of the one finding in the report of an input that could not be
+/// read (the Khronos glTF-Validator's code for the same case).
+pub const IO_ERROR: &str = "IO_ERROR";
+
 /// Everything one checker found in one file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Report {
@@ -234,6 +238,24 @@ impl Report {
             uri: uri.into(),
             findings: Vec::new(),
             info: serde_json::Map::new(),
+        }
+    }
+
+    /// The report of an input that could not be read: one [`IO_ERROR`]
+    /// finding at error level whose message is the read error, which names
+    /// the file and the place.
+    pub fn unreadable(uri: impl Into<String>, error: impl Into<String>) -> Self {
+        let mut report = Report::new(uri);
+        report.push(Finding::new(IO_ERROR, Severity::Error, error));
+        report
+    }
+
+    /// The read error, when this is the report of an unreadable input
+    /// (see [`Report::unreadable`]).
+    pub fn read_error(&self) -> Option<&str> {
+        match self.findings.as_slice() {
+            [only] if only.code == IO_ERROR => Some(&only.message),
+            _ => None,
         }
     }
 
@@ -296,6 +318,21 @@ mod tests {
         assert_eq!(location.count, 20);
         assert_eq!(location.first.len(), Location::MAX_SAMPLES);
         assert_eq!(location.first[7].index, Some(7));
+    }
+
+    #[test]
+    fn an_unreadable_input_is_one_error_naming_the_read_error() {
+        let report = Report::unreadable("gone.gltf", "gone.gltf: cannot read: no such file");
+        assert_eq!(
+            report.read_error(),
+            Some("gone.gltf: cannot read: no such file")
+        );
+        assert_eq!(report.counts().errors, 1);
+        assert!(report.fails(false));
+        let mut checked = Report::new("fine.gltf");
+        assert_eq!(checked.read_error(), None);
+        checked.push(Finding::new("COLOR_MISSING", Severity::Error, "no COLOR_0"));
+        assert_eq!(checked.read_error(), None);
     }
 
     #[test]

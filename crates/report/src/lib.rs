@@ -21,6 +21,6 @@ pub mod render;
 mod rules;
 
 pub use filter::{FilterError, FilterOptions};
-pub use finding::{Counts, Finding, Location, LocationKind, Report, Sample, Severity};
+pub use finding::{Counts, Finding, Location, LocationKind, Report, Sample, Severity, IO_ERROR};
 pub use read::{reports_from_json, reports_from_value, ReadError};
-pub use rules::{finding, rule, Rule, RulesDoc};
+pub use rules::{finding, rule, Rule, RulesDoc, REPOSITORY, RULES_DOC};

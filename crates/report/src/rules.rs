@@ -2,9 +2,16 @@
 //! default severity, its documentation and the function that looks for it,
 //! in one table per checker. The filters, the renderers, `--explain` and the
 //! generated `docs/RULES.md` ([`RulesDoc`]) read the same tables, so a rule's
-//! code, severity and text live in one place.
+//! code, severity and text live in one place. Each entry of the document
+//! has an address ([`Rule::help_uri`]) that SARIF gives as the rule's help.
 
 use crate::{Finding, Severity};
+
+/// Where celkit's sources and documentation live (the workspace's `repository`).
+pub const REPOSITORY: &str = env!("CARGO_PKG_REPOSITORY");
+
+/// The generated rule documentation, relative to the repository root.
+pub const RULES_DOC: &str = "docs/RULES.md";
 
 /// One rule of a checker.
 ///
@@ -53,12 +60,34 @@ impl<C> Rule<C> {
     /// The rule's entry as Markdown, for `--explain` and generated rule tables.
     pub fn to_markdown(&self) -> String {
         format!(
-            "### `{}` ({})\n\n{}\n\n{}\n",
-            self.code,
-            self.default_severity.name(),
+            "### {}\n\n{}\n\n{}\n",
+            self.heading(),
             self.summary,
             self.explanation
         )
+    }
+
+    /// The heading of the rule's entry: `` `CODE` (severity) ``.
+    fn heading(&self) -> String {
+        format!("`{}` ({})", self.code, self.default_severity.name())
+    }
+
+    /// The fragment that a Markdown renderer (GitHub's, and most others)
+    /// gives the entry's heading: lower case, punctuation other than `-`
+    /// and `_` dropped, spaces as `-` (`color_missing-error`). Codes are
+    /// unique across the checkers, so no heading repeats in [`RULES_DOC`].
+    pub fn anchor(&self) -> String {
+        self.heading()
+            .to_lowercase()
+            .chars()
+            .filter(|c| c.is_alphanumeric() || matches!(c, '-' | '_' | ' '))
+            .map(|c| if c == ' ' { '-' } else { c })
+            .collect()
+    }
+
+    /// The absolute URI of the rule's entry in the repository's [`RULES_DOC`].
+    pub fn help_uri(&self) -> String {
+        format!("{REPOSITORY}/blob/main/{RULES_DOC}#{}", self.anchor())
     }
 }
 
@@ -147,6 +176,17 @@ mod tests {
         assert!(rule(RULES, "B_RULE").is_none());
         let f = finding(RULES, "A_RULE", "m");
         assert_eq!((f.code.as_str(), f.severity), ("A_RULE", Severity::Warning));
+    }
+
+    #[test]
+    fn the_anchor_is_the_slug_of_the_entry_heading() {
+        let rule = &RULES[0];
+        assert!(rule.to_markdown().starts_with("### `A_RULE` (warning)\n"));
+        assert_eq!(rule.anchor(), "a_rule-warning");
+        assert!(rule.help_uri().starts_with("https://"));
+        assert!(rule
+            .help_uri()
+            .ends_with("/blob/main/docs/RULES.md#a_rule-warning"));
     }
 
     #[test]

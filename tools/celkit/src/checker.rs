@@ -1,7 +1,8 @@
 //! What the three checkers (`lint`, `texcheck`, `lines check`) share: their
 //! report flags, `--explain`, and the batch run — every file checked in
-//! parallel with a progress count, the reports printed in input order in the
-//! chosen format, and one summary with the exit code.
+//! parallel with a progress count, one report per input printed in input
+//! order in the chosen format (an unreadable input as a report of its read
+//! error), and one summary with the exit code.
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -70,7 +71,8 @@ impl ReportArgs {
 
     /// Checks `files` in parallel with `check`, then hands each result to
     /// `finish` in input order (to write per-file extras such as overlays)
-    /// for its report; prints all reports and the summary, and returns
+    /// for its report; prints one report per file (a file that failed gives
+    /// [`Report::unreadable`] with its error) and the summary, and returns
     /// 0 clean, 1 failing findings, 2 any file unreadable.
     pub fn run_batch<T: Send, C>(
         &self,
@@ -101,12 +103,15 @@ impl ReportArgs {
                     reports.push(report);
                 }
                 Err(error) => {
-                    eprintln!("celkit: error: {error:#}");
+                    let message = format!("{error:#}");
+                    log!("celkit: error: {message}");
                     statuses.push((path.clone(), FileStatus::Unreadable));
+                    reports.push(Report::unreadable(path.display().to_string(), message));
                 }
             }
         }
-        if !reports.is_empty() || self.format != Format::Human {
+        let any_checked = reports.iter().any(|r| r.read_error().is_none());
+        if any_checked || self.format != Format::Human {
             let color = self.output.is_none() && common::use_color_stdout();
             let text = render(
                 self.format,

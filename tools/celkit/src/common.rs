@@ -23,21 +23,28 @@ pub fn use_color_stdout() -> bool {
     std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty()) && std::io::stdout().is_terminal()
 }
 
-/// Expands files and directories into a sorted, de-duplicated file list.
-/// Directories are walked recursively for files whose extension is in `extensions`
-/// (lower-case, without the dot); named files are taken as they are.
+/// Expands files and directories into the list of files to process, in
+/// input order: the paths in the order given, each directory walked
+/// recursively in sorted order for files whose extension is in
+/// `extensions` (lower-case, without the dot); named files are taken as
+/// they are. A file met again (the same file by identity, however it is
+/// spelled) is dropped after its first appearance.
 pub fn collect_inputs(paths: &[PathBuf], extensions: &[&str]) -> Result<Vec<PathBuf>> {
-    let mut files = Vec::new();
+    let mut found = Vec::new();
     for path in paths {
         if path.is_dir() {
-            walk(path, extensions, &mut files)
+            walk(path, extensions, &mut found)
                 .with_context(|| format!("{}: cannot list the directory", path.display()))?;
         } else {
-            files.push(path.clone());
+            found.push(path.clone());
         }
     }
-    files.sort();
-    files.dedup();
+    // A path that does not resolve (it will be reported unreadable) is known by its text.
+    let mut seen = std::collections::HashSet::new();
+    let files: Vec<PathBuf> = found
+        .into_iter()
+        .filter(|p| seen.insert(std::fs::canonicalize(p).unwrap_or_else(|_| p.clone())))
+        .collect();
     if files.is_empty() {
         bail!(
             "no input files (looked for .{} files)",
@@ -126,17 +133,23 @@ pub fn refuse_outputs_over(inputs: &[&Path], outputs: &[&Path], overwrite: bool)
     outputs.iter().try_for_each(|o| guard::check_output(o))
 }
 
-/// Writes `text` to `-o FILE` (atomically) or to stdout.
+/// Writes `text` to `-o FILE` (atomically) or to stdout. A reader that
+/// closed stdout early (`celkit lint … | head`) is not an error: the rest is
+/// dropped without a message and the exit code stays what the run decided.
 pub fn emit(output: Option<&Path>, text: &str) -> Result<()> {
     match output {
         Some(path) => write_atomic(path, text.as_bytes()),
         None => {
             let mut stdout = std::io::stdout().lock();
-            stdout
+            match stdout
                 .write_all(text.as_bytes())
-                .context("cannot write to stdout")?;
-            stdout.flush().ok();
-            Ok(())
+                .and_then(|_| stdout.flush())
+            {
+                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+                    Err(e).context("cannot write to stdout")
+                }
+                _ => Ok(()),
+            }
         }
     }
 }
@@ -166,7 +179,7 @@ pub fn summarise(results: &[(PathBuf, FileStatus)]) -> ExitCode {
         .map(|(p, _)| p)
         .collect();
     if results.len() > 1 {
-        eprintln!(
+        log!(
             "celkit: {} file(s): {} clean, {} failed, {} unreadable",
             results.len(),
             results.len() - failed.len() - unreadable.len(),
@@ -176,7 +189,7 @@ pub fn summarise(results: &[(PathBuf, FileStatus)]) -> ExitCode {
         let mut sorted: Vec<_> = failed.iter().chain(unreadable.iter()).collect();
         sorted.sort();
         for path in sorted {
-            eprintln!("  failed: {}", path.display());
+            log!("  failed: {}", path.display());
         }
     }
     ExitCode::from(if !unreadable.is_empty() {

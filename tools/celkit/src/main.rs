@@ -1,6 +1,20 @@
 //! `celkit`: the command-line interface. Glue only: it parses flags, expands
 //! inputs, runs the library crates in parallel, prints, and picks exit codes
 //! (0 clean, 1 findings at error level, 2 could not run).
+//!
+//! Output goes through `common::emit` (stdout) and `log!` (stderr), never
+//! `println!`/`eprintln!`, which panic when the reader has gone away
+//! (`celkit lint … 2>&1 | head`): a closed stream ends a run quietly.
+#![warn(clippy::print_stdout, clippy::print_stderr)]
+
+/// A line on stderr, like `eprintln!`, but dropped without a panic when
+/// stderr is closed.
+macro_rules! log {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stderr(), $($arg)*);
+    }};
+}
 
 mod batch_outputs;
 mod checker;
@@ -78,7 +92,7 @@ fn main() -> ExitCode {
     match result {
         Ok(code) => code,
         Err(error) => {
-            eprintln!("celkit: error: {error:#}");
+            log!("celkit: error: {error:#}");
             ExitCode::from(common::EXIT_CANNOT_RUN)
         }
     }

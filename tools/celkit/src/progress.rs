@@ -37,15 +37,20 @@ impl Progress {
         }
         if let Ok(mut shown) = self.shown.lock() {
             *shown = true;
-            eprint!("\r{} {done}/{}", self.label, self.total);
-            std::io::stderr().flush().ok();
+            let mut stderr = std::io::stderr();
+            let _ = write!(stderr, "\r{} {done}/{}", self.label, self.total);
+            let _ = stderr.flush();
         }
     }
 
     /// Clears the line, if anything was drawn.
     pub fn finish(&self) {
         if self.shown.lock().map(|s| *s).unwrap_or(false) {
-            eprint!("\r{}\r", " ".repeat(self.label.len() + 24));
+            let _ = write!(
+                std::io::stderr(),
+                "\r{}\r",
+                " ".repeat(self.label.len() + 24)
+            );
         }
     }
 }

@@ -16,10 +16,11 @@ fn colour(severity: Severity) -> &'static str {
     }
 }
 
-/// Renders every report as human text; `color` adds ANSI colours.
+/// Renders every report as human text; `color` adds ANSI colours. The
+/// reports of unreadable inputs are left out: their error goes to stderr.
 pub fn human(reports: &[Report], color: bool) -> String {
     let mut out = String::new();
-    for report in reports {
+    for report in reports.iter().filter(|r| r.read_error().is_none()) {
         for f in &report.findings {
             let (on, off) = if color {
                 (colour(f.severity), RESET)
@@ -120,6 +121,12 @@ mod tests {
         );
         assert!(text.contains("hint: fix it"));
         assert!(!text.contains('\x1b'));
+    }
+
+    #[test]
+    fn unreadable_inputs_are_left_to_stderr() {
+        let text = human(&[Report::unreadable("gone.gltf", "gone")], false);
+        assert_eq!(text, "");
     }
 
     #[test]

@@ -1,6 +1,8 @@
 //! JSON in the shape of the Khronos glTF-Validator report
 //! (`uri`, `issues{numErrors, numWarnings, numInfos, numHints, messages, truncated}`, `info`),
 //! each message carrying celkit's `location`, `values` and `hint` as added fields.
+//! A run prints an array of these, one per input in input order, whatever
+//! the number of inputs, so a pipeline parses one shape.
 
 use serde_json::{json as j, Map, Value};
 
@@ -48,12 +50,10 @@ pub fn report_json(report: &Report, tool: &str) -> Value {
     })
 }
 
-/// One report as an object; several as an array.
+/// Every report, in the order given, as an array of validator-shaped objects
+/// (an array for one report too).
 pub fn json(reports: &[Report], tool: &str) -> Value {
-    match reports {
-        [one] => report_json(one, tool),
-        many => Value::Array(many.iter().map(|r| report_json(r, tool)).collect()),
-    }
+    Value::Array(reports.iter().map(|r| report_json(r, tool)).collect())
 }
 
 #[cfg(test)]
@@ -76,6 +76,25 @@ mod tests {
         assert_eq!(v["issues"]["messages"][0]["severity"], 1);
         assert_eq!(v["issues"]["messages"][0]["pointer"], "/p");
         assert_eq!(v["issues"]["messages"][0]["hint"], "h");
-        assert!(json(&[r.clone(), r], "celkit").is_array());
+    }
+
+    #[test]
+    fn one_report_or_many_is_an_array_in_the_order_given() {
+        let one = json(&[Report::new("a.gltf")], "celkit");
+        assert_eq!(one.as_array().map(Vec::len), Some(1));
+        let many = json(
+            &[
+                Report::new("b.gltf"),
+                Report::unreadable("a.gltf", "a.gltf: cannot read"),
+            ],
+            "celkit",
+        );
+        assert_eq!(many[0]["uri"], "b.gltf");
+        assert_eq!(many[1]["uri"], "a.gltf");
+        let message = &many[1]["issues"]["messages"][0];
+        assert_eq!(message["code"], "IO_ERROR");
+        assert_eq!(message["severity"], 0);
+        assert_eq!(message["message"], "a.gltf: cannot read");
+        assert_eq!(many[1]["issues"]["numErrors"], 1);
     }
 }

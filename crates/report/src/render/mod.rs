@@ -3,10 +3,12 @@
 mod human;
 mod json;
 mod sarif;
+mod uri;
 
 pub use human::human;
 pub use json::{json, report_json};
-pub use sarif::sarif;
+pub use sarif::{sarif, SARIF_SCHEMA};
+pub use uri::artifact_uri;
 
 /// The output formats every checker offers.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -34,8 +36,10 @@ impl std::str::FromStr for Format {
     }
 }
 
-/// Renders `reports` in `format`. JSON gives one object for one report and an
-/// array for several; SARIF gives one log with one run.
+/// Renders `reports` in `format`. JSON gives an array with one report per
+/// input, in the order given; SARIF gives one log with one run. Human text
+/// leaves out the reports of unreadable inputs (the CLI prints their error
+/// on stderr).
 pub fn render<C>(
     format: Format,
     reports: &[crate::Report],

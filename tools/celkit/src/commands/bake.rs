@@ -127,7 +127,7 @@ pub fn run(cmd: Command) -> Result<ExitCode> {
             guard::reading_if_file(&name);
             let out = io.output()?;
             let n = outline_normals(&io.loader()?, &io.input, &out, &profile)?;
-            eprintln!(
+            log!(
                 "celkit: wrote _OUTLINE_NORMAL on {n} primitive(s) to {}",
                 out.display()
             );
@@ -136,13 +136,13 @@ pub fn run(cmd: Command) -> Result<ExitCode> {
             let out = io.output()?;
             let changed = fix_srgb(&io.loader()?, &io.input, &out, channels.as_deref())?;
             if changed.is_empty() {
-                eprintln!(
+                log!(
                     "celkit: nothing to convert; wrote {} unchanged",
                     out.display()
                 );
             }
             for line in changed {
-                eprintln!("celkit: converted {line}");
+                log!("celkit: converted {line}");
             }
         }
     }

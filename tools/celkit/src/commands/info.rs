@@ -322,7 +322,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
                 statuses.push((path.clone(), FileStatus::Ok));
             }
             Err(message) => {
-                eprintln!("celkit: error: {message}");
+                log!("celkit: error: {message}");
                 entries.push(json!({ "path": path.display().to_string(), "error": message }));
                 statuses.push((path.clone(), FileStatus::Unreadable));
             }

@@ -136,14 +136,14 @@ fn texture(args: TextureArgs) -> Result<ExitCode> {
     let mask = generate_file(&args.spec)?;
     let short = cel_ink::off_axis_texels(&mask.runs());
     if let Some([x, y]) = short.first() {
-        eprintln!(
+        log!(
             "celkit: warning: {} ink texel(s) are on runs shorter than {} texels (first at ({x}, {y})); they will show as squares when magnified",
             short.len(),
             cel_ink::MIN_RUN
         );
     }
     common::write_atomic(&args.output, &mask.png_bytes())?;
-    eprintln!(
+    log!(
         "wrote {} ({}×{})",
         args.output.display(),
         mask.width,
@@ -223,7 +223,7 @@ pub(crate) fn check_file(
         },
     )?;
     for sidecar in &checked.sidecars {
-        eprintln!(
+        log!(
             "celkit: {}: using the sidecar line texture {}",
             path.display(),
             sidecar.display()
@@ -282,7 +282,7 @@ fn check(args: CheckArgs) -> Result<ExitCode> {
         |_, checked| {
             if let Some(out) = &args.overlay {
                 if write_overlay(out, &checked)? {
-                    eprintln!("wrote {}", out.display());
+                    log!("wrote {}", out.display());
                 }
             }
             Ok(checked.report)

@@ -229,13 +229,13 @@ pub(crate) fn render_one(
     let path = &scene.path;
     let mut model = Model::from_scene(scene, profile)?;
     for note in scene.notes.iter().chain(&model.geometry.notes) {
-        eprintln!("{}: note: {note}", path.display());
+        log!("{}: note: {note}", path.display());
     }
     match findings {
         Findings::None => {}
         Findings::Report(report) => {
-            let marks = model.load_findings(report)?;
-            eprintln!(
+            let marks = model.load_findings(report, path)?;
+            log!(
                 "{}: {} finding(s) read from {}, {} not on a drawn primitive",
                 path.display(),
                 marks.messages,
@@ -246,7 +246,7 @@ pub(crate) fn render_one(
         Findings::Lint => {
             let report = cel_lint::lint_scene(scene, profile, &path.display().to_string());
             let marks = model.mark_findings(std::slice::from_ref(&report));
-            eprintln!(
+            log!(
                 "{}: lint found {} finding(s), {} not on a drawn primitive",
                 path.display(),
                 marks.messages,
@@ -347,12 +347,12 @@ pub fn run(args: Args) -> Result<ExitCode> {
         match outcome {
             Ok(files) => {
                 for f in files {
-                    eprintln!("{}: wrote {}", input.display(), f.display());
+                    log!("{}: wrote {}", input.display(), f.display());
                 }
                 results.push((input.clone(), FileStatus::Ok));
             }
             Err(error) => {
-                eprintln!("celkit: error: {error:#}");
+                log!("celkit: error: {error:#}");
                 results.push((input.clone(), FileStatus::Unreadable));
             }
         }

@@ -37,13 +37,13 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
     let reference = LineMask::read(&committed, 0).map_err(|e| anyhow!(e))?;
     let differing = mask.texels_differing_in_8_bits(&reference);
     if differing == 0 {
-        eprintln!(
+        log!(
             "lines texture: {} matches {}",
             spec.display(),
             committed.display()
         );
     } else {
-        eprintln!(
+        log!(
             "lines texture: {differing} texel(s) of {} differ from {}",
             spec.display(),
             committed.display()
@@ -56,7 +56,7 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
     let root = paths.loader.root_for(&curves);
     match build_strips(&curves, &strips, &profile, &root) {
         Ok(built) => {
-            eprintln!(
+            log!(
                 "lines strip: {} mesh(es), {} segment(s) in all",
                 built.summary.len(),
                 built.summary.iter().map(|s| s.segments).sum::<usize>()
@@ -64,7 +64,7 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
             written.push(strips.clone());
             written.push(strips.with_extension("bin"));
         }
-        Err(error) => eprintln!("lines strip: refused: {error:#}"),
+        Err(error) => log!("lines strip: refused: {error:#}"),
     }
     let sample = need(paths.clean_sample())?;
     let checked = check_file(
@@ -88,7 +88,7 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
         written.push(out);
     }
     let c = checked.report.counts();
-    eprintln!(
+    log!(
         "lines check {}: {} error(s), {} warning(s), {} info(s)",
         sample.display(),
         c.errors,

@@ -122,22 +122,25 @@ pub fn run(args: Args) -> Result<ExitCode> {
     let paths = DemoPaths::new(args.samples.unwrap_or_else(default_samples), args.out)?;
     let mut written = Vec::new();
     for (name, stage) in STAGES {
-        eprintln!("== {name}");
+        log!("== {name}");
         let files = stage(&paths).with_context(|| format!("demo stage `{name}`"))?;
         written.extend(files);
     }
-    println!("celkit demo wrote {} file(s):", written.len());
+    let mut listing = format!("celkit demo wrote {} file(s):\n", written.len());
     for file in &written {
-        println!("  {}", file.display());
+        listing.push_str(&format!("  {}\n", file.display()));
     }
+    crate::common::emit(None, &listing)?;
     Ok(ExitCode::SUCCESS)
 }
 
 /// Runs the `lines` stage alone, listing the files it wrote.
 pub fn run_lines_stage(args: StageArgs) -> Result<ExitCode> {
     let paths = DemoPaths::new(args.samples, args.out)?;
-    for file in lines::stage(&paths)? {
-        println!("{}", file.display());
-    }
+    let listing: String = lines::stage(&paths)?
+        .iter()
+        .map(|file| format!("{}\n", file.display()))
+        .collect();
+    crate::common::emit(None, &listing)?;
     Ok(ExitCode::SUCCESS)
 }

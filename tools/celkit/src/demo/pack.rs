@@ -63,7 +63,7 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
     write_png(&ilm, &packed, Compression::default())?;
     written.push(ilm.clone());
     compare(&ilm, &reference)?;
-    eprintln!(
+    log!(
         "pack: {} has the same texels as {}",
         ilm.display(),
         reference.display()
@@ -91,7 +91,7 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
         common::write_atomic(&out, text.as_bytes())?;
         written.push(out);
     }
-    eprintln!("pack: texcheck found {} finding(s)", report.findings.len());
+    log!("pack: texcheck found {} finding(s)", report.findings.len());
 
     // Unpack.
     let dir = paths.output("ilm_unpacked");
@@ -128,7 +128,7 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
             .map(|(a, b)| a.abs_diff(*b))
             .max()
             .unwrap_or(0);
-        eprintln!(
+        log!(
             "pack: derived SSS is within {worst} level(s) of {}",
             bundled.display()
         );

@@ -63,11 +63,11 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
     let report = lint_report(paths);
     let findings = match &report {
         Some(r) => {
-            eprintln!("render: painting the findings of {}", r.display());
+            log!("render: painting the findings of {}", r.display());
             Findings::Report(r)
         }
         None => {
-            eprintln!(
+            log!(
                 "render: no lint report in {}; linting the sample here",
                 paths.out.display()
             );

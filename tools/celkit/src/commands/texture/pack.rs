@@ -106,11 +106,11 @@ pub fn pack(args: PackArgs) -> Result<ExitCode> {
     for (job, result) in jobs.iter().zip(results) {
         match result {
             Ok(()) => {
-                eprintln!("celkit: wrote {}", job.output.display());
+                log!("celkit: wrote {}", job.output.display());
                 statuses.push((job.output.clone(), FileStatus::Ok));
             }
             Err(error) => {
-                eprintln!("celkit: error: {error:#}");
+                log!("celkit: error: {error:#}");
                 statuses.push((job.output.clone(), FileStatus::Unreadable));
             }
         }

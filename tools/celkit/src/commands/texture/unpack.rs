@@ -75,12 +75,12 @@ pub fn unpack(args: UnpackArgs) -> Result<ExitCode> {
         match result {
             Ok(written) => {
                 for file in written {
-                    eprintln!("celkit: wrote {}", file.display());
+                    log!("celkit: wrote {}", file.display());
                 }
                 statuses.push((path.clone(), FileStatus::Ok));
             }
             Err(error) => {
-                eprintln!("celkit: error: {error:#}");
+                log!("celkit: error: {error:#}");
                 statuses.push((path.clone(), FileStatus::Unreadable));
             }
         }
