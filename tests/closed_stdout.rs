@@ -6,25 +6,15 @@
 use std::path::Path;
 use std::process::{Command, Stdio};
 
-use crate::support::{s, samples_dir};
+use crate::support::{copy_mistakes_sample, s, samples_dir};
 
 /// A folder of eight copies of the mistakes sample: `lint --format json`
 /// on it prints far more than a pipe holds (64 KiB), so the writer is still
 /// writing when the reader goes.
 fn many_mistakes() -> tempfile::TempDir {
     let dir = tempfile::tempdir().unwrap();
-    let samples = samples_dir();
-    std::fs::copy(
-        samples.join("character_mistakes.bin"),
-        dir.path().join("character_mistakes.bin"),
-    )
-    .unwrap();
     for i in 0..8 {
-        std::fs::copy(
-            samples.join("character_mistakes.gltf"),
-            dir.path().join(format!("m{i}.gltf")),
-        )
-        .unwrap();
+        copy_mistakes_sample(dir.path(), &format!("m{i}.gltf"));
     }
     dir
 }

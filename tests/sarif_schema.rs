@@ -10,7 +10,7 @@ use serde_json::Value;
 
 use crate::support::schema::schema_errors;
 use crate::support::texture::rgba8;
-use crate::support::{celkit_in, code, samples_dir, stderr};
+use crate::support::{celkit_in, code, copy_mistakes_sample, samples_dir, stderr};
 
 const SCHEMA: &str = "sarif-schema-2.1.0.json";
 
@@ -55,22 +55,11 @@ fn artifact_uris(log: &Value) -> Vec<String> {
     uris
 }
 
-/// Copies the mistakes sample (and its buffer) into `dir` as `name`.
-fn mistakes_as(dir: &Path, name: &str) {
-    let samples = samples_dir();
-    std::fs::copy(
-        samples.join("character_mistakes.bin"),
-        dir.join("character_mistakes.bin"),
-    )
-    .unwrap();
-    std::fs::copy(samples.join("character_mistakes.gltf"), dir.join(name)).unwrap();
-}
-
 #[test]
 fn lint_sarif_with_awkward_file_names_conforms_to_the_schema() {
     let dir = tempfile::tempdir().unwrap();
-    mistakes_as(dir.path(), "hero model #1.gltf");
-    mistakes_as(dir.path(), "キャラ 100%.gltf");
+    copy_mistakes_sample(dir.path(), "hero model #1.gltf");
+    copy_mistakes_sample(dir.path(), "キャラ 100%.gltf");
     let absolute = dir.path().join("hero model #1.gltf");
     let log = sarif_of(
         dir.path(),

@@ -59,6 +59,16 @@ pub fn samples_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("samples")
 }
 
+/// Copies the bundled mistakes sample into `dir` as `name`, with the buffer
+/// it refers to, for tests that need it under other names.
+pub fn copy_mistakes_sample(dir: &Path, name: &str) {
+    let samples = samples_dir();
+    let bin = "character_mistakes.bin";
+    std::fs::copy(samples.join(bin), dir.join(bin)).expect("copy the sample buffer");
+    std::fs::copy(samples.join("character_mistakes.gltf"), dir.join(name))
+        .expect("copy the sample");
+}
+
 /// A file in `samples/`, as a string argument.
 pub fn sample(name: &str) -> String {
     samples_dir().join(name).to_string_lossy().into_owned()
