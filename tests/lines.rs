@@ -479,7 +479,7 @@ fn a_sidecar_ilm_next_to_the_base_colour_is_checked_and_named_on_stderr() {
         "{}",
         stderr(&o)
     );
-    let report: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let report = only_report(&o);
     assert_eq!(report["info"]["primitives_checked"], 1);
     let textures = report["info"]["line_textures"].as_array().unwrap();
     assert_eq!(textures.len(), 1);
