@@ -25,8 +25,7 @@ fn uris(path: &Path) -> Vec<String> {
 fn lint_problems(dir: &Path, model: &str) -> Vec<(String, String)> {
     let o = celkit_in(dir, &["lint", model, "--format", "json"]);
     assert_ne!(code(&o), 2, "lint {model} in {dir:?}: {}", stderr(&o));
-    let report: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    crate::support::lint::problems(&report)
+    crate::support::lint::problems(&crate::support::report::only_report(&o))
 }
 
 #[test]

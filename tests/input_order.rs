@@ -5,10 +5,11 @@
 
 use std::path::Path;
 
+use crate::support::files::{celkit_in, symlink};
 use crate::support::lint::{grid, write};
 use crate::support::report::{json_reports, uris};
 use crate::support::texture::rgba8;
-use crate::support::{celkit_in, code, stderr};
+use crate::support::{code, stderr};
 
 /// The order every command must follow for [`ARGS`] in the tree [`tree`] builds.
 const EXPECTED: [&str; 4] = ["z", "m/a", "m/b", "m/sub/c"];
@@ -24,8 +25,10 @@ fn tree(dir: &Path, ext: &str, make: impl Fn(&Path, &str)) {
     for name in ["z", "m/b", "m/a", "m/sub/c"] {
         make(dir, &format!("{name}.{ext}"));
     }
-    #[cfg(unix)]
-    std::os::unix::fs::symlink(format!("z.{ext}"), dir.join(format!("link.{ext}"))).unwrap();
+    symlink(
+        &dir.join(format!("z.{ext}")),
+        &dir.join(format!("link.{ext}")),
+    );
 }
 
 fn with_ext(names: &[&str], ext: &str) -> Vec<String> {
@@ -39,6 +42,10 @@ fn with_ext(names: &[&str], ext: &str) -> Vec<String> {
             }
         })
         .collect()
+}
+
+fn strs(args: &[String]) -> Vec<&str> {
+    args.iter().map(String::as_str).collect()
 }
 
 fn models() -> tempfile::TempDir {
@@ -55,7 +62,7 @@ fn info_describes_files_in_input_order() {
     let mut args = vec!["info".to_string()];
     args.extend(with_ext(&ARGS, "gltf"));
     args.extend(["--format".into(), "json".into()]);
-    let out = celkit_in(dir.path(), &args);
+    let out = celkit_in(dir.path(), &strs(&args));
     assert_eq!(code(&out), 0, "{}", stderr(&out));
     let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let paths: Vec<&str> = doc["assets"]
@@ -67,7 +74,7 @@ fn info_describes_files_in_input_order() {
     assert_eq!(paths, with_ext(&EXPECTED, "gltf"));
     // The human text follows the same order.
     args.truncate(args.len() - 2);
-    let text = String::from_utf8(celkit_in(dir.path(), &args).stdout).unwrap();
+    let text = String::from_utf8(celkit_in(dir.path(), &strs(&args)).stdout).unwrap();
     let headers: Vec<&str> = text
         .lines()
         .filter_map(|l| l.strip_suffix(" (GLTF)"))
@@ -86,7 +93,7 @@ fn lint_reports_files_in_input_order() {
         "--jobs".into(),
         "3".into(),
     ]);
-    let out = celkit_in(dir.path(), &args);
+    let out = celkit_in(dir.path(), &strs(&args));
     assert_eq!(uris(&json_reports(&out)), with_ext(&EXPECTED, "gltf"));
 }
 
@@ -99,7 +106,7 @@ fn texcheck_reports_files_in_input_order() {
     let mut args = vec!["texcheck".to_string()];
     args.extend(with_ext(&ARGS, "png"));
     args.extend(["--format".into(), "json".into()]);
-    let out = celkit_in(dir.path(), &args);
+    let out = celkit_in(dir.path(), &strs(&args));
     assert_eq!(uris(&json_reports(&out)), with_ext(&EXPECTED, "png"));
 }
 
@@ -109,7 +116,7 @@ fn render_renders_files_in_input_order() {
     let mut args = vec!["render".to_string()];
     args.extend(with_ext(&ARGS, "gltf"));
     args.extend(["-o".into(), "out".into(), "--size".into(), "16x16".into()]);
-    let out = celkit_in(dir.path(), &args);
+    let out = celkit_in(dir.path(), &strs(&args));
     assert_eq!(code(&out), 0, "{}", stderr(&out));
     let rendered: Vec<String> = stderr(&out)
         .lines()

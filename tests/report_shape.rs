@@ -5,8 +5,9 @@
 
 use std::path::Path;
 
+use crate::support::files::celkit_in;
 use crate::support::report::{json_reports, uris};
-use crate::support::{celkit_in, code, samples_dir, stderr};
+use crate::support::{code, samples_dir, stderr};
 
 /// Runs `celkit CHECKER INPUTS --format json` in `dir` and checks the shape
 /// against `INPUTS`, where `missing` names the one that does not exist.

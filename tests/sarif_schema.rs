@@ -8,9 +8,10 @@ use std::path::Path;
 
 use serde_json::Value;
 
+use crate::support::files::celkit_in;
 use crate::support::schema::schema_errors;
 use crate::support::texture::rgba8;
-use crate::support::{celkit_in, code, copy_mistakes_sample, samples_dir, stderr};
+use crate::support::{code, copy_mistakes_sample, samples_dir, stderr};
 
 const SCHEMA: &str = "sarif-schema-2.1.0.json";
 

@@ -25,6 +25,8 @@ pub fn run_in(dir: &Path, line: &str) -> Output {
 
 /// Runs `celkit ARGS` in `dir`, failing the test if it has not finished
 /// within `limit` (it is killed first, so a hang cannot stall the suite).
+/// Its stdout and stderr are read while it runs, so an output larger than a
+/// pipe holds cannot stall it either.
 pub fn celkit_in_within(dir: &Path, args: &[&str], limit: Duration) -> Output {
     let mut child = Command::new(env!("CARGO_BIN_EXE_celkit"))
         .args(args)
@@ -35,22 +37,41 @@ pub fn celkit_in_within(dir: &Path, args: &[&str], limit: Duration) -> Output {
         .stderr(Stdio::piped())
         .spawn()
         .expect("celkit starts");
+    let stdout = drain(child.stdout.take());
+    let stderr = drain(child.stderr.take());
     let start = Instant::now();
-    loop {
-        if child.try_wait().expect("wait").is_some() {
-            return child.wait_with_output().expect("output");
+    let status = loop {
+        if let Some(status) = child.try_wait().expect("wait") {
+            break status;
         }
         if start.elapsed() > limit {
             child.kill().ok();
-            let out = child.wait_with_output().expect("output");
+            child.wait().ok();
+            let stderr = stderr.join().expect("stderr");
             panic!(
                 "celkit {args:?} in {} still running after {limit:?}: {}",
                 dir.display(),
-                String::from_utf8_lossy(&out.stderr)
+                String::from_utf8_lossy(&stderr)
             );
         }
         std::thread::sleep(Duration::from_millis(20));
+    };
+    Output {
+        status,
+        stdout: stdout.join().expect("stdout"),
+        stderr: stderr.join().expect("stderr"),
     }
+}
+
+/// Reads `pipe` to its end on a thread of its own.
+fn drain<R: std::io::Read + Send + 'static>(pipe: Option<R>) -> std::thread::JoinHandle<Vec<u8>> {
+    std::thread::spawn(move || {
+        let mut bytes = Vec::new();
+        if let Some(mut pipe) = pipe {
+            pipe.read_to_end(&mut bytes).expect("read celkit's output");
+        }
+        bytes
+    })
 }
 
 /// Copies the bundled `samples/` folder to `dest/samples` and returns it.

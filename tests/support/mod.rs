@@ -23,17 +23,6 @@ pub fn celkit<S: AsRef<OsStr>>(args: &[S]) -> Output {
         .expect("celkit runs")
 }
 
-/// Runs the built `celkit` with `args` (colour off) in the folder `dir`,
-/// the way a user runs it from the assets' own folder.
-pub fn celkit_in<S: AsRef<OsStr>>(dir: &Path, args: &[S]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_celkit"))
-        .args(args)
-        .current_dir(dir)
-        .env("NO_COLOR", "1")
-        .output()
-        .expect("celkit runs")
-}
-
 /// The exit code of a finished run.
 pub fn code(output: &Output) -> i32 {
     output.status.code().expect("exited")
