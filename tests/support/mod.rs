@@ -5,6 +5,7 @@
 pub mod files;
 pub mod lint;
 pub mod report;
+pub mod samples_readme;
 pub mod schema;
 pub mod texture;
 

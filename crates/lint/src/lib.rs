@@ -67,6 +67,8 @@ pub fn lint_scene(scene: &Scene, profile: &Profile, uri: &str) -> Report {
         .map(|p| lint_primitive(p, profile))
         .collect();
     let mut report = Report::new(uri);
+    report.names =
+        cel_report::Names::new(scene.object_names(), profile.vertex_color.control_letters());
     let mut primitive_stats = Vec::new();
     for (findings, stats) in results {
         report.findings.extend(findings);

@@ -3,7 +3,8 @@
 //! +X, back = −Z, three-quarter = 45° between front and side, then `yaw`
 //! about +Y and `pitch` up), at a distance that fits the bounding sphere
 //! (centre of the box, radius the farthest vertex) into the narrower field of
-//! view with a small margin for the outline, unless `distance` is given.
+//! view with a small margin for the outline, unless `distance` is given; a
+//! `focus` sphere (a close-up) is framed the same way instead of the bounds.
 //! Projection is OpenGL's right-handed perspective (NDC z in [−1, 1]).
 
 use glam::{Mat4, Vec3};
@@ -47,6 +48,17 @@ pub struct CameraOptions {
     pub fov_deg: f32,
     /// Eye distance from the centre of the bounds; `None` frames the model.
     pub distance: Option<f32>,
+    /// A sphere to frame instead of the model's bounds (a close-up).
+    pub focus: Option<Focus>,
+}
+
+/// A sphere the camera frames instead of the model's bounds.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Focus {
+    /// Centre, world space.
+    pub centre: Vec3,
+    /// Radius, world units.
+    pub radius: f32,
 }
 
 impl Default for CameraOptions {
@@ -57,6 +69,7 @@ impl Default for CameraOptions {
             pitch_deg: 0.0,
             fov_deg: 30.0,
             distance: None,
+            focus: None,
         }
     }
 }

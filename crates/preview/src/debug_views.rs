@@ -17,6 +17,11 @@ use cel_profile::Channel;
 /// Pixel width that maps to the top of the heat ramp in `outline-width`.
 pub const OUTLINE_WIDTH_SCALE_PX: f32 = 8.0;
 
+/// Lit surface in the `lit` view (linear RGB).
+pub const LIT_COLOUR: [f32; 3] = [0.95, 0.95, 0.92];
+/// Surface in shadow in the `lit` view (linear RGB).
+pub const SHADOW_COLOUR: [f32; 3] = [0.03, 0.05, 0.25];
+
 /// One debug view.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum DebugView {
@@ -73,15 +78,18 @@ impl DebugView {
     }
 }
 
+/// The stops of the heat ramp, low to high, linear RGB.
+pub const HEAT_STOPS: [[f32; 3]; 5] = [
+    [0.02, 0.02, 0.5],
+    [0.0, 0.6, 0.9],
+    [0.1, 0.8, 0.1],
+    [0.95, 0.85, 0.0],
+    [0.9, 0.05, 0.02],
+];
+
 /// The heat ramp at `t` in [0, 1] (clamped), linear RGB.
 pub fn heat(t: f32) -> [f32; 3] {
-    const STOPS: [[f32; 3]; 5] = [
-        [0.02, 0.02, 0.5],
-        [0.0, 0.6, 0.9],
-        [0.1, 0.8, 0.1],
-        [0.95, 0.85, 0.0],
-        [0.9, 0.05, 0.02],
-    ];
+    const STOPS: [[f32; 3]; 5] = HEAT_STOPS;
     let t = if t.is_finite() {
         t.clamp(0.0, 1.0)
     } else {

@@ -30,7 +30,7 @@ pub struct FindingMarks {
 }
 
 /// A severity as a mark level.
-fn level(severity: Severity) -> Level {
+pub fn severity_level(severity: Severity) -> Level {
     4 - severity.as_number()
 }
 
@@ -42,6 +42,25 @@ pub fn level_colour(level: Level) -> [f32; 3] {
         2 => [0.95, 0.9, 0.05],
         _ => [0.1, 0.5, 1.0],
     }
+}
+
+/// Grey of a lit surface in the `findings` view (linear).
+pub const GREY_LIT: f32 = 0.55;
+/// Grey of a surface in shadow in the `findings` view (linear).
+pub const GREY_SHADOW: f32 = 0.3;
+/// How far the rest of a marked primitive is tinted towards its level's colour.
+pub const TINT: f32 = 0.3;
+
+/// Linear RGB of the `findings` view: grey by the lit test, a listed place
+/// (`listed`) in its level's colour, the rest of a marked primitive tinted.
+pub fn finding_colour(lit: bool, level: Level, listed: bool) -> [f32; 3] {
+    let grey = if lit { GREY_LIT } else { GREY_SHADOW };
+    if level == 0 {
+        return [grey; 3];
+    }
+    let colour = level_colour(level);
+    let amount = if listed { 1.0 } else { TINT };
+    [0, 1, 2].map(|c| grey + (colour[c] - grey) * amount)
 }
 
 /// True when `pointer` is `prefix` or lies under it.
@@ -140,16 +159,48 @@ impl FindingMarks {
         finding: &cel_report::Finding,
     ) {
         self.messages += 1;
+        let Some(places) = FindingPlaces::of(geometry, materials, finding) else {
+            self.unplaced += 1;
+            return;
+        };
+        let level = severity_level(finding.severity);
+        for &i in &places.items {
+            self.item[i] = self.item[i].max(level);
+        }
+        for &v in &places.vertices {
+            self.vertex[v as usize] = self.vertex[v as usize].max(level);
+        }
+    }
+}
+
+/// Where one finding is on a [`Geometry`]: the draw items its pointer names
+/// and the geometry vertices its location lists (every copy, where a mesh
+/// is drawn more than once).
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct FindingPlaces {
+    /// Draw items the pointer names, in order.
+    pub items: Vec<usize>,
+    /// Geometry vertices of the listed places, in order, without repeats.
+    pub vertices: Vec<u32>,
+}
+
+impl FindingPlaces {
+    /// The places of `finding` (`materials[i]` is item i's material), or
+    /// `None` when its pointer names no drawn primitive (a texture finding).
+    pub fn of(
+        geometry: &Geometry,
+        materials: &[Option<usize>],
+        finding: &cel_report::Finding,
+    ) -> Option<FindingPlaces> {
         let pointer = finding.pointer.as_str();
-        let level = level(finding.severity);
-        let (kind, indices) = match &finding.location {
+        let (kind, indices): (LocationKind, Vec<u64>) = match &finding.location {
             Some(location) => (
                 location.kind,
                 location.first.iter().filter_map(|s| s.index).collect(),
             ),
             None => (LocationKind::Vertex, Vec::new()),
         };
-        let mut placed = false;
+        let mut places = FindingPlaces::default();
         for (i, item) in geometry.items.iter().enumerate() {
             let mesh_pointer = item
                 .pointer
@@ -165,17 +216,9 @@ impl FindingMarks {
             if !hit {
                 continue;
             }
-            placed = true;
-            self.item[i] = self.item[i].max(level);
+            places.items.push(i);
             let range =
                 item.first_vertex as usize..(item.first_vertex + item.vertex_count) as usize;
-            let mut mark = |source: u64| {
-                for v in range.clone() {
-                    if geometry.source_vertex[v] as u64 == source {
-                        self.vertex[v] = self.vertex[v].max(level);
-                    }
-                }
-            };
             match kind {
                 LocationKind::Triangle => {
                     let item_tris: Vec<&[u32; 3]> = geometry
@@ -185,19 +228,34 @@ impl FindingMarks {
                         .collect();
                     for &t in &indices {
                         if let Some(tri) = item_tris.get(t as usize) {
-                            for &v in tri.iter() {
-                                self.vertex[v as usize] = self.vertex[v as usize].max(level);
-                            }
+                            places.vertices.extend(tri.iter());
                         }
                     }
                 }
                 LocationKind::Texel => {}
-                LocationKind::Vertex | LocationKind::Edge => indices.iter().for_each(|&v| mark(v)),
+                LocationKind::Vertex | LocationKind::Edge => {
+                    for v in range {
+                        if indices.contains(&u64::from(geometry.source_vertex[v])) {
+                            places.vertices.push(v as u32);
+                        }
+                    }
+                }
             }
         }
-        if !placed {
-            self.unplaced += 1;
-        }
+        let mut seen = std::collections::BTreeSet::new();
+        places.vertices.retain(|v| seen.insert(*v));
+        (!places.items.is_empty()).then_some(places)
+    }
+
+    /// Every vertex of the items (for a finding about a whole primitive).
+    pub fn item_vertices(&self, geometry: &Geometry) -> Vec<u32> {
+        self.items
+            .iter()
+            .flat_map(|&i| {
+                let item = &geometry.items[i];
+                item.first_vertex..item.first_vertex + item.vertex_count
+            })
+            .collect()
     }
 }
 

@@ -46,9 +46,14 @@ pub fn bounding_sphere(model: &Model) -> Option<(Vec3, f32)> {
     Some((centre, radius))
 }
 
-/// The camera a frame of `model` uses.
+/// The camera a frame of `model` uses: framing the model's bounding sphere,
+/// or the options' focus sphere.
 pub fn frame_camera(model: &Model, options: &RenderOptions) -> Option<Camera> {
-    let (centre, radius) = bounding_sphere(model)?;
+    let (centre, radius) = match options.camera.focus {
+        Some(_) if model.geometry.positions.is_empty() => return None,
+        Some(focus) => (focus.centre, focus.radius),
+        None => bounding_sphere(model)?,
+    };
     Some(Camera::frame(
         centre,
         radius,

@@ -110,6 +110,14 @@ impl RenderOptions {
                 return bad("camera.distance", format!("{d} must be a positive number"));
             }
         }
+        if let Some(focus) = c.focus {
+            if !(focus.centre.is_finite() && focus.radius.is_finite() && focus.radius > 0.0) {
+                return bad(
+                    "camera.focus",
+                    format!("{focus:?} needs a finite centre and a positive radius"),
+                );
+            }
+        }
         let l = &self.lighting;
         if !l.direction.is_finite() || l.direction.length() < 1e-6 {
             return bad(

@@ -77,7 +77,8 @@ impl Model {
         self.marks.insert(marks)
     }
 
-    fn item_materials(&self) -> Vec<Option<usize>> {
+    /// The glTF material of each draw item (`None` for the default material).
+    pub fn item_materials(&self) -> Vec<Option<usize>> {
         self.geometry.items.iter().map(|i| i.material).collect()
     }
 }

@@ -14,8 +14,10 @@ use cel_sampling::line_filter::Footprint;
 use glam::{Vec3, Vec4};
 use rayon::prelude::*;
 
-use crate::debug_views::{heat, vector_colour, DebugView, OUTLINE_WIDTH_SCALE_PX};
-use crate::findings::level_colour;
+use crate::debug_views::{
+    heat, vector_colour, DebugView, LIT_COLOUR, OUTLINE_WIDTH_SCALE_PX, SHADOW_COLOUR,
+};
+use crate::findings::finding_colour;
 use crate::frame::Frame;
 use crate::inner_lines::{line_mask, sample_texture, LineFilter};
 use crate::materials::{BoundTexture, ShadingMaterial, DEFAULT_ILM, DEFAULT_SSS};
@@ -358,23 +360,13 @@ impl<'a> Shading<'a> {
                 let ilm_g = ilm[profile.ilm.shadow_threshold.index()];
                 let lit = profile.is_lit(r_vc, s.normal().dot(self.light.direction), ilm_g);
                 if view == DebugView::LitMask {
-                    return if lit {
-                        [0.95, 0.95, 0.92]
-                    } else {
-                        [0.03, 0.05, 0.25]
-                    };
+                    return if lit { LIT_COLOUR } else { SHADOW_COLOUR };
                 }
-                let grey = if lit { 0.55 } else { 0.3 };
                 let (mark, level) = match &frame.model.marks {
                     Some(m) => s.mark(m),
                     None => (0.0, 0),
                 };
-                if level == 0 {
-                    return [grey; 3];
-                }
-                let colour = level_colour(level);
-                let amount = if mark > 0.25 { 1.0 } else { 0.3 };
-                [0, 1, 2].map(|c| grey + (colour[c] - grey) * amount)
+                finding_colour(lit, level, mark > 0.25)
             }
         }
     }

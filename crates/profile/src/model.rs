@@ -89,6 +89,12 @@ impl VertexColorLayout {
             ("outline_thickness", self.outline_thickness),
         ]
     }
+
+    /// Each control's channel letter with the control's name (`('R', "shadow_offset")`).
+    pub fn control_letters(&self) -> [(char, &'static str); 4] {
+        self.controls()
+            .map(|(name, control)| (control.channel.letter(), name))
+    }
 }
 
 /// The ilm texture's channel layout (CONVENTIONS.md §2).

@@ -229,6 +229,10 @@ pub struct Report {
     pub findings: Vec<Finding>,
     /// Checker-specific statistics (channel histograms, sizes); merged into the JSON `info`.
     pub info: serde_json::Map<String, serde_json::Value>,
+    /// What the pointers and channels are called, for the human and HTML
+    /// renderers; not part of the JSON.
+    #[serde(skip)]
+    pub names: crate::Names,
 }
 
 impl Report {
@@ -238,6 +242,7 @@ impl Report {
             uri: uri.into(),
             findings: Vec::new(),
             info: serde_json::Map::new(),
+            names: crate::Names::default(),
         }
     }
 

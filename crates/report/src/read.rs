@@ -143,6 +143,7 @@ fn report(value: &Value, at: &str) -> Result<Report, ReadError> {
         uri,
         findings,
         info,
+        names: Default::default(),
     })
 }
 

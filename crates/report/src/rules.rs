@@ -57,6 +57,18 @@ impl<C> Rule<C> {
         Finding::new(self.code, self.default_severity, message)
     }
 
+    /// The rule's code and text without its check, for renderers that
+    /// explain rules of several checkers side by side.
+    pub fn doc(&self) -> Rule {
+        Rule {
+            code: self.code,
+            default_severity: self.default_severity,
+            summary: self.summary,
+            explanation: self.explanation,
+            check: (),
+        }
+    }
+
     /// The rule's entry as Markdown, for `--explain` and generated rule tables.
     pub fn to_markdown(&self) -> String {
         format!(

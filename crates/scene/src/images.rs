@@ -6,7 +6,7 @@ use std::io::{Cursor, Read};
 use std::path::Path;
 
 use crate::asset_root::open_regular;
-use crate::{ImageDecodeError, ImageSource, Scene, SceneError};
+use crate::{CelTexture, ImageDecodeError, ImageSource, Scene, SceneError};
 
 /// Largest width or height decoded.
 pub const MAX_IMAGE_SIDE: u32 = 16384;
@@ -78,6 +78,54 @@ impl Scene {
             path: path.to_path_buf(),
             source: std::io::Error::other(reason),
         })
+    }
+
+    /// The encoded bytes of a material's celkit texture (ilm, SSS, line
+    /// mask) and where they are, for people: the file it was read from, or
+    /// `MODEL#/images/N` for an image inside the model.
+    pub fn cel_texture_bytes(&self, texture: &CelTexture) -> Result<(String, Vec<u8>), SceneError> {
+        match texture {
+            CelTexture::Sidecar(path) => Ok((
+                self.beside_model(path).display().to_string(),
+                read_regular(path)?,
+            )),
+            CelTexture::Extras(reference) => {
+                let image = self
+                    .textures
+                    .get(reference.texture)
+                    .and_then(|t| t.source)
+                    .ok_or_else(|| SceneError::Invalid {
+                        path: self.path.clone(),
+                        pointer: reference.pointer.clone(),
+                        reason: format!("texture {} has no image source", reference.texture),
+                    })?;
+                let label = match self.images.get(image).map(|i| &i.source) {
+                    Some(ImageSource::File(path)) => self.beside_model(path).display().to_string(),
+                    _ => format!("{}#/images/{image}", self.path.display()),
+                };
+                Ok((label, self.image_bytes(image)?))
+            }
+        }
+    }
+
+    /// A file the model refers to (held as its real path) as reached from
+    /// the model's path as given: `samples/textures/ilm.png` rather than
+    /// `/home/…/samples/textures/ilm.png`; the real path where it lies
+    /// outside the model's folder.
+    fn beside_model(&self, path: &Path) -> std::path::PathBuf {
+        let folder = self.path.parent().unwrap_or(Path::new(""));
+        let real = std::fs::canonicalize(if folder.as_os_str().is_empty() {
+            Path::new(".")
+        } else {
+            folder
+        });
+        match real
+            .ok()
+            .and_then(|r| path.strip_prefix(r).ok().map(|p| p.to_path_buf()))
+        {
+            Some(inside) => folder.join(inside),
+            None => path.to_path_buf(),
+        }
     }
 
     /// Decodes the image behind glTF texture `texture`.

@@ -62,6 +62,8 @@ enum Command {
     Lines(LinesCommand),
     /// Render a preview on the CPU: toon shading, outlines, inner lines, debug views.
     Render(Box<commands::render::Args>),
+    /// One self-contained HTML page of every check's findings, with pictures of where.
+    Report(Box<commands::report::Args>),
 }
 
 /// `celkit lines`: the line commands, and the demo's `lines` stage alone.
@@ -88,6 +90,7 @@ fn main() -> ExitCode {
         Command::Lines(LinesCommand::Lines(cmd)) => commands::lines::run(*cmd),
         Command::Lines(LinesCommand::DemoStage(args)) => demo::run_lines_stage(args),
         Command::Render(args) => commands::render::run(*args),
+        Command::Report(args) => commands::report::run(*args),
     };
     match result {
         Ok(code) => code,

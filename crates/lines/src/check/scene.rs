@@ -137,6 +137,8 @@ pub fn check_scene(
     let channel = options.channel.unwrap_or(profile.lines.channel);
     let texcoord = options.texcoord.unwrap_or(profile.lines.texcoord) as usize;
     let mut report = Report::new(uri);
+    report.names =
+        cel_report::Names::new(scene.object_names(), profile.vertex_color.control_letters());
     // By key: "" for the one file given, a texture's pointer, or a sidecar's path.
     let mut masks: BTreeMap<String, AnalysedMask> = BTreeMap::new();
     if let Some(file) = &options.texture {

@@ -1,9 +1,17 @@
 //! Compiler-style text: `file: severity[CODE]: message`, then the pointer,
-//! the places, and the hint, one per indented line.
+//! where it is in words (mesh and primitive by name, how many of how many
+//! vertices) with the first places as a small table, the values as labelled
+//! lines and tables (channels named with their controls), and the hint.
 
 use std::fmt::Write;
 
-use crate::{Location, LocationKind, Report, Severity};
+use crate::{
+    blocks_text, count_words, places_table, subject_words, value_blocks, Finding, Location,
+    LocationKind, Names, Report, Severity,
+};
+
+/// Indent of the lines under a `   = ` line.
+const INDENT: &str = "       ";
 
 const RESET: &str = "\x1b[0m";
 
@@ -38,11 +46,13 @@ pub fn human(reports: &[Report], color: bool) -> String {
             if !f.pointer.is_empty() {
                 let _ = writeln!(out, "  --> {}", f.pointer);
             }
-            if let Some(location) = &f.location {
-                let _ = writeln!(out, "   = {}", describe(location));
-            }
+            out.push_str(&where_text(f, &report.names));
             if let Some(values) = &f.values {
-                let _ = writeln!(out, "   = values: {values}");
+                let blocks = value_blocks(values, &report.names);
+                if !blocks.is_empty() {
+                    let _ = writeln!(out, "   = values:");
+                    out.push_str(&blocks_text(&blocks, INDENT));
+                }
             }
             if let Some(hint) = &f.hint {
                 let _ = writeln!(out, "   = hint: {hint}");
@@ -58,7 +68,25 @@ pub fn human(reports: &[Report], color: bool) -> String {
     out
 }
 
-/// "3 of 120 vertices, first at #4 (0.1, 0.2, 0.3), #9 …"
+/// `   = where: mesh “head” (mesh 0), primitive 0, COLOR_0: 38 of 1155
+/// vertices`, then the first places as a table.
+fn where_text(finding: &Finding, names: &Names) -> String {
+    let subject = subject_words(&finding.pointer, names);
+    let count = finding.location.as_ref().map(count_words);
+    let words = match (subject.is_empty(), count) {
+        (true, None) => return String::new(),
+        (true, Some(count)) => count,
+        (false, None) => subject,
+        (false, Some(count)) => format!("{subject}: {count}"),
+    };
+    let mut text = format!("   = where: {words}\n");
+    if let Some(table) = finding.location.as_ref().and_then(places_table) {
+        text.push_str(&table.to_text(INDENT));
+    }
+    text
+}
+
+/// "3 of 120 vertices, first at #4 (0.1, 0.2, 0.3), #9 …" (SARIF's one-line form)
 pub(crate) fn describe(location: &Location) -> String {
     let noun = match location.kind {
         LocationKind::Vertex => "vertices",
@@ -116,7 +144,7 @@ mod tests {
         assert!(text.contains("m.gltf: error[X_CODE]: broken"), "{text}");
         assert!(text.contains("--> /meshes/0"));
         assert!(
-            text.contains("1 of 10 vertices, first at #3 (1.0000, 2.0000, 3.0000)"),
+            text.contains("   = where: mesh 0: 1 of 10 vertices\n       vertex  x  y  z\n       3       1  2  3\n"),
             "{text}"
         );
         assert!(text.contains("hint: fix it"));
@@ -127,6 +155,39 @@ mod tests {
     fn unreadable_inputs_are_left_to_stderr() {
         let text = human(&[Report::unreadable("gone.gltf", "gone")], false);
         assert_eq!(text, "");
+    }
+
+    #[test]
+    fn places_and_values_are_said_in_words_and_tables() {
+        let mut r = Report::new("m.gltf");
+        r.names = Names::new(
+            [("/meshes/2".to_string(), "bangs".to_string())].into(),
+            [('A', "outline_thickness")],
+        );
+        let mut loc = Location::new(LocationKind::Vertex, 405);
+        for i in 0..10 {
+            loc.add_vertex(i, [0.5, -0.0255, 0.75]);
+        }
+        r.push(
+            Finding::new("CONTROL_SEAM", Severity::Error, "seam")
+                .at_pointer("/meshes/2/primitives/0/attributes/COLOR_0")
+                .with_location(loc)
+                .with_values(serde_json::json!({"channels": {"A": {"corners": 25, "maxDifference": 0.1490196}}, "tolerance": 0.02})),
+        );
+        let text = human(&[r], false);
+        assert!(
+            text.contains("where: mesh \u{201c}bangs\u{201d} (mesh 2), primitive 0, COLOR_0: 10 of 405 vertices\n       the first 8 of 10:\n"),
+            "{text}"
+        );
+        assert!(
+            text.contains("       0       0.5  −0.0255  0.75\n"),
+            "{text}"
+        );
+        assert!(
+            text.contains("   = values:\n       channel                corners  max difference\n       A (outline thickness)       25           0.149\n       tolerance: 0.02\n"),
+            "{text}"
+        );
+        assert!(!text.contains('{'), "no raw JSON: {text}");
     }
 
     #[test]

@@ -20,6 +20,8 @@ pub enum Format {
     Json,
     /// SARIF 2.1.0 for CI code scanning.
     Sarif,
+    /// One self-contained HTML page ([`crate::html`]), without pictures.
+    Html,
 }
 
 impl std::str::FromStr for Format {
@@ -29,17 +31,19 @@ impl std::str::FromStr for Format {
             "human" => Ok(Format::Human),
             "json" => Ok(Format::Json),
             "sarif" => Ok(Format::Sarif),
+            "html" => Ok(Format::Html),
             other => Err(format!(
-                "unknown format `{other}` (use human, json or sarif)"
+                "unknown format `{other}` (use human, json, sarif or html)"
             )),
         }
     }
 }
 
 /// Renders `reports` in `format`. JSON gives an array with one report per
-/// input, in the order given; SARIF gives one log with one run. Human text
-/// leaves out the reports of unreadable inputs (the CLI prints their error
-/// on stderr).
+/// input, in the order given; SARIF gives one log with one run; HTML one
+/// page with a section per input. Human text leaves out the reports of
+/// unreadable inputs (the CLI prints their error on stderr); the page shows
+/// their error.
 pub fn render<C>(
     format: Format,
     reports: &[crate::Report],
@@ -61,6 +65,32 @@ pub fn render<C>(
                 .expect("JSON values always serialise");
             text.push('\n');
             text
+        }
+        Format::Html => {
+            let docs: Vec<crate::Rule> = rules.iter().map(crate::Rule::doc).collect();
+            let checker = tool.strip_prefix("celkit ").unwrap_or(tool);
+            let models: Vec<crate::html::ModelPage> = reports
+                .iter()
+                .map(|r| {
+                    if let Some(error) = r.read_error() {
+                        let mut page = crate::html::ModelPage::new(r.uri.clone());
+                        page.error = Some(error.to_string());
+                        return page;
+                    }
+                    let mut page = crate::html::ModelPage::new(r.uri.clone())
+                        .with_check(crate::html::Checked::new(checker, r, &docs[..]));
+                    page.notes.push(
+                        "No pictures here: `celkit report` adds a picture of where each finding is."
+                            .into(),
+                    );
+                    page
+                })
+                .collect();
+            crate::html::page(
+                &format!("{tool} report"),
+                &models,
+                &format!("{tool} {}", env!("CARGO_PKG_VERSION")),
+            )
         }
     }
 }

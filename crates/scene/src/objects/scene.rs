@@ -59,6 +59,51 @@ impl Scene {
         self.primitives().map(|p| p.triangles().len()).sum()
     }
 
+    /// What the named objects are called, by JSON pointer: meshes,
+    /// materials, nodes and images by their `name`, textures by their
+    /// image's name or file name (`/textures/1` → `ilm.png`). Unnamed
+    /// objects are left out.
+    pub fn object_names(&self) -> std::collections::BTreeMap<String, String> {
+        let mut names = std::collections::BTreeMap::new();
+        let mut add = |pointer: String, name: &Option<String>| {
+            if let Some(name) = name.as_ref().filter(|n| !n.is_empty()) {
+                names.insert(pointer, name.clone());
+            }
+        };
+        for m in &self.meshes {
+            add(m.pointer.clone(), &m.name);
+        }
+        for m in &self.materials {
+            add(m.pointer.clone(), &m.name);
+        }
+        for n in &self.nodes {
+            add(format!("/nodes/{}", n.index), &n.name);
+        }
+        for i in &self.images {
+            add(format!("/images/{}", i.index), &self.image_label(i.index));
+        }
+        for (t, texture) in self.textures.iter().enumerate() {
+            let label = texture.source.and_then(|i| self.image_label(i));
+            add(format!("/textures/{t}"), &label);
+        }
+        names
+    }
+
+    /// An image's name, else its file name.
+    fn image_label(&self, index: usize) -> Option<String> {
+        let image = self.images.get(index)?;
+        image
+            .name
+            .clone()
+            .filter(|n| !n.is_empty())
+            .or_else(|| match &image.source {
+                crate::ImageSource::File(path) => {
+                    path.file_name().map(|n| n.to_string_lossy().into_owned())
+                }
+                _ => None,
+            })
+    }
+
     /// The nodes that instance `mesh`.
     pub fn instances_of(&self, mesh: usize) -> impl Iterator<Item = &Node> {
         self.nodes.iter().filter(move |n| n.mesh == Some(mesh))

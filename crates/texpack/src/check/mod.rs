@@ -24,7 +24,7 @@ use cel_report::{Location, LocationKind, Report};
 use crate::preset::{Preset, Role, Slot, Source};
 use crate::{Decoded, Plane};
 
-pub use overlay::{render_overlay, texture_overlay, PALETTE};
+pub use overlay::{overlay_legend, render_overlay, texture_overlay, PALETTE};
 pub use rules::{codes, TexCheck, RULES};
 pub use shadow_share::ShadowShares;
 

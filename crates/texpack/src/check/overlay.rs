@@ -40,6 +40,30 @@ pub const PALETTE: &[(u8, [u8; 3], &str)] = &[
     (Marks::ALWAYS_LIT, [255, 230, 80], "yellow: always lit"),
 ];
 
+/// What the overlay's colours mean, as a legend for the HTML report.
+pub fn overlay_legend() -> cel_report::html::Legend {
+    use cel_report::html::{Legend, LegendEntry, Swatch};
+    let mut entries: Vec<LegendEntry> = PALETTE
+        .iter()
+        .filter(|(flag, _, _)| *flag != Marks::SSS_OUT_OF_RANGE)
+        .map(|(_, colour, label)| LegendEntry {
+            swatch: Swatch::Colour(*colour),
+            label: label
+                .split_once(": ")
+                .map_or(*label, |(_, what)| what)
+                .to_string(),
+        })
+        .collect();
+    entries.push(LegendEntry {
+        swatch: Swatch::Ramp(vec![[0, 0, 0], [191, 191, 191]]),
+        label: "the line channel (or the luma), dimmed: ink dark, paper light".into(),
+    });
+    Legend {
+        title: "texture overlay: the texels a finding lists".into(),
+        entries,
+    }
+}
+
 /// Paints `marks` over `background` (one RGB8 triple per texel), scaled so
 /// that the longer side is about 512 pixels (between 1× and 8×).
 ///

@@ -7,4 +7,5 @@ pub mod info;
 pub mod lines;
 pub mod lint;
 pub mod render;
+pub mod report;
 pub mod texture;

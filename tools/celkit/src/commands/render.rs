@@ -143,6 +143,7 @@ fn options(args: &Args) -> Result<RenderOptions> {
             pitch_deg: args.pitch,
             fov_deg: args.fov,
             distance: args.distance,
+            ..CameraOptions::default()
         },
         lighting: Lighting {
             direction: Vec3::new(light[0], light[1], light[2]),

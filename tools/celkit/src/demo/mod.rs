@@ -9,6 +9,7 @@ mod lines;
 mod lint;
 mod pack;
 mod render;
+mod report;
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -115,6 +116,7 @@ const STAGES: &[(&str, Stage)] = &[
     ("pack", pack::stage),
     ("lines", lines::stage),
     ("render", render::stage),
+    ("report", report::stage),
 ];
 
 /// Runs the demo.

@@ -1,0 +1,441 @@
+//! Pictures of where findings are, for the HTML report. The `findings`
+//! view is rendered once from each side (front, back, left, right), with a
+//! depth probe of each; every finding then takes the side that sees most of
+//! its places and a square of that view cropped to them and scaled, with a
+//! ring round each listed place it shows. A finding whose places cover too
+//! few pixels there for a crop (a fist, a tuft of hair), or that no side
+//! sees, gets a close-up instead: a camera framed on its places. Findings
+//! are placed by [`FindingPlaces`]; one that concerns most of a primitive
+//! (half its vertices or more, or no listed place) is pictured as the whole
+//! primitive. Views, probes and close-ups are made in parallel; the result
+//! does not depend on the thread count.
+
+use cel_profile::Profile;
+use cel_report::Finding;
+use glam::{Vec2, Vec3};
+use rayon::prelude::*;
+
+use crate::camera::{Focus, View};
+use crate::debug_views::DebugView;
+use crate::findings::FindingPlaces;
+use crate::frame::{bounding_sphere, render};
+use crate::image_out::Image;
+use crate::options::RenderOptions;
+use crate::probe::DepthProbe;
+use crate::render_model::Model;
+use crate::PreviewError;
+
+/// A side the findings view is rendered from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Side {
+    /// Its name on the page (`front`, `left side`).
+    pub name: &'static str,
+    /// Yaw about +Y from the front, degrees.
+    pub yaw_deg: f32,
+}
+
+/// The four sides, in the order a tie is broken.
+pub const SIDES: [Side; 4] = [
+    Side {
+        name: "front",
+        yaw_deg: 0.0,
+    },
+    Side {
+        name: "back",
+        yaw_deg: 180.0,
+    },
+    Side {
+        name: "left side",
+        yaw_deg: 90.0,
+    },
+    Side {
+        name: "right side",
+        yaw_deg: 270.0,
+    },
+];
+
+/// How the pictures are made.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PictureOptions {
+    /// What every frame starts from: the size of the four side views,
+    /// supersampling, light, background (the camera's yaw and focus and the
+    /// debug view are set here).
+    pub render: RenderOptions,
+    /// Side of a finding's square picture, pixels.
+    pub size: u32,
+}
+
+impl Default for PictureOptions {
+    fn default() -> Self {
+        PictureOptions {
+            render: RenderOptions {
+                width: 800,
+                height: 800,
+                ..RenderOptions::default()
+            },
+            size: 280,
+        }
+    }
+}
+
+/// The picture of one finding.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FindingPicture {
+    /// The square picture.
+    pub image: Image,
+    /// Where it was taken from: a side's name, or `close-up from the …`.
+    pub view: String,
+    /// How many of the sought vertices it shows.
+    pub shown: usize,
+    /// How many vertices were sought: the listed places, or every vertex
+    /// of the primitive for a finding about most of it.
+    pub sought: usize,
+    /// The finding concerns the whole primitive (no rings are drawn).
+    pub whole: bool,
+}
+
+impl FindingPicture {
+    /// One line for a caption: `back · 8 of 8 listed places shown`.
+    pub fn caption(&self) -> String {
+        let what = if self.whole {
+            format!(
+                "{} of the primitive's {} vertices in view",
+                self.shown, self.sought
+            )
+        } else {
+            format!(
+                "{} of {} listed places shown, ringed",
+                self.shown, self.sought
+            )
+        };
+        format!("{} · {what}", self.view)
+    }
+}
+
+/// The four side views and the picture of each finding.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Pictures {
+    /// The `findings` view from each of [`SIDES`], in that order.
+    pub sides: Vec<Image>,
+    /// The picture of each finding, `None` where its pointer names no
+    /// drawn primitive.
+    pub findings: Vec<Option<FindingPicture>>,
+}
+
+/// The vertices a finding's picture looks for.
+struct Region {
+    vertices: Vec<u32>,
+    whole: bool,
+}
+
+impl Region {
+    fn of(model: &Model, materials: &[Option<usize>], finding: &Finding) -> Option<Region> {
+        let places = FindingPlaces::of(&model.geometry, materials, finding)?;
+        let most = finding
+            .location
+            .as_ref()
+            .is_none_or(|l| l.total > 0 && l.count * 2 >= l.total);
+        if places.vertices.is_empty() || most {
+            let vertices = places.item_vertices(&model.geometry);
+            return (!vertices.is_empty()).then_some(Region {
+                vertices,
+                whole: true,
+            });
+        }
+        Some(Region {
+            vertices: places.vertices,
+            whole: false,
+        })
+    }
+}
+
+/// What one side sees of a region.
+struct Sight {
+    side: usize,
+    seen: Vec<u32>,
+}
+
+/// How a finding's picture is taken.
+enum Shot {
+    /// Cropped from side view `side`: the square `(x, y, side length)`.
+    Crop {
+        side: usize,
+        square: (i64, i64, u32),
+        seen: Vec<u32>,
+    },
+    /// A close-up: the camera's yaw and pitch, and the sphere it frames.
+    CloseUp {
+        view: String,
+        yaw_deg: f32,
+        pitch_deg: f32,
+        focus: Focus,
+    },
+}
+
+/// Pixels a region must span in a side view to be cropped rather than
+/// shot close up, as a share of the picture size.
+const CROP_MIN_SHARE: f32 = 0.45;
+/// Ring radius as a share of the picture size.
+const RING_SHARE: f32 = 0.022;
+
+/// The four side views and every finding's picture, of `model` with its
+/// marks as they are (mark the findings first: [`Model::mark_findings`]).
+pub fn finding_pictures(
+    model: &Model,
+    profile: &Profile,
+    findings: &[&Finding],
+    options: &PictureOptions,
+) -> Result<Pictures, PreviewError> {
+    let base = RenderOptions {
+        debug: Some(DebugView::Findings),
+        ..options.render.clone()
+    };
+    let at_side = |side: &Side| {
+        let mut o = base.clone();
+        o.camera.view = View::Front;
+        o.camera.yaw_deg = side.yaw_deg;
+        o.camera.focus = None;
+        o
+    };
+    let rendered: Vec<(Image, DepthProbe)> = SIDES
+        .par_iter()
+        .map(|side| {
+            let o = at_side(side);
+            let (image, probe) = rayon::join(
+                || render(model, profile, &o),
+                || DepthProbe::new(model, profile, &o),
+            );
+            Ok((image?, probe?))
+        })
+        .collect::<Result<_, PreviewError>>()?;
+    let radius = bounding_sphere(model).map_or(1.0, |(_, r)| r);
+    let tolerance = radius * 0.01;
+    let materials = model.item_materials();
+    let size = options.size;
+    let shots: Vec<Option<(Region, Shot)>> = findings
+        .par_iter()
+        .map(|finding| {
+            let region = Region::of(model, &materials, finding)?;
+            let shot = choose_shot(model, &rendered, &region, tolerance, radius, size);
+            Some((region, shot))
+        })
+        .collect();
+    let pictures = shots
+        .par_iter()
+        .map(|shot| {
+            let Some((region, shot)) = shot else {
+                return Ok(None);
+            };
+            take(
+                model, profile, &base, &rendered, region, shot, size, tolerance,
+            )
+            .map(Some)
+        })
+        .collect::<Result<_, PreviewError>>()?;
+    Ok(Pictures {
+        sides: rendered.into_iter().map(|(image, _)| image).collect(),
+        findings: pictures,
+    })
+}
+
+/// The side that sees most of the region, and the crop or close-up it takes.
+fn choose_shot(
+    model: &Model,
+    rendered: &[(Image, DepthProbe)],
+    region: &Region,
+    tolerance: f32,
+    radius: f32,
+    size: u32,
+) -> Shot {
+    let positions = &model.geometry.positions;
+    let best = rendered
+        .iter()
+        .enumerate()
+        .map(|(side, (_, probe))| Sight {
+            side,
+            seen: region
+                .vertices
+                .iter()
+                .copied()
+                .filter(|&v| probe.sees(positions[v as usize], tolerance))
+                .collect(),
+        })
+        .fold(None::<Sight>, |best, s| match best {
+            Some(b) if b.seen.len() >= s.seen.len() => Some(b),
+            _ => Some(s),
+        })
+        .expect("four sides");
+    let focus_of = |vertices: &[u32]| {
+        let points: Vec<Vec3> = vertices.iter().map(|&v| positions[v as usize]).collect();
+        let lo = points.iter().fold(Vec3::INFINITY, |a, p| a.min(*p));
+        let hi = points.iter().fold(Vec3::NEG_INFINITY, |a, p| a.max(*p));
+        let centre = (lo + hi) * 0.5;
+        let reach = points
+            .iter()
+            .map(|p| p.distance(centre))
+            .fold(0.0f32, f32::max);
+        Focus {
+            centre,
+            radius: (reach * 1.6).max(radius * 0.06),
+        }
+    };
+    if best.seen.is_empty() {
+        // No side sees it: look along the region's mean normal.
+        let normal: Vec3 = region
+            .vertices
+            .iter()
+            .map(|&v| model.geometry.normals[v as usize])
+            .sum::<Vec3>()
+            .normalize_or(Vec3::Z);
+        return Shot::CloseUp {
+            view: "close-up along the surface".into(),
+            yaw_deg: normal.x.atan2(normal.z).to_degrees(),
+            pitch_deg: normal.y.clamp(-0.9, 0.9).asin().to_degrees(),
+            focus: focus_of(&region.vertices),
+        };
+    }
+    let probe = &rendered[best.side].1;
+    let pixels: Vec<Vec2> = best
+        .seen
+        .iter()
+        .filter_map(|&v| probe.project(positions[v as usize]).map(|(p, _)| p))
+        .collect();
+    let lo = pixels.iter().fold(Vec2::INFINITY, |a, p| a.min(*p));
+    let hi = pixels.iter().fold(Vec2::NEG_INFINITY, |a, p| a.max(*p));
+    let span = (hi - lo).max_element();
+    if span < CROP_MIN_SHARE * size as f32 {
+        return Shot::CloseUp {
+            view: format!("close-up from the {}", SIDES[best.side].name),
+            yaw_deg: SIDES[best.side].yaw_deg,
+            pitch_deg: 0.0,
+            focus: focus_of(&best.seen),
+        };
+    }
+    let side_px = (span * 1.35 + 24.0).min(probe.width.min(probe.height) as f32);
+    let centre = (lo + hi) * 0.5;
+    Shot::Crop {
+        side: best.side,
+        square: (
+            (centre.x - side_px * 0.5).round() as i64,
+            (centre.y - side_px * 0.5).round() as i64,
+            side_px.round() as u32,
+        ),
+        seen: best.seen,
+    }
+}
+
+/// Takes the picture: crops the side view, or renders the close-up; rings
+/// round the places it shows unless the finding is about the whole primitive.
+#[allow(clippy::too_many_arguments)]
+fn take(
+    model: &Model,
+    profile: &Profile,
+    base: &RenderOptions,
+    rendered: &[(Image, DepthProbe)],
+    region: &Region,
+    shot: &Shot,
+    size: u32,
+    tolerance: f32,
+) -> Result<FindingPicture, PreviewError> {
+    let positions = &model.geometry.positions;
+    match shot {
+        Shot::Crop { side, square, seen } => {
+            let (image, probe) = &rendered[*side];
+            let rings: Vec<Vec2> = if region.whole {
+                Vec::new()
+            } else {
+                seen.iter()
+                    .filter_map(|&v| probe.project(positions[v as usize]).map(|(p, _)| p))
+                    .collect()
+            };
+            Ok(FindingPicture {
+                image: crop_with_rings(image, *square, &rings, size),
+                view: SIDES[*side].name.to_string(),
+                shown: seen.len(),
+                sought: region.vertices.len(),
+                whole: region.whole,
+            })
+        }
+        Shot::CloseUp {
+            view,
+            yaw_deg,
+            pitch_deg,
+            focus,
+        } => {
+            let mut o = base.clone();
+            o.width = size;
+            o.height = size;
+            o.camera.view = View::Front;
+            o.camera.yaw_deg = *yaw_deg;
+            o.camera.pitch_deg = *pitch_deg;
+            o.camera.focus = Some(*focus);
+            let (image, probe) = rayon::join(
+                || render(model, profile, &o),
+                || DepthProbe::new(model, profile, &o),
+            );
+            let (mut image, probe) = (image?, probe?);
+            let seen: Vec<u32> = region
+                .vertices
+                .iter()
+                .copied()
+                .filter(|&v| probe.sees(positions[v as usize], tolerance))
+                .collect();
+            if !region.whole {
+                for &v in &seen {
+                    if let Some((p, _)) = probe.project(positions[v as usize]) {
+                        image.ring(p.x, p.y, RING_SHARE * size as f32 + 3.0);
+                    }
+                }
+            }
+            Ok(FindingPicture {
+                image,
+                view: view.clone(),
+                shown: seen.len(),
+                sought: region.vertices.len(),
+                whole: region.whole,
+            })
+        }
+    }
+}
+
+/// The square `(x, y, side)` of `image` (moved inside it where it would
+/// leave it), scaled to `size`×`size`, with a ring round each of `rings`
+/// (pixels of `image`).
+fn crop_with_rings(image: &Image, square: (i64, i64, u32), rings: &[Vec2], size: u32) -> Image {
+    let (x, y, side) = square;
+    let mut picture = image.crop_square(x, y, side, size);
+    // Where crop_square moved the square to, so the rings land right.
+    let side = side.clamp(1, image.width.min(image.height));
+    let x = x.clamp(0, i64::from(image.width - side)) as f32;
+    let y = y.clamp(0, i64::from(image.height - side)) as f32;
+    let scale = size as f32 / side as f32;
+    for p in rings {
+        picture.ring(
+            (p.x - x) * scale,
+            (p.y - y) * scale,
+            RING_SHARE * size as f32 + 3.0,
+        );
+    }
+    picture
+}
+
+/// A square of `image` round `points` (pixels of `image`), scaled to
+/// `size`×`size`, with a ring round each point: the picture of a texture
+/// finding on a texture's overlay. The whole image (its top-left square)
+/// without points.
+pub fn picture_around(image: &Image, points: &[Vec2], size: u32) -> Image {
+    let full = image.width.min(image.height);
+    if points.is_empty() {
+        return crop_with_rings(image, (0, 0, full), &[], size);
+    }
+    let lo = points.iter().fold(Vec2::INFINITY, |a, p| a.min(*p));
+    let hi = points.iter().fold(Vec2::NEG_INFINITY, |a, p| a.max(*p));
+    let side = ((hi - lo).max_element() * 1.5 + 48.0).min(full as f32);
+    let centre = (lo + hi) * 0.5;
+    let square = (
+        (centre.x - side * 0.5).round() as i64,
+        (centre.y - side * 0.5).round() as i64,
+        side.round() as u32,
+    );
+    crop_with_rings(image, square, points, size)
+}
