@@ -1,7 +1,7 @@
 //! `celkit demo` end to end: every file it lists exists, one per stage is
 //! checked by name; the lint and bake stages in detail (both samples'
 //! reports in every format, and the baked mistakes sample without the two
-//! findings the bakes fix).
+//! findings the bakes fix); the report page has both samples.
 
 use crate::support::lint::{celkit, codes};
 use crate::support::report::only_report_in;
@@ -47,6 +47,14 @@ fn demo_writes_lint_reports_and_the_bakes_remove_their_findings() {
         stderr.contains("gone after bake: COLOR_SRGB_SUSPECT, HULL_CRACK"),
         "{stderr}"
     );
+    let page = std::fs::read_to_string(dir.path().join("report.html")).unwrap();
+    for model in ["character.gltf", "character_mistakes.gltf"] {
+        assert!(
+            page.contains(&format!("{model}</a></td>")),
+            "{model} in the index"
+        );
+    }
+    assert!(page.matches("<article class=\"finding").count() >= 10);
     let stdout = String::from_utf8_lossy(&out.stdout);
     let listed: Vec<&str> = stdout.lines().skip(1).map(str::trim).collect();
     assert!(
@@ -64,6 +72,7 @@ fn demo_writes_lint_reports_and_the_bakes_remove_their_findings() {
         "render_character.png",
         "render_character_sheet.png",
         "render_mistakes-findings.png",
+        "report.html",
     ] {
         assert!(
             listed.iter().any(|f| f.ends_with(name)),

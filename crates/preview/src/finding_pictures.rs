@@ -175,8 +175,26 @@ enum Shot {
 /// Pixels a region must span in a side view to be cropped rather than
 /// shot close up, as a share of the picture size.
 const CROP_MIN_SHARE: f32 = 0.45;
-/// Ring radius as a share of the picture size.
-const RING_SHARE: f32 = 0.022;
+
+/// The radius of the rings round listed places in a picture of `size` pixels.
+fn ring_radius(size: u32) -> f32 {
+    0.022 * size as f32 + 3.0
+}
+
+/// What taking any finding's picture needs: the model, the options every
+/// frame starts from, the side views with their probes.
+struct Photographer<'a> {
+    model: &'a Model,
+    profile: &'a Profile,
+    /// The `findings` view at the side views' size.
+    base: RenderOptions,
+    /// The side views and their probes, in the order of [`SIDES`].
+    sides: Vec<(Image, DepthProbe)>,
+    /// Picture side, pixels.
+    size: u32,
+    /// The model's bounding radius.
+    radius: f32,
+}
 
 /// The four side views and every finding's picture, of `model` with its
 /// marks as they are (mark the findings first: [`Model::mark_findings`]).
@@ -190,17 +208,13 @@ pub fn finding_pictures(
         debug: Some(DebugView::Findings),
         ..options.render.clone()
     };
-    let at_side = |side: &Side| {
-        let mut o = base.clone();
-        o.camera.view = View::Front;
-        o.camera.yaw_deg = side.yaw_deg;
-        o.camera.focus = None;
-        o
-    };
-    let rendered: Vec<(Image, DepthProbe)> = SIDES
+    let sides: Vec<(Image, DepthProbe)> = SIDES
         .par_iter()
         .map(|side| {
-            let o = at_side(side);
+            let mut o = base.clone();
+            o.camera.view = View::Front;
+            o.camera.yaw_deg = side.yaw_deg;
+            o.camera.focus = None;
             let (image, probe) = rayon::join(
                 || render(model, profile, &o),
                 || DepthProbe::new(model, profile, &o),
@@ -208,64 +222,62 @@ pub fn finding_pictures(
             Ok((image?, probe?))
         })
         .collect::<Result<_, PreviewError>>()?;
-    let radius = bounding_sphere(model).map_or(1.0, |(_, r)| r);
-    let tolerance = radius * 0.01;
+    let photographer = Photographer {
+        model,
+        profile,
+        base,
+        sides,
+        size: options.size,
+        radius: bounding_sphere(model).map_or(1.0, |(_, r)| r),
+    };
     let materials = model.item_materials();
-    let size = options.size;
-    let shots: Vec<Option<(Region, Shot)>> = findings
+    let pictures = findings
         .par_iter()
-        .map(|finding| {
-            let region = Region::of(model, &materials, finding)?;
-            let shot = choose_shot(model, &rendered, &region, tolerance, radius, size);
-            Some((region, shot))
-        })
-        .collect();
-    let pictures = shots
-        .par_iter()
-        .map(|shot| {
-            let Some((region, shot)) = shot else {
-                return Ok(None);
-            };
-            take(
-                model, profile, &base, &rendered, region, shot, size, tolerance,
-            )
-            .map(Some)
+        .map(|finding| match Region::of(model, &materials, finding) {
+            Some(region) => photographer
+                .take(&region, &photographer.choose(&region))
+                .map(Some),
+            None => Ok(None),
         })
         .collect::<Result<_, PreviewError>>()?;
     Ok(Pictures {
-        sides: rendered.into_iter().map(|(image, _)| image).collect(),
+        sides: photographer
+            .sides
+            .into_iter()
+            .map(|(image, _)| image)
+            .collect(),
         findings: pictures,
     })
 }
 
-/// The side that sees most of the region, and the crop or close-up it takes.
-fn choose_shot(
-    model: &Model,
-    rendered: &[(Image, DepthProbe)],
-    region: &Region,
-    tolerance: f32,
-    radius: f32,
-    size: u32,
-) -> Shot {
-    let positions = &model.geometry.positions;
-    let best = rendered
-        .iter()
-        .enumerate()
-        .map(|(side, (_, probe))| Sight {
-            side,
-            seen: region
-                .vertices
-                .iter()
-                .copied()
-                .filter(|&v| probe.sees(positions[v as usize], tolerance))
-                .collect(),
-        })
-        .fold(None::<Sight>, |best, s| match best {
-            Some(b) if b.seen.len() >= s.seen.len() => Some(b),
-            _ => Some(s),
-        })
-        .expect("four sides");
-    let focus_of = |vertices: &[u32]| {
+impl Photographer<'_> {
+    /// How far in front of a place a surface may be and the place still be seen.
+    fn tolerance(&self) -> f32 {
+        self.radius * 0.01
+    }
+
+    /// The vertices of `vertices` that `probe` sees.
+    fn seen_by(&self, probe: &DepthProbe, vertices: &[u32]) -> Vec<u32> {
+        let positions = &self.model.geometry.positions;
+        vertices
+            .iter()
+            .copied()
+            .filter(|&v| probe.sees(positions[v as usize], self.tolerance()))
+            .collect()
+    }
+
+    /// Where `vertices` land in `probe`'s frame, in pixels.
+    fn pixels(&self, probe: &DepthProbe, vertices: &[u32]) -> Vec<Vec2> {
+        let positions = &self.model.geometry.positions;
+        vertices
+            .iter()
+            .filter_map(|&v| probe.project(positions[v as usize]).map(|(p, _)| p))
+            .collect()
+    }
+
+    /// The sphere a close-up of `vertices` frames.
+    fn focus_on(&self, vertices: &[u32]) -> Focus {
+        let positions = &self.model.geometry.positions;
         let points: Vec<Vec3> = vertices.iter().map(|&v| positions[v as usize]).collect();
         let lo = points.iter().fold(Vec3::INFINITY, |a, p| a.min(*p));
         let hi = points.iter().fold(Vec3::NEG_INFINITY, |a, p| a.max(*p));
@@ -276,125 +288,116 @@ fn choose_shot(
             .fold(0.0f32, f32::max);
         Focus {
             centre,
-            radius: (reach * 1.6).max(radius * 0.06),
+            radius: (reach * 1.6).max(self.radius * 0.06),
         }
-    };
-    if best.seen.is_empty() {
-        // No side sees it: look along the region's mean normal.
-        let normal: Vec3 = region
-            .vertices
-            .iter()
-            .map(|&v| model.geometry.normals[v as usize])
-            .sum::<Vec3>()
-            .normalize_or(Vec3::Z);
-        return Shot::CloseUp {
-            view: "close-up along the surface".into(),
-            yaw_deg: normal.x.atan2(normal.z).to_degrees(),
-            pitch_deg: normal.y.clamp(-0.9, 0.9).asin().to_degrees(),
-            focus: focus_of(&region.vertices),
-        };
     }
-    let probe = &rendered[best.side].1;
-    let pixels: Vec<Vec2> = best
-        .seen
-        .iter()
-        .filter_map(|&v| probe.project(positions[v as usize]).map(|(p, _)| p))
-        .collect();
-    let lo = pixels.iter().fold(Vec2::INFINITY, |a, p| a.min(*p));
-    let hi = pixels.iter().fold(Vec2::NEG_INFINITY, |a, p| a.max(*p));
-    let span = (hi - lo).max_element();
-    if span < CROP_MIN_SHARE * size as f32 {
-        return Shot::CloseUp {
-            view: format!("close-up from the {}", SIDES[best.side].name),
-            yaw_deg: SIDES[best.side].yaw_deg,
-            pitch_deg: 0.0,
-            focus: focus_of(&best.seen),
-        };
-    }
-    let side_px = (span * 1.35 + 24.0).min(probe.width.min(probe.height) as f32);
-    let centre = (lo + hi) * 0.5;
-    Shot::Crop {
-        side: best.side,
-        square: (
-            (centre.x - side_px * 0.5).round() as i64,
-            (centre.y - side_px * 0.5).round() as i64,
-            side_px.round() as u32,
-        ),
-        seen: best.seen,
-    }
-}
 
-/// Takes the picture: crops the side view, or renders the close-up; rings
-/// round the places it shows unless the finding is about the whole primitive.
-#[allow(clippy::too_many_arguments)]
-fn take(
-    model: &Model,
-    profile: &Profile,
-    base: &RenderOptions,
-    rendered: &[(Image, DepthProbe)],
-    region: &Region,
-    shot: &Shot,
-    size: u32,
-    tolerance: f32,
-) -> Result<FindingPicture, PreviewError> {
-    let positions = &model.geometry.positions;
-    match shot {
-        Shot::Crop { side, square, seen } => {
-            let (image, probe) = &rendered[*side];
-            let rings: Vec<Vec2> = if region.whole {
-                Vec::new()
-            } else {
-                seen.iter()
-                    .filter_map(|&v| probe.project(positions[v as usize]).map(|(p, _)| p))
-                    .collect()
-            };
-            Ok(FindingPicture {
-                image: crop_with_rings(image, *square, &rings, size),
-                view: SIDES[*side].name.to_string(),
-                shown: seen.len(),
-                sought: region.vertices.len(),
-                whole: region.whole,
+    /// The side that sees most of the region, and the crop or close-up it takes.
+    fn choose(&self, region: &Region) -> Shot {
+        let best = self
+            .sides
+            .iter()
+            .enumerate()
+            .map(|(side, (_, probe))| Sight {
+                side,
+                seen: self.seen_by(probe, &region.vertices),
             })
-        }
-        Shot::CloseUp {
-            view,
-            yaw_deg,
-            pitch_deg,
-            focus,
-        } => {
-            let mut o = base.clone();
-            o.width = size;
-            o.height = size;
-            o.camera.view = View::Front;
-            o.camera.yaw_deg = *yaw_deg;
-            o.camera.pitch_deg = *pitch_deg;
-            o.camera.focus = Some(*focus);
-            let (image, probe) = rayon::join(
-                || render(model, profile, &o),
-                || DepthProbe::new(model, profile, &o),
-            );
-            let (mut image, probe) = (image?, probe?);
-            let seen: Vec<u32> = region
+            .fold(None::<Sight>, |best, s| match best {
+                Some(b) if b.seen.len() >= s.seen.len() => Some(b),
+                _ => Some(s),
+            })
+            .expect("four sides");
+        if best.seen.is_empty() {
+            // No side sees it: look along the region's mean normal.
+            let normal: Vec3 = region
                 .vertices
                 .iter()
-                .copied()
-                .filter(|&v| probe.sees(positions[v as usize], tolerance))
-                .collect();
-            if !region.whole {
-                for &v in &seen {
-                    if let Some((p, _)) = probe.project(positions[v as usize]) {
-                        image.ring(p.x, p.y, RING_SHARE * size as f32 + 3.0);
+                .map(|&v| self.model.geometry.normals[v as usize])
+                .sum::<Vec3>()
+                .normalize_or(Vec3::Z);
+            return Shot::CloseUp {
+                view: "close-up along the surface".into(),
+                yaw_deg: normal.x.atan2(normal.z).to_degrees(),
+                pitch_deg: normal.y.clamp(-0.9, 0.9).asin().to_degrees(),
+                focus: self.focus_on(&region.vertices),
+            };
+        }
+        let probe = &self.sides[best.side].1;
+        let pixels = self.pixels(probe, &best.seen);
+        let lo = pixels.iter().fold(Vec2::INFINITY, |a, p| a.min(*p));
+        let hi = pixels.iter().fold(Vec2::NEG_INFINITY, |a, p| a.max(*p));
+        let span = (hi - lo).max_element();
+        if span < CROP_MIN_SHARE * self.size as f32 {
+            return Shot::CloseUp {
+                view: format!("close-up from the {}", SIDES[best.side].name),
+                yaw_deg: SIDES[best.side].yaw_deg,
+                pitch_deg: 0.0,
+                focus: self.focus_on(&best.seen),
+            };
+        }
+        let side_px = (span * 1.35 + 24.0).min(probe.width.min(probe.height) as f32);
+        let centre = (lo + hi) * 0.5;
+        Shot::Crop {
+            side: best.side,
+            square: (
+                (centre.x - side_px * 0.5).round() as i64,
+                (centre.y - side_px * 0.5).round() as i64,
+                side_px.round() as u32,
+            ),
+            seen: best.seen,
+        }
+    }
+
+    /// Takes the picture: crops the side view, or renders the close-up;
+    /// rings round the places it shows unless the finding is about the
+    /// whole primitive.
+    fn take(&self, region: &Region, shot: &Shot) -> Result<FindingPicture, PreviewError> {
+        let size = self.size;
+        let (image, view, seen) = match shot {
+            Shot::Crop { side, square, seen } => {
+                let (image, probe) = &self.sides[*side];
+                let rings = if region.whole {
+                    Vec::new()
+                } else {
+                    self.pixels(probe, seen)
+                };
+                let picture = crop_with_rings(image, *square, &rings, size);
+                (picture, SIDES[*side].name.to_string(), seen.clone())
+            }
+            Shot::CloseUp {
+                view,
+                yaw_deg,
+                pitch_deg,
+                focus,
+            } => {
+                let mut o = self.base.clone();
+                o.width = size;
+                o.height = size;
+                o.camera.view = View::Front;
+                o.camera.yaw_deg = *yaw_deg;
+                o.camera.pitch_deg = *pitch_deg;
+                o.camera.focus = Some(*focus);
+                let (image, probe) = rayon::join(
+                    || render(self.model, self.profile, &o),
+                    || DepthProbe::new(self.model, self.profile, &o),
+                );
+                let (mut image, probe) = (image?, probe?);
+                let seen = self.seen_by(&probe, &region.vertices);
+                if !region.whole {
+                    for p in self.pixels(&probe, &seen) {
+                        image.ring(p.x, p.y, ring_radius(size));
                     }
                 }
+                (image, view.clone(), seen)
             }
-            Ok(FindingPicture {
-                image,
-                view: view.clone(),
-                shown: seen.len(),
-                sought: region.vertices.len(),
-                whole: region.whole,
-            })
-        }
+        };
+        Ok(FindingPicture {
+            image,
+            view,
+            shown: seen.len(),
+            sought: region.vertices.len(),
+            whole: region.whole,
+        })
     }
 }
 
@@ -410,11 +413,7 @@ fn crop_with_rings(image: &Image, square: (i64, i64, u32), rings: &[Vec2], size:
     let y = y.clamp(0, i64::from(image.height - side)) as f32;
     let scale = size as f32 / side as f32;
     for p in rings {
-        picture.ring(
-            (p.x - x) * scale,
-            (p.y - y) * scale,
-            RING_SHARE * size as f32 + 3.0,
-        );
+        picture.ring((p.x - x) * scale, (p.y - y) * scale, ring_radius(size));
     }
     picture
 }
@@ -438,4 +437,82 @@ pub fn picture_around(image: &Image, points: &[Vec2], size: u32) -> Image {
         side.round() as u32,
     );
     crop_with_rings(image, square, points, size)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use cel_report::{Location, LocationKind, Severity};
+
+    /// A sphere, and a finding on the vertices of its back half near the equator.
+    fn sphere_and_findings() -> (Model, Vec<Finding>) {
+        let profile = Profile::ggxrd();
+        let mut sphere = crate::shapes::uv_sphere(32, 16, 1.0);
+        sphere.pointer = "/meshes/0/primitives/0".into();
+        let mut back = Location::new(LocationKind::Vertex, sphere.positions.len() as u64);
+        for (i, p) in sphere.positions.iter().enumerate() {
+            if p[2] < -0.9 && back.first.len() < 6 {
+                back.add_vertex(i, *p);
+            }
+        }
+        let pointer = "/meshes/0/primitives/0/attributes/COLOR_0";
+        let findings = vec![
+            Finding::new("BACK", Severity::Error, "on the back")
+                .at_pointer(pointer)
+                .with_location(back),
+            Finding::new("ALL", Severity::Warning, "everywhere").at_pointer(pointer),
+            Finding::new("TEXTURE", Severity::Warning, "on a texture"),
+        ];
+        let mut model = Model::from_geometry(crate::geometry::Geometry::from_primitives(
+            &[sphere],
+            &profile,
+        ));
+        let mut report = cel_report::Report::new("m.gltf");
+        report.findings = findings.clone();
+        model.mark_findings(&[report]);
+        (model, findings)
+    }
+
+    #[test]
+    fn each_finding_is_pictured_from_the_side_that_sees_it() {
+        let (model, findings) = sphere_and_findings();
+        let options = PictureOptions {
+            render: RenderOptions {
+                width: 160,
+                height: 160,
+                ssaa: 1,
+                ..RenderOptions::default()
+            },
+            size: 64,
+        };
+        let refs: Vec<&Finding> = findings.iter().collect();
+        let pictures = finding_pictures(&model, &Profile::ggxrd(), &refs, &options).unwrap();
+        assert_eq!(pictures.sides.len(), 4);
+        let back = pictures.findings[0].as_ref().expect("a picture");
+        assert!(back.view.ends_with("back"), "{}", back.view);
+        assert_eq!((back.shown, back.sought, back.whole), (6, 6, false));
+        assert_eq!((back.image.width, back.image.height), (64, 64));
+        // Rings were drawn: white pixels, which the findings view never paints.
+        let white = back
+            .image
+            .rgba
+            .chunks(4)
+            .filter(|p| p[..3] == [255; 3])
+            .count();
+        assert!(white > 20, "{white}");
+        let all = pictures.findings[1].as_ref().expect("a picture");
+        assert!(all.whole && all.sought == model.geometry.positions.len());
+        assert!(
+            all.caption().contains("of the primitive's"),
+            "{}",
+            all.caption()
+        );
+        assert!(
+            pictures.findings[2].is_none(),
+            "nothing to picture on the model"
+        );
+        // The same bytes again.
+        let again = finding_pictures(&model, &Profile::ggxrd(), &refs, &options).unwrap();
+        assert_eq!(pictures, again);
+    }
 }

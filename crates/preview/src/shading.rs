@@ -362,11 +362,15 @@ impl<'a> Shading<'a> {
                 if view == DebugView::LitMask {
                     return if lit { LIT_COLOUR } else { SHADOW_COLOUR };
                 }
-                let (mark, level) = match &frame.model.marks {
+                let (mark, place, item) = match &frame.model.marks {
                     Some(m) => s.mark(m),
-                    None => (0.0, 0),
+                    None => (0.0, 0, 0),
                 };
-                finding_colour(lit, level, mark > 0.25)
+                if mark > 0.25 && place > 0 {
+                    finding_colour(lit, place, true)
+                } else {
+                    finding_colour(lit, item, false)
+                }
             }
         }
     }

@@ -59,8 +59,9 @@ impl Surface<'_> {
         [mix(0), mix(1)]
     }
 
-    /// Interpolated "marked" weight and the highest level around.
-    pub(crate) fn mark(&self, marks: &FindingMarks) -> (f32, u8) {
+    /// Interpolated "marked" weight, the highest level of the marked
+    /// corners, and the level of the sample's primitive.
+    pub(crate) fn mark(&self, marks: &FindingMarks) -> (f32, u8, u8) {
         let lv = self.corners.map(|i| marks.vertex[i]);
         let mut weight = 0.0;
         for (l, b) in lv.iter().zip(self.weights) {
@@ -68,7 +69,6 @@ impl Surface<'_> {
                 weight += b;
             }
         }
-        let top = lv[0].max(lv[1]).max(lv[2]).max(marks.item[self.item()]);
-        (weight, top)
+        (weight, lv[0].max(lv[1]).max(lv[2]), marks.item[self.item()])
     }
 }

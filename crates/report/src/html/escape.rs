@@ -31,19 +31,6 @@ pub fn png_data_uri(png: &[u8]) -> String {
     )
 }
 
-/// A name usable in an `id` attribute: ASCII letters, digits and `-`.
-pub fn slug(text: &str) -> String {
-    let mut out = String::new();
-    for c in text.chars() {
-        if c.is_ascii_alphanumeric() {
-            out.push(c.to_ascii_lowercase());
-        } else if !out.ends_with('-') {
-            out.push('-');
-        }
-    }
-    out.trim_matches('-').to_string()
-}
-
 /// Escaped text whose `backquoted` spans become `<code>` (rule texts and
 /// hints quote commands and attribute names that way).
 ///
@@ -56,7 +43,7 @@ pub fn slug(text: &str) -> String {
 /// ```
 pub fn with_code(text: &str) -> String {
     let parts: Vec<&str> = text.split('`').collect();
-    if parts.len() % 2 == 0 {
+    if parts.len().is_multiple_of(2) {
         return escape(text);
     }
     parts

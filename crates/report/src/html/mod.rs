@@ -28,7 +28,7 @@ mod escape;
 mod index;
 mod model;
 
-pub use escape::{escape, png_data_uri, slug, with_code};
+pub use escape::{escape, png_data_uri, with_code};
 
 use std::borrow::Cow;
 
@@ -347,4 +347,135 @@ fn legend(legend: &Legend) -> String {
 /// `#rrggbb`.
 fn css_colour([r, g, b]: [u8; 3]) -> String {
     format!("#{r:02x}{g:02x}{b:02x}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{Finding, Location, LocationKind};
+
+    const RULES: &[Rule] = &[
+        Rule {
+            code: "SEAM",
+            default_severity: Severity::Error,
+            summary: "split corners disagree",
+            explanation: "Weld the `COLOR_0` values.",
+            check: (),
+        },
+        Rule {
+            code: "TINY",
+            default_severity: Severity::Warning,
+            summary: "too thin",
+            explanation: "Raise A.",
+            check: (),
+        },
+    ];
+
+    fn lint() -> Report {
+        let mut r = Report::new("m.gltf");
+        r.names = crate::Names::new(
+            [("/meshes/0".to_string(), "head".to_string())].into(),
+            [('A', "outline_thickness")],
+        );
+        let mut location = Location::new(LocationKind::Vertex, 100);
+        location.add_vertex(7, [0.5, 1.0, -0.25]);
+        r.push(
+            Finding::new("TINY", Severity::Warning, "thin <script>alert(1)</script>")
+                .at_pointer("/meshes/1/primitives/0/attributes/COLOR_0"),
+        );
+        r.push(
+            Finding::new("SEAM", Severity::Error, "seam")
+                .at_pointer("/meshes/0/primitives/0/attributes/COLOR_0")
+                .with_location(location)
+                .with_values(serde_json::json!({"channels": {"A": {"maxDifference": 0.15}}}))
+                .with_hint("run `celkit bake`"),
+        );
+        r.info.insert(
+            "primitives".into(),
+            serde_json::json!([{"pointer": "/meshes/0/primitives/0", "vertices": 100, "triangles": 50,
+                "color": {"format": "VEC4 FLOAT", "channels": {"A": {"control": "outline_thickness",
+                "min": 0.4, "max": 0.6, "mean": 0.5, "histogram": [0,0,0,0,40,60,0,0,0,0],
+                "standard": 0.5, "atStandard": 0.6}}}}]),
+        );
+        r
+    }
+
+    fn picture(caption: &str) -> Picture {
+        Picture {
+            png: vec![137, 80, 78, 71],
+            width: 4,
+            height: 2,
+            alt: "a view".into(),
+            caption: caption.into(),
+        }
+    }
+
+    #[test]
+    fn findings_are_grouped_by_mesh_then_severity_with_their_picture_and_explanation() {
+        let lint = lint();
+        let mut texture = Report::new("ilm.png");
+        texture.push(Finding::new("TINY", Severity::Warning, "a texel"));
+        let model = ModelPage::new("m.gltf")
+            .with_check(
+                Checked::new("lint", &lint, RULES)
+                    .with_pictures(vec![None, Some(picture("back · 1 of 1"))]),
+            )
+            .with_check(Checked::new("texcheck", &texture, RULES));
+        let html = page("t", &[model], "celkit test");
+        let head = html.find("<h3>Mesh 0 · head</h3>").expect("mesh 0 by name");
+        let mesh1 = html.find("<h3>Mesh 1</h3>").expect("mesh 1");
+        let tex = html.find("<h3>Texture ilm.png</h3>").expect("the texture");
+        assert!(head < mesh1 && mesh1 < tex);
+        let seam = html.find("data-rule=\"SEAM\"").unwrap();
+        assert!(head < seam && seam < mesh1, "SEAM is under mesh 0");
+        assert!(html[head..seam].contains("<h4>Errors (1)</h4>"));
+        // The picture, inlined, with its size and caption; the other card has none.
+        assert!(html.contains("<img class=\"shot\" src=\"data:image/png;base64,iVBORw==\" width=\"4\" height=\"2\" alt=\"a view\">"));
+        assert!(html.contains("<figcaption>back · 1 of 1</figcaption>"));
+        assert_eq!(html.matches("finding sev-warning no-picture").count(), 2);
+        // Words, tables, the hint's command, the explanation one click away.
+        assert!(html.contains("mesh “head” (mesh 0), primitive 0, COLOR_0: 1 of 100 vertices"));
+        assert!(html.contains("<td>A (outline thickness)</td><td class=\"n\">0.15</td>"));
+        assert!(html.contains("<strong>Fix:</strong> run <code>celkit bake</code>"));
+        assert!(html.contains("<details class=\"rule\"><summary>What SEAM means</summary><p><strong>Split corners disagree.</strong> Weld the <code>COLOR_0</code> values.</p></details>"));
+        // The charts of mesh 0's colours; the contents table; the filters.
+        assert_eq!(html.matches("<svg class=\"chart\"").count(), 1);
+        assert!(html.contains("<a href=\"#m0-g0\">Mesh 0 · head</a>"));
+        assert!(html.contains("<option>SEAM</option><option>TINY</option>"));
+        // Hostile text is text; the page's only script is its own.
+        assert!(html.contains("thin &lt;script&gt;alert(1)&lt;/script&gt;"));
+        assert_eq!(html.matches("<script>").count(), 1);
+        assert!(!html.contains("http"));
+    }
+
+    #[test]
+    fn the_same_reports_give_the_same_bytes_and_a_batch_is_indexed_worst_first() {
+        let lint = lint();
+        let clean = Report::new("clean.gltf");
+        let pages = || {
+            let models = vec![
+                ModelPage::new("clean.gltf").with_check(Checked::new("lint", &clean, RULES)),
+                ModelPage::new("m.gltf").with_check(Checked::new("lint", &lint, RULES)),
+                {
+                    let mut broken = ModelPage::new("broken.gltf");
+                    broken.error = Some("broken.gltf: not JSON".into());
+                    broken
+                },
+            ];
+            page("batch", &models, "celkit test")
+        };
+        let html = pages();
+        assert_eq!(html, pages());
+        let index = &html[html.find("<table class=\"index\">").unwrap()..];
+        let rows: Vec<usize> = ["#m2", "#m1", "#m0"]
+            .iter()
+            .map(|a| index.find(&format!("href=\"{a}\"")).unwrap())
+            .collect();
+        assert!(
+            rows[0] < rows[1] && rows[1] < rows[2],
+            "unreadable, then errors, then clean"
+        );
+        assert!(html.contains("Could not be checked: broken.gltf: not JSON"));
+        assert!(html.contains("<span class=\"badge clean\">no findings</span>"));
+    }
 }

@@ -94,7 +94,16 @@ pub fn picture_model(
         overlays,
         incomplete,
     } = checked;
-    let mut model = Model::from_scene(&scene, profile)?;
+    let mut model = match Model::from_scene(&scene, profile) {
+        Ok(model) => model,
+        Err(error) => {
+            // The checkers have said what is wrong; the page keeps their findings.
+            page.notes.push(format!(
+                "no pictures: the preview cannot draw the model: {error}"
+            ));
+            return Ok((page, incomplete));
+        }
+    };
     let on_model: Vec<usize> = (0..page.checks.len())
         .filter(|&c| overlays[c].is_none())
         .collect();
