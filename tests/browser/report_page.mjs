@@ -96,7 +96,9 @@ await page.selectOption("#rule", "");
 async function to_first_group(p) {
   await p.evaluate(() => {
     const group = document.querySelector(".group");
-    if (group) window.scrollTo(0, group.getBoundingClientRect().top + window.scrollY - 70);
+    const bar = document.getElementById("filters");
+    const covered = bar ? bar.getBoundingClientRect().height + 16 : 0;
+    if (group) window.scrollTo(0, group.getBoundingClientRect().top + window.scrollY - covered);
   });
 }
 await to_first_group(page);

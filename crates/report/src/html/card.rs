@@ -51,7 +51,7 @@ fn values_html(values: &serde_json::Value, names: &Names) -> String {
     }
     let mut html = String::new();
     if !tables.is_empty() || !pairs.is_empty() {
-        html.push_str("<div class=\"values\">");
+        html.push_str("<div class=\"value-tables\">");
         html.push_str(&tables);
         if !pairs.is_empty() {
             html.push_str(&format!(
