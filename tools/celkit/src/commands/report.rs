@@ -152,12 +152,12 @@ pub fn run(args: Args) -> Result<ExitCode> {
         .map(|(path, result)| {
             let status = match result {
                 Err(error) => {
-                    eprintln!("celkit: error: {error:#}");
+                    log!("celkit: error: {error:#}");
                     FileStatus::Unreadable
                 }
                 Ok((page, incomplete)) => {
                     for note in page.notes.iter().filter(|_| *incomplete) {
-                        eprintln!("celkit: {}: {note}", path.display());
+                        log!("celkit: {}: {note}", path.display());
                     }
                     if *incomplete {
                         FileStatus::Unreadable
@@ -172,6 +172,6 @@ pub fn run(args: Args) -> Result<ExitCode> {
         })
         .collect();
     common::write_atomic(&args.output, render_page(&files, results).as_bytes())?;
-    eprintln!("wrote {}", args.output.display());
+    log!("wrote {}", args.output.display());
     Ok(common::summarise(&statuses))
 }
