@@ -2,7 +2,7 @@
 //! mistake of samples/README.md with a picture that is a real PNG; the page
 //! is self-contained (nothing to fetch), the same bytes for any `--jobs`; a
 //! batch opens with its models worst first; a texture finding is pictured on
-//! its texture; a model that cannot be read is an error on the page and
+//! its texture (texcheck's overlay, or the lines check's); a model that cannot be read is an error on the page and
 //! exit code 2; outputs over inputs or folders are refused.
 
 use std::path::Path;
@@ -215,6 +215,17 @@ fn a_texture_finding_is_pictured_on_its_texture() {
         .count();
     assert!(red > 20, "{red} red pixels");
     assert!(page.contains("texture overlay: the texels a finding lists"));
+    // The lines check finds the same contact on the texture (its pointer is
+    // the texture, not a mesh): pictured on its own overlay.
+    let lines = cards
+        .iter()
+        .find(|(_, body)| body.contains("<span class=\"checker\">lines check"))
+        .expect("the lines check's finding");
+    assert!(attribute(lines.0, "data-pointer")
+        .unwrap()
+        .starts_with("/textures/"));
+    assert_eq!(images(lines.1).len(), 1, "{}", lines.1);
+    assert!(page.contains("line texture overlay (lines check)"));
     // The texture is checked once, though three materials name it.
     assert_eq!(page.matches("texcheck (preset ggxrd-ilm) of").count(), 1);
 }

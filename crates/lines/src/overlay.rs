@@ -17,6 +17,45 @@ pub struct Overlay {
     primitives: BTreeMap<String, Vec<[[f64; 2]; 3]>>,
 }
 
+/// The colour of the UV wireframe.
+const WIRE: Rgb<u8> = Rgb([60, 110, 255]);
+
+/// The grey of a mask value: 64 ink … 214 paper.
+fn grey(mask: f32) -> u8 {
+    (64.0 + 150.0 * mask.clamp(0.0, 1.0)).round() as u8
+}
+
+/// What the overlay's colours mean, as a legend for the HTML report.
+pub fn overlay_legend() -> cel_report::html::Legend {
+    use cel_report::html::{Legend, LegendEntry, Swatch};
+    let entry = |swatch, label: &str| LegendEntry {
+        swatch,
+        label: label.into(),
+    };
+    let severity = |s| colour(s).map_or([0; 3], |c| c.0);
+    Legend {
+        title: "line texture overlay (lines check)".into(),
+        entries: vec![
+            entry(
+                Swatch::Ramp(vec![[grey(0.0); 3], [grey(1.0); 3]]),
+                "the line mask: ink dark, paper light",
+            ),
+            entry(
+                Swatch::Colour(WIRE.0),
+                "the UV wireframe of the checked primitives",
+            ),
+            entry(
+                Swatch::Colour(severity(Severity::Error)),
+                "error: the triangles and texels the finding names",
+            ),
+            entry(
+                Swatch::Colour(severity(Severity::Warning)),
+                "warning: the triangles and texels the finding names",
+            ),
+        ],
+    }
+}
+
 fn colour(severity: Severity) -> Option<Rgb<u8>> {
     match severity {
         Severity::Error => Some(Rgb([230, 30, 30])),
@@ -86,10 +125,10 @@ impl Overlay {
     /// Paints `findings` over `mask`.
     pub fn paint(&self, mask: &LineMask, findings: &[Finding]) -> RgbImage {
         let mut image = RgbImage::from_fn(mask.width, mask.height, |x, y| {
-            let v = (64.0 + 150.0 * mask.get(x, y).clamp(0.0, 1.0)).round() as u8;
+            let v = grey(mask.get(x, y));
             Rgb([v, v, v])
         });
-        let wire = Rgb([60, 110, 255]);
+        let wire = WIRE;
         for triangles in self.primitives.values() {
             for t in triangles {
                 for k in 0..3 {

@@ -26,21 +26,55 @@ pub struct CheckedModel {
     pub scene: Scene,
     /// Its page with the checkers' reports (no pictures yet) and notes.
     pub page: ModelPage<'static>,
-    /// For each check of the page, the overlay of its texture (texcheck
-    /// checks only) and how many overlay pixels a texel spans.
-    pub overlays: Vec<Option<(Image, f32)>>,
+    /// For each check of the page, where its findings are pictured.
+    pub pictured: Vec<Pictured>,
     /// A checker could not run (an unreadable texture): exit code 2.
     pub incomplete: bool,
 }
 
+/// A texture's overlay picture, and how many of its pixels a texel spans.
+pub struct TextureOverlay {
+    /// The overlay.
+    pub image: Image,
+    /// Overlay pixels per texel.
+    pub scale: f32,
+}
+
+impl TextureOverlay {
+    /// An RGB8 overlay of a `texels_wide` texture.
+    fn from_rgb(width: u32, height: u32, rgb: &[u8], texels_wide: u32) -> TextureOverlay {
+        let rgba = rgb
+            .chunks_exact(3)
+            .flat_map(|c| [c[0], c[1], c[2], 255])
+            .collect();
+        TextureOverlay {
+            image: Image {
+                width,
+                height,
+                rgba,
+            },
+            scale: width as f32 / texels_wide.max(1) as f32,
+        }
+    }
+}
+
+/// Where a check's findings are pictured.
+pub struct Pictured {
+    /// On the model (lint, lines check), where their pointers place them.
+    pub on_model: bool,
+    /// On this texture's overlay: every finding of a texture check, and the
+    /// findings with texels that the model does not place.
+    pub overlay: Option<TextureOverlay>,
+}
+
 impl CheckedModel {
-    fn add(&mut self, checker: &str, report: Report, rules: Vec<Rule>) {
+    fn add(&mut self, checker: &str, report: Report, rules: Vec<Rule>, pictured: Pictured) {
         self.page.checks.push(Checked::owning(
             checker,
             Cow::Owned(report),
             Cow::Owned(rules),
         ));
-        self.overlays.push(None);
+        self.pictured.push(pictured);
     }
 }
 
@@ -94,15 +128,37 @@ pub fn check_model(
     let uri = path.display().to_string();
     let mut checked = CheckedModel {
         page: ModelPage::new(uri.clone()),
-        overlays: Vec::new(),
+        pictured: Vec::new(),
         incomplete: false,
         scene,
     };
     let scene = &checked.scene;
     let mut lint = cel_lint::lint_scene(scene, profile, &uri);
     filter.apply(&mut lint);
+    // The lines check's own overlay (the mask, the UV layout, its findings,
+    // scaled up) pictures its findings on the texture.
     let mut lines = match check_scene(scene, profile, &MaskOptions::default(), &uri) {
-        Ok(check) => Some(check.report),
+        Ok(mut check) => {
+            filter.apply(&mut check.report);
+            let overlay = check.overlay.as_ref().map(|(mask, overlay)| {
+                let painted = overlay.paint(mask, &check.report.findings);
+                let image = image::DynamicImage::ImageRgb8(painted);
+                // Whole overlay pixels per texel, so a texel stays a square.
+                let scale = (512 / mask.width.max(mask.height).max(1)).clamp(1, 8);
+                let big = image.resize_exact(
+                    mask.width * scale,
+                    mask.height * scale,
+                    image::imageops::FilterType::Nearest,
+                );
+                TextureOverlay::from_rgb(
+                    big.width(),
+                    big.height(),
+                    big.to_rgb8().as_raw(),
+                    mask.width,
+                )
+            });
+            Some((check.report, overlay))
+        }
         Err(LinesError::NoLineTexture { .. }) => {
             checked.page.notes.push(
                 "lines check: no material names a line texture, so there is nothing to check."
@@ -132,17 +188,30 @@ pub fn check_model(
             }
         }
     }
-    checked.add("lint", lint, docs(cel_lint::RULES));
-    if let Some(lines) = lines.take() {
-        checked.add("lines check", lines, docs(cel_lines::RULES));
+    let on_model = |overlay| Pictured {
+        on_model: true,
+        overlay,
+    };
+    checked.add("lint", lint, docs(cel_lint::RULES), on_model(None));
+    if let Some((lines, overlay)) = lines.take() {
+        checked.add(
+            "lines check",
+            lines,
+            docs(cel_lines::RULES),
+            on_model(overlay),
+        );
     }
     for (report, overlay, preset) in textures {
+        let pictured = Pictured {
+            on_model: false,
+            overlay: Some(overlay),
+        };
         checked.add(
             &format!("texcheck (preset {preset})"),
             report,
             docs(cel_texpack::RULES),
+            pictured,
         );
-        *checked.overlays.last_mut().expect("just added") = Some(overlay);
     }
     Ok(checked)
 }
@@ -155,7 +224,7 @@ fn check_one_texture(
     preset_name: &'static str,
     profile: &Profile,
     filter: &FilterOptions,
-) -> Result<(Report, (Image, f32), &'static str)> {
+) -> Result<(Report, TextureOverlay, &'static str)> {
     let preset = Preset::resolve(preset_name).map_err(|e| anyhow!(e))?;
     let (label, bytes) = scene.cel_texture_bytes(texture).map_err(|e| anyhow!(e))?;
     let decoded =
@@ -168,16 +237,11 @@ fn check_one_texture(
     });
     filter.apply(&mut report);
     let pixels = texture_overlay(&decoded.raster, &preset, &marks);
-    let scale = pixels.width as f32 / decoded.raster.width().max(1) as f32;
-    let rgba = pixels
-        .bytes
-        .chunks_exact(3)
-        .flat_map(|c| [c[0], c[1], c[2], 255])
-        .collect();
-    let overlay = Image {
-        width: pixels.width,
-        height: pixels.height,
-        rgba,
-    };
-    Ok((report, (overlay, scale), preset_name))
+    let overlay = TextureOverlay::from_rgb(
+        pixels.width,
+        pixels.height,
+        &pixels.bytes,
+        decoded.raster.width(),
+    );
+    Ok((report, overlay, preset_name))
 }

@@ -14,7 +14,7 @@ use cel_report::{Finding, Report};
 use glam::Vec2;
 use rayon::prelude::*;
 
-use super::checks::CheckedModel;
+use super::checks::{CheckedModel, Pictured};
 
 /// The sizes and supersampling of a page's pictures.
 #[derive(Debug, Clone, Copy)]
@@ -91,21 +91,39 @@ pub fn picture_model(
     let CheckedModel {
         scene,
         mut page,
-        overlays,
+        pictured,
         incomplete,
     } = checked;
-    let mut model = match Model::from_scene(&scene, profile) {
-        Ok(model) => model,
-        Err(error) => {
-            // The checkers have said what is wrong; the page keeps their findings.
-            page.notes.push(format!(
-                "no pictures: the preview cannot draw the model: {error}"
-            ));
-            return Ok((page, incomplete));
+    for check in &mut page.checks {
+        check.pictures = vec![None; check.report.findings.len()];
+    }
+    match Model::from_scene(&scene, profile) {
+        Ok(model) => {
+            if let Err(error) = picture_on_model(model, &mut page, &pictured, profile, sizes) {
+                // The checkers have said what is wrong; the page keeps their findings.
+                page.notes
+                    .push(format!("no pictures of the model: {error:#}"));
+            }
         }
-    };
+        Err(error) => page.notes.push(format!(
+            "no pictures of the model: the preview cannot draw it: {error}"
+        )),
+    }
+    picture_on_textures(&mut page, &pictured, sizes)?;
+    Ok((page, incomplete))
+}
+
+/// The pictures of the findings the model places, the debug views, the
+/// turntable and the thumbnail.
+fn picture_on_model(
+    mut model: Model,
+    page: &mut ModelPage<'static>,
+    pictured: &[Pictured],
+    profile: &Profile,
+    sizes: &PictureSizes,
+) -> Result<()> {
     let on_model: Vec<usize> = (0..page.checks.len())
-        .filter(|&c| overlays[c].is_none())
+        .filter(|&c| pictured[c].on_model)
         .collect();
     let reports: Vec<Report> = on_model
         .iter()
@@ -119,11 +137,7 @@ pub fn picture_model(
     };
     let pictures = match finding_pictures(&model, profile, &findings, &options) {
         Ok(pictures) => pictures,
-        Err(PreviewError::Empty { reason, .. }) => {
-            page.notes
-                .push(format!("no pictures: nothing to render ({reason})"));
-            return Ok((page, incomplete));
-        }
+        Err(PreviewError::Empty { reason, .. }) => bail!("nothing to render ({reason})"),
         Err(error) => return Err(error.into()),
     };
     // Finding pictures, check by check, encoded in parallel.
@@ -148,43 +162,64 @@ pub fn picture_model(
         let n = page.checks[c].report.findings.len();
         page.checks[c].pictures = next.by_ref().take(n).collect();
     }
-    let mut texture_findings = false;
-    for (c, overlay) in overlays.iter().enumerate() {
-        let Some((overlay, scale)) = overlay else {
-            continue;
-        };
-        let check = &mut page.checks[c];
-        texture_findings |= !check.report.findings.is_empty();
-        check.pictures = check
-            .report
-            .findings
-            .par_iter()
-            .map(|f| {
-                let points = texel_points(f, *scale);
-                let image = picture_around(overlay, &points, sizes.finding);
-                let caption = if points.is_empty() {
-                    format!("{} (the whole texture)", check.report.uri)
-                } else {
-                    format!(
-                        "{}: {} listed texels, ringed",
-                        check.report.uri,
-                        points.len()
-                    )
-                };
-                picture(&image, format!("{} on the texture", f.code), caption).map(Some)
-            })
-            .collect::<Result<_>>()?;
-    }
     page.picture_legends.push(findings_legend(true));
-    if texture_findings {
-        page.picture_legends
-            .push(cel_texpack::check::overlay_legend());
-    }
     page.views = views(&model, profile, sizes, &pictures.sides)?;
     let (turntable, thumbnail) = turntable(&model, profile, sizes)?;
     page.turntable = Some(turntable);
     page.thumbnail = Some(thumbnail);
-    Ok((page, incomplete))
+    Ok(())
+}
+
+/// The pictures on a texture's overlay: every finding of a texture check,
+/// and each finding of another check that lists texels and has no picture
+/// on the model; with the overlay's legend where it pictured any.
+fn picture_on_textures(
+    page: &mut ModelPage<'static>,
+    pictured: &[Pictured],
+    sizes: &PictureSizes,
+) -> Result<()> {
+    for (c, how) in pictured.iter().enumerate() {
+        let Some(overlay) = &how.overlay else {
+            continue;
+        };
+        let check = &mut page.checks[c];
+        let uri = check.report.uri.clone();
+        let made: Vec<Option<Picture>> = check
+            .report
+            .findings
+            .par_iter()
+            .zip(check.pictures.par_iter())
+            .map(|(f, done)| {
+                let points = texel_points(f, overlay.scale);
+                if done.is_some() || (how.on_model && points.is_empty()) {
+                    return Ok(done.clone());
+                }
+                let image = picture_around(&overlay.image, &points, sizes.finding);
+                let caption = if points.is_empty() {
+                    format!("{uri} (the whole texture)")
+                } else {
+                    format!("the texture: {} listed texels, ringed", points.len())
+                };
+                picture(&image, format!("{} on the texture", f.code), caption).map(Some)
+            })
+            .collect::<Result<_>>()?;
+        let any = made
+            .iter()
+            .zip(&check.pictures)
+            .any(|(new, old)| new.is_some() && old.is_none());
+        check.pictures = made;
+        if any {
+            let legend = if how.on_model {
+                cel_lines::overlay::overlay_legend()
+            } else {
+                cel_texpack::check::overlay_legend()
+            };
+            if !page.picture_legends.contains(&legend) {
+                page.picture_legends.push(legend);
+            }
+        }
+    }
+    Ok(())
 }
 
 /// The four findings views (scaled down) and every other debug view from
