@@ -41,7 +41,7 @@ pub use corners::corner_contacts;
 pub use ink_map::InkMap;
 pub use isolated::isolated_texels;
 pub use off_axis::off_axis_texels;
-pub use runs::{Orientation, Runs};
+pub use runs::{Orientation, Runs, ANALYSIS_BYTES_PER_TEXEL};
 pub use thin::thin_lines;
 
 /// A texel darker than this is ink: where bilinear filtering draws the line's edge.

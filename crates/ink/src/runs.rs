@@ -18,6 +18,12 @@ pub enum Orientation {
     Junction,
 }
 
+/// The most bytes [`Runs::analyse`] holds per texel of the mask: the ink
+/// flag and three `u32` per texel kept (both runs and the line label),
+/// and while it works a component label per texel, a flag copy and one
+/// `u32` per ink texel for the thickness medians.
+pub const ANALYSIS_BYTES_PER_TEXEL: u64 = 1 + 3 * 4 + 4 + 1 + 4;
+
 /// Per-texel runs and line labels of a mask.
 #[derive(Debug, Clone)]
 pub struct Runs {

@@ -37,7 +37,7 @@ pub enum LinesError {
         /// The file.
         path: PathBuf,
         /// The decoder's reason.
-        source: image::ImageError,
+        source: cel_limits::ImageLimitError,
     },
     /// The scene could not give what the check needs (a texture's image).
     #[error(transparent)]
@@ -49,6 +49,17 @@ pub enum LinesError {
         path: PathBuf,
         /// The material extras field that would name it (`ilmTexture` or `lineTexture`).
         field: &'static str,
+    },
+    /// The UV layout of a primitive covers the texture so many times over
+    /// that checking it would take work out of all proportion to the data.
+    #[error("{}: {pointer}: {source}", path.display())]
+    LayoutTooLarge {
+        /// The scene's file.
+        path: PathBuf,
+        /// JSON pointer of the `TEXCOORD_n` attribute.
+        pointer: String,
+        /// How far over.
+        source: crate::check::footprint::LayoutTooLarge,
     },
     /// The triangulation of a closed patch failed.
     #[error("{place}: triangulation failed: {reason}")]

@@ -7,7 +7,13 @@ use std::path::Path;
 
 use cel_sampling::{encode_png as encode_png_bytes, Compression, PngColor, PngDepth, PngImage};
 
+use cel_limits::{ImageLimitError, ImageLimits, Meter};
+
 use crate::LinesError;
+
+/// Bytes per texel that a line mask and its ink analysis hold: the `f32`
+/// value and [`cel_ink::ANALYSIS_BYTES_PER_TEXEL`].
+pub const MASK_BYTES_PER_TEXEL: u64 = 4 + cel_ink::ANALYSIS_BYTES_PER_TEXEL;
 
 /// A line mask: row-major values in [0, 1], row 0 at the top (glTF `v = 0`).
 #[derive(Debug, Clone, PartialEq)]
@@ -96,25 +102,74 @@ impl LineMask {
 
     /// Takes channel `channel` (0 R … 3 A) of a decoded image as the mask.
     /// A greyscale image without alpha (what `celkit lines texture` writes)
-    /// is a mask in every channel, A included.
+    /// is a mask in every channel, A included; a grey image with alpha has
+    /// its grey in R, G and B; an image without alpha reads A as 1. Read
+    /// texel by texel, with no RGBA copy of the image.
     pub fn from_image(image: &image::DynamicImage, channel: usize) -> Self {
-        let grey = !image.color().has_alpha() && !image.color().has_color();
-        let channel = if grey { 0 } else { channel };
-        let rgba = image.to_rgba32f();
+        let color = image.color();
+        let channels = usize::from(color.channel_count());
+        let depth = usize::from(color.bytes_per_pixel()) / channels;
+        // Which stored channel holds the asked one; `None`: an absent alpha.
+        let source = match (channels, channel.min(3)) {
+            (1, _) => Some(0),
+            (2, 3) => Some(1),
+            (2, _) => Some(0),
+            (3, 3) => None,
+            (_, c) => Some(c),
+        };
+        let bytes = image.as_bytes();
+        let value = |texel: usize| -> f32 {
+            let Some(c) = source else { return 1.0 };
+            let at = (texel * channels + c) * depth;
+            match depth {
+                1 => f32::from(bytes[at]) / 255.0,
+                2 => f32::from(u16::from_ne_bytes([bytes[at], bytes[at + 1]])) / 65535.0,
+                _ => f32::from_ne_bytes([bytes[at], bytes[at + 1], bytes[at + 2], bytes[at + 3]]),
+            }
+        };
+        let (width, height) = (image.width(), image.height());
         LineMask {
-            width: rgba.width(),
-            height: rgba.height(),
-            values: rgba.pixels().map(|p| p.0[channel.min(3)]).collect(),
+            width,
+            height,
+            values: (0..width as usize * height as usize).map(value).collect(),
         }
     }
 
-    /// Reads channel `channel` of the image file at `path`.
-    pub fn read(path: &Path, channel: usize) -> Result<Self, LinesError> {
-        let image = image::open(path).map_err(|source| LinesError::Image {
+    /// [`LineMask::from_image`], with the mask and its ink analysis
+    /// ([`MASK_BYTES_PER_TEXEL`]) charged to `meter` first.
+    pub fn charged(
+        image: &image::DynamicImage,
+        channel: usize,
+        meter: &Meter,
+    ) -> Result<Self, cel_limits::OverBudget> {
+        let (width, height) = (image.width(), image.height());
+        meter.charge_items(
+            u64::from(width) * u64::from(height),
+            MASK_BYTES_PER_TEXEL,
+            || format!("the {width}×{height} line mask and its ink analysis"),
+        )?;
+        Ok(Self::from_image(image, channel))
+    }
+
+    /// Reads channel `channel` of the image file at `path`, decoded and
+    /// analysed under `meter` (see [`LineMask::charged`]).
+    pub fn read(path: &Path, channel: usize, meter: &Meter) -> Result<Self, LinesError> {
+        let image_error = |source| LinesError::Image {
+            path: path.to_path_buf(),
+            source,
+        };
+        let bytes = std::fs::read(path).map_err(|source| LinesError::Io {
             path: path.to_path_buf(),
             source,
         })?;
-        Ok(Self::from_image(&image, channel))
+        let hint = image::ImageFormat::from_path(path).ok();
+        let image =
+            cel_limits::decode_image(&bytes, hint, ImageLimits::default(), meter, "the image")
+                .map_err(image_error)?;
+        let mask = Self::charged(&image, channel, meter)
+            .map_err(|e| image_error(ImageLimitError::OverBudget(e)));
+        meter.release(image.as_bytes().len() as u64);
+        mask
     }
 
     /// The mask as 8-bit greyscale (`round(value · 255)`).

@@ -31,6 +31,15 @@ pub enum PreviewError {
         /// What is wrong, with the vertex.
         reason: String,
     },
+    /// Rendering the model would pass its memory budget
+    /// ([`cel_scene::Scene::memory`]); nothing was allocated for it.
+    #[error("{path}: {reason}")]
+    Budget {
+        /// The model.
+        path: PathBuf,
+        /// The charge that was refused.
+        reason: cel_scene::OverBudget,
+    },
     /// A texture could not be read.
     #[error("{path}: {pointer}: {reason}")]
     Texture {

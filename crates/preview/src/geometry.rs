@@ -55,8 +55,12 @@ pub struct Geometry {
 impl Geometry {
     /// Flattens every mesh instance of `scene`. Meshes no node instances are
     /// drawn only when no node instances any mesh (a bare mesh library).
+    /// What they take is charged to the scene's memory budget first.
     pub fn from_scene(scene: &Scene, profile: &Profile) -> Result<Geometry, PreviewError> {
+        let (vertices, triangles) = crate::memory::scene_counts(scene);
+        crate::memory::charge_geometry(scene, vertices, triangles)?;
         let mut geometry = Geometry::default();
+        geometry.reserve_exact(vertices, triangles);
         for instance in scene.mesh_instances() {
             for primitive in &instance.mesh.primitives {
                 match instance.place(primitive) {

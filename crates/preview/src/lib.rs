@@ -27,6 +27,7 @@ pub mod hull;
 mod image_out;
 pub mod inner_lines;
 pub mod materials;
+mod memory;
 mod options;
 pub mod post_outline;
 pub mod raster;

@@ -108,9 +108,33 @@ impl Default for ShadingMaterial {
     }
 }
 
-fn to_texture(image: image::DynamicImage, srgb: bool) -> Option<Texture> {
-    let rgba = image.to_rgba8();
-    Texture::from_rgba8(rgba.width(), rgba.height(), rgba.as_raw(), srgb)
+/// The sampled texture (and mip chain, when asked for) of a decoded
+/// `image`, charged to the scene's memory budget before it is made; the
+/// decoded image's own charge is given back once it is converted.
+fn to_texture(
+    scene: &Scene,
+    image: image::DynamicImage,
+    srgb: bool,
+    mipmaps: bool,
+    path: &Path,
+    pointer: &str,
+) -> Result<(Arc<Texture>, Option<Arc<MipChain>>), PreviewError> {
+    let (width, height) = (image.width(), image.height());
+    let charged = crate::memory::charge_texture(scene, width, height, mipmaps, || {
+        format!("the render's {width}×{height} texture")
+    });
+    let decoded = image.as_bytes().len() as u64;
+    let converted = charged
+        .map_err(|e| texture_error(path, pointer, e))
+        .and_then(|()| {
+            let rgba = image.into_rgba8();
+            Texture::from_rgba8(rgba.width(), rgba.height(), rgba.as_raw(), srgb)
+                .ok_or_else(|| texture_error(path, pointer, "empty image"))
+        });
+    scene.memory.release(decoded);
+    let texture = converted?;
+    let mips = mipmaps.then(|| Arc::new(MipChain::new(&texture)));
+    Ok((Arc::new(texture), mips))
 }
 
 fn texture_error(path: &Path, pointer: &str, reason: impl ToString) -> PreviewError {
@@ -125,13 +149,12 @@ fn bind_ref(scene: &Scene, r: &TextureRef, srgb: bool) -> Result<BoundTexture, P
     let image = scene
         .decode_texture(r.texture)
         .map_err(|e| texture_error(&scene.path, &r.pointer, e))?;
-    let texture = to_texture(image, srgb)
-        .ok_or_else(|| texture_error(&scene.path, &r.pointer, "empty image"))?;
     let sampler = scene.textures.get(r.texture);
     let mipmaps = sampler.is_none_or(|s| s.mipmaps);
+    let (texture, mips) = to_texture(scene, image, srgb, mipmaps, &scene.path, &r.pointer)?;
     Ok(BoundTexture {
-        mips: mipmaps.then(|| Arc::new(MipChain::new(&texture))),
-        texture: Arc::new(texture),
+        mips,
+        texture,
         texcoord: r.texcoord,
         wrap_s: sampler.map(|s| s.wrap_s).unwrap_or_default(),
         wrap_t: sampler.map(|s| s.wrap_t).unwrap_or_default(),
@@ -153,11 +176,10 @@ fn bind_cel(
             let image = scene
                 .decode_sidecar(path)
                 .map_err(|e| texture_error(&scene.path, pointer, e))?;
-            let texture = to_texture(image, srgb)
-                .ok_or_else(|| texture_error(path, pointer, "empty image"))?;
+            let (texture, mips) = to_texture(scene, image, srgb, true, path, pointer)?;
             Ok(BoundTexture {
-                mips: Some(Arc::new(MipChain::new(&texture))),
-                texture: Arc::new(texture),
+                mips,
+                texture,
                 texcoord,
                 wrap_s: Wrap::Repeat,
                 wrap_t: Wrap::Repeat,

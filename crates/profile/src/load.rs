@@ -46,7 +46,7 @@ pub enum ProfileError {
         /// The value as written.
         value: String,
         /// What it must be.
-        why: &'static str,
+        why: String,
     },
 }
 
@@ -94,21 +94,15 @@ impl Profile {
     }
 
     fn validate(&self, origin: &str) -> Result<(), ProfileError> {
-        let err = |key: &str, value: f32, why: &'static str| ProfileError::Range {
+        let range_error = |key: String, value: String, why: String| ProfileError::Range {
             path: origin.to_string(),
-            key: key.to_string(),
-            value: value.to_string(),
+            key,
+            value,
             why,
         };
-        let unit = "must be a number in [0, 1]";
-        let positive = "must be a finite number greater than 0";
-        for (name, control) in self.vertex_color.controls() {
-            if !(0.0..=1.0).contains(&control.standard) {
-                return Err(err(
-                    &format!("vertex_color.{name}.standard"),
-                    control.standard,
-                    unit,
-                ));
+        for (key, value, range) in self.ranges() {
+            if !range.contains(value) {
+                return Err(range_error(key, value.to_string(), range.to_string()));
             }
         }
         let mut channels: Vec<_> = self
@@ -120,65 +114,179 @@ impl Profile {
         channels.sort_by_key(|c| c.index());
         channels.dedup();
         if channels.len() != 4 {
-            return Err(ProfileError::Range {
-                path: origin.to_string(),
-                key: "vertex_color".into(),
-                value: "…".into(),
-                why: "each control needs its own channel",
-            });
+            return Err(range_error(
+                "vertex_color".into(),
+                "…".into(),
+                "each control needs its own channel".into(),
+            ));
         }
-        let finite_pos = [
-            ("shade.shininess", self.shade.shininess),
-            ("outline.width", self.outline.width),
-            ("outline.d_ref", self.outline.d_ref),
-            ("target.fov_deg", self.target.fov_deg),
-            ("target.min_outline_pixels", self.target.min_outline_pixels),
-            ("outline.fov_ref_deg", self.outline.fov_ref_deg),
-            ("tolerances.seam_position", self.tolerances.seam_position),
+        if let Some(&r) = self
+            .target
+            .resolution
+            .iter()
+            .find(|&&r| r == 0 || r > MAX_RESOLUTION)
+        {
+            return Err(range_error(
+                "target.resolution".into(),
+                format!("{:?}", self.target.resolution),
+                format!("must be two sizes from 1 to {MAX_RESOLUTION} pixels ({r} is not)"),
+            ));
+        }
+        if self.lines.texcoord > MAX_TEXCOORD {
+            return Err(range_error(
+                "lines.texcoord".into(),
+                self.lines.texcoord.to_string(),
+                format!("must be a UV set from 0 to {MAX_TEXCOORD}"),
+            ));
+        }
+        if self.target.distances.is_empty() || self.target.distances.len() > MAX_DISTANCES {
+            return Err(range_error(
+                "target.distances".into(),
+                format!("{} distances", self.target.distances.len()),
+                format!("must list 1 to {MAX_DISTANCES} distances"),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Every number of the profile with its key and the range it must lie
+    /// in: what each means physically bounds it (a fraction, an angle, a
+    /// length in metres on a model, a distance to the camera).
+    fn ranges(&self) -> Vec<(String, f32, Range)> {
+        let mut ranges: Vec<(String, f32, Range)> = self
+            .vertex_color
+            .controls()
+            .iter()
+            .map(|(name, control)| {
+                (
+                    format!("vertex_color.{name}.standard"),
+                    control.standard,
+                    Range::UNIT,
+                )
+            })
+            .collect();
+        let fixed = [
+            // The G weight of the additive shade term: a mix factor.
+            ("shade.k_g", self.shade.k_g, Range::closed(0.0, 16.0)),
+            // Blinn-Phong exponent.
+            (
+                "shade.shininess",
+                self.shade.shininess,
+                Range::above(0.0, 4096.0),
+            ),
+            // Outline width in world units (metres) at d_ref: at most a metre.
+            ("outline.width", self.outline.width, Range::above(0.0, 1.0)),
+            // Reference camera distance, metres.
+            (
+                "outline.d_ref",
+                self.outline.d_ref,
+                Range::above(0.0, 10_000.0),
+            ),
+            (
+                "outline.fov_ref_deg",
+                self.outline.fov_ref_deg,
+                Range::FIELD_OF_VIEW,
+            ),
+            // Hull push-back in view space, metres.
+            (
+                "outline.z_max",
+                self.outline.z_max,
+                Range::closed(0.0, 10.0),
+            ),
+            ("target.fov_deg", self.target.fov_deg, Range::FIELD_OF_VIEW),
+            // Thinnest outline, pixels: at most the largest frame.
+            (
+                "target.min_outline_pixels",
+                self.target.min_outline_pixels,
+                Range::above(0.0, MAX_RESOLUTION as f32),
+            ),
+            // A fraction of the mesh's bounding-box diagonal.
+            (
+                "tolerances.seam_position",
+                self.tolerances.seam_position,
+                Range::above(0.0, 1.0),
+            ),
+            // Differences of [0, 1] vertex-colour values.
+            (
+                "tolerances.seam_value",
+                self.tolerances.seam_value,
+                Range::UNIT,
+            ),
+            (
+                "tolerances.thickness_jump",
+                self.tolerances.thickness_jump,
+                Range::UNIT,
+            ),
+            // An angle between two normals.
             (
                 "tolerances.hull_crack_angle_deg",
                 self.tolerances.hull_crack_angle_deg,
+                Range::above(0.0, 180.0),
             ),
         ];
-        for (key, value) in finite_pos {
-            if !(value.is_finite() && value > 0.0) {
-                return Err(err(key, value, positive));
-            }
+        ranges.extend(fixed.into_iter().map(|(k, v, r)| (k.to_string(), v, r)));
+        for (i, &d) in self.target.distances.iter().enumerate() {
+            // Camera distances in metres.
+            ranges.push((
+                format!("target.distances[{i}]"),
+                d,
+                Range::above(0.0, 10_000.0),
+            ));
         }
-        for (key, value) in [
-            ("outline.fov_ref_deg", self.outline.fov_ref_deg),
-            ("target.fov_deg", self.target.fov_deg),
-        ] {
-            if value >= 180.0 {
-                return Err(err(key, value, "must be below 180 degrees"));
-            }
+        ranges
+    }
+}
+
+/// Largest `target.resolution` side, and largest outline in pixels.
+const MAX_RESOLUTION: u32 = 65536;
+/// Highest UV set the loader keeps (`TEXCOORD_31`).
+const MAX_TEXCOORD: u32 = 31;
+/// Most target distances.
+const MAX_DISTANCES: usize = 64;
+
+/// A closed range `[min, max]`, or with `open_min` the half-open `(min, max]`.
+#[derive(Debug, Clone, Copy)]
+struct Range {
+    min: f32,
+    max: f32,
+    open_min: bool,
+}
+
+impl Range {
+    const UNIT: Range = Range::closed(0.0, 1.0);
+    /// A field of view: (0, 179] degrees.
+    const FIELD_OF_VIEW: Range = Range::above(0.0, 179.0);
+
+    const fn closed(min: f32, max: f32) -> Range {
+        Range {
+            min,
+            max,
+            open_min: false,
         }
-        let non_negative = [
-            ("shade.k_g", self.shade.k_g),
-            ("outline.z_max", self.outline.z_max),
-            ("tolerances.seam_value", self.tolerances.seam_value),
-            ("tolerances.thickness_jump", self.tolerances.thickness_jump),
-        ];
-        for (key, value) in non_negative {
-            if !(value.is_finite() && value >= 0.0) {
-                return Err(err(key, value, "must be a finite number of at least 0"));
-            }
+    }
+
+    const fn above(min: f32, max: f32) -> Range {
+        Range {
+            min,
+            max,
+            open_min: true,
         }
-        if self.target.resolution.contains(&0) || self.target.resolution.iter().any(|&r| r > 65536)
-        {
-            return Err(ProfileError::Range {
-                path: origin.to_string(),
-                key: "target.resolution".into(),
-                value: format!("{:?}", self.target.resolution),
-                why: "must be two sizes from 1 to 65536 pixels",
-            });
-        }
-        for (i, d) in self.target.distances.iter().enumerate() {
-            if !(d.is_finite() && *d > 0.0) {
-                return Err(err(&format!("target.distances[{i}]"), *d, positive));
-            }
-        }
-        Ok(())
+    }
+
+    fn contains(&self, v: f32) -> bool {
+        let above = if self.open_min {
+            v > self.min
+        } else {
+            v >= self.min
+        };
+        v.is_finite() && above && v <= self.max
+    }
+}
+
+impl std::fmt::Display for Range {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let open = if self.open_min { '(' } else { '[' };
+        write!(f, "must be a number in {open}{}, {}]", self.min, self.max)
     }
 }
 
@@ -219,6 +327,41 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("outline.width"), "{e}");
+    }
+
+    #[test]
+    fn every_number_has_a_physical_range() {
+        // Values a hostile or careless profile once got through.
+        let cases: [(&str, &str, serde_json::Value); 8] = [
+            ("tolerances", "hull_crack_angle_deg", 4194304.0.into()),
+            ("outline", "width", 2147483648.0.into()),
+            ("tolerances", "seam_position", 2147483648.0.into()),
+            ("outline", "z_max", 1e30.into()),
+            ("shade", "k_g", 1e9.into()),
+            ("target", "fov_deg", 179.5.into()),
+            ("lines", "texcoord", 4000000000u64.into()),
+            ("target", "distances", serde_json::json!([])),
+        ];
+        for (section, key, value) in cases {
+            let mut v: serde_json::Value = serde_json::from_str(BUILTINS[0].1).unwrap();
+            v[section][key] = value.clone();
+            let e = Profile::from_json(&v.to_string(), "p.json")
+                .unwrap_err()
+                .to_string();
+            assert!(
+                e.contains(&format!("`{section}.{key}`")),
+                "{section}.{key} = {value}: {e}"
+            );
+        }
+        let mut v: serde_json::Value = serde_json::from_str(BUILTINS[0].1).unwrap();
+        v["target"]["distances"] = serde_json::json!([1.0, 1e9]);
+        let e = Profile::from_json(&v.to_string(), "p.json")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("`target.distances[1]` = 1000000000: must be a number in (0, 10000]"),
+            "{e}"
+        );
     }
 
     #[test]

@@ -349,10 +349,30 @@ fn overlay_sparse<T: Copy, const N: usize, const S: usize>(
                 format!("{n} sparse values do not fit in their buffer view"),
             )
         })?;
+    let values_bytes = n.saturating_mul(std::mem::size_of::<[T; N]>() as u64);
+    f.charge(&sat, values_bytes, 1)?;
     let mut values = Vec::with_capacity(n as usize);
     reader.gather(&vbytes, vstart, elem as usize, n as usize, &mut values);
+    let overlaid = overlay_values(f, acc, sparse, &ibytes, istart, values, out);
+    f.meter.release(values_bytes);
+    overlaid
+}
+
+/// Lays `values` over `out` at the sparse indices starting at byte
+/// `istart` of `ibytes`, each index checked.
+fn overlay_values<T: Copy, const N: usize>(
+    f: Fields<'_>,
+    acc: &Accessor,
+    sparse: &Sparse,
+    ibytes: &[u8],
+    istart: usize,
+    values: Vec<[T; N]>,
+    out: &mut [[T; N]],
+) -> Result<(), SceneError> {
+    let sat = format!("{}/sparse", acc.pointer);
+    let isize = sparse.indices_component.size();
     for (i, value) in values.into_iter().enumerate() {
-        let b = &ibytes[istart + i * isize as usize..];
+        let b = &ibytes[istart + i * isize..];
         let target = match sparse.indices_component {
             ComponentType::U8 => u64::from(b[0]),
             ComponentType::U16 => u64::from(u16::from_le_bytes([b[0], b[1]])),
@@ -422,6 +442,17 @@ fn read_packed<T: bytemuck::Pod, const N: usize>(
     Ok(bufs.read_view_into(view, acc.offset, bytes)?.then_some(out))
 }
 
+/// Charges the decoded elements of `acc` (`N` of `T` each) to the memory
+/// budget, before they are allocated: a count read from the file, with or
+/// without bytes behind it (zero-filled and sparse accessors too).
+fn charge_output<T, const N: usize>(f: Fields<'_>, acc: &Accessor) -> Result<(), SceneError> {
+    f.charge(
+        &acc.pointer,
+        acc.count as u64,
+        (N * std::mem::size_of::<T>()) as u64,
+    )
+}
+
 /// Decodes `acc` to floats. Integer components are mapped to [0, 1] / [−1, 1]
 /// when `normalized` (pass the accessor's flag, or `true` to force it);
 /// otherwise converted as they are (KHR_mesh_quantization positions).
@@ -433,6 +464,7 @@ pub(crate) fn decode_f32<const N: usize>(
     normalized: bool,
 ) -> Result<Vec<[f32; N]>, SceneError> {
     use ComponentType as C;
+    charge_output::<f32, N>(f, acc)?;
     if let Some(out) = read_packed(bufs, acc, C::F32)? {
         return Ok(out);
     }
@@ -465,6 +497,7 @@ pub(crate) fn decode_u32<const N: usize>(
     acc: &Accessor,
 ) -> Result<Vec<[u32; N]>, SceneError> {
     use ComponentType as C;
+    charge_output::<u32, N>(f, acc)?;
     if let Some(out) = read_packed(bufs, acc, C::U32)? {
         return Ok(out);
     }
@@ -482,12 +515,9 @@ mod tests {
     use super::*;
     use crate::buffers::{read_views, Buffers};
     use serde_json::json;
-    use std::path::Path;
 
     fn fields() -> Fields<'static> {
-        Fields {
-            path: Path::new("t.gltf"),
-        }
+        Fields::for_tests("t.gltf")
     }
 
     fn setup(doc: &Value, bytes: Vec<u8>) -> Buffers {

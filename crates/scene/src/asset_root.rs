@@ -91,7 +91,7 @@ impl AssetRoot {
         if crate::uri::is_data(uri) {
             return Ok(uri.to_string());
         }
-        let f = crate::json::Fields { path: from };
+        let f = crate::json::Fields::uncharged(from);
         let path =
             crate::uri::file_path(uri, parent_or_dot(from)).map_err(|r| f.invalid(pointer, r))?;
         let target = self

@@ -93,6 +93,21 @@ impl BufferSource {
         })
     }
 
+    /// Opens the file again for reading during the load, failing when it
+    /// no longer has the length and modification time it had when it was
+    /// fingerprinted (a cheap check; [`BufferSource::read`] also compares
+    /// the sampled blocks).
+    pub(crate) fn open_unchanged(&self) -> std::io::Result<File> {
+        let file = open_regular(&self.path)?;
+        let meta = file.metadata()?;
+        if meta.len() != self.file_length || meta.modified().ok() != self.modified {
+            return Err(std::io::Error::other(
+                "the file changed while it was being loaded",
+            ));
+        }
+        Ok(file)
+    }
+
     /// Reads the buffer again from its file, failing if the file changed
     /// since it was loaded.
     ///

@@ -4,10 +4,13 @@
 //! it. Buffers in a file are not read whole: each view is read from the
 //! file when an accessor needs it, into one reused scratch allocation, so
 //! a load holds the decoded attributes and one view at a time. Compressed
-//! views are decoded once, here (their buffer is read whole for that).
+//! views are decoded once, here (their buffer is read whole for that), and
+//! views that name the same compressed stream share one decoded copy.
 
 use std::cell::{RefCell, RefMut};
+use std::collections::HashMap;
 use std::fs::File;
+use std::rc::Rc;
 
 use serde_json::Value;
 
@@ -28,8 +31,9 @@ pub(crate) struct View {
     pub length: u64,
     /// `byteStride`, if declared (or the meshopt element size).
     pub stride: Option<u64>,
-    /// Decoded bytes of a compressed view (replace the buffer range).
-    pub decoded: Option<Vec<u8>>,
+    /// Decoded bytes of a compressed view (replace the buffer range),
+    /// shared by every view of the same stream.
+    pub decoded: Option<Rc<Vec<u8>>>,
 }
 
 /// Where the GLB BIN chunk is.
@@ -42,9 +46,10 @@ pub(crate) enum Bin {
     File(File, u64, u64),
 }
 
-/// An open file holding a buffer.
+/// A buffer held in a file. The file is not kept open (a document may name
+/// more buffers than a process may open files): [`Buffers`] opens one file
+/// at a time, when a view is read from it.
 pub(crate) struct Backing {
-    file: File,
     /// Where it is and its fingerprint.
     pub source: BufferSource,
 }
@@ -59,6 +64,8 @@ pub(crate) struct Buffers {
     /// Buffer views.
     pub views: Vec<View>,
     scratch: RefCell<Vec<u8>>,
+    /// The one buffer file open now, by buffer index.
+    open: RefCell<Option<(usize, File)>>,
 }
 
 /// The bytes of one view: borrowed from memory, in the reused scratch
@@ -86,8 +93,8 @@ impl std::ops::Deref for ViewBytes<'_> {
 /// Each buffer's in-memory bytes and the file behind it, before views.
 pub(crate) type RawBuffers = (Vec<Vec<u8>>, Vec<Option<Backing>>);
 
-/// Reads every buffer of `doc` (file-backed ones are opened and
-/// fingerprinted, not read; their files must lie inside `root`). `bin` is
+/// Reads every buffer of `doc` (file-backed ones are opened, fingerprinted
+/// and closed, not read; their files must lie inside `root`). `bin` is
 /// the GLB BIN chunk, if any.
 pub(crate) fn read_buffers(
     f: Fields<'_>,
@@ -112,13 +119,16 @@ pub(crate) fn read_buffers(
                     let open = open_regular(&file).map_err(cannot)?;
                     let meta = open.metadata().map_err(cannot)?;
                     let source = BufferSource::new(&file, &open, 0, meta.len()).map_err(cannot)?;
-                    (Vec::new(), Some(Backing { file: open, source }))
+                    (Vec::new(), Some(Backing { source }))
                 }
             },
             // The GLB BIN chunk is buffer 0 without a URI.
             None if i == 0 => match bin.take().unwrap_or(Bin::None) {
                 Bin::None => (Vec::new(), None),
-                Bin::Memory(bytes) => (bytes, None),
+                Bin::Memory(bytes) => {
+                    f.charge(&at, bytes.len() as u64, 1)?;
+                    (bytes, None)
+                }
                 Bin::File(file, offset, length) => {
                     let source = BufferSource::new(f.path, &file, offset, length).map_err(|e| {
                         SceneError::Io {
@@ -126,7 +136,7 @@ pub(crate) fn read_buffers(
                             source: e,
                         }
                     })?;
-                    (Vec::new(), Some(Backing { file, source }))
+                    (Vec::new(), Some(Backing { source }))
                 }
             },
             None => (Vec::new(), None),
@@ -144,6 +154,8 @@ pub(crate) fn read_views(
     (mut data, files): RawBuffers,
 ) -> Result<Buffers, SceneError> {
     let mut views = Vec::new();
+    // Decoded streams by their description (the extension object's text).
+    let mut streams: HashMap<String, Rc<Vec<u8>>> = HashMap::new();
     for (i, view) in f.list(doc, "bufferViews", "")?.iter().enumerate() {
         let at = format!("/bufferViews/{i}");
         let buffer = f.index(view, "buffer", &at, data.len(), "buffer")?;
@@ -167,15 +179,24 @@ pub(crate) fn read_views(
                 if let Some(Some(backing)) = files.get(b) {
                     if data[b].is_empty() {
                         let s = &backing.source;
-                        read_at(&backing.file, s.offset, s.length, &mut data[b]).map_err(|e| {
-                            SceneError::Io {
-                                path: s.path.clone(),
-                                source: e,
-                            }
-                        })?;
+                        f.charge(&format!("/buffers/{b}"), s.length, 1)?;
+                        let io = |e| SceneError::Io {
+                            path: s.path.clone(),
+                            source: e,
+                        };
+                        let file = s.open_unchanged().map_err(io)?;
+                        read_at(&file, s.offset, s.length, &mut data[b]).map_err(io)?;
                     }
                 }
-                let bytes = decode_view(f, &at, ext, &data)?;
+                let key = ext.to_string();
+                let bytes = match streams.get(&key) {
+                    Some(bytes) => bytes.clone(),
+                    None => {
+                        let bytes = Rc::new(decode_view(f, &at, ext, &data)?);
+                        streams.insert(key, bytes.clone());
+                        bytes
+                    }
+                };
                 stride = Some(f.u64(ext, "byteStride", &at)?);
                 Some(bytes)
             }
@@ -196,6 +217,7 @@ pub(crate) fn read_views(
         files,
         views,
         scratch: RefCell::new(Vec::new()),
+        open: RefCell::new(None),
     })
 }
 
@@ -217,15 +239,33 @@ impl Buffers {
         let Some(backing) = backing else {
             return Ok(false);
         };
+        let at = backing.source.offset + view.offset + offset;
+        self.with_file(view.buffer, backing, |mut file| {
+            std::io::Seek::seek(&mut file, std::io::SeekFrom::Start(at))?;
+            std::io::Read::read_exact(&mut file, out)
+        })?;
+        Ok(true)
+    }
+
+    /// Runs `read` on the open file of buffer `buffer` (opened now, and the
+    /// file open before closed, unless it is the same buffer's).
+    fn with_file<T>(
+        &self,
+        buffer: usize,
+        backing: &Backing,
+        read: impl FnOnce(&File) -> std::io::Result<T>,
+    ) -> Result<T, SceneError> {
         let io = |source| SceneError::Io {
             path: backing.source.path.clone(),
             source,
         };
-        let mut file = &backing.file;
-        let at = backing.source.offset + view.offset + offset;
-        std::io::Seek::seek(&mut file, std::io::SeekFrom::Start(at)).map_err(io)?;
-        std::io::Read::read_exact(&mut file, out).map_err(io)?;
-        Ok(true)
+        let mut open = self.open.borrow_mut();
+        if open.as_ref().is_none_or(|(b, _)| *b != buffer) {
+            *open = None;
+            *open = Some((buffer, backing.source.open_unchanged().map_err(io)?));
+        }
+        let (_, file) = open.as_ref().expect("opened above");
+        read(file).map_err(io)
     }
 
     /// Length of view `index` when it is read from a file and lies inside
@@ -274,15 +314,8 @@ impl Buffers {
             ));
         };
         let read = |out: &mut Vec<u8>| {
-            read_at(
-                &backing.file,
-                backing.source.offset + view.offset,
-                view.length,
-                out,
-            )
-            .map_err(|e| SceneError::Io {
-                path: backing.source.path.clone(),
-                source: e,
+            self.with_file(view.buffer, backing, |file| {
+                read_at(file, backing.source.offset + view.offset, view.length, out)
             })
         };
         let bytes = if scratch {

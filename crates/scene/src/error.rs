@@ -1,5 +1,5 @@
 //! Load and save errors: each names the file, and the JSON pointer or byte
-//! offset where the problem is; and why image bytes did not decode.
+//! offset where the problem is.
 
 use std::path::PathBuf;
 
@@ -54,7 +54,19 @@ pub enum SceneError {
         /// RFC 6901 JSON pointer of the image (`/images/N`).
         pointer: String,
         /// Why it does not decode.
-        reason: ImageDecodeError,
+        reason: cel_limits::ImageLimitError,
+    },
+    /// Reading what is at `pointer` would pass the memory budget
+    /// ([`crate::LoadOptions::memory`]); nothing was allocated for it.
+    #[error("{path}: {}{source}", if pointer.is_empty() { String::new() } else { format!("{pointer}: ") })]
+    OverBudget {
+        /// The file.
+        path: PathBuf,
+        /// RFC 6901 JSON pointer of what was being read (empty for the
+        /// document itself).
+        pointer: String,
+        /// The charge that was refused.
+        source: cel_limits::OverBudget,
     },
     /// A file the document refers to (a buffer or image URI, a sidecar
     /// texture) resolves outside the asset root, so it is not read.
@@ -77,30 +89,4 @@ pub enum SceneError {
         /// The extension name.
         extension: String,
     },
-}
-
-/// Why encoded image bytes do not decode ([`crate::decode_image_bytes`]).
-/// Each message includes its cause, so it reads whole however it is printed.
-#[derive(Debug, thiserror::Error)]
-pub enum ImageDecodeError {
-    /// The bytes could not be read to guess their format.
-    #[error("cannot read the image: {0}")]
-    Unreadable(std::io::Error),
-    /// Not PNG, JPEG, WebP, TGA or BMP.
-    #[error("not an image format celkit reads (PNG, JPEG, WebP, TGA, BMP)")]
-    UnknownFormat,
-    /// The header, which gives the dimensions, does not parse.
-    #[error("the image header is unreadable: {0}")]
-    Header(image::ImageError),
-    /// A side is 0 or larger than [`crate::MAX_IMAGE_SIDE`].
-    #[error("image is {width}×{height}; sides must be 1..={max}", max = crate::MAX_IMAGE_SIDE)]
-    Size {
-        /// Declared width.
-        width: u32,
-        /// Declared height.
-        height: u32,
-    },
-    /// The header is fine but the data does not decode.
-    #[error("the image does not decode (truncated or corrupt?): {0}")]
-    Corrupt(image::ImageError),
 }

@@ -1,12 +1,16 @@
-//! Image bytes and decoding, on request only. The header's dimensions are
-//! read first and checked against a cap, and the decoder runs under
-//! `image::Limits`, so a hostile image cannot allocate without bound.
+//! Image bytes and decoding, on request only, through
+//! [`cel_limits::decode_image`]: the header's dimensions are read first and
+//! checked against a cap, the decoded bytes are charged to the scene's
+//! memory budget, and the decoder runs under `image::Limits`, so a hostile
+//! image cannot allocate without bound.
 
-use std::io::{Cursor, Read};
+use std::io::Read;
 use std::path::Path;
 
+use cel_limits::{ImageLimitError, ImageLimits, Meter};
+
 use crate::asset_root::open_regular;
-use crate::{ImageDecodeError, ImageSource, Scene, SceneError};
+use crate::{ImageSource, Scene, SceneError};
 
 /// Largest width or height decoded.
 pub const MAX_IMAGE_SIDE: u32 = 16384;
@@ -60,24 +64,38 @@ impl Scene {
         }
     }
 
-    /// Decodes image `index` (PNG, JPEG, WebP, TGA, BMP).
+    /// Decodes image `index` (PNG, JPEG, WebP, TGA, BMP) under the
+    /// scene's memory budget ([`Scene::memory`], which keeps the decoded
+    /// bytes charged: give them back with [`Scene::release_image`]).
     pub fn decode_image(&self, index: usize) -> Result<image::DynamicImage, SceneError> {
         let bytes = self.image_bytes(index)?;
-        decode_image_bytes(&bytes).map_err(|reason| SceneError::Image {
+        decode_image_bytes(&bytes, &self.memory).map_err(|reason| SceneError::Image {
             path: self.path.clone(),
             pointer: format!("/images/{index}"),
             reason,
         })
     }
 
-    /// Decodes a sidecar texture the loader found (a
-    /// [`crate::CelTexture::Sidecar`] path), read the way image files are.
+    /// Decodes an image file that goes with the scene (a sidecar texture
+    /// the loader found, a [`crate::CelTexture::Sidecar`] path, or a line
+    /// texture given for it): read the way image files are (regular files
+    /// only) and decoded as [`Scene::decode_image`] decodes the asset's own.
     pub fn decode_sidecar(&self, path: &Path) -> Result<image::DynamicImage, SceneError> {
         let bytes = read_regular(path)?;
-        decode_image_bytes(&bytes).map_err(|reason| SceneError::Io {
-            path: path.to_path_buf(),
-            source: std::io::Error::other(reason),
-        })
+        let hint = image::ImageFormat::from_path(path).ok();
+        cel_limits::decode_image(&bytes, hint, image_limits(), &self.memory, "the image").map_err(
+            |reason| SceneError::Image {
+                path: path.to_path_buf(),
+                pointer: String::new(),
+                reason,
+            },
+        )
+    }
+
+    /// Gives back to the memory budget what a decoded `image` was charged,
+    /// once it is dropped.
+    pub fn release_image(&self, image: &image::DynamicImage) {
+        self.memory.release(image.as_bytes().len() as u64);
     }
 
     /// Decodes the image behind glTF texture `texture`.
@@ -108,38 +126,32 @@ fn read_regular(path: &Path) -> Result<Vec<u8>, SceneError> {
     Ok(bytes)
 }
 
-/// Decodes encoded image bytes after checking the header's dimensions.
+fn image_limits() -> ImageLimits {
+    ImageLimits {
+        max_side: MAX_IMAGE_SIDE,
+        max_texels: u64::from(MAX_IMAGE_SIDE) * u64::from(MAX_IMAGE_SIDE),
+    }
+}
+
+/// Decodes encoded image bytes after checking the header's dimensions
+/// (at most [`MAX_IMAGE_SIDE`] a side) and charging the decoded bytes to
+/// `meter`.
 ///
 /// ```
 /// let mut png = Vec::new();
 /// image::RgbaImage::new(2, 3)
 ///     .write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
 ///     .unwrap();
-/// let img = cel_scene::decode_image_bytes(&png).unwrap();
+/// let meter = cel_scene::MemoryBudget::default().meter();
+/// let img = cel_scene::decode_image_bytes(&png, &meter).unwrap();
 /// assert_eq!((img.width(), img.height()), (2, 3));
-/// assert!(cel_scene::decode_image_bytes(&png[..20]).is_err());
+/// assert!(cel_scene::decode_image_bytes(&png[..20], &meter).is_err());
 /// ```
-pub fn decode_image_bytes(bytes: &[u8]) -> Result<image::DynamicImage, ImageDecodeError> {
-    let guess = || {
-        image::ImageReader::new(Cursor::new(bytes))
-            .with_guessed_format()
-            .map_err(ImageDecodeError::Unreadable)
-    };
-    let reader = guess()?;
-    if reader.format().is_none() {
-        return Err(ImageDecodeError::UnknownFormat);
-    }
-    let (width, height) = reader.into_dimensions().map_err(ImageDecodeError::Header)?;
-    if width == 0 || height == 0 || width > MAX_IMAGE_SIDE || height > MAX_IMAGE_SIDE {
-        return Err(ImageDecodeError::Size { width, height });
-    }
-    let mut reader = guess()?;
-    let mut limits = image::Limits::default();
-    limits.max_image_width = Some(MAX_IMAGE_SIDE);
-    limits.max_image_height = Some(MAX_IMAGE_SIDE);
-    limits.max_alloc = Some(u64::from(width) * u64::from(height) * 16 + (1 << 20));
-    reader.limits(limits);
-    reader.decode().map_err(ImageDecodeError::Corrupt)
+pub fn decode_image_bytes(
+    bytes: &[u8],
+    meter: &Meter,
+) -> Result<image::DynamicImage, ImageLimitError> {
+    cel_limits::decode_image(bytes, None, image_limits(), meter, "the image")
 }
 
 #[cfg(test)]
@@ -162,21 +174,27 @@ mod tests {
 
     #[test]
     fn absurd_dimensions_are_refused_before_decoding() {
-        let e = decode_image_bytes(&png_header(40_000, 40_000)).unwrap_err();
+        let meter = cel_limits::MemoryBudget::default().meter();
+        let e = decode_image_bytes(&png_header(40_000, 40_000), &meter).unwrap_err();
+        assert!(matches!(e, ImageLimitError::TooLarge { .. }), "{e}");
+        assert!(e.to_string().contains("16384 per side"), "{e}");
+        // A plausible header with no data fails as truncated, not by allocation.
+        let e = decode_image_bytes(&png_header(64, 64), &meter).unwrap_err();
+        assert!(matches!(e, ImageLimitError::Corrupt(_)), "{e}");
+        assert!(e.to_string().contains("does not decode"), "{e}");
+        assert_eq!(meter.used(), 0, "a failed decode keeps no charge");
+    }
+
+    #[test]
+    fn an_image_over_the_budget_is_refused_before_it_decodes() {
+        // 8192² RGBA8: 256 MiB decoded, from a PNG header alone.
+        let meter = cel_limits::MemoryBudget::bytes(256 << 20).meter();
+        let e = decode_image_bytes(&png_header(8192, 8192), &meter).unwrap_err();
+        assert!(matches!(e, ImageLimitError::OverBudget(_)), "{e}");
         assert!(
-            matches!(
-                e,
-                ImageDecodeError::Size {
-                    width: 40_000,
-                    height: 40_000
-                }
-            ),
+            e.to_string()
+                .contains("(8192×8192 Rgba8, decoding) needs 512 MiB"),
             "{e}"
         );
-        assert!(e.to_string().contains("40000×40000"), "{e}");
-        // A plausible header with no data fails as truncated, not by allocation.
-        let e = decode_image_bytes(&png_header(64, 64)).unwrap_err();
-        assert!(matches!(e, ImageDecodeError::Corrupt(_)), "{e}");
-        assert!(e.to_string().contains("does not decode"), "{e}");
     }
 }

@@ -3,18 +3,34 @@
 
 use std::path::Path;
 
+use cel_limits::Meter;
 use serde_json::Value;
 
 use crate::SceneError;
 
-/// Reads fields of one document, naming `path` in every error.
+/// Reads fields of one document, naming `path` in every error, and charges
+/// what they make the loader allocate to the load's memory budget.
 #[derive(Clone, Copy)]
 pub(crate) struct Fields<'a> {
     /// The file the document came from.
     pub path: &'a Path,
+    /// The load's memory tally.
+    pub meter: &'a Meter,
 }
 
 impl<'a> Fields<'a> {
+    /// Charges `count` items of `size` bytes, about to be allocated for
+    /// what is at `pointer`, to the memory budget.
+    pub fn charge(&self, pointer: &str, count: u64, size: u64) -> Result<(), SceneError> {
+        self.meter
+            .charge_items(count, size, || pointer.to_string())
+            .map_err(|source| SceneError::OverBudget {
+                path: self.path.to_path_buf(),
+                pointer: pointer.to_string(),
+                source,
+            })
+    }
+
     /// An [`SceneError::Invalid`] at `pointer`.
     pub fn invalid(&self, pointer: impl Into<String>, reason: impl Into<String>) -> SceneError {
         SceneError::Invalid {
@@ -141,6 +157,29 @@ impl<'a> Fields<'a> {
     }
 }
 
+/// A tally no charge passes, for reads that allocate nothing sized by the
+/// file (the writer's URI rebasing).
+static UNCHARGED: Meter = Meter::new(cel_limits::MemoryBudget::bytes(u64::MAX));
+
+impl<'a> Fields<'a> {
+    /// Fields of the document at `path` whose reads are not charged.
+    pub fn uncharged(path: &'a Path) -> Fields<'a> {
+        Fields {
+            path,
+            meter: &UNCHARGED,
+        }
+    }
+}
+
+#[cfg(test)]
+impl Fields<'static> {
+    /// Fields of a document read from `path` (named in errors only),
+    /// not charged.
+    pub fn for_tests(path: &'static str) -> Fields<'static> {
+        Fields::uncharged(Path::new(path))
+    }
+}
+
 /// Escapes one RFC 6901 reference token (`~` → `~0`, `/` → `~1`).
 pub(crate) fn escape_token(token: &str) -> String {
     token.replace('~', "~0").replace('/', "~1")
@@ -153,9 +192,7 @@ mod tests {
 
     #[test]
     fn errors_name_the_pointer() {
-        let f = Fields {
-            path: Path::new("a.gltf"),
-        };
+        let f = Fields::for_tests("a.gltf");
         let doc = json!({"count": -1, "mesh": 3});
         let e = f
             .u64(&doc, "count", "/accessors/2")

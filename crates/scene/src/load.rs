@@ -3,7 +3,9 @@
 //! meshes, materials and nodes, each in its own module.
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
+use cel_limits::{MemoryBudget, Meter};
 use serde_json::Value;
 
 use crate::asset_root::{open_regular, real_path};
@@ -88,6 +90,11 @@ pub struct LoadOptions {
     /// The folder every file the document refers to must resolve inside;
     /// `None`: [`AssetRoot::for_input`] of the input, without a walked folder.
     pub root: Option<AssetRoot>,
+    /// The memory budget of the load: every allocation whose size comes
+    /// from the file (decoded accessors, zero-filled and sparse ones
+    /// included, meshopt output, buffers held in memory, and the images
+    /// decoded later through the scene) is charged to it first.
+    pub memory: MemoryBudget,
 }
 
 impl LoadOptions {
@@ -98,9 +105,22 @@ impl LoadOptions {
     }
 }
 
+/// Charges the JSON text of `path` and its parsed tree (a few times the
+/// text: every number and string becomes a node).
+fn charge_document(path: &Path, meter: &Meter, text: u64) -> Result<(), SceneError> {
+    const TREE_PER_TEXT_BYTE: u64 = 4;
+    meter
+        .charge_items(text, 1 + TREE_PER_TEXT_BYTE, || "the JSON document".into())
+        .map_err(|source| SceneError::OverBudget {
+            path: path.to_path_buf(),
+            pointer: String::new(),
+            source,
+        })
+}
+
 /// The container of `path` split: the JSON document, where the GLB BIN
-/// chunk is, and whether it is a GLB.
-fn read_container(path: &Path) -> Result<(Value, Bin, bool), SceneError> {
+/// chunk is, and whether it is a GLB; the document charged to `meter`.
+fn read_container(path: &Path, meter: &Meter) -> Result<(Value, Bin, bool), SceneError> {
     let io = |source| SceneError::Io {
         path: path.to_path_buf(),
         source,
@@ -115,6 +135,7 @@ fn read_container(path: &Path) -> Result<(Value, Bin, bool), SceneError> {
             .is_some_and(|e| e.eq_ignore_ascii_case("glb"));
     if binary {
         let split = glb::split(path, glb::FileSource(&file, total))?;
+        charge_document(path, meter, split.json.len() as u64)?;
         let bin = match split.bin {
             Some((offset, length)) => Bin::File(file, offset, length),
             None => Bin::None,
@@ -122,6 +143,7 @@ fn read_container(path: &Path) -> Result<(Value, Bin, bool), SceneError> {
         return Ok((parse_json(path, &split.json)?, bin, true));
     }
     let mut bytes = magic[..sniffed].to_vec();
+    charge_document(path, meter, total)?;
     std::io::Read::read_to_end(&mut file, &mut bytes).map_err(io)?;
     if bytes.is_empty() {
         return Err(SceneError::Json {
@@ -171,15 +193,63 @@ impl Scene {
     /// write_new_asset(&NewAsset { meshes: vec![mesh], ..Default::default() }, &path).unwrap();
     /// // Its tri.bin is inside models/, but not inside an unrelated root.
     /// std::fs::create_dir(dir.path().join("other")).unwrap();
-    /// let other = LoadOptions { root: Some(AssetRoot::new(&dir.path().join("other")).unwrap()) };
+    /// let other = LoadOptions { root: Some(AssetRoot::new(&dir.path().join("other")).unwrap()), ..Default::default() };
     /// let e = Scene::load_with(&path, &other).unwrap_err();
     /// assert!(matches!(e, SceneError::OutsideRoot { .. }), "{e}");
-    /// let models = LoadOptions { root: Some(AssetRoot::new(&dir.path().join("models")).unwrap()) };
+    /// let models = LoadOptions { root: Some(AssetRoot::new(&dir.path().join("models")).unwrap()), ..Default::default() };
     /// assert_eq!(Scene::load_with(&path, &models).unwrap().triangle_count(), 1);
     /// ```
     pub fn load_with(path: &Path, options: &LoadOptions) -> Result<Scene, SceneError> {
-        let (doc, bin, binary) = read_container(path)?;
-        Scene::from_parts(path, binary, doc, bin, &options.root_for(path))
+        let meter = options.memory.meter();
+        let (doc, bin, binary) = read_container(path, &meter)?;
+        Scene::from_parts(path, binary, doc, bin, &options.root_for(path), meter)
+    }
+
+    /// Reads a `.gltf` or `.glb` held in memory under `options`: `path`
+    /// names it in errors (and its extension picks GLB when the bytes have
+    /// no GLB header), external URIs resolve against its folder.
+    ///
+    /// ```
+    /// use std::path::Path;
+    /// use cel_scene::{LoadOptions, Scene};
+    /// let text = br#"{"asset": {"version": "2.0"}, "meshes": []}"#;
+    /// let scene = Scene::from_bytes(Path::new("m.gltf"), text, &LoadOptions::default()).unwrap();
+    /// assert_eq!(scene.meshes.len(), 0);
+    /// assert!(Scene::from_bytes(Path::new("m.glb"), text, &LoadOptions::default()).is_err());
+    /// ```
+    pub fn from_bytes(
+        path: &Path,
+        bytes: &[u8],
+        options: &LoadOptions,
+    ) -> Result<Scene, SceneError> {
+        let meter = options.memory.meter();
+        let binary = glb::is_glb(bytes)
+            || path
+                .extension()
+                .is_some_and(|e| e.eq_ignore_ascii_case("glb"));
+        let (doc, bin) = if binary {
+            let split = glb::split(path, bytes)?;
+            charge_document(path, &meter, split.json.len() as u64)?;
+            let bin = match split.bin {
+                Some((offset, length)) => {
+                    Bin::Memory(bytes[offset as usize..(offset + length) as usize].to_vec())
+                }
+                None => Bin::None,
+            };
+            (parse_json(path, &split.json)?, bin)
+        } else {
+            if bytes.is_empty() {
+                return Err(SceneError::Json {
+                    path: path.to_path_buf(),
+                    line: 1,
+                    column: 1,
+                    reason: "the file is empty".into(),
+                });
+            }
+            charge_document(path, &meter, bytes.len() as u64)?;
+            (parse_json(path, bytes)?, Bin::None)
+        };
+        Scene::from_parts(path, binary, doc, bin, &options.root_for(path), meter)
     }
 
     /// The files a load of `path` reads, by their real paths: the file
@@ -191,9 +261,13 @@ impl Scene {
         path: &Path,
         options: &LoadOptions,
     ) -> Result<Vec<PathBuf>, SceneError> {
-        let (doc, _, _) = read_container(path)?;
+        let meter = options.memory.meter();
+        let (doc, _, _) = read_container(path, &meter)?;
         let root = options.root_for(path);
-        let f = Fields { path };
+        let f = Fields {
+            path,
+            meter: &meter,
+        };
         let mut files = vec![real_path(path)];
         for (i, buffer) in f.list(&doc, "buffers", "")?.iter().enumerate() {
             let at = format!("/buffers/{i}");
@@ -238,8 +312,9 @@ impl Scene {
         bin: Option<Vec<u8>>,
     ) -> Result<Scene, SceneError> {
         let bin = bin.map_or(Bin::None, Bin::Memory);
-        let root = LoadOptions::default().root_for(path);
-        Scene::from_parts(path, binary, document, bin, &root)
+        let options = LoadOptions::default();
+        let root = options.root_for(path);
+        Scene::from_parts(path, binary, document, bin, &root, options.memory.meter())
     }
 
     fn from_parts(
@@ -248,8 +323,12 @@ impl Scene {
         document: Value,
         bin: Bin,
         root: &AssetRoot,
+        meter: Arc<Meter>,
     ) -> Result<Scene, SceneError> {
-        let f = Fields { path };
+        let f = Fields {
+            path,
+            meter: &meter,
+        };
         let doc = &document;
         let extensions_used = names(f, doc, "extensionsUsed")?;
         let extensions_required = names(f, doc, "extensionsRequired")?;
@@ -301,6 +380,7 @@ impl Scene {
             extensions_required,
             notes,
             document,
+            memory: meter,
         })
     }
 }

@@ -170,6 +170,9 @@ pub(crate) fn decode_view(
             ),
         ));
     }
+    // The codecs decode into elements that are then laid out as bytes:
+    // twice the output for a moment.
+    f.charge(&at, decoded_len, 2)?;
     let (count, stride) = (count as usize, stride as usize);
     let decoded = match mode {
         "ATTRIBUTES" => decode_vertices(encoded, count, stride),
@@ -177,8 +180,9 @@ pub(crate) fn decode_view(
         "INDICES" => decode_index_sequence(encoded, count, stride),
         other => Err(format!("unknown mode `{other}`")),
     }
-    .map_err(|reason| f.invalid(at.clone(), reason))?;
-    let mut decoded = decoded;
+    .map_err(|reason| f.invalid(at.clone(), reason));
+    f.meter.release(decoded_len);
+    let mut decoded = decoded?;
     apply_filter(filter, &mut decoded, stride)
         .map_err(|reason| f.invalid(format!("{at}/filter"), reason))?;
     Ok(decoded)

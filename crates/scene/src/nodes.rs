@@ -106,12 +106,9 @@ pub(crate) fn read_nodes(f: Fields<'_>, doc: &Value) -> Result<Vec<Node>, SceneE
 mod tests {
     use super::*;
     use serde_json::json;
-    use std::path::Path;
 
     fn fields() -> Fields<'static> {
-        Fields {
-            path: Path::new("t.gltf"),
-        }
+        Fields::for_tests("t.gltf")
     }
 
     #[test]

@@ -61,8 +61,10 @@ pub(crate) fn resolve(
         if !header.ends_with(";base64") {
             return Err(f.invalid(at, format!("data URI `data:{header},…` is not base64")));
         }
+        let payload = payload.trim_end();
+        f.charge(at, base64::decoded_len_estimate(payload.len()) as u64, 1)?;
         let bytes = base64::engine::general_purpose::STANDARD
-            .decode(payload.trim_end())
+            .decode(payload)
             .map_err(|e| f.invalid(at, format!("data URI payload is not valid base64: {e}")))?;
         return Ok(Resolved::Data(bytes));
     }
@@ -98,9 +100,7 @@ mod tests {
 
     #[test]
     fn data_uris_decode() {
-        let f = Fields {
-            path: Path::new("a.gltf"),
-        };
+        let f = Fields::for_tests("a.gltf");
         let root = AssetRoot::for_input(Path::new("a.gltf"), None);
         match resolve(
             f,

@@ -29,6 +29,7 @@ fn edit(path: &Path, change: impl FnOnce(&mut Value)) {
 fn root(dir: &Path) -> LoadOptions {
     LoadOptions {
         root: Some(AssetRoot::new(dir).unwrap()),
+        ..LoadOptions::default()
     }
 }
 

@@ -128,6 +128,7 @@ fn gltf_saved_elsewhere_keeps_the_document_and_resolves_its_uris() {
     // The output refers back into the asset folder: a root holding both.
     let both = LoadOptions {
         root: Some(AssetRoot::new(Path::new("/")).unwrap()),
+        ..LoadOptions::default()
     };
     let baked = Scene::load_with(&out, &both).unwrap_or_else(|e| panic!("{e}"));
     let (a, b) = (&first(&scene), &first(&baked));

@@ -60,6 +60,15 @@ pub enum TexError {
         /// The largest size accepted.
         max_bytes: u64,
     },
+    /// Decoding the image would pass the memory budget
+    /// ([`crate::ReadLimits::memory`]); nothing was decoded.
+    #[error("{}: {source}", path.display())]
+    OverBudget {
+        /// The file.
+        path: PathBuf,
+        /// The charge that was refused.
+        source: cel_limits::OverBudget,
+    },
     /// The pixel data is truncated or corrupt.
     #[error("{}: cannot decode the image: {reason}", path.display())]
     Corrupt {

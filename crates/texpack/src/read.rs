@@ -5,8 +5,9 @@
 //! are read too, for the texture check; they never change the samples.
 
 use std::io::Cursor;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
+use cel_limits::{ImageLimitError, ImageLimits, MemoryBudget};
 use image::{ImageError, ImageFormat, ImageReader};
 
 use crate::{Raster, TexError};
@@ -18,14 +19,18 @@ pub struct ReadLimits {
     pub max_side: u32,
     /// Largest `width × height`.
     pub max_texels: u64,
+    /// The memory budget of each image read: its decoded bytes, and the
+    /// decoder's buffers while it runs.
+    pub memory: MemoryBudget,
 }
 
 impl Default for ReadLimits {
-    /// 16384 per side, 8192² texels in all.
+    /// 16384 per side, 8192² texels in all, the default memory budget.
     fn default() -> Self {
         ReadLimits {
             max_side: 16384,
             max_texels: 8192 * 8192,
+            memory: MemoryBudget::default(),
         }
     }
 }
@@ -79,59 +84,20 @@ pub fn read_image(path: &Path, limits: ReadLimits) -> Result<Decoded, TexError> 
 /// Decodes image bytes; `path` names the file in errors and gives the
 /// format of files without a signature (TGA) by extension.
 pub fn decode_image(bytes: &[u8], path: &Path, limits: ReadLimits) -> Result<Decoded, TexError> {
-    let reader = || -> Result<ImageReader<Cursor<&[u8]>>, TexError> {
-        let mut reader = ImageReader::new(Cursor::new(bytes));
-        if let Ok(format) = ImageFormat::from_path(path) {
-            reader.set_format(format);
-        }
-        let reader = reader
-            .with_guessed_format()
-            .map_err(|e| TexError::io(path, e))?;
-        if reader.format().is_none() {
-            return Err(TexError::Unsupported {
-                path: path.to_path_buf(),
-                reason: "neither the file signature nor the extension names a known format".into(),
-            });
-        }
-        Ok(reader)
+    let hint = ImageFormat::from_path(path).ok();
+    let format = ImageReader::new(Cursor::new(bytes))
+        .with_guessed_format()
+        .ok()
+        .and_then(|r| r.format())
+        .or(hint);
+    let size = ImageLimits {
+        max_side: limits.max_side,
+        max_texels: limits.max_texels,
     };
-    let format = reader()?.format().expect("checked above");
-    let (width, height) = reader()?
-        .into_dimensions()
-        .map_err(|e| image_error(path, e))?;
-    if width == 0 || height == 0 {
-        return Err(TexError::ZeroSize {
-            path: path.to_path_buf(),
-            width,
-            height,
-        });
-    }
-    if width > limits.max_side
-        || height > limits.max_side
-        || u64::from(width) * u64::from(height) > limits.max_texels
-    {
-        return Err(TexError::TooLarge {
-            path: path.to_path_buf(),
-            width,
-            height,
-            max_side: limits.max_side,
-            max_texels: limits.max_texels,
-        });
-    }
-    let mut decoder = reader()?;
-    let mut image_limits = image::Limits::default();
-    image_limits.max_image_width = Some(limits.max_side);
-    image_limits.max_image_height = Some(limits.max_side);
-    // RGBA, 16 bits, with room for the decoder's own buffers.
-    image_limits.max_alloc = Some(limits.max_texels * 8 * 2);
-    decoder.limits(image_limits);
-    let image = decoder.decode().map_err(|e| image_error(path, e))?;
-    if image.width() != width || image.height() != height {
-        return Err(TexError::Corrupt {
-            path: path.to_path_buf(),
-            reason: "the decoded size differs from the header".into(),
-        });
-    }
+    let meter = limits.memory.meter();
+    let image = cel_limits::decode_image(bytes, hint, size, &meter, "the image")
+        .map_err(|e| limit_error(path, e))?;
+    let format = format.expect("a decoded image has a format");
     if !Raster::has_integer_samples(&image) {
         return Err(TexError::Unsupported {
             path: path.to_path_buf(),
@@ -169,8 +135,35 @@ fn png_tags(bytes: &[u8]) -> ColorTags {
     }
 }
 
-fn image_error(path: &Path, error: ImageError) -> TexError {
+fn limit_error(path: &Path, error: ImageLimitError) -> TexError {
     let path = path.to_path_buf();
+    match error {
+        ImageLimitError::UnknownFormat => TexError::Unsupported {
+            path,
+            reason: "neither the file signature nor the extension names a known format".into(),
+        },
+        ImageLimitError::Empty { width, height } => TexError::ZeroSize {
+            path,
+            width,
+            height,
+        },
+        ImageLimitError::TooLarge {
+            width,
+            height,
+            limits,
+        } => TexError::TooLarge {
+            path,
+            width,
+            height,
+            max_side: limits.max_side,
+            max_texels: limits.max_texels,
+        },
+        ImageLimitError::OverBudget(source) => TexError::OverBudget { path, source },
+        ImageLimitError::Header(e) | ImageLimitError::Corrupt(e) => image_error(path, e),
+    }
+}
+
+fn image_error(path: PathBuf, error: ImageError) -> TexError {
     match error {
         ImageError::Limits(e) => TexError::Corrupt {
             path,
@@ -241,6 +234,7 @@ mod tests {
         let limits = ReadLimits {
             max_side: 32,
             max_texels: 1 << 20,
+            ..ReadLimits::default()
         };
         let e = decode_image(&bytes, Path::new("a.png"), limits).unwrap_err();
         assert!(matches!(e, TexError::TooLarge { .. }), "{e}");
@@ -254,6 +248,7 @@ mod tests {
         let limits = ReadLimits {
             max_side: 16,
             max_texels: 16,
+            ..ReadLimits::default()
         };
         let e = read_image(&path, limits).unwrap_err();
         assert!(matches!(e, TexError::FileTooLarge { .. }), "{e}");

@@ -12,6 +12,7 @@ use cel_report::render::{render, Format};
 use cel_report::{FilterOptions, Report, Rule};
 
 use crate::common::{self, FileStatus};
+use crate::limits::MemoryArg;
 use crate::progress::Progress;
 
 /// The flags every checker takes.
@@ -41,6 +42,8 @@ pub struct ReportArgs {
     /// Print what a rule means (or every rule, without a code) and exit.
     #[arg(long, value_name = "CODE", num_args = 0..=1, default_missing_value = "")]
     pub explain: Option<String>,
+    #[command(flatten)]
+    pub memory: MemoryArg,
 }
 
 impl ReportArgs {

@@ -22,6 +22,7 @@ mod commands;
 mod common;
 mod demo;
 mod guard;
+mod limits;
 mod models;
 mod progress;
 

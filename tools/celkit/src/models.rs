@@ -5,9 +5,10 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{anyhow, Context, Result};
-use cel_scene::{AssetRoot, LoadOptions, Scene};
+use cel_scene::{AssetRoot, LoadOptions, MemoryBudget, Scene};
 
 use crate::guard;
+use crate::limits::MemoryArg;
 
 /// `--root`, taken by every command that reads models.
 #[derive(clap::Args, Clone, Debug, Default)]
@@ -25,6 +26,7 @@ pub struct RootArg {
 pub struct ModelLoader {
     explicit: Option<AssetRoot>,
     folders: Vec<PathBuf>,
+    memory: MemoryBudget,
 }
 
 impl ModelLoader {
@@ -40,7 +42,16 @@ impl ModelLoader {
         Ok(ModelLoader {
             explicit,
             folders: paths.iter().filter(|p| p.is_dir()).cloned().collect(),
+            memory: MemoryBudget::default(),
         })
+    }
+
+    /// Loads each model under the memory budget of `--max-memory`.
+    pub fn with_memory(self, memory: MemoryArg) -> ModelLoader {
+        ModelLoader {
+            memory: memory.max_memory,
+            ..self
+        }
     }
 
     /// The asset root of `input`: `--root`, or the default root, with the
@@ -55,6 +66,7 @@ impl ModelLoader {
     fn options(&self, input: &Path) -> LoadOptions {
         LoadOptions {
             root: Some(self.root_for(input)),
+            memory: self.memory,
         }
     }
 

@@ -92,22 +92,46 @@ fn contains(t: &[[f64; 2]; 3], p: [f64; 2]) -> bool {
     (s0 >= 0.0 && s1 >= 0.0 && s2 >= 0.0) || (s0 <= 0.0 && s1 <= 0.0 && s2 <= 0.0)
 }
 
-/// Every triangle of `primitive` (UV set `texcoord`), with the ink it samples.
-/// Triangles with non-finite UVs or positions are skipped.
-pub fn triangles(primitive: &Primitive, texcoord: usize, runs: &Runs) -> Vec<TriangleInk> {
-    let Some(uvs) = primitive.texcoord(texcoord) else {
-        return Vec::new();
-    };
-    let (w, h) = (runs.width as f64, runs.height as f64);
-    let mut out = Vec::new();
-    for (index, tri) in primitive.triangles().into_iter().enumerate() {
-        let Some(corners) = tri
-            .iter()
-            .map(|&v| uvs.get(v as usize).copied())
-            .collect::<Option<Vec<_>>>()
-        else {
-            continue;
-        };
+/// Texel places the scan of one primitive may visit in all: 64 times the
+/// texture and 1024 per triangle. Real layouts cover each texel a few
+/// times at most (mirrored halves, shared atlases); a layout past this
+/// repeats the texture over and over, and checking it would take work out
+/// of all proportion to the data.
+pub fn scan_limit(runs: &Runs, triangles: usize) -> u64 {
+    64 * u64::from(runs.width) * u64::from(runs.height) + 1024 * triangles as u64
+}
+
+/// A UV layout whose triangles cover more texel places than
+/// [`scan_limit`] allows.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("the UV triangles cover {scanned} texel places in all, more than the {limit} checked over a {width}×{height} texture: the layout repeats the texture far beyond what a line texture allows")]
+pub struct LayoutTooLarge {
+    /// Texel places the triangles' bounding boxes hold in all (at least).
+    pub scanned: u64,
+    /// [`scan_limit`].
+    pub limit: u64,
+    /// Texture width.
+    pub width: u32,
+    /// Texture height.
+    pub height: u32,
+}
+
+/// A triangle in texel space and on the model, and the texel places its
+/// scan visits: its bounding box grown by a texel, at most one texture
+/// period (and a margin) on each axis, as `[x0, x1) × [y0, y1)`.
+struct Corners {
+    texel: [[f64; 2]; 3],
+    position: [[f64; 3]; 3],
+    scan: [i64; 4],
+}
+
+impl Corners {
+    fn of(primitive: &Primitive, uvs: &[[f32; 2]], tri: [u32; 3], runs: &Runs) -> Option<Corners> {
+        let (w, h) = (runs.width as f64, runs.height as f64);
+        let mut corners = [[0.0f32; 2]; 3];
+        for (c, &v) in corners.iter_mut().zip(&tri) {
+            *c = *uvs.get(v as usize)?;
+        }
         let texel = [0, 1, 2].map(|k| [corners[k][0] as f64 * w, corners[k][1] as f64 * h]);
         let position = [0, 1, 2].map(|k| primitive.positions[tri[k] as usize].map(|c| c as f64));
         if texel
@@ -116,14 +140,71 @@ pub fn triangles(primitive: &Primitive, texcoord: usize, runs: &Runs) -> Vec<Tri
             .chain(position.iter().flatten())
             .any(|c| !c.is_finite())
         {
-            continue;
+            return None;
         }
         let lo = |k: usize| texel.iter().map(|t| t[k]).fold(f64::INFINITY, f64::min);
         let hi = |k: usize| texel.iter().map(|t| t[k]).fold(f64::NEG_INFINITY, f64::max);
-        let x0 = (lo(0) - 1.0).floor().max(-w) as i64;
-        let x1 = (hi(0) + 1.0).ceil().min(2.0 * w) as i64;
-        let y0 = (lo(1) - 1.0).floor().max(-h) as i64;
-        let y1 = (hi(1) + 1.0).ceil().min(2.0 * h) as i64;
+        // Repeat wrap: a box wider than the texture visits every column once
+        // within one period; the clamps keep far-off boxes near the texture.
+        let range = |lo: f64, hi: f64, size: f64| {
+            let start = (lo - 1.0).floor().clamp(-size, 2.0 * size);
+            let end = (hi + 1.0)
+                .ceil()
+                .clamp(-size, 2.0 * size)
+                .min(start + size + 3.0);
+            (start as i64, end.max(start) as i64)
+        };
+        let (x0, x1) = range(lo(0), hi(0), w);
+        let (y0, y1) = range(lo(1), hi(1), h);
+        Some(Corners {
+            texel,
+            position,
+            scan: [x0, x1, y0, y1],
+        })
+    }
+
+    fn places(&self) -> u64 {
+        let [x0, x1, y0, y1] = self.scan;
+        (x1 - x0) as u64 * (y1 - y0) as u64
+    }
+}
+
+/// Every triangle of `primitive` (UV set `texcoord`), with the ink it samples.
+/// Triangles with non-finite UVs or positions are skipped. Refused when the
+/// triangles cover more texel places than [`scan_limit`] allows.
+pub fn triangles(
+    primitive: &Primitive,
+    texcoord: usize,
+    runs: &Runs,
+) -> Result<Vec<TriangleInk>, LayoutTooLarge> {
+    let Some(uvs) = primitive.texcoord(texcoord) else {
+        return Ok(Vec::new());
+    };
+    let tris = primitive.triangles();
+    let limit = scan_limit(runs, tris.len());
+    let corners: Vec<(usize, [u32; 3], Corners)> = tris
+        .into_iter()
+        .enumerate()
+        .filter_map(|(index, tri)| Some((index, tri, Corners::of(primitive, uvs, tri, runs)?)))
+        .collect();
+    let scanned = corners
+        .iter()
+        .fold(0u64, |sum, (_, _, c)| sum.saturating_add(c.places()));
+    if scanned > limit {
+        return Err(LayoutTooLarge {
+            scanned,
+            limit,
+            width: runs.width,
+            height: runs.height,
+        });
+    }
+    let mut out = Vec::with_capacity(corners.len());
+    for (index, tri, corners) in corners {
+        let Corners {
+            texel,
+            position,
+            scan: [x0, x1, y0, y1],
+        } = corners;
         let (mut inside, mut near) = (Vec::new(), Vec::new());
         for y in y0..y1 {
             for x in x0..x1 {
@@ -156,5 +237,5 @@ pub fn triangles(primitive: &Primitive, texcoord: usize, runs: &Runs) -> Vec<Tri
             near,
         });
     }
-    out
+    Ok(out)
 }

@@ -22,7 +22,7 @@ use cel_profile::Profile;
 use cel_report::{Finding, Location, LocationKind, Sample};
 use cel_scene::Primitive;
 
-use footprint::TriangleInk;
+use footprint::{LayoutTooLarge, TriangleInk};
 
 pub use rules::{LinesCheck, RULES};
 pub use scene::{check_scene, MaskOptions, SceneCheck};
@@ -44,21 +44,23 @@ pub struct UvLayout<'a> {
 }
 
 impl<'a> UvLayout<'a> {
-    /// The layout of `primitive`'s UV set `texcoord` over the mask analysed in `runs`.
+    /// The layout of `primitive`'s UV set `texcoord` over the mask analysed
+    /// in `runs`; refused when it is too large to check
+    /// ([`footprint::scan_limit`]).
     pub fn new(
         primitive: &'a Primitive,
         texcoord: usize,
         runs: &'a Runs,
         profile: &'a Profile,
-    ) -> Self {
-        UvLayout {
+    ) -> Result<Self, LayoutTooLarge> {
+        Ok(UvLayout {
             primitive,
-            triangles: footprint::triangles(primitive, texcoord, runs),
+            triangles: footprint::triangles(primitive, texcoord, runs)?,
             runs,
             profile,
             pointer: primitive.attribute_pointer(&format!("TEXCOORD_{texcoord}")),
             texcoord,
-        }
+        })
     }
 
     /// The triangles that sample ink (within half a texel).
@@ -117,12 +119,14 @@ pub fn check_primitive(
     texcoord: usize,
     runs: &Runs,
     profile: &Profile,
-) -> Vec<Finding> {
+) -> Result<Vec<Finding>, LayoutTooLarge> {
     let blocked = check_preconditions(primitive, texcoord);
     if !blocked.is_empty() {
-        return blocked;
+        return Ok(blocked);
     }
-    check_layout(&UvLayout::new(primitive, texcoord, runs, profile))
+    Ok(check_layout(&UvLayout::new(
+        primitive, texcoord, runs, profile,
+    )?))
 }
 
 /// Checks the line texture itself (`pointer` names it; empty for an image file).
@@ -152,7 +156,7 @@ pub(crate) mod testmesh {
     pub fn run(p: &Primitive, rule: impl Fn(&UvLayout) -> Vec<Finding>) -> Vec<Finding> {
         let runs = mask();
         let profile = Profile::ggxrd();
-        rule(&UvLayout::new(p, 0, &runs, &profile))
+        rule(&UvLayout::new(p, 0, &runs, &profile).expect("test layouts are small"))
     }
 
     /// A 64×64 mask with one horizontal line of 2 rows at rows 30..32, columns 8..56.

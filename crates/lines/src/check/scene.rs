@@ -65,11 +65,32 @@ impl AnalysedMask {
         }
     }
 
-    fn read(path: &Path, channel: Channel) -> Result<Self, LinesError> {
-        Ok(Self::new(
-            LineMask::read(path, channel.index())?,
-            String::new(),
-        ))
+    /// The mask of `image`, decoded through `scene` (whose memory budget
+    /// it and its ink analysis are charged to; the image's own charge is
+    /// given back once the mask is taken).
+    fn of_image(
+        scene: &Scene,
+        image: image::DynamicImage,
+        channel: Channel,
+        pointer: String,
+        place: &str,
+    ) -> Result<Self, LinesError> {
+        let mask = LineMask::charged(&image, channel.index(), &scene.memory);
+        scene.release_image(&image);
+        let mask = mask.map_err(|source| cel_scene::SceneError::OverBudget {
+            path: scene.path.clone(),
+            pointer: place.to_string(),
+            source,
+        })?;
+        Ok(Self::new(mask, pointer))
+    }
+
+    /// The mask of an image file that goes with `scene` (`--texture`, or a
+    /// sidecar), read through the scene, under its checks.
+    fn read(scene: &Scene, path: &Path, channel: Channel) -> Result<Self, LinesError> {
+        let image = scene.decode_sidecar(path)?;
+        let place = path.display().to_string();
+        Self::of_image(scene, image, channel, String::new(), &place)
     }
 }
 
@@ -140,7 +161,7 @@ pub fn check_scene(
     // By key: "" for the one file given, a texture's pointer, or a sidecar's path.
     let mut masks: BTreeMap<String, AnalysedMask> = BTreeMap::new();
     if let Some(file) = &options.texture {
-        masks.insert(String::new(), AnalysedMask::read(file, channel)?);
+        masks.insert(String::new(), AnalysedMask::read(scene, file, channel)?);
     }
     let mut sidecars = Vec::new();
     let mut overlay = Overlay::default();
@@ -161,19 +182,11 @@ pub fn check_scene(
                 let analysed = match source {
                     CelTexture::Extras(r) => {
                         let image = scene.decode_texture(r.texture)?;
-                        AnalysedMask::new(
-                            LineMask::from_image(&image, channel.index()),
-                            key.clone(),
-                        )
+                        AnalysedMask::of_image(scene, image, channel, key.clone(), &key)?
                     }
                     CelTexture::Sidecar(p) => {
                         sidecars.push(p.clone());
-                        // Read through the scene, under its checks, like every file it refers to.
-                        let image = scene.decode_sidecar(p)?;
-                        AnalysedMask::new(
-                            LineMask::from_image(&image, channel.index()),
-                            String::new(),
-                        )
+                        AnalysedMask::read(scene, p, channel)?
                     }
                 };
                 masks.insert(key.clone(), analysed);
@@ -189,7 +202,14 @@ pub fn check_scene(
         }
         checked += 1;
         let placed = as_checked(scene, primitive, transform, texcoord);
-        let layout = UvLayout::new(&placed, texcoord, &analysed.runs, profile);
+        let layout =
+            UvLayout::new(&placed, texcoord, &analysed.runs, profile).map_err(|source| {
+                LinesError::LayoutTooLarge {
+                    path: scene.path.clone(),
+                    pointer: placed.attribute_pointer(&format!("TEXCOORD_{texcoord}")),
+                    source,
+                }
+            })?;
         report.findings.extend(check_layout(&layout));
         if first_mask.as_deref() == Some(key.as_str()) {
             overlay.add_primitive(

@@ -19,19 +19,32 @@ fn length(a: [f64; 2], b: [f64; 2]) -> f64 {
 }
 
 /// The ink texel (or `None`) under each of `steps + 1` points from `a` to `b`.
-fn ink_along(layout: &UvLayout, a: [f64; 2], b: [f64; 2], steps: usize) -> Vec<Option<[u32; 2]>> {
+fn ink_along<'l>(
+    layout: &'l UvLayout<'l>,
+    a: [f64; 2],
+    b: [f64; 2],
+    steps: usize,
+) -> impl Iterator<Item = Option<[u32; 2]>> + 'l {
     let (w, h) = (layout.runs.width as i64, layout.runs.height as i64);
-    (0..=steps)
-        .map(|k| {
-            let f = k as f64 / steps as f64;
-            let (x, y) = (a[0] + (b[0] - a[0]) * f, a[1] + (b[1] - a[1]) * f);
-            let (tx, ty) = (
-                (x.floor() as i64).rem_euclid(w) as u32,
-                (y.floor() as i64).rem_euclid(h) as u32,
-            );
-            layout.runs.is_ink(tx, ty).then_some([tx, ty])
-        })
-        .collect()
+    (0..=steps).map(move |k| {
+        let f = k as f64 / steps as f64;
+        let (x, y) = (a[0] + (b[0] - a[0]) * f, a[1] + (b[1] - a[1]) * f);
+        let (tx, ty) = (
+            (x.floor() as i64).rem_euclid(w) as u32,
+            (y.floor() as i64).rem_euclid(h) as u32,
+        );
+        layout.runs.is_ink(tx, ty).then_some([tx, ty])
+    })
+}
+
+/// Sample points along a seam's UV edges: every quarter texel along the
+/// longer one, but no more than four per texel of the texture's width and
+/// height (an edge longer than the texture wraps over it again, and would
+/// otherwise cost work by its UV values rather than by the data).
+fn steps_along(layout: &UvLayout, a: &[[f64; 2]; 2], b: &[[f64; 2]; 2]) -> usize {
+    let most = 4.0 * (f64::from(layout.runs.width) + f64::from(layout.runs.height));
+    let longer = length(a[0], a[1]).max(length(b[0], b[1]));
+    (longer * 4.0).ceil().clamp(1.0, most) as usize
 }
 
 /// Runs the rule.
@@ -86,22 +99,16 @@ pub fn check(layout: &UvLayout) -> Option<Finding> {
         if !differs {
             continue;
         }
-        // Quarter-texel steps along the longer of the two UV edges.
-        let steps = (length(a.2[0], a.2[1]).max(length(b.2[0], b.2[1])) * 4.0)
-            .ceil()
-            .max(1.0) as usize;
-        let (ink_a, ink_b) = (
-            ink_along(layout, a.2[0], a.2[1], steps),
-            ink_along(layout, b.2[0], b.2[1], steps),
-        );
-        let same_ink = ink_a
-            .iter()
-            .zip(&ink_b)
+        let steps = steps_along(layout, &a.2, &b.2);
+        let ink_a = || ink_along(layout, a.2[0], a.2[1], steps);
+        let ink_b = || ink_along(layout, b.2[0], b.2[1], steps);
+        let same_ink = ink_a()
+            .zip(ink_b())
             .all(|(x, y)| x.is_some() == y.is_some());
         if same_ink {
             continue;
         }
-        let ink = ink_a.iter().chain(&ink_b).find_map(|t| *t);
+        let ink = ink_a().chain(ink_b()).find_map(|t| t);
         if let Some(texel) = ink {
             let vertex = a.1[0];
             first.get_or_insert((a.0, texel));

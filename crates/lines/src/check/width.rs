@@ -196,7 +196,7 @@ mod tests {
         .unwrap();
         let p = patch.mesh.to_primitive();
         let profile = Profile::ggxrd();
-        let layout = UvLayout::new(&p, 0, &runs, &profile);
+        let layout = UvLayout::new(&p, 0, &runs, &profile).unwrap();
         let f = super::check(&layout);
         assert_eq!(f.len(), 1);
         let v = f[0].values.as_ref().unwrap();

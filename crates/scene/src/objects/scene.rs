@@ -46,6 +46,11 @@ pub struct Scene {
     /// Things the loader tolerated (unknown attribute formats, sidecar
     /// textures found, zero-filled accessors), for `info` and the lint.
     pub notes: Vec<String>,
+    /// The memory tally of this asset ([`crate::LoadOptions::memory`]):
+    /// what the load decoded is charged to it, and so is every image
+    /// decoded through the scene later and what callers derive from the
+    /// scene per vertex or per texel.
+    pub memory: std::sync::Arc<cel_limits::Meter>,
 }
 
 impl Scene {

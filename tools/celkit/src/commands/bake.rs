@@ -8,6 +8,7 @@ use anyhow::{anyhow, bail, Result};
 use cel_profile::{Channel, Profile};
 use cel_scene::{AttributeEdit, Scene};
 
+use crate::limits::MemoryArg;
 use crate::{common, guard, models};
 
 /// Input, output, overwrite and root flags every bake shares.
@@ -23,6 +24,8 @@ pub struct InOut {
     overwrite: bool,
     #[command(flatten)]
     root: models::RootArg,
+    #[command(flatten)]
+    memory: MemoryArg,
 }
 
 impl InOut {
@@ -38,7 +41,10 @@ impl InOut {
     }
 
     fn loader(&self) -> Result<models::ModelLoader> {
-        models::ModelLoader::new(&self.root, std::slice::from_ref(&self.input))
+        Ok(
+            models::ModelLoader::new(&self.root, std::slice::from_ref(&self.input))?
+                .with_memory(self.memory),
+        )
     }
 }
 

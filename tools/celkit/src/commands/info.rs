@@ -10,6 +10,7 @@ use cel_scene::{CelTexture, ImageSource, Scene, TextureRef};
 use serde_json::{json, Value};
 
 use crate::common::{collect_inputs, emit, run_parallel, summarise, FileStatus};
+use crate::limits::MemoryArg;
 use crate::models::{ModelLoader, RootArg};
 
 /// Output format of `celkit info`.
@@ -38,6 +39,8 @@ pub struct Args {
     jobs: usize,
     #[command(flatten)]
     root: RootArg,
+    #[command(flatten)]
+    memory: MemoryArg,
 }
 
 fn image_label(scene: &Scene, image: usize) -> String {
@@ -300,7 +303,7 @@ pub fn human(d: &Value) -> String {
 
 /// Runs the command.
 pub fn run(args: Args) -> Result<ExitCode> {
-    let loader = ModelLoader::new(&args.root, &args.paths)?;
+    let loader = ModelLoader::new(&args.root, &args.paths)?.with_memory(args.memory);
     let files = collect_inputs(&args.paths, &["gltf", "glb"])?;
     let results = run_parallel(&files, args.jobs, |path: &PathBuf| {
         loader

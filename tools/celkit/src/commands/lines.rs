@@ -252,7 +252,7 @@ fn check(args: CheckArgs) -> Result<ExitCode> {
     let profile = Profile::resolve(&args.profile).map_err(|e| anyhow!("--profile: {e}"))?;
     guard::reading_if_file(&args.profile);
     let filter = report.filter(RULES)?;
-    let loader = models::ModelLoader::new(&args.root, &args.paths)?;
+    let loader = models::ModelLoader::new(&args.root, &args.paths)?.with_memory(report.memory);
     let options = MaskOptions {
         texture: args.texture.clone(),
         channel: args.channel,

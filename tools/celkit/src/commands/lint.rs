@@ -56,7 +56,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
     let profile = Profile::resolve(&args.profile).map_err(|e| anyhow!("--profile: {e}"))?;
     guard::reading_if_file(&args.profile);
     let filter = report.filter(cel_lint::RULES)?;
-    let loader = models::ModelLoader::new(&args.root, &args.paths)?;
+    let loader = models::ModelLoader::new(&args.root, &args.paths)?.with_memory(report.memory);
     let files = common::collect_inputs(&args.paths, &["gltf", "glb"])?;
     report.refuse_output_over(&files.iter().map(PathBuf::as_path).collect::<Vec<_>>())?;
     report.run_batch(

@@ -21,6 +21,7 @@ use flags::{DebugFlag, LineFilterFlag, OutlineFlag, ViewFlag};
 use crate::batch_outputs::mirrored_outputs;
 use crate::common::{collect_inputs, refuse_outputs_over, summarise, write_atomic, FileStatus};
 use crate::guard;
+use crate::limits::MemoryArg;
 use crate::models::{ModelLoader, RootArg};
 
 /// `celkit render` arguments.
@@ -99,6 +100,8 @@ pub struct Args {
     overwrite: bool,
     #[command(flatten)]
     root: RootArg,
+    #[command(flatten)]
+    memory: MemoryArg,
 }
 
 fn numbers(flag: &str, text: &str, counts: &[usize]) -> Result<Vec<f32>> {
@@ -289,7 +292,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
         guard::reading(report);
     }
     guard::reading_if_file(&args.profile);
-    let loader = ModelLoader::new(&args.root, &args.paths)?;
+    let loader = ModelLoader::new(&args.root, &args.paths)?.with_memory(args.memory);
     let inputs = collect_inputs(&args.paths, &["gltf", "glb"])?;
     let text = args.output.as_os_str().to_string_lossy();
     let to_folder = inputs.len() > 1

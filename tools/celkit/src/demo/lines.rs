@@ -34,7 +34,8 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
     common::write_atomic(&out, &mask.png_bytes())?;
     written.push(out);
     let committed = need(paths.samples.join("textures/ilm_lines.png"))?;
-    let reference = LineMask::read(&committed, 0).map_err(|e| anyhow!(e))?;
+    let meter = cel_scene::MemoryBudget::default().meter();
+    let reference = LineMask::read(&committed, 0, &meter).map_err(|e| anyhow!(e))?;
     let differing = mask.texels_differing_in_8_bits(&reference);
     if differing == 0 {
         log!(

@@ -77,6 +77,7 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
         &Profile::ggxrd(),
         &FilterOptions::default(),
         Some(&overlay),
+        ReadLimits::default(),
     )?;
     written.push(overlay);
     for (format, ext) in [(Format::Json, "json"), (Format::Human, "txt")] {
@@ -101,6 +102,7 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
         &preset,
         None,
         Compression::default(),
+        ReadLimits::default(),
     )?);
 
     // SSS from the colour design.

@@ -12,6 +12,7 @@ use cel_texpack::{
 
 use crate::common::{self, FileStatus};
 use crate::guard;
+use crate::limits::MemoryArg;
 
 /// `celkit pack` arguments.
 #[derive(clap::Args)]
@@ -71,17 +72,22 @@ pub struct PackArgs {
     /// Allow the output to replace one of the inputs.
     #[arg(long)]
     overwrite: bool,
+    #[command(flatten)]
+    memory: MemoryArg,
 }
 
 /// `celkit pack`.
 pub fn pack(args: PackArgs) -> Result<ExitCode> {
-    let jobs = match &args.job {
+    let mut jobs = match &args.job {
         Some(file) => {
             guard::reading_input(file);
             read_job_file(file).map_err(|e| anyhow!(e))?
         }
         None => vec![job_from_flags(&args)?],
     };
+    for job in &mut jobs {
+        job.options.limits.memory = args.memory.max_memory;
+    }
     // Every input of every pack is noted before any pack writes, and no two
     // packs may share an output.
     for (i, job) in jobs.iter().enumerate() {

@@ -7,9 +7,10 @@ use std::process::ExitCode;
 use anyhow::{anyhow, Result};
 use cel_report::render::{render, Format};
 use cel_texpack::check::render_overlay;
-use cel_texpack::{derive_sss, parse_hex_colour, read_image, Compression, ReadLimits, SSS_RULES};
+use cel_texpack::{derive_sss, parse_hex_colour, read_image, Compression, SSS_RULES};
 
 use crate::common;
+use crate::limits::MemoryArg;
 
 /// `celkit sss` subcommands.
 #[derive(clap::Subcommand)]
@@ -50,6 +51,8 @@ pub struct DeriveArgs {
     /// Allow the output to replace an input.
     #[arg(long)]
     overwrite: bool,
+    #[command(flatten)]
+    memory: MemoryArg,
 }
 
 /// `celkit sss`.
@@ -71,8 +74,8 @@ fn derive(args: DeriveArgs) -> Result<ExitCode> {
         .chain(args.overlay.as_deref())
         .collect();
     common::refuse_outputs_over(&inputs, &outputs, args.overwrite)?;
-    let base = read_image(&args.base, ReadLimits::default()).map_err(|e| anyhow!(e))?;
-    let shadow = read_image(&args.shadow, ReadLimits::default()).map_err(|e| anyhow!(e))?;
+    let base = read_image(&args.base, args.memory.read_limits()).map_err(|e| anyhow!(e))?;
+    let shadow = read_image(&args.shadow, args.memory.read_limits()).map_err(|e| anyhow!(e))?;
     let uri = args.output.display().to_string();
     let result =
         derive_sss(&base.raster, &shadow.raster, ambient, inputs, &uri).map_err(|e| anyhow!(e))?;

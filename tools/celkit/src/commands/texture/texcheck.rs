@@ -50,8 +50,9 @@ pub fn check_file(
     profile: &Profile,
     filter: &FilterOptions,
     overlay: Option<&Path>,
+    limits: ReadLimits,
 ) -> Result<Report> {
-    let decoded = read_image(path, ReadLimits::default()).map_err(|e| anyhow!(e))?;
+    let decoded = read_image(path, limits).map_err(|e| anyhow!(e))?;
     let uri = path.display().to_string();
     let (mut report, marks) = check_texture(CheckInput {
         decoded: &decoded,
@@ -108,7 +109,10 @@ pub fn texcheck(args: TexcheckArgs) -> Result<ExitCode> {
         "texcheck",
         &files,
         RULES,
-        |path| check_file(path, &preset, &profile, &filter, overlay_for(path)),
+        |path| {
+            let limits = report.memory.read_limits();
+            check_file(path, &preset, &profile, &filter, overlay_for(path), limits)
+        },
         |_, report| Ok(report),
     )
 }

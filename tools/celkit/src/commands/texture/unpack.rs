@@ -11,6 +11,7 @@ use super::IMAGE_EXTENSIONS;
 use crate::batch_outputs;
 use crate::common::{self, FileStatus};
 use crate::guard;
+use crate::limits::MemoryArg;
 
 /// `celkit unpack` arguments.
 #[derive(clap::Args)]
@@ -44,6 +45,8 @@ pub struct UnpackArgs {
     /// Allow an output to replace one of the inputs.
     #[arg(long)]
     overwrite: bool,
+    #[command(flatten)]
+    memory: MemoryArg,
 }
 
 /// `celkit unpack`.
@@ -65,7 +68,8 @@ pub fn unpack(args: UnpackArgs) -> Result<ExitCode> {
     let jobs: Vec<(&PathBuf, &PathBuf)> = files.iter().zip(&dirs).collect();
     let progress = crate::progress::Progress::new("unpack", files.len());
     let results = common::run_parallel(&jobs, args.jobs, |(path, dir)| {
-        let result = unpack_file(path, dir, &preset, args.depth, args.compression);
+        let limits = args.memory.read_limits();
+        let result = unpack_file(path, dir, &preset, args.depth, args.compression, limits);
         progress.tick();
         result
     });
@@ -95,8 +99,9 @@ pub fn unpack_file(
     preset: &Preset,
     depth: Option<Depth>,
     compression: Compression,
+    limits: ReadLimits,
 ) -> Result<Vec<PathBuf>> {
-    let decoded = read_image(path, ReadLimits::default()).map_err(|e| anyhow!(e))?;
+    let decoded = read_image(path, limits).map_err(|e| anyhow!(e))?;
     let maps = split(&decoded.raster, preset, depth, path).map_err(|e| anyhow!(e))?;
     // Encode everything first, so a failure writes nothing.
     let mut outputs = Vec::new();
