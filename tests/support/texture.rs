@@ -27,6 +27,21 @@ impl Run {
         self.celkit(&args)
     }
 
+    /// Runs `celkit ARGS` in the temp dir under the shell resource limits
+    /// `limits` (`ulimit` options, such as `-v 1048576` for 1 GiB of
+    /// address space or `-n 256` open files).
+    pub fn celkit_limited(&self, limits: &str, args: &[&str]) -> Output {
+        Command::new("sh")
+            .arg("-c")
+            .arg(format!("ulimit {limits} && exec \"$0\" \"$@\""))
+            .arg(env!("CARGO_BIN_EXE_celkit"))
+            .args(args)
+            .current_dir(self.dir.path())
+            .env("NO_COLOR", "1")
+            .output()
+            .expect("celkit runs")
+    }
+
     /// Runs `celkit ARGS` in the temp dir.
     pub fn celkit(&self, args: &[&str]) -> Output {
         Command::new(env!("CARGO_BIN_EXE_celkit"))

@@ -1,0 +1,6 @@
+//! Fuzzes the meshopt reader (see `fuzz/src/readers.rs`).
+#![no_main]
+
+libfuzzer_sys::fuzz_target!(|data: &[u8]| {
+    let _ = celkit_fuzz::readers::meshopt(data);
+});
