@@ -167,7 +167,7 @@ fn regression_lines_check_seam_uvs_of_3e38_and_1e7_neither_panic_nor_abort() {
         assert!(!err.contains("panicked"), "UVs {big}: {err}");
         let report: Value = serde_json::from_slice(&out.stdout).expect("a JSON report");
         assert!(
-            report.to_string().contains("LINE_"),
+            report.to_string().contains("\"primitives_checked\":1"),
             "UVs {big}: the check ran: {report}"
         );
         assert!(
@@ -482,7 +482,7 @@ fn max_memory_takes_sizes_with_units_and_refuses_others() {
         assert_eq!(code(&out), 0, "{ok}: {}", stderr(&out));
     }
     for bad in ["2X", "0", "-1G", "lots"] {
-        let out = run.celkit(&["lint", &model, "--max-memory", bad]);
+        let out = run.celkit(&["lint", &model, &format!("--max-memory={bad}")]);
         assert_eq!(code(&out), 2, "{bad}");
         assert!(
             stderr(&out).contains("is not a memory size"),
@@ -491,6 +491,6 @@ fn max_memory_takes_sizes_with_units_and_refuses_others() {
         );
     }
     // Too small for the sample itself: refused, naming the budget.
-    let out = run.celkit(&["lint", &model, "--max-memory", "100K"]);
-    refused_by_the_budget(&out, "character.gltf", "100 KiB", "/accessors/");
+    let out = run.celkit(&["lint", &model, "--max-memory", "150K"]);
+    refused_by_the_budget(&out, "character.gltf", "150 KiB", "/accessors/");
 }

@@ -200,17 +200,19 @@ fn cel_profile_text() -> Vec<u8> {
         .expect("built-in profile")
 }
 
-/// A lint report in the validator's shape, with findings on a sphere's
-/// primitive, as `celkit render --findings` reads it.
+/// A lint report in the validator's shape, as `celkit render --findings`
+/// reads it: the lint of the mistakes sample, written by the JSON renderer.
 fn findings_seed() -> Vec<u8> {
-    serde_json::json!({
-        "uri": "sphere.gltf",
-        "issues": {"numErrors": 1, "numWarnings": 0, "numInfos": 0, "numHints": 0, "truncated": false,
-            "messages": [{"code": "COLOR_RANGE", "severity": 0, "message": "m",
-                "pointer": "/meshes/0/primitives/0/attributes/COLOR_0",
-                "location": {"kind": "vertex", "count": 2, "samples": [{"index": 3}, {"index": 7}]}}]}
-    })
-    .to_string()
+    let scene = cel_scene::Scene::load(&support::samples_dir().join("character_mistakes.gltf"))
+        .expect("the sample loads");
+    let report = cel_lint::lint_scene(&scene, &cel_profile::Profile::ggxrd(), "m.gltf");
+    cel_report::render::render(
+        cel_report::render::Format::Json,
+        &[report],
+        cel_lint::RULES,
+        "celkit lint",
+        false,
+    )
     .into_bytes()
 }
 

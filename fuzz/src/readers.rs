@@ -19,6 +19,9 @@ pub const BUDGET: MemoryBudget = MemoryBudget::bytes(64 << 20);
 /// What a reader gave: `Ok` when the input was read, else the error text.
 pub type Outcome = Result<(), String>;
 
+/// A reader: arbitrary bytes in, [`Outcome`] out.
+pub type Reader = fn(&[u8]) -> Outcome;
+
 fn options() -> LoadOptions {
     LoadOptions {
         memory: BUDGET,
@@ -220,7 +223,7 @@ pub fn findings(bytes: &[u8]) -> Outcome {
 }
 
 /// Every reader by name, in the order the fuzz targets and seed folders use.
-pub const READERS: &[(&str, fn(&[u8]) -> Outcome)] = &[
+pub const READERS: &[(&str, Reader)] = &[
     ("gltf_json", gltf_json),
     ("glb", glb),
     ("data_uri", data_uri),

@@ -102,21 +102,13 @@ pub fn decode_image(
     if reader.format().is_none() {
         return Err(ImageLimitError::UnknownFormat);
     }
-    // The PNG decoder takes its limits when it is made: the side limit now,
-    // the allocation limit (which needs the header) below.
-    let mut header_limits = image::Limits::default();
-    header_limits.max_image_width = Some(limits.max_side);
-    header_limits.max_image_height = Some(limits.max_side);
-    header_limits.max_alloc = None;
+    // The PNG decoder takes its allocation limit when it is made (for the
+    // chunks it reads before the pixels): what is left of the budget. The
+    // sides are checked here, below, so the error can give them.
+    let mut header_limits = image::Limits::no_limits();
+    header_limits.max_alloc = Some(meter.budget().max_bytes.saturating_sub(meter.used()));
     reader.limits(header_limits.clone());
-    let mut decoder = reader.into_decoder().map_err(|e| match e {
-        image::ImageError::Limits(_) => ImageLimitError::TooLarge {
-            width: 0,
-            height: 0,
-            limits,
-        },
-        e => ImageLimitError::Header(e),
-    })?;
+    let mut decoder = reader.into_decoder().map_err(ImageLimitError::Header)?;
     let (width, height) = decoder.dimensions();
     if width == 0 || height == 0 {
         return Err(ImageLimitError::Empty { width, height });
@@ -142,6 +134,8 @@ pub fn decode_image(
         .charge(total.saturating_add(scratch), described)
         .map_err(ImageLimitError::OverBudget)?;
     let mut decode_limits = header_limits;
+    decode_limits.max_image_width = Some(limits.max_side);
+    decode_limits.max_image_height = Some(limits.max_side);
     decode_limits.max_alloc = Some(total.saturating_add(scratch).saturating_add(1 << 20));
     let decoded = decoder
         .set_limits(decode_limits)

@@ -211,7 +211,7 @@ impl Meter {
         size: u64,
         what: impl FnOnce() -> String,
     ) -> Result<(), OverBudget> {
-        self.charge(count.checked_mul(size).unwrap_or(u64::MAX), what)
+        self.charge(count.saturating_mul(size), what)
     }
 
     /// Gives back `bytes` charged earlier, once they are freed.

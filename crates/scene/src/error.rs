@@ -47,18 +47,19 @@ pub enum SceneError {
         reason: String,
     },
     /// The image at `pointer` does not decode.
-    #[error("{path}: {pointer}: {reason}")]
+    #[error("{path}: {}{reason}", place(pointer))]
     Image {
         /// The file.
         path: PathBuf,
-        /// RFC 6901 JSON pointer of the image (`/images/N`).
+        /// RFC 6901 JSON pointer of the image (`/images/N`); empty for an
+        /// image file beside the asset (a sidecar texture).
         pointer: String,
         /// Why it does not decode.
         reason: cel_limits::ImageLimitError,
     },
     /// Reading what is at `pointer` would pass the memory budget
     /// ([`crate::LoadOptions::memory`]); nothing was allocated for it.
-    #[error("{path}: {}{source}", if pointer.is_empty() { String::new() } else { format!("{pointer}: ") })]
+    #[error("{path}: {}{source}", place(pointer))]
     OverBudget {
         /// The file.
         path: PathBuf,
@@ -89,4 +90,14 @@ pub enum SceneError {
         /// The extension name.
         extension: String,
     },
+}
+
+/// `pointer: ` for a message, or nothing for an empty pointer (a file
+/// beside the asset rather than a place in it).
+fn place(pointer: &str) -> String {
+    if pointer.is_empty() {
+        String::new()
+    } else {
+        format!("{pointer}: ")
+    }
 }

@@ -105,6 +105,25 @@ impl LoadOptions {
     }
 }
 
+/// The error of an empty file.
+fn empty_file(path: &Path) -> SceneError {
+    SceneError::Json {
+        path: path.to_path_buf(),
+        line: 1,
+        column: 1,
+        reason: "the file is empty".into(),
+    }
+}
+
+/// True when the file `path` starting with `head` is a GLB: its header, or
+/// its extension.
+fn is_binary(path: &Path, head: &[u8]) -> bool {
+    glb::is_glb(head)
+        || path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("glb"))
+}
+
 /// Charges the JSON text of `path` and its parsed tree (a few times the
 /// text: every number and string becomes a node).
 fn charge_document(path: &Path, meter: &Meter, text: u64) -> Result<(), SceneError> {
@@ -129,10 +148,7 @@ fn read_container(path: &Path, meter: &Meter) -> Result<(Value, Bin, bool), Scen
     let total = file.metadata().map_err(io)?.len();
     let mut magic = [0u8; 4];
     let sniffed = std::io::Read::read(&mut file, &mut magic).map_err(io)?;
-    let binary = glb::is_glb(&magic[..sniffed])
-        || path
-            .extension()
-            .is_some_and(|e| e.eq_ignore_ascii_case("glb"));
+    let binary = is_binary(path, &magic[..sniffed]);
     if binary {
         let split = glb::split(path, glb::FileSource(&file, total))?;
         charge_document(path, meter, split.json.len() as u64)?;
@@ -146,12 +162,7 @@ fn read_container(path: &Path, meter: &Meter) -> Result<(Value, Bin, bool), Scen
     charge_document(path, meter, total)?;
     std::io::Read::read_to_end(&mut file, &mut bytes).map_err(io)?;
     if bytes.is_empty() {
-        return Err(SceneError::Json {
-            path: path.to_path_buf(),
-            line: 1,
-            column: 1,
-            reason: "the file is empty".into(),
-        });
+        return Err(empty_file(path));
     }
     Ok((parse_json(path, &bytes)?, Bin::None, false))
 }
@@ -223,10 +234,7 @@ impl Scene {
         options: &LoadOptions,
     ) -> Result<Scene, SceneError> {
         let meter = options.memory.meter();
-        let binary = glb::is_glb(bytes)
-            || path
-                .extension()
-                .is_some_and(|e| e.eq_ignore_ascii_case("glb"));
+        let binary = is_binary(path, bytes);
         let (doc, bin) = if binary {
             let split = glb::split(path, bytes)?;
             charge_document(path, &meter, split.json.len() as u64)?;
@@ -239,12 +247,7 @@ impl Scene {
             (parse_json(path, &split.json)?, bin)
         } else {
             if bytes.is_empty() {
-                return Err(SceneError::Json {
-                    path: path.to_path_buf(),
-                    line: 1,
-                    column: 1,
-                    reason: "the file is empty".into(),
-                });
+                return Err(empty_file(path));
             }
             charge_document(path, &meter, bytes.len() as u64)?;
             (parse_json(path, bytes)?, Bin::None)
