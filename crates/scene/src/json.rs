@@ -23,7 +23,7 @@ impl<'a> Fields<'a> {
     /// what is at `pointer`, to the memory budget.
     pub fn charge(&self, pointer: &str, count: u64, size: u64) -> Result<(), SceneError> {
         self.meter
-            .charge_items(count, size, || pointer.to_string())
+            .charge_items(count, size, || "reading it".to_string())
             .map_err(|source| SceneError::OverBudget {
                 path: self.path.to_path_buf(),
                 pointer: pointer.to_string(),
