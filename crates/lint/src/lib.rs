@@ -25,6 +25,7 @@
 pub mod corners;
 pub mod fix;
 mod rules;
+mod scan;
 pub mod stats;
 mod table;
 mod view;

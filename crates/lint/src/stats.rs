@@ -6,6 +6,7 @@
 use cel_profile::{Channel, Profile};
 use serde_json::{json, Map, Value};
 
+use crate::scan::VertexTally;
 use crate::PrimitiveView;
 
 /// Histogram bins over [0, 1].
@@ -30,40 +31,103 @@ pub struct ChannelStats {
     pub at_standard: f64,
 }
 
+/// [`ChannelStats`] in the making, filled value by value (in the shared
+/// pass over `COLOR_0`, or by [`channel_stats`]).
+#[derive(Debug, Clone)]
+pub(crate) struct ChannelTally {
+    channel: usize,
+    standard: f32,
+    min: f32,
+    max: f32,
+    sum: f64,
+    finite: usize,
+    histogram: [u64; BINS],
+    at_standard: usize,
+    values: usize,
+}
+
+impl ChannelTally {
+    /// An empty tally of `channel` against `standard`.
+    pub fn new(channel: Channel, standard: f32) -> Self {
+        ChannelTally {
+            channel: channel.index(),
+            standard,
+            min: f32::INFINITY,
+            max: f32::NEG_INFINITY,
+            sum: 0.0,
+            finite: 0,
+            histogram: [0; BINS],
+            at_standard: 0,
+            values: 0,
+        }
+    }
+
+    /// The statistics.
+    pub fn stats(&self) -> ChannelStats {
+        let finite = self.finite > 0;
+        ChannelStats {
+            min: if finite { self.min } else { f32::NAN },
+            max: if finite { self.max } else { f32::NAN },
+            mean: if finite {
+                self.sum / self.finite as f64
+            } else {
+                0.0
+            },
+            histogram: self.histogram,
+            at_standard: if self.values > 0 {
+                self.at_standard as f64 / self.values as f64
+            } else {
+                0.0
+            },
+        }
+    }
+}
+
+impl VertexTally for ChannelTally {
+    #[inline]
+    fn vertex(&mut self, _i: usize, rgba: &[f32; 4]) {
+        self.values += 1;
+        let v = rgba[self.channel];
+        if !v.is_finite() {
+            return;
+        }
+        self.finite += 1;
+        self.sum += v as f64;
+        self.min = self.min.min(v);
+        self.max = self.max.max(v);
+        // The floor of a positive number by truncation; below 0 to the first bin.
+        let x = v * BINS as f32;
+        let bin = if x > 0.0 {
+            (x as usize).min(BINS - 1)
+        } else {
+            0
+        };
+        self.histogram[bin] += 1;
+        if (v - self.standard).abs() <= AT_STANDARD {
+            self.at_standard += 1;
+        }
+    }
+
+    fn merge(&mut self, later: Self) {
+        self.values += later.values;
+        self.finite += later.finite;
+        self.sum += later.sum;
+        self.min = self.min.min(later.min);
+        self.max = self.max.max(later.max);
+        for (bin, more) in self.histogram.iter_mut().zip(later.histogram) {
+            *bin += more;
+        }
+        self.at_standard += later.at_standard;
+    }
+}
+
 /// Statistics of `channel` of `values` against `standard`.
 pub fn channel_stats(values: &[[f32; 4]], channel: Channel, standard: f32) -> ChannelStats {
-    let mut s = ChannelStats {
-        min: f32::INFINITY,
-        max: f32::NEG_INFINITY,
-        mean: 0.0,
-        histogram: [0; BINS],
-        at_standard: 0.0,
-    };
-    let (mut sum, mut finite, mut standard_count) = (0f64, 0usize, 0usize);
-    for v in values.iter().map(|v| v[channel.index()]) {
-        if !v.is_finite() {
-            continue;
-        }
-        finite += 1;
-        sum += v as f64;
-        s.min = s.min.min(v);
-        s.max = s.max.max(v);
-        let bin = ((v * BINS as f32).floor().max(0.0) as usize).min(BINS - 1);
-        s.histogram[bin] += 1;
-        if (v - standard).abs() <= AT_STANDARD {
-            standard_count += 1;
-        }
+    let mut tally = ChannelTally::new(channel, standard);
+    for (i, v) in values.iter().enumerate() {
+        tally.vertex(i, v);
     }
-    if finite > 0 {
-        s.mean = sum / finite as f64;
-    } else {
-        s.min = f32::NAN;
-        s.max = f32::NAN;
-    }
-    if !values.is_empty() {
-        s.at_standard = standard_count as f64 / values.len() as f64;
-    }
-    s
+    tally.stats()
 }
 
 /// The `info.primitives[]` entry of one primitive.
@@ -76,7 +140,7 @@ pub fn primitive_stats(view: &PrimitiveView, profile: &Profile) -> Value {
     entry.insert(
         "coincidentCorners".into(),
         json!({
-            "groups": view.corners.groups.len(),
+            "groups": view.corners.group_count(),
             "vertices": view.corners.grouped_vertices(),
         }),
     );
@@ -84,10 +148,11 @@ pub fn primitive_stats(view: &PrimitiveView, profile: &Profile) -> Value {
         "outlineNormals".into(),
         json!(view.prim.outline_normals.is_some()),
     );
-    if let Some(color) = view.color {
+    if let (Some(color), Some(scan)) = (view.color, view.color_scan()) {
         let mut channels = Map::new();
-        for (name, control) in profile.vertex_color.controls() {
-            let s = channel_stats(&color.values, control.channel, control.standard);
+        let controls = profile.vertex_color.controls();
+        for ((name, control), tally) in controls.iter().zip(&scan.channels) {
+            let s = tally.stats();
             channels.insert(
                 control.channel.letter().to_string(),
                 json!({

@@ -1,7 +1,8 @@
 //! What every rule reads about one primitive, computed once: its triangles,
-//! the coincident-corner groups, per-vertex surface area, and the vertex
-//! colour as the shader reads it ([`VertexColor::read_rgba`], the reading the
-//! preview renders with).
+//! the coincident-corner groups, the vertex colour as the shader reads it
+//! ([`VertexColor::read_rgba`], the reading the preview renders with), and
+//! what the rules gather in the shared passes over the colours and the
+//! triangles ([`crate::scan`]). All of it is built at once, in parallel.
 
 use std::borrow::Cow;
 
@@ -10,6 +11,7 @@ use cel_report::{Location, LocationKind};
 use cel_scene::{ColorSet, Primitive};
 
 use crate::corners::Corners;
+use crate::scan::{ColorScan, Flagged, PaintedScan, SurfaceArea, TriangleScan};
 
 /// One primitive prepared for the rules.
 #[derive(Debug)]
@@ -23,42 +25,61 @@ pub struct PrimitiveView<'a> {
     pub triangles: Cow<'a, [[u32; 3]]>,
     /// Coincident corners (same position within the profile's tolerance).
     pub corners: Corners,
-    /// A third of the area of every triangle touching each vertex, computed
-    /// on first use (only the surface-share rules need it).
-    vertex_area: std::sync::OnceLock<Vec<f32>>,
     /// `COLOR_0` values when usable (see [`PrimitiveView::painted`]).
     painted: Option<&'a [[f32; 4]]>,
     /// Whether the usable `COLOR_0` has an alpha channel.
     painted_alpha: bool,
     /// The profile's vertex-colour channels and standard values.
     layout: VertexColorLayout,
+    /// The pass over `COLOR_0`, when there is one.
+    colors: Option<ColorScan<'a>>,
+    /// The pass over the triangles, when the colours are usable.
+    triangle_scan: Option<TriangleScan>,
 }
 
 impl<'a> PrimitiveView<'a> {
-    /// Prepares `prim` under `profile`'s tolerances.
-    pub fn new(prim: &'a Primitive, profile: &Profile) -> Self {
-        // The corner index and the triangle list are independent: build both at once.
-        let (corners, triangles) = rayon::join(
-            || match relative_tolerance(prim, profile) {
-                Some(tolerance) => Corners::build(&prim.positions, tolerance),
-                // A primitive without extent (every position the same) has no seams to speak of.
-                None => Corners::default(),
-            },
-            || triangles_of(prim),
-        );
+    /// Prepares `prim` under `profile`: the corner index, the triangle list
+    /// and the shared passes, in parallel.
+    pub fn new(prim: &'a Primitive, profile: &'a Profile) -> Self {
         let color = prim.color0();
         let painted = color
             .filter(|c| c.format.is_valid_color() && c.values.len() == prim.positions.len())
             .map(|c| c.values.as_slice());
+        let bounds = crate::corners::bounds(&prim.positions);
+        let (corners, (triangles, colors, triangle_scan)) = rayon::join(
+            || match relative_tolerance(bounds, profile) {
+                Some(tolerance) => Corners::build_within(&prim.positions, tolerance, bounds),
+                // A primitive without extent (every position the same) has no seams to speak of.
+                None => Corners::default(),
+            },
+            || {
+                let triangles = triangles_of(prim);
+                let colors = color.map(|c| {
+                    ColorScan::run(&c.values, prim.positions.len(), painted.is_some(), profile)
+                });
+                let triangle_scan = painted.map(|values| {
+                    // The surface shares need areas only when some vertex is flagged.
+                    let with_area = colors
+                        .as_ref()
+                        .and_then(|c| c.painted.as_ref())
+                        .is_some_and(|p| {
+                            !p.shadow.dark.is_empty() || !p.no_outline.none.is_empty()
+                        });
+                    TriangleScan::run(&triangles, &prim.positions, values, with_area, profile)
+                });
+                (triangles, colors, triangle_scan)
+            },
+        );
         PrimitiveView {
             prim,
             color,
             triangles,
             corners,
-            vertex_area: std::sync::OnceLock::new(),
             painted,
             painted_alpha: color.is_some_and(|c| c.has_alpha()),
             layout: profile.vertex_color,
+            colors,
+            triangle_scan,
         }
     }
 
@@ -100,7 +121,7 @@ impl<'a> PrimitiveView<'a> {
 
     /// True when the shader draws an outline at vertex `i` (thickness above 0).
     pub fn has_outline(&self, i: usize, profile: &Profile) -> bool {
-        self.control(i, profile.vertex_color.outline_thickness) > ZERO
+        draws_outline(self.control(i, profile.vertex_color.outline_thickness))
     }
 
     /// A vertex location over this primitive from `indices` (sorted here,
@@ -116,20 +137,51 @@ impl<'a> PrimitiveView<'a> {
         location
     }
 
-    /// A third of the area of every triangle touching each vertex.
-    pub fn vertex_area(&self) -> &[f32] {
-        self.vertex_area.get_or_init(|| {
-            let mut area_of = vec![0.0f32; self.len()];
-            for t in self.triangles.iter() {
-                let area = triangle_area(self.prim, t);
-                if area.is_finite() {
-                    for &v in t {
-                        area_of[v as usize] += area / 3.0;
-                    }
-                }
-            }
-            area_of
-        })
+    /// The pass over `COLOR_0`, when the primitive has one.
+    pub(crate) fn color_scan(&self) -> Option<&ColorScan<'a>> {
+        self.colors.as_ref()
+    }
+
+    /// What the rules on painted colours gathered, when the colours are usable.
+    pub(crate) fn painted_scan(&self) -> Option<&PaintedScan<'a>> {
+        self.colors.as_ref()?.painted.as_ref()
+    }
+
+    /// The pass over the triangles, when the colours are usable.
+    pub(crate) fn triangle_scan(&self) -> Option<&TriangleScan> {
+        self.triangle_scan.as_ref()
+    }
+
+    /// True when the shader draws an outline at some vertex.
+    pub fn any_outline(&self) -> bool {
+        match self.painted_scan() {
+            Some(scan) => scan.no_outline.none.count < self.len() as u64,
+            None => !self.is_empty(),
+        }
+    }
+
+    /// The vertex location of `flagged`.
+    pub(crate) fn flagged_location(&self, flagged: &Flagged) -> Location {
+        let mut location = Location::new(LocationKind::Vertex, self.len() as u64);
+        for &i in &flagged.first {
+            location.add_vertex(i as usize, self.prim.positions[i as usize]);
+        }
+        location.count = flagged.count;
+        location
+    }
+
+    /// Surface share of the `flagged` vertices: by area (the `picked` part
+    /// of the triangle pass's areas), or by vertex count for a mesh without area.
+    pub(crate) fn surface_share(
+        &self,
+        flagged: &Flagged,
+        picked: impl Fn(&SurfaceArea) -> f64,
+    ) -> f64 {
+        match self.triangle_scan().and_then(|t| t.area.as_ref()) {
+            Some(area) if area.total > 0.0 => picked(area) / area.total,
+            _ if self.is_empty() => 0.0,
+            _ => flagged.count as f64 / self.len() as f64,
+        }
     }
 
     /// Like [`PrimitiveView::vertex_location`], for vertices that come in
@@ -158,24 +210,6 @@ impl<'a> PrimitiveView<'a> {
         }
         location
     }
-
-    /// Surface share (by area, or by vertex count for a mesh without area)
-    /// of the vertices where `pick` holds.
-    pub fn surface_share(&self, pick: impl Fn(usize) -> bool) -> f64 {
-        let vertex_area = self.vertex_area();
-        let total: f64 = vertex_area.iter().map(|&a| a as f64).sum();
-        if total > 0.0 {
-            let picked: f64 = (0..self.len())
-                .filter(|&i| pick(i))
-                .map(|i| vertex_area[i] as f64)
-                .sum();
-            picked / total
-        } else if self.is_empty() {
-            0.0
-        } else {
-            (0..self.len()).filter(|&i| pick(i)).count() as f64 / self.len() as f64
-        }
-    }
 }
 
 /// Normals shorter than this count as zero.
@@ -190,11 +224,15 @@ pub(crate) fn usable_normal(n: &[f32; 3]) -> bool {
 /// Values at or below this count as 0 (half of one 8-bit step).
 pub const ZERO: f32 = 0.5 / 255.0;
 
+/// True when outline thickness `a` draws an outline (above 0; NaN does not).
+pub(crate) fn draws_outline(a: f32) -> bool {
+    a > ZERO
+}
+
 /// The coincident-corner distance: the profile's fraction of the mesh's
 /// bounding-box diagonal; `None` for a primitive without extent.
-fn relative_tolerance(prim: &Primitive, profile: &Profile) -> Option<f32> {
-    let diagonal = prim
-        .bounds()
+fn relative_tolerance(bounds: Option<([f32; 3], [f32; 3])>, profile: &Profile) -> Option<f32> {
+    let diagonal = bounds
         .map(|(min, max)| {
             ((max[0] - min[0]).powi(2) + (max[1] - min[1]).powi(2) + (max[2] - min[2]).powi(2))
                 .sqrt()
@@ -215,16 +253,4 @@ fn triangles_of(prim: &Primitive) -> Cow<'_, [[u32; 3]]> {
         }
     }
     Cow::Owned(prim.triangles())
-}
-
-fn triangle_area(prim: &Primitive, t: &[u32; 3]) -> f32 {
-    let [a, b, c] = t.map(|v| prim.positions[v as usize]);
-    let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
-    let v = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
-    let n = [
-        u[1] * v[2] - u[2] * v[1],
-        u[2] * v[0] - u[0] * v[2],
-        u[0] * v[1] - u[1] * v[0],
-    ];
-    0.5 * (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt()
 }

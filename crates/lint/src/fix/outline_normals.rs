@@ -39,7 +39,7 @@ pub fn outline_normals(prim: &Primitive, profile: &Profile) -> Vec<[f32; 3]> {
         }
     };
     let mut out: Vec<[f32; 3]> = (0..n).map(corner_normal).collect();
-    for group in &view.corners.groups {
+    for group in view.corners.groups() {
         let mut sum = [0f32; 3];
         for &v in group {
             let w = if weight[v as usize] > 0.0 {

@@ -6,22 +6,78 @@ use cel_profile::Profile;
 use cel_report::Finding;
 
 use super::share_finding;
+use crate::scan::{Flagged, VertexTally};
 use crate::PrimitiveView;
 
 /// ilm.G that neither helps nor hinders the light (CONVENTIONS.md §2).
 const NEUTRAL_ILM_G: f32 = 0.5;
 
+/// What the pass over the painted colours gathers for this rule.
+pub(crate) struct Tally<'p> {
+    profile: &'p Profile,
+    /// The last shadow offset's bits and its answer (painted values come in
+    /// runs of equal values).
+    last: Option<(u32, bool)>,
+    /// Vertices always in shadow.
+    pub dark: Flagged,
+}
+
+impl<'p> Tally<'p> {
+    /// An empty tally under `profile`.
+    pub fn new(profile: &'p Profile) -> Self {
+        Tally {
+            profile,
+            last: None,
+            dark: Flagged::default(),
+        }
+    }
+
+    /// True when no light reaches a vertex whose `COLOR_0` value is `rgba`.
+    #[inline]
+    pub fn is_dark(&mut self, rgba: &[f32; 4]) -> bool {
+        let r = rgba[self.profile.vertex_color.shadow_offset.channel.index()];
+        match self.last {
+            Some((bits, dark)) if bits == r.to_bits() => dark,
+            _ => {
+                let dark = self.profile.is_permanent_shadow(r, NEUTRAL_ILM_G);
+                self.last = Some((r.to_bits(), dark));
+                dark
+            }
+        }
+    }
+}
+
+impl VertexTally for Tally<'_> {
+    #[inline]
+    fn vertex(&mut self, i: usize, rgba: &[f32; 4]) {
+        if self.is_dark(rgba) {
+            self.dark.add(i);
+        }
+    }
+
+    fn merge(&mut self, later: Self) {
+        self.dark.merge(later.dark);
+    }
+}
+
 /// The rule.
 pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
     view.painted()?;
     let r = profile.vertex_color.shadow_offset;
-    let dark = |i: usize| profile.is_permanent_shadow(view.control(i, r), NEUTRAL_ILM_G);
-    share_finding(view, "ALWAYS_SHADOW", dark, |percent, count, total| {
-        format!(
+    let dark = &view.painted_scan()?.shadow.dark;
+    let share = view.surface_share(dark, |area| area.shadow);
+    share_finding(
+        view,
+        "ALWAYS_SHADOW",
+        dark,
+        share,
+        |percent, count, total| {
+            format!(
             "{percent:.1}% of the surface ({count} of {total} vertices) is always in shadow by {} (with neutral ilm.G)",
             r.channel.letter()
         )
-    })
+        },
+    )
 }
 
 #[cfg(test)]

@@ -6,31 +6,76 @@ use cel_profile::{Channel, Profile};
 use cel_report::Finding;
 
 use super::{f, finding};
+use crate::scan::{Flagged, VertexTally};
 use crate::PrimitiveView;
+
+/// What the pass over `COLOR_0` gathers for this rule.
+#[derive(Debug, Clone)]
+pub(crate) struct Tally {
+    /// Vertices of the primitive (values past them are counted, not located).
+    vertices: usize,
+    /// NaN or infinite components.
+    non_finite: usize,
+    /// Smallest and largest finite value per channel.
+    low: [f32; 4],
+    high: [f32; 4],
+    /// Vertices with a value outside [0, 1] or not finite.
+    bad: Flagged,
+}
+
+impl Tally {
+    /// An empty tally for a primitive of `vertices` vertices.
+    pub fn new(vertices: usize) -> Self {
+        Tally {
+            vertices,
+            non_finite: 0,
+            low: [f32::INFINITY; 4],
+            high: [f32::NEG_INFINITY; 4],
+            bad: Flagged::default(),
+        }
+    }
+}
+
+impl VertexTally for Tally {
+    #[inline]
+    fn vertex(&mut self, i: usize, v: &[f32; 4]) {
+        let mut wrong = false;
+        for k in 0..4 {
+            if !v[k].is_finite() {
+                self.non_finite += 1;
+                wrong = true;
+            } else {
+                self.low[k] = self.low[k].min(v[k]);
+                self.high[k] = self.high[k].max(v[k]);
+                wrong |= !(0.0..=1.0).contains(&v[k]);
+            }
+        }
+        if wrong && i < self.vertices {
+            self.bad.add(i);
+        }
+    }
+
+    fn merge(&mut self, later: Tally) {
+        self.non_finite += later.non_finite;
+        for k in 0..4 {
+            self.low[k] = self.low[k].min(later.low[k]);
+            self.high[k] = self.high[k].max(later.high[k]);
+        }
+        self.bad.merge(later.bad);
+    }
+}
 
 /// The rule.
 pub fn check(view: &PrimitiveView, _profile: &Profile) -> Option<Finding> {
     let color = view.color?;
-    let mut bad = Vec::new();
-    let mut non_finite = 0usize;
-    let mut low = [f32::INFINITY; 4];
-    let mut high = [f32::NEG_INFINITY; 4];
-    for (i, v) in color.values.iter().enumerate() {
-        let mut wrong = false;
-        for k in 0..4 {
-            if !v[k].is_finite() {
-                non_finite += 1;
-                wrong = true;
-            } else {
-                low[k] = low[k].min(v[k]);
-                high[k] = high[k].max(v[k]);
-                wrong |= !(0.0..=1.0).contains(&v[k]);
-            }
-        }
-        if wrong && i < view.len() {
-            bad.push(i as u32);
-        }
-    }
+    let Tally {
+        non_finite,
+        low,
+        high,
+        bad,
+        ..
+    } = &view.color_scan()?.range;
+    let non_finite = *non_finite;
     if bad.is_empty() {
         return None;
     }
@@ -44,7 +89,7 @@ pub fn check(view: &PrimitiveView, _profile: &Profile) -> Option<Finding> {
             )
         })
         .collect();
-    let location = view.vertex_location(bad);
+    let location = view.flagged_location(bad);
     Some(
         finding(
             "COLOR_RANGE",

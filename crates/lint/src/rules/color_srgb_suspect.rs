@@ -10,6 +10,7 @@ use cel_profile::{Channel, Profile};
 use cel_report::Finding;
 
 use super::finding;
+use crate::scan::VertexTally;
 use crate::PrimitiveView;
 use cel_sampling::srgb_to_linear;
 
@@ -31,42 +32,124 @@ fn conventional() -> impl Iterator<Item = f32> {
     (1..8).map(|k| k as f32 / 8.0)
 }
 
-/// Counts how channel `channel` of `values` clusters.
-pub fn cluster(values: &[[f32; 4]], channel: Channel) -> Cluster {
-    let decoded: Vec<f32> = conventional().map(srgb_to_linear).collect();
-    let plain: Vec<f32> = conventional().collect();
-    let near = |v: f32, set: &[f32]| set.iter().any(|c| (v - c).abs() <= NEAR);
-    let mut out = Cluster::default();
-    for v in values.iter().map(|v| v[channel.index()]) {
-        if !v.is_finite() || v <= NEAR || v >= 1.0 - NEAR {
-            continue;
-        }
-        if near(v, &plain) {
-            out.plain += 1;
-        } else if near(v, &decoded) {
-            out.decoded += 1;
+/// Which set a value sits near.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Near {
+    Plain,
+    Decoded,
+    Neither,
+}
+
+/// What the pass over the painted colours gathers for this rule: how each
+/// channel clusters.
+#[derive(Debug, Clone)]
+pub(crate) struct Tally {
+    plain: [f32; 7],
+    decoded: [f32; 7],
+    /// Per channel, the counts so far.
+    counts: [Cluster; 4],
+    /// Per channel, the last value's bits and where it sat (painted values
+    /// come in runs of equal values).
+    last: [Option<(u32, Near)>; 4],
+    /// Values looked at.
+    values: usize,
+}
+
+impl Tally {
+    /// An empty tally.
+    pub fn new() -> Self {
+        // The multiples of 1/8 of `conventional`, as an array.
+        let plain: [f32; 7] = std::array::from_fn(|k| (k + 1) as f32 / 8.0);
+        Tally {
+            plain,
+            decoded: plain.map(srgb_to_linear),
+            counts: [Cluster::default(); 4],
+            last: [None; 4],
+            values: 0,
         }
     }
-    out
+
+    fn near(&self, v: f32) -> Near {
+        let near = |set: &[f32]| set.iter().any(|c| (v - c).abs() <= NEAR);
+        if !v.is_finite() || v <= NEAR || v >= 1.0 - NEAR {
+            Near::Neither
+        } else if near(&self.plain) {
+            Near::Plain
+        } else if near(&self.decoded) {
+            Near::Decoded
+        } else {
+            Near::Neither
+        }
+    }
+
+    /// The channels that look sRGB-decoded (alpha only when present).
+    pub fn suspects(&self, has_alpha: bool) -> Vec<(Channel, Cluster)> {
+        Channel::ALL
+            .iter()
+            .filter(|c| has_alpha || **c != Channel::A)
+            .map(|&c| (c, self.counts[c.index()]))
+            .filter(|(_, k)| {
+                k.decoded as f64 >= MIN_SHARE * self.values as f64 && k.decoded > 2 * k.plain
+            })
+            .collect()
+    }
+}
+
+impl VertexTally for Tally {
+    #[inline]
+    fn vertex(&mut self, _i: usize, v: &[f32; 4]) {
+        self.values += 1;
+        for k in 0..4 {
+            let bits = v[k].to_bits();
+            let near = match self.last[k] {
+                Some((last, near)) if last == bits => near,
+                _ => {
+                    let near = self.near(v[k]);
+                    self.last[k] = Some((bits, near));
+                    near
+                }
+            };
+            match near {
+                Near::Plain => self.counts[k].plain += 1,
+                Near::Decoded => self.counts[k].decoded += 1,
+                Near::Neither => {}
+            }
+        }
+    }
+
+    fn merge(&mut self, later: Tally) {
+        self.values += later.values;
+        for (k, more) in self.counts.iter_mut().zip(later.counts) {
+            k.plain += more.plain;
+            k.decoded += more.decoded;
+        }
+    }
+}
+
+impl Default for Tally {
+    fn default() -> Self {
+        Tally::new()
+    }
+}
+
+fn tally(values: &[[f32; 4]]) -> Tally {
+    let mut tally = Tally::new();
+    for (i, v) in values.iter().enumerate() {
+        tally.vertex(i, v);
+    }
+    tally
 }
 
 /// The channels of `values` that look sRGB-decoded (alpha only when present).
 pub fn suspect_channels(values: &[[f32; 4]], has_alpha: bool) -> Vec<(Channel, Cluster)> {
-    Channel::ALL
-        .iter()
-        .filter(|c| has_alpha || **c != Channel::A)
-        .map(|&c| (c, cluster(values, c)))
-        .filter(|(_, k)| {
-            k.decoded as f64 >= MIN_SHARE * values.len() as f64 && k.decoded > 2 * k.plain
-        })
-        .collect()
+    tally(values).suspects(has_alpha)
 }
 
 /// The rule.
 pub fn check(view: &PrimitiveView, _profile: &Profile) -> Option<Finding> {
     let values = view.painted()?;
     let color = view.color?;
-    let suspects = suspect_channels(values, color.has_alpha());
+    let suspects = view.painted_scan()?.srgb.suspects(color.has_alpha());
     if suspects.is_empty() {
         return None;
     }

@@ -5,13 +5,42 @@ use cel_profile::Profile;
 use cel_report::Finding;
 
 use super::{f, finding, num};
+use crate::scan::VertexTally;
 use crate::PrimitiveView;
+
+/// What the pass over the painted colours gathers for this rule.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Tally {
+    /// The first value seen.
+    first: Option<[f32; 4]>,
+    /// True while every value equals it.
+    uniform: bool,
+}
+
+impl VertexTally for Tally {
+    #[inline]
+    fn vertex(&mut self, _i: usize, v: &[f32; 4]) {
+        match self.first {
+            None => (self.first, self.uniform) = (Some(*v), true),
+            Some(first) => self.uniform &= *v == first,
+        }
+    }
+
+    fn merge(&mut self, later: Tally) {
+        match (self.first, later.first) {
+            (None, _) => *self = later,
+            (Some(_), None) => {}
+            (Some(first), Some(next)) => self.uniform &= later.uniform && next == first,
+        }
+    }
+}
 
 /// The rule.
 pub fn check(view: &PrimitiveView, _profile: &Profile) -> Option<Finding> {
     let values = view.painted()?;
-    let first = *values.first()?;
-    if view.triangles.is_empty() || values.iter().any(|v| *v != first) {
+    let tally = &view.painted_scan()?.unpainted;
+    let first = tally.first?;
+    if view.triangles.is_empty() || !tally.uniform {
         return None;
     }
     let white = first == [1.0; 4];

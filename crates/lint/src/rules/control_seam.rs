@@ -17,17 +17,21 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
     let mut groups = [0usize; 4];
     let mut worst = [0f32; 4];
     let mut vertices = Vec::new();
-    for group in &view.corners.groups {
+    for group in view.corners.groups() {
+        // Every channel's range over the group, in one pass over its members.
+        let mut lo = [f32::INFINITY; 4];
+        let mut hi = [f32::NEG_INFINITY; 4];
+        for &i in group {
+            let v = &values[i as usize];
+            for k in 0..4 {
+                lo[k] = lo[k].min(v[k]);
+                hi[k] = hi[k].max(v[k]);
+            }
+        }
         let mut torn = false;
         for c in Channel::ALL {
             let k = c.index();
-            let (lo, hi) = group
-                .iter()
-                .fold((f32::INFINITY, f32::NEG_INFINITY), |acc, &i| {
-                    let v = values[i as usize][k];
-                    (acc.0.min(v), acc.1.max(v))
-                });
-            let spread = hi - lo;
+            let spread = hi[k] - lo[k];
             if spread > tolerance {
                 groups[k] += 1;
                 worst[k] = worst[k].max(spread);

@@ -3,6 +3,7 @@
 
 use cel_report::Finding;
 
+use crate::scan::Flagged;
 use crate::PrimitiveView;
 
 pub(crate) mod always_shadow;
@@ -76,9 +77,19 @@ fn angle_deg(a: [f32; 3], b: [f32; 3]) -> f32 {
 /// other member's in `group`, as read from `dirs`.
 fn group_spread_deg(group: &[u32], dirs: &[[f32; 3]]) -> f32 {
     let first = dirs[group[0] as usize];
+    // Copies of the first direction (the usual case) all give the same
+    // angle, which rounding keeps from being exactly 0: computed once.
+    let mut to_copy = None;
     group[1..]
         .iter()
-        .map(|&j| angle_deg(first, dirs[j as usize]))
+        .map(|&j| {
+            let dir = dirs[j as usize];
+            if dir == first {
+                *to_copy.get_or_insert_with(|| angle_deg(first, dir))
+            } else {
+                angle_deg(first, dir)
+            }
+        })
         .fold(0.0, f32::max)
 }
 
@@ -101,7 +112,7 @@ fn split_corners(
     consider: impl Fn(&[u32]) -> bool,
 ) -> SplitCorners {
     let mut out = SplitCorners::default();
-    for group in view.corners.groups.iter().filter(|g| consider(g)) {
+    for group in view.corners.groups().filter(|g| consider(g)) {
         let spread = group_spread_deg(group, dirs);
         if spread > limit_deg {
             out.groups += 1;
@@ -112,25 +123,21 @@ fn split_corners(
     out
 }
 
-/// An info finding giving the surface share of the vertices where `pick`
-/// holds, or `None` when there are none. `describe` gets the share in
+/// An info finding giving the surface share `share` of the `flagged`
+/// vertices, or `None` when there are none. `describe` gets the share in
 /// percent, the count and the total and returns the message.
 fn share_finding(
     view: &PrimitiveView,
     code: &str,
-    pick: impl Fn(usize) -> bool,
+    flagged: &Flagged,
+    share: f64,
     describe: impl Fn(f64, u64, u64) -> String,
 ) -> Option<Finding> {
     let pointer = &view.color?.pointer;
-    let vertices: Vec<u32> = (0..view.len())
-        .filter(|&i| pick(i))
-        .map(|i| i as u32)
-        .collect();
-    if vertices.is_empty() {
+    if flagged.is_empty() {
         return None;
     }
-    let share = view.surface_share(pick);
-    let location = view.vertex_location(vertices);
+    let location = view.flagged_location(flagged);
     Some(
         finding(
             code,

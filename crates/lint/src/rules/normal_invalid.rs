@@ -11,11 +11,11 @@ use crate::view::usable_normal as usable;
 use crate::PrimitiveView;
 
 /// The rule.
-pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
+pub fn check(view: &PrimitiveView, _profile: &Profile) -> Option<Finding> {
     if !view.is_triangles() || view.triangles.is_empty() {
         return None;
     }
-    if !(0..view.len()).any(|i| view.has_outline(i, profile)) {
+    if !view.any_outline() {
         return None;
     }
     let pointer = view.prim.attribute_pointer("NORMAL");

@@ -9,6 +9,7 @@ use cel_profile::Profile;
 use cel_report::Finding;
 
 use super::{f, finding, num, Memo};
+use crate::scan::{Flagged, VertexTally};
 use crate::PrimitiveView;
 
 /// The narrowest outline width (world units) over the profile's target
@@ -41,26 +42,60 @@ fn is_buried(
     a > crate::view::ZERO && z > 0.0 && z > a * unit.get(g)
 }
 
+/// What the pass over the painted colours gathers for this rule.
+pub(crate) struct Tally<'p> {
+    profile: &'p Profile,
+    /// The narrowest width at A = 1, by G.
+    unit: Memo<Box<dyn Fn(f32) -> f32 + Send + Sync + 'p>>,
+    /// Buried vertices.
+    buried: Flagged,
+    /// The largest B among them.
+    worst_b: f32,
+}
+
+impl<'p> Tally<'p> {
+    /// An empty tally under `profile`.
+    pub fn new(profile: &'p Profile) -> Self {
+        Tally {
+            profile,
+            unit: Memo::new(Box::new(move |g| narrowest_width(profile, 1.0, g))),
+            buried: Flagged::default(),
+            worst_b: 0.0,
+        }
+    }
+}
+
+impl VertexTally for Tally<'_> {
+    #[inline]
+    fn vertex(&mut self, i: usize, rgba: &[f32; 4]) {
+        let vc = &self.profile.vertex_color;
+        let a = rgba[vc.outline_thickness.channel.index()];
+        let g = rgba[vc.outline_distance.channel.index()];
+        let b = rgba[vc.outline_z_offset.channel.index()];
+        if is_buried(self.profile, &mut self.unit, a, g, b) {
+            self.buried.add(i);
+            self.worst_b = self.worst_b.max(b);
+        }
+    }
+
+    fn merge(&mut self, later: Self) {
+        self.buried.merge(later.buried);
+        self.worst_b = self.worst_b.max(later.worst_b);
+    }
+}
+
 /// The rule.
 pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
     view.painted()?;
     let vc = &profile.vertex_color;
-    let mut buried = Vec::new();
-    let mut worst_b = 0f32;
-    let mut unit = Memo::new(|g| narrowest_width(profile, 1.0, g));
-    for i in 0..view.len() {
-        let a = view.control(i, vc.outline_thickness);
-        let g = view.control(i, vc.outline_distance);
-        let b = view.control(i, vc.outline_z_offset);
-        if is_buried(profile, &mut unit, a, g, b) {
-            buried.push(i as u32);
-            worst_b = worst_b.max(b);
-        }
-    }
+    let Tally {
+        buried, worst_b, ..
+    } = &view.painted_scan()?.buried;
+    let worst_b = *worst_b;
     if buried.is_empty() {
         return None;
     }
-    let location = view.vertex_location(buried);
+    let location = view.flagged_location(buried);
     Some(
         finding(
             "OUTLINE_BURIED",

@@ -8,41 +8,96 @@ use cel_profile::Profile;
 use cel_report::Finding;
 
 use super::{f, finding, num, Memo};
+use crate::scan::{Flagged, VertexTally};
 use crate::PrimitiveView;
+
+/// The farthest target distance, if the profile has one.
+fn farthest(profile: &Profile) -> Option<f32> {
+    let far = profile.target.distances.iter().copied().fold(0.0, f32::max);
+    (far > 0.0).then_some(far)
+}
+
+/// What the pass over the painted colours gathers for this rule.
+pub(crate) struct Tally<'p> {
+    profile: &'p Profile,
+    /// The farthest target distance (no tally without one).
+    far: Option<f32>,
+    /// The width in pixels at A = 1 and the farthest distance, by G.
+    unit_px: Memo<Box<dyn Fn(f32) -> f32 + Send + Sync + 'p>>,
+    /// Vertices whose outline is too thin.
+    thin: Flagged,
+    /// The nearest distance from which one of them is too thin.
+    starts: f32,
+    /// The thinnest outline among them, pixels.
+    thinnest: f32,
+}
+
+impl<'p> Tally<'p> {
+    /// An empty tally under `profile`.
+    pub fn new(profile: &'p Profile) -> Self {
+        let far = farthest(profile);
+        Tally {
+            profile,
+            far,
+            unit_px: Memo::new(Box::new(move |g| {
+                profile.outline_width_target_pixels(1.0, g, far.unwrap_or(0.0))
+            })),
+            thin: Flagged::default(),
+            starts: f32::INFINITY,
+            thinnest: f32::INFINITY,
+        }
+    }
+}
+
+impl VertexTally for Tally<'_> {
+    #[inline]
+    fn vertex(&mut self, i: usize, rgba: &[f32; 4]) {
+        if self.far.is_none() {
+            return;
+        }
+        let profile = self.profile;
+        let vc = &profile.vertex_color;
+        let a = rgba[vc.outline_thickness.channel.index()];
+        if !crate::view::draws_outline(a) {
+            return;
+        }
+        let g = rgba[vc.outline_distance.channel.index()];
+        let min_px = profile.target.min_outline_pixels;
+        // The width is linear in A (`W·(2·A)·…`): one formula call per value of G.
+        let px = a * self.unit_px.get(g);
+        if px < min_px {
+            self.thin.add(i);
+            self.thinnest = self.thinnest.min(px);
+            if let Some(d) = profile.outline_subpixel_distance(a, g, min_px) {
+                self.starts = self.starts.min(d);
+            }
+        }
+    }
+
+    fn merge(&mut self, later: Self) {
+        self.thin.merge(later.thin);
+        self.starts = self.starts.min(later.starts);
+        self.thinnest = self.thinnest.min(later.thinnest);
+    }
+}
 
 /// The rule.
 pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
     view.painted()?;
-    let far = profile.target.distances.iter().copied().fold(0.0, f32::max);
-    if far <= 0.0 {
-        return None;
-    }
+    let far = farthest(profile)?;
     let min_px = profile.target.min_outline_pixels;
     let vc = &profile.vertex_color;
-    let mut thin = Vec::new();
-    let mut starts = f32::INFINITY;
-    let mut thinnest = f32::INFINITY;
-    let mut unit_px = Memo::new(|g| profile.outline_width_target_pixels(1.0, g, far));
-    for i in 0..view.len() {
-        if !view.has_outline(i, profile) {
-            continue;
-        }
-        let a = view.control(i, vc.outline_thickness);
-        let g = view.control(i, vc.outline_distance);
-        // The width is linear in A (`W·(2·A)·…`): one formula call per value of G.
-        let px = a * unit_px.get(g);
-        if px < min_px {
-            thin.push(i as u32);
-            thinnest = thinnest.min(px);
-            if let Some(d) = profile.outline_subpixel_distance(a, g, min_px) {
-                starts = starts.min(d);
-            }
-        }
-    }
+    let Tally {
+        thin,
+        starts,
+        thinnest,
+        ..
+    } = &view.painted_scan()?.subpixel;
+    let (starts, thinnest) = (*starts, *thinnest);
     if thin.is_empty() {
         return None;
     }
-    let location = view.vertex_location(thin);
+    let location = view.flagged_location(thin);
     let [w, h] = profile.target.resolution;
     Some(
         finding(

@@ -98,7 +98,8 @@ pub fn split_column(prim: &mut Primitive, size: usize, column: usize) -> Vec<u32
 /// Runs one rule on `prim` under ggxrd.
 pub fn run(check: crate::Check, prim: &Primitive) -> Option<Finding> {
     let profile = Profile::ggxrd();
-    check(&crate::PrimitiveView::new(prim, &profile), &profile)
+    let view = crate::PrimitiveView::new(prim, &profile);
+    check(&view, &profile)
 }
 
 /// The codes every rule finds on `prim` under ggxrd.

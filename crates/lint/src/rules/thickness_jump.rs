@@ -9,31 +9,68 @@ use cel_report::{Finding, Location, LocationKind};
 use super::{f, finding, num};
 use crate::PrimitiveView;
 
+/// What the triangle pass gathers for this rule.
+#[derive(Debug, Default)]
+pub(crate) struct Tally {
+    /// The thickness channel.
+    channel: usize,
+    /// The profile's tolerance.
+    tolerance: f32,
+    /// Every edge whose jump exceeds it, as a sorted pair (after
+    /// [`Tally::finish`]: ascending, each once).
+    edges: Vec<(u32, u32)>,
+    /// The largest such jump.
+    worst: f32,
+}
+
+impl Tally {
+    /// An empty tally under `profile`.
+    pub fn new(profile: &Profile) -> Self {
+        Tally {
+            channel: profile.vertex_color.outline_thickness.channel.index(),
+            tolerance: profile.tolerances.thickness_jump,
+            ..Tally::default()
+        }
+    }
+
+    /// Looks at the edges of triangle `t`, whose corners' `COLOR_0` values are `rgba`.
+    #[inline]
+    pub fn triangle(&mut self, t: &[u32; 3], rgba: [&[f32; 4]; 3]) {
+        for (p, q) in [(0, 1), (1, 2), (2, 0)] {
+            let jump = (rgba[p][self.channel] - rgba[q][self.channel]).abs();
+            if jump > self.tolerance {
+                self.worst = self.worst.max(jump);
+                self.edges.push((t[p].min(t[q]), t[p].max(t[q])));
+            }
+        }
+    }
+
+    /// Adds the tally of the chunk after this one.
+    pub fn merge(&mut self, later: Tally) {
+        self.worst = self.worst.max(later.worst);
+        self.edges.extend(later.edges);
+    }
+
+    /// Counts each edge once.
+    pub fn finish(&mut self) {
+        use rayon::slice::ParallelSliceMut;
+        self.edges.par_sort_unstable();
+        self.edges.dedup();
+    }
+}
+
 /// The rule.
 pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
     view.painted()?;
     let thickness = profile.vertex_color.outline_thickness;
     let tolerance = profile.tolerances.thickness_jump;
-    let a = |i: u32| view.control(i as usize, thickness);
-    let mut edges = Vec::new();
-    let mut worst = 0f32;
-    for t in view.triangles.iter() {
-        for (p, q) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
-            let jump = (a(p) - a(q)).abs();
-            if jump > tolerance {
-                worst = worst.max(jump);
-                edges.push((p.min(q), p.max(q)));
-            }
-        }
-    }
+    let Tally { edges, worst, .. } = &view.triangle_scan()?.jumps;
     if edges.is_empty() {
         return None;
     }
-    edges.sort_unstable();
-    edges.dedup();
     let total_edges = view.triangles.len() as u64 * 3 / 2;
     let mut location = Location::new(LocationKind::Edge, total_edges.max(edges.len() as u64));
-    for &(p, _) in &edges {
+    for &(p, _) in edges {
         location.add_vertex(p as usize, view.prim.positions[p as usize]);
     }
     Some(
@@ -42,14 +79,14 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
             format!(
                 "outline thickness ({}) jumps by up to {} along {} edge(s) (tolerance {}): the line weight pops",
                 thickness.channel.letter(),
-                num(worst),
+                num(*worst),
                 edges.len(),
                 num(tolerance)
             ),
         )
         .at_pointer(&view.color?.pointer)
         .with_values(serde_json::json!({
-            "maxJump": f(worst),
+            "maxJump": f(*worst),
             "tolerance": f(tolerance),
             "firstEdges": edges.iter().take(Location::MAX_SAMPLES).map(|e| [e.0, e.1]).collect::<Vec<_>>(),
         }))
