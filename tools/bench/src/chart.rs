@@ -1,6 +1,8 @@
 //! Charts from CSV files: one SVG line chart of column Y against column X,
-//! one line per value of a series column. Every area's charts go through
-//! this, so the charts are always drawn from the CSV, never from memory.
+//! one line per value of a series column, optionally with a dashed linear
+//! reference (Y proportional to X) through one series' first point. Every
+//! area's charts go through this, so the charts are always drawn from the
+//! CSV, never from memory.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -68,6 +70,18 @@ pub fn read_csv(path: &Path) -> Result<(Vec<String>, Vec<Vec<String>>)> {
 
 /// Draws `chart` from the CSV at `csv` into the SVG at `output`.
 pub fn draw(csv: &Path, chart: &Chart, output: &Path) -> Result<()> {
+    draw_with_linear(csv, chart, None, output)
+}
+
+/// Like [`draw`], with a dashed line proportional to X through the first
+/// (smallest X) point of series `linear_through`, when given: on log axes,
+/// how a method whose cost grows linearly with X would continue.
+pub fn draw_with_linear(
+    csv: &Path,
+    chart: &Chart,
+    linear_through: Option<&str>,
+    output: &Path,
+) -> Result<()> {
     let (header, rows) = read_csv(csv)?;
     let col = |name: &str| {
         header
@@ -108,7 +122,27 @@ pub fn draw(csv: &Path, chart: &Chart, output: &Path) -> Result<()> {
     for points in series.values_mut() {
         points.sort_by(|a, b| a.0.total_cmp(&b.0));
     }
-    let all = series.values().flatten();
+    let linear: Option<(String, Vec<(f64, f64)>)> = match linear_through {
+        None => None,
+        Some(name) => {
+            let &(x0, y0) = series
+                .get(name)
+                .and_then(|points| points.first())
+                .with_context(|| format!("no series `{name}` in {}", csv.display()))?;
+            let xs = series.values().flatten().map(|p| p.0);
+            let (lo, hi) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
+                (lo.min(x), hi.max(x))
+            });
+            Some((
+                format!("linear in {} (through {name})", chart.x),
+                vec![(lo, y0 * lo / x0), (hi, y0 * hi / x0)],
+            ))
+        }
+    };
+    let all = series
+        .values()
+        .flatten()
+        .chain(linear.iter().flat_map(|(_, points)| points));
     let (mut x0, mut x1, mut y0, mut y1) = (
         f64::INFINITY,
         f64::NEG_INFINITY,
@@ -157,6 +191,12 @@ pub fn draw(csv: &Path, chart: &Chart, output: &Path) -> Result<()> {
                     PathElement::new(vec![(x, y), (x + 16, y)], color.stroke_width(2))
                 });
                 ctx.draw_series(points.iter().map(|&p| Circle::new(p, 3, color.filled())))?;
+            }
+            if let Some((label, points)) = &linear {
+                let style = BLACK.mix(0.6).stroke_width(1);
+                ctx.draw_series(DashedLineSeries::new(points.iter().copied(), 6, 4, style))?
+                    .label(label.as_str())
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], style));
             }
             ctx.configure_series_labels()
                 .background_style(WHITE.mix(0.8))
@@ -216,5 +256,32 @@ mod tests {
             "{text}"
         );
         assert!(draw(&csv, &Chart { y: "nope", ..chart }, &svg).is_err());
+    }
+
+    #[test]
+    fn the_linear_reference_runs_through_the_first_point_of_its_series() {
+        let dir = std::env::temp_dir().join(format!("cel-bench-linear-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let csv = dir.join("t.csv");
+        std::fs::write(&csv, "method,size,ms\na,10,2\na,1000,500\nb,10,4\n").unwrap();
+        let svg = dir.join("t.svg");
+        let chart = Chart {
+            title: "t",
+            x: "size",
+            y: "ms",
+            series: "method",
+            log_x: true,
+            log_y: true,
+        };
+        let polylines = |text: &str| text.matches("<polyline").count();
+        draw(&csv, &chart, &svg).unwrap();
+        let plain = std::fs::read_to_string(&svg).unwrap();
+        draw_with_linear(&csv, &chart, Some("a"), &svg).unwrap();
+        let text = std::fs::read_to_string(&svg).unwrap();
+        assert!(text.contains("linear in size (through a)"), "{text}");
+        assert!(!plain.contains("linear in"));
+        // Dashes: many short segments.
+        assert!(polylines(&text) > polylines(&plain) + 5, "{text}");
+        assert!(draw_with_linear(&csv, &chart, Some("c"), &svg).is_err());
     }
 }

@@ -1,12 +1,14 @@
 //! `cel-bench lint`: `celkit lint` (load plus every rule, as a process)
 //! against the Khronos glTF-Validator (npm `gltf-validator` in Node) on the
-//! same generated assets of several sizes, up to a million vertices. Both run
-//! as processes, as they would in a pipeline, under `/usr/bin/time`: wall
-//! time, CPU time (user + system, steadier on a shared machine) and peak
-//! resident memory. The validator's own measurement of `validateBytes`
-//! without Node start-up is kept too (the rival's best case). Medians of
-//! several runs. Writes `target/bench/lint/lint.csv` and draws the charts
-//! from it.
+//! same generated assets of several sizes (250k to 16M vertices by default).
+//! Both run as processes, as they would in a pipeline, under `/usr/bin/time`:
+//! wall time, CPU time (user + system, steadier on a shared machine) and
+//! peak resident memory (the largest of the runs). The validator's own
+//! measurement of `validateBytes` without Node start-up is kept too (the
+//! rival's best case). Medians of several runs. A run that fails or passes
+//! the time limit is recorded as such (how long it ran, what it said), not
+//! retried. Writes `target/bench/lint/lint.csv` and draws the charts from
+//! it, time and memory on log axes with a linear reference.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -24,29 +26,41 @@ pub struct LintArgs {
     /// Runs per size and method (the median is kept).
     #[arg(long, default_value_t = 5)]
     runs: usize,
-    /// Largest asset, in vertices.
-    #[arg(long, default_value_t = 1_000_000)]
-    max_vertices: usize,
+    /// Asset sizes, in vertices (about: the seams add copies).
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "250000,1000000,4000000,16000000"
+    )]
+    sizes: Vec<usize>,
+    /// Seconds a run may take before it is stopped and recorded as too slow.
+    #[arg(long, default_value_t = 600)]
+    timeout: u64,
     /// Folder holding `node_modules/gltf-validator`
     /// (`npm install --prefix target/bench/node gltf-validator`).
     #[arg(long, default_value = "target/bench/node")]
     node_prefix: PathBuf,
 }
 
-/// A character-like test asset: a bumpy grid of quads split along every
-/// fourth column (UV seams), painted with tapering A, about `vertices` vertices.
+/// A character-like test asset: a bumpy grid of quads with UVs, split along
+/// every fourth column (UV seams: the copies carry the next UV island's
+/// coordinates), painted with tapering A, with normals; about `vertices`
+/// vertices.
 fn asset(vertices: usize) -> NewAsset {
     // A quarter of the columns are copied for the seams.
     let side = ((vertices as f64 / 1.25).sqrt() as usize).max(2);
-    let mut positions = Vec::with_capacity(side * side * 5 / 4);
-    let mut colors = Vec::with_capacity(positions.capacity());
-    let mut normals = Vec::with_capacity(positions.capacity());
+    let capacity = side * side * 5 / 4;
+    let mut positions = Vec::with_capacity(capacity);
+    let mut colors = Vec::with_capacity(capacity);
+    let mut normals = Vec::with_capacity(capacity);
+    let mut uvs = Vec::with_capacity(capacity);
     for y in 0..side {
         for x in 0..side {
             let (u, v) = (x as f32 / side as f32, y as f32 / side as f32);
             positions.push([u, v, 0.05 * (u * 20.0).sin() * (v * 20.0).cos()]);
             normals.push([0.0, 0.0, 1.0]);
             colors.push([1.0, 0.5, 0.0, 0.4 + 0.2 * u]);
+            uvs.push([u, v]);
         }
     }
     let mut indices = Vec::with_capacity((side - 1) * (side - 1) * 6);
@@ -70,6 +84,7 @@ fn asset(vertices: usize) -> NewAsset {
                         positions.push(positions[v]);
                         normals.push(normals[v]);
                         colors.push(colors[v]);
+                        uvs.push([uvs[v][0] + 0.5, uvs[v][1]]);
                     }
                     *index = copy[v];
                 }
@@ -82,6 +97,7 @@ fn asset(vertices: usize) -> NewAsset {
             name: "bench".into(),
             positions,
             normals: Some(normals),
+            texcoords: vec![uvs],
             color: Some(NewColor::F32(colors)),
             indices,
             ..NewMesh::default()
@@ -100,14 +116,20 @@ struct Run {
     peak_kib: u64,
     /// What it printed on stdout.
     stdout: String,
+    /// Why it failed (exit status and its last words), if it did.
+    failure: Option<String>,
 }
 
-/// Runs `program args` under `/usr/bin/time`.
-fn timed(program: &Path, args: &[&str]) -> Result<Run> {
+/// Runs `program args` under `/usr/bin/time`, stopped after `timeout_s`
+/// seconds. Exit codes 0 and 1 (findings) are success.
+fn timed(program: &Path, args: &[&str], timeout_s: u64) -> Result<Run> {
     let start = Instant::now();
     let out = Command::new("/usr/bin/time")
         .arg("-f")
-        .arg("celbench %M %U %S")
+        .arg("celbench %x %M %U %S")
+        .arg("timeout")
+        .arg("--signal=KILL")
+        .arg(timeout_s.to_string())
         .arg(program)
         .args(args)
         .output()
@@ -124,18 +146,77 @@ fn timed(program: &Path, args: &[&str]) -> Result<Run> {
                 .collect()
         })
         .unwrap_or_default();
-    let [peak, user, system] = fields[..] else {
+    let [code, peak, user, system] = fields[..] else {
         bail!("no figures from /usr/bin/time: {stderr}");
     };
-    if !matches!(out.status.code(), Some(0 | 1)) {
-        bail!("{} failed: {stderr}", program.display());
-    }
+    let failure = match code as i32 {
+        0 | 1 => None,
+        137 => Some(format!("stopped after the {timeout_s} s limit")),
+        code => {
+            let said = stderr
+                .lines()
+                .filter(|l| !l.starts_with("celbench ") && !l.trim().is_empty())
+                .find(|l| l.contains("FATAL") || l.contains("rror"))
+                .or_else(|| stderr.lines().find(|l| !l.trim().is_empty()))
+                .unwrap_or("")
+                .trim();
+            Some(format!("exit {code}: {said}"))
+        }
+    };
     Ok(Run {
         wall_ms,
         cpu_ms: (user + system) * 1e3,
         peak_kib: peak as u64,
         stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
+        failure,
     })
+}
+
+/// The runs of one method on one file: medians, the largest peak, and the
+/// failure if a run failed (then there is only that run).
+#[derive(Default)]
+struct Measured {
+    wall: Vec<f64>,
+    cpu: Vec<f64>,
+    /// The validator's own `validateBytes` time.
+    own: Vec<f64>,
+    peak_kib: u64,
+    failure: Option<(String, f64)>,
+}
+
+impl Measured {
+    fn add(&mut self, run: &Run) {
+        self.wall.push(run.wall_ms);
+        self.cpu.push(run.cpu_ms);
+        self.peak_kib = self.peak_kib.max(run.peak_kib);
+        if let Some(why) = &run.failure {
+            self.failure = Some((why.clone(), run.wall_ms));
+        }
+    }
+
+    fn peak_mib(&self) -> f64 {
+        self.peak_kib as f64 / 1024.0
+    }
+
+    /// The CSV row of `method` (empty figures, and the reason, for a failure).
+    fn row(&self, vertices: usize, method: &str, file_mib: f64) -> String {
+        match &self.failure {
+            None => format!(
+                "{vertices},{method},{:.1},{:.1},{:.1},{file_mib:.2},\n",
+                median(&self.wall),
+                median(&self.cpu),
+                self.peak_mib()
+            ),
+            // The note is the last column and holds no comma, so the
+            // plain CSV reader of the charts splits it correctly.
+            Some((why, ms)) => format!(
+                "{vertices},{method},,,,{file_mib:.2},failed after {:.0} ms (peak {:.0} MiB): {}\n",
+                ms,
+                self.peak_mib(),
+                why.replace([',', '"'], ";")
+            ),
+        }
+    }
 }
 
 /// Runs the suite.
@@ -162,71 +243,65 @@ pub fn run(args: LintArgs) -> Result<()> {
     let script = std::fs::canonicalize(script)?;
     let node = Path::new("/usr/bin/env");
     let validator_path = std::fs::canonicalize(&node_modules)?;
-
-    let mut csv = String::from("vertices,method,wall_ms,cpu_ms,peak_mib,file_mib\n");
-    let mut summary = Vec::new();
-    let mut sizes = vec![];
-    let mut n = 62_500;
-    while n < args.max_vertices {
-        sizes.push(n);
-        n *= 4;
-    }
-    sizes.push(args.max_vertices);
     let validator_env = format!(
         "GLTF_VALIDATOR={}",
         validator_path.to_str().context("path")?
     );
     let script = script.to_str().context("path")?;
-    for &vertices in &sizes {
+
+    let mut csv = String::from("vertices,method,wall_ms,cpu_ms,peak_mib,file_mib,note\n");
+    let mut summary = Vec::new();
+    for &vertices in &args.sizes {
         let file = out_dir.join(format!("grid_{vertices}.glb"));
         let asset = asset(vertices);
         let real_vertices = asset.meshes[0].positions.len();
         write_new_asset(&asset, &file)?;
+        drop(asset);
         let file_mib = std::fs::metadata(&file)?.len() as f64 / (1024.0 * 1024.0);
         let file_str = file.to_str().context("path")?;
-        let (mut c_wall, mut c_cpu, mut c_peak) = (Vec::new(), Vec::new(), 0);
-        let (mut v_wall, mut v_cpu, mut v_own, mut v_peak) =
-            (Vec::new(), Vec::new(), Vec::new(), 0);
+        let (mut celkit_runs, mut validator_runs) = (Measured::default(), Measured::default());
         for _ in 0..args.runs.max(1) {
-            let run = timed(&celkit, &["lint", file_str, "--format", "json"])?;
-            c_wall.push(run.wall_ms);
-            c_cpu.push(run.cpu_ms);
-            c_peak = c_peak.max(run.peak_kib);
-            let run = timed(node, &[&validator_env, "node", script, file_str])?;
-            let report: serde_json::Value = serde_json::from_str(run.stdout.trim())
-                .with_context(|| format!("validator output: {}", run.stdout))?;
-            v_own.push(report["ms"].as_f64().context("validator ms")?);
-            v_wall.push(run.wall_ms);
-            v_cpu.push(run.cpu_ms);
-            v_peak = v_peak.max(run.peak_kib);
+            if celkit_runs.failure.is_none() {
+                let run = timed(
+                    &celkit,
+                    &["lint", file_str, "--format", "json"],
+                    args.timeout,
+                )?;
+                celkit_runs.add(&run);
+            }
+            if validator_runs.failure.is_none() {
+                let run = timed(
+                    node,
+                    &[&validator_env, "node", script, file_str],
+                    args.timeout,
+                )?;
+                validator_runs.add(&run);
+                if run.failure.is_none() {
+                    let report: serde_json::Value = serde_json::from_str(run.stdout.trim())
+                        .with_context(|| format!("validator output: {}", run.stdout))?;
+                    validator_runs
+                        .own
+                        .push(report["ms"].as_f64().context("validator ms")?);
+                }
+            }
         }
-        let mib = |kib: u64| kib as f64 / 1024.0;
-        let (cw, cc, vw, vc, vo) = (
-            median(&c_wall),
-            median(&c_cpu),
-            median(&v_wall),
-            median(&v_cpu),
-            median(&v_own),
-        );
+        csv.push_str(&celkit_runs.row(real_vertices, "celkit lint", file_mib));
+        csv.push_str(&validator_runs.row(real_vertices, "gltf-validator", file_mib));
+        if validator_runs.failure.is_none() {
+            csv.push_str(&format!(
+                "{real_vertices},gltf-validator validateBytes only,{:.1},,,{file_mib:.2},\n",
+                median(&validator_runs.own)
+            ));
+        }
         csv.push_str(&format!(
-            "{real_vertices},celkit lint,{cw:.1},{cc:.1},{:.1},{file_mib:.2}\n",
-            mib(c_peak)
+            "{real_vertices},memory budget (1.5 × file),,,{:.1},{file_mib:.2},\n",
+            1.5 * file_mib
         ));
-        csv.push_str(&format!(
-            "{real_vertices},gltf-validator,{vw:.1},{vc:.1},{:.1},{file_mib:.2}\n",
-            mib(v_peak)
-        ));
-        csv.push_str(&format!(
-            "{real_vertices},gltf-validator validateBytes only,{vo:.1},,,{file_mib:.2}\n"
-        ));
-        summary.push(format!(
-            "{real_vertices} vertices ({file_mib:.1} MiB): wall celkit {cw:.0} ms vs validator {vw:.0} ms ({:.1}×; {:.1}× against validateBytes alone, {vo:.0} ms); CPU {cc:.0} vs {vc:.0} ms ({:.1}×); celkit peak {:.0} MiB = {:.2}× the file, validator {:.0} MiB",
-            vw / cw,
-            vo / cw,
-            vc / cc,
-            mib(c_peak),
-            mib(c_peak) / file_mib,
-            mib(v_peak)
+        summary.push(describe(
+            real_vertices,
+            file_mib,
+            &celkit_runs,
+            &validator_runs,
         ));
     }
     let csv_path = out_dir.join("lint.csv");
@@ -248,18 +323,15 @@ pub fn run(args: LintArgs) -> Result<()> {
             "lint_memory.svg",
         ),
     ] {
-        chart::draw(
-            &csv_path,
-            &Chart {
-                title,
-                x: "vertices",
-                y,
-                series: "method",
-                log_x: true,
-                log_y: true,
-            },
-            &out_dir.join(name),
-        )?;
+        let chart = Chart {
+            title,
+            x: "vertices",
+            y,
+            series: "method",
+            log_x: true,
+            log_y: true,
+        };
+        chart::draw_with_linear(&csv_path, &chart, Some("celkit lint"), &out_dir.join(name))?;
     }
     println!("machine: {}", machine());
     for line in summary {
@@ -267,4 +339,42 @@ pub fn run(args: LintArgs) -> Result<()> {
     }
     println!("CSV and charts in {}", out_dir.display());
     Ok(())
+}
+
+/// One line of the printed summary.
+fn describe(vertices: usize, file_mib: f64, celkit: &Measured, validator: &Measured) -> String {
+    let head = format!("{vertices} vertices ({file_mib:.1} MiB):");
+    let Some((cw, cc)) = celkit
+        .failure
+        .is_none()
+        .then(|| (median(&celkit.wall), median(&celkit.cpu)))
+    else {
+        let (why, ms) = celkit.failure.as_ref().map_or(("", 0.0), |(w, m)| (w, *m));
+        return format!("{head} celkit FAILED after {ms:.0} ms: {why}");
+    };
+    let ours = format!(
+        "celkit wall {cw:.0} ms, CPU {cc:.0} ms, peak {:.0} MiB = {:.2}× the file",
+        celkit.peak_mib(),
+        celkit.peak_mib() / file_mib
+    );
+    match &validator.failure {
+        Some((why, ms)) => format!(
+            "{head} {ours}; validator failed after {ms:.0} ms (peak {:.0} MiB): {why}",
+            validator.peak_mib()
+        ),
+        None => {
+            let (vw, vc, vo) = (
+                median(&validator.wall),
+                median(&validator.cpu),
+                median(&validator.own),
+            );
+            format!(
+                "{head} {ours}; validator wall {vw:.0} ms ({:.1}×; validateBytes alone {vo:.0} ms, {:.1}×), CPU {vc:.0} ms ({:.1}×), peak {:.0} MiB",
+                vw / cw,
+                vo / cw,
+                vc / cc,
+                validator.peak_mib()
+            )
+        }
+    }
 }

@@ -28,7 +28,7 @@ enum Area {
     Chart(chart::ChartArgs),
     /// Motomura strips against painted line textures: staircase, width, flicker, minification remedies.
     Lines(lines::LinesArgs),
-    /// `celkit lint` against the Khronos glTF-Validator on generated assets up to 1M vertices.
+    /// `celkit lint` against the Khronos glTF-Validator on generated assets of 250k to 16M vertices.
     Lint(lint::LintArgs),
     /// glTF load + decode throughput and peak memory against the gltf crate.
     Load(load::LoadArgs),

@@ -40,14 +40,14 @@ impl VertexTally for Tally {
     #[inline]
     fn vertex(&mut self, i: usize, v: &[f32; 4]) {
         let mut wrong = false;
-        for k in 0..4 {
-            if !v[k].is_finite() {
+        for (k, &x) in v.iter().enumerate() {
+            if !x.is_finite() {
                 self.non_finite += 1;
                 wrong = true;
             } else {
-                self.low[k] = self.low[k].min(v[k]);
-                self.high[k] = self.high[k].max(v[k]);
-                wrong |= !(0.0..=1.0).contains(&v[k]);
+                self.low[k] = self.low[k].min(x);
+                self.high[k] = self.high[k].max(x);
+                wrong |= !(0.0..=1.0).contains(&x);
             }
         }
         if wrong && i < self.vertices {

@@ -99,12 +99,12 @@ impl VertexTally for Tally {
     #[inline]
     fn vertex(&mut self, _i: usize, v: &[f32; 4]) {
         self.values += 1;
-        for k in 0..4 {
-            let bits = v[k].to_bits();
+        for (k, &x) in v.iter().enumerate() {
+            let bits = x.to_bits();
             let near = match self.last[k] {
                 Some((last, near)) if last == bits => near,
                 _ => {
-                    let near = self.near(v[k]);
+                    let near = self.near(x);
                     self.last[k] = Some((bits, near));
                     near
                 }
