@@ -73,13 +73,20 @@ impl Tally {
         let near = |set: &[f32]| set.iter().any(|c| (v - c).abs() <= NEAR);
         if !v.is_finite() || v <= NEAR || v >= 1.0 - NEAR {
             Near::Neither
-        } else if near(&self.plain) {
+        } else if self.near_plain(v) {
             Near::Plain
         } else if near(&self.decoded) {
             Near::Decoded
         } else {
             Near::Neither
         }
+    }
+
+    /// True when `v` (in (0, 1)) is within [`NEAR`] of a multiple of 1/8:
+    /// only the nearest multiple can be, as they are 1/8 apart.
+    fn near_plain(&self, v: f32) -> bool {
+        let k = ((v * 8.0 + 0.5) as usize).clamp(1, 7);
+        (v - self.plain[k - 1]).abs() <= NEAR
     }
 
     /// The channels that look sRGB-decoded (alpha only when present).
@@ -214,6 +221,16 @@ mod tests {
         let f = run(check, &prim).expect("finding");
         assert!(f.message.contains("G, A"), "{}", f.message);
         assert!(f.hint.unwrap().contains("--channels G,A"));
+    }
+
+    #[test]
+    fn the_nearest_multiple_decides_as_every_multiple_would() {
+        let tally = Tally::new();
+        for i in 1..100_000 {
+            let v = i as f32 / 100_000.0;
+            let any = tally.plain.iter().any(|c| (v - c).abs() <= NEAR);
+            assert_eq!(tally.near_plain(v), any, "{v}");
+        }
     }
 
     #[test]
