@@ -8,8 +8,9 @@
 
 use std::ops::Range;
 
-use cel_profile::Profile;
+use cel_profile::{Profile, VertexColor};
 use cel_report::Location;
+use cel_scene::ColorSet;
 use rayon::prelude::*;
 
 use crate::rules::{
@@ -119,15 +120,18 @@ impl<'p> PaintedScan<'p> {
     }
 }
 
-impl VertexTally for PaintedScan<'_> {
+impl PaintedScan<'_> {
+    /// Looks at vertex `i`: `stored` is its `COLOR_0` value as decoded (what
+    /// the rules on the data itself read), `read` what a shader reads
+    /// ([`cel_profile::VertexColor::read_rgba`], for the rules on controls).
     #[inline]
-    fn vertex(&mut self, i: usize, rgba: &[f32; 4]) {
-        self.unpainted.vertex(i, rgba);
-        self.srgb.vertex(i, rgba);
-        self.buried.vertex(i, rgba);
-        self.subpixel.vertex(i, rgba);
-        self.shadow.vertex(i, rgba);
-        self.no_outline.vertex(i, rgba);
+    fn vertex(&mut self, i: usize, stored: &[f32; 4], read: &[f32; 4]) {
+        self.unpainted.vertex(i, stored);
+        self.srgb.vertex(i, stored);
+        self.buried.vertex(i, read);
+        self.subpixel.vertex(i, read);
+        self.shadow.vertex(i, read);
+        self.no_outline.vertex(i, read);
     }
 
     fn merge(&mut self, later: Self) {
@@ -151,10 +155,12 @@ impl std::fmt::Debug for ColorScan<'_> {
 }
 
 impl<'p> ColorScan<'p> {
-    /// One pass over `values` (every value of `COLOR_0`), for the painted
-    /// rules too when `painted` (the values are usable, one per vertex).
-    /// `vertices` is the primitive's vertex count.
-    pub fn run(values: &[[f32; 4]], vertices: usize, painted: bool, profile: &'p Profile) -> Self {
+    /// One pass over `color`'s values, for the painted rules too when
+    /// `painted` (the values are usable, one per vertex). `vertices` is the
+    /// primitive's vertex count.
+    pub fn run(color: &ColorSet, vertices: usize, painted: bool, profile: &'p Profile) -> Self {
+        let values = &color.values;
+        let has_alpha = color.has_alpha();
         let controls = profile.vertex_color.controls();
         let fold = |chunk: Range<usize>| {
             let mut channels: Vec<ChannelTally> = controls
@@ -170,7 +176,9 @@ impl<'p> ColorScan<'p> {
                 }
                 range.vertex(i, rgba);
                 if let Some(rules) = &mut rules {
-                    rules.vertex(i, rgba);
+                    let read =
+                        VertexColor::read_rgba(Some(*rgba), has_alpha, &profile.vertex_color);
+                    rules.vertex(i, rgba, &read);
                 }
             }
             ColorScan {
@@ -214,12 +222,12 @@ pub(crate) struct SurfaceArea {
 }
 
 impl TriangleScan {
-    /// One pass over `triangles` of `positions` painted with `values`
-    /// (one per vertex); the surface areas only `with_area`.
+    /// One pass over `triangles` of `positions` painted with `values` (one
+    /// per vertex, `has_alpha` as stored); the surface areas only `with_area`.
     pub fn run(
         triangles: &[[u32; 3]],
         positions: &[[f32; 3]],
-        values: &[[f32; 4]],
+        (values, has_alpha): (&[[f32; 4]], bool),
         with_area: bool,
         profile: &Profile,
     ) -> Self {
@@ -229,7 +237,15 @@ impl TriangleScan {
             let mut shadow = always_shadow::Tally::new(profile);
             let no_outline = no_outline::Tally::new(profile);
             for t in &triangles[chunk] {
-                let rgba = t.map(|v| &values[v as usize]);
+                // What a shader reads at the corners.
+                let read = t.map(|v| {
+                    VertexColor::read_rgba(
+                        Some(values[v as usize]),
+                        has_alpha,
+                        &profile.vertex_color,
+                    )
+                });
+                let rgba = [&read[0], &read[1], &read[2]];
                 jumps.triangle(t, rgba);
                 if with_area {
                     let a = triangle_area(t.map(|v| positions[v as usize]));

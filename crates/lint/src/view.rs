@@ -54,9 +54,8 @@ impl<'a> PrimitiveView<'a> {
             },
             || {
                 let triangles = triangles_of(prim);
-                let colors = color.map(|c| {
-                    ColorScan::run(&c.values, prim.positions.len(), painted.is_some(), profile)
-                });
+                let colors = color
+                    .map(|c| ColorScan::run(c, prim.positions.len(), painted.is_some(), profile));
                 let triangle_scan = painted.map(|values| {
                     // The surface shares need areas only when some vertex is flagged.
                     let with_area = colors
@@ -65,7 +64,8 @@ impl<'a> PrimitiveView<'a> {
                         .is_some_and(|p| {
                             !p.shadow.dark.is_empty() || !p.no_outline.none.is_empty()
                         });
-                    TriangleScan::run(&triangles, &prim.positions, values, with_area, profile)
+                    let stored = (values, color.is_some_and(|c| c.has_alpha()));
+                    TriangleScan::run(&triangles, &prim.positions, stored, with_area, profile)
                 });
                 (triangles, colors, triangle_scan)
             },
@@ -156,7 +156,10 @@ impl<'a> PrimitiveView<'a> {
     pub fn any_outline(&self) -> bool {
         match self.painted_scan() {
             Some(scan) => scan.no_outline.none.count < self.len() as u64,
-            None => !self.is_empty(),
+            // Every vertex reads the same without usable colours.
+            None => {
+                !self.is_empty() && draws_outline(self.control(0, self.layout.outline_thickness))
+            }
         }
     }
 
