@@ -22,11 +22,14 @@
 //! assert!(findings.iter().any(|f| f.code == "COLOR_NO_ALPHA"));
 //! ```
 
+pub mod burial;
 pub mod corners;
 pub mod fix;
 mod rules;
 pub mod stats;
 mod table;
+pub mod topology;
+pub mod units;
 mod view;
 
 pub use table::{rule, Check, RULES};
@@ -36,13 +39,34 @@ use cel_profile::Profile;
 use cel_report::{Finding, Report};
 use cel_scene::{Primitive, Scene};
 
-/// Runs every rule on one primitive: its findings (in rule-table order) and
-/// its statistics object for `Report.info`.
+use burial::{Surroundings, World};
+use units::Unit;
+
+/// Runs every rule on one primitive built in code (its own surroundings,
+/// where it is stored): its findings (in rule-table order) and its
+/// statistics object for `Report.info`.
 pub fn lint_primitive(prim: &Primitive, profile: &Profile) -> (Vec<Finding>, serde_json::Value) {
+    let unit = Unit::single(prim);
+    let world = World::of_primitive(&unit.prim);
+    let surroundings = Surroundings {
+        world: &world,
+        instances: None,
+    };
+    let (findings, mut stats) = lint_unit(&unit, profile, surroundings);
+    (findings, stats.remove(0))
+}
+
+/// Runs every rule on one unit of vertex data: its findings, each naming
+/// every primitive of a shared accessor, and one statistics object per member.
+fn lint_unit(
+    unit: &Unit,
+    profile: &Profile,
+    surroundings: Surroundings,
+) -> (Vec<Finding>, Vec<serde_json::Value>) {
     use rayon::prelude::*;
-    let view = PrimitiveView::new(prim, profile);
+    let view = PrimitiveView::new(&unit.prim, profile).in_context(Some(surroundings), unit.sources());
     // Rules are independent; collecting keeps the rule-table order.
-    let (findings, stats) = rayon::join(
+    let (mut findings, stats) = rayon::join(
         || -> Vec<Finding> {
             RULES
                 .par_iter()
@@ -52,25 +76,73 @@ pub fn lint_primitive(prim: &Primitive, profile: &Profile) -> (Vec<Finding>, ser
                 .flatten()
                 .collect()
         },
-        || stats::primitive_stats(&view, profile),
+        || {
+            if unit.is_shared() {
+                // Each member's statistics over the vertices it references.
+                unit.members
+                    .iter()
+                    .map(|m| {
+                        let own = Unit::single(m);
+                        let v = PrimitiveView::new(&own.prim, profile);
+                        stats::primitive_stats(&v, profile)
+                    })
+                    .collect()
+            } else {
+                vec![stats::primitive_stats(&view, profile)]
+            }
+        },
     );
+    if unit.is_shared() {
+        let pointers: Vec<&str> = unit.members.iter().map(|m| m.pointer.as_str()).collect();
+        for f in &mut findings {
+            name_every_member(f, &pointers);
+        }
+    }
     (findings, stats)
 }
 
-/// Lints every primitive of `scene` (in parallel, output in document order)
-/// into one report named `uri`.
+/// Adds the primitives sharing a finding's accessor to its message and values.
+fn name_every_member(finding: &mut Finding, pointers: &[&str]) {
+    finding.message.push_str(&format!(
+        " (one accessor shared by {} primitives: {})",
+        pointers.len(),
+        pointers.join(", ")
+    ));
+    let shared = serde_json::json!(pointers);
+    match &mut finding.values {
+        Some(serde_json::Value::Object(map)) => {
+            map.insert("sharedBy".into(), shared);
+        }
+        _ => finding.values = Some(serde_json::json!({ "sharedBy": shared })),
+    }
+}
+
+/// Lints every primitive of `scene` (in parallel, output in document
+/// order) into one report named `uri`. Primitives that share their vertex
+/// accessors are linted once, together ([`units`]).
 pub fn lint_scene(scene: &Scene, profile: &Profile, uri: &str) -> Report {
     use rayon::prelude::*;
-    let prims: Vec<&Primitive> = scene.primitives().collect();
-    let results: Vec<_> = prims
+    let units = units::units(scene.primitives());
+    let world = World::of_scene(scene);
+    let results: Vec<_> = units
         .par_iter()
-        .map(|p| lint_primitive(p, profile))
+        .map(|unit| {
+            let instances = scene
+                .mesh_instances()
+                .filter(|i| i.mesh.index == unit.members[0].mesh)
+                .collect();
+            let surroundings = Surroundings {
+                world: &world,
+                instances: Some(instances),
+            };
+            lint_unit(unit, profile, surroundings)
+        })
         .collect();
     let mut report = Report::new(uri);
     let mut primitive_stats = Vec::new();
     for (findings, stats) in results {
         report.findings.extend(findings);
-        primitive_stats.push(stats);
+        primitive_stats.extend(stats);
     }
     report.sort();
     report

@@ -8,7 +8,7 @@ use cel_report::{Finding, Rule, Severity};
 use crate::rules::{
     always_shadow, color_format, color_missing, color_no_alpha, color_range, color_srgb_suspect,
     color_unpainted, control_seam, hull_crack, no_outline, normal_invalid, outline_buried,
-    outline_normal_split, outline_subpixel, thickness_jump,
+    outline_normal_split, outline_open_border, outline_subpixel, thickness_jump,
 };
 use crate::PrimitiveView;
 
@@ -23,10 +23,12 @@ pub const RULES: &[Rule<Check>] = &[
         code: "COLOR_MISSING",
         default_severity: Severity::Error,
         summary: "A triangle primitive has no `COLOR_0`.",
-        explanation: "Without vertex colours a shader reads white: R = 1 (standard shadow), \
-            G = 1 (outline fixed on screen), B = 1 (hull pushed back as far as it goes) and \
-            A = 1 (the thickest outline everywhere). Paint `COLOR_0` with the standard \
-            values of the profile (ggxrd: R 1, G 0.5, B 0, A 0.5) and export it.",
+        explanation: "Without vertex colours a glTF renderer reads white (CONVENTIONS §1): \
+            R = 1 (standard shadow), G = 1 (outline fixed on screen), B = 1 (hull pushed \
+            back by the whole `z_max`, so overlap lines vanish) and A = 1 (the thickest \
+            outline everywhere). The preview renders the same white, so it shows what the \
+            engine will. Paint `COLOR_0` with the standard values of the profile (ggxrd: \
+            R 1, G 0.5, B 0, A 0.5) and export it.",
         check: color_missing::check,
     },
     Rule {
@@ -98,33 +100,69 @@ pub const RULES: &[Rule<Check>] = &[
     Rule {
         code: "THICKNESS_JUMP",
         default_severity: Severity::Warning,
-        summary: "Across a mesh edge, A changes by more than the profile's tolerance.",
-        explanation: "A is painted to taper lines like a pen. A jump larger than \
-            `tolerances.thickness_jump` along one edge makes the line weight pop instead of \
-            taper. Smooth the A gradient over more edges.",
+        summary: "Along a mesh edge, A changes faster per length than the profile's tolerance.",
+        explanation: "A is painted to taper lines like a pen. A change of A faster than \
+            `tolerances.thickness_jump` per unit of length makes the line weight pop instead \
+            of taper. The unit is `tolerances.thickness_jump_per`: `target_pixel` (the \
+            default: a pixel at the target view from the farthest target distance, the edge \
+            seen square-on) or `world_unit`. Judged per length, the same painted gradient \
+            gives the same verdict on a coarse and on a dense mesh. Spread the change of A \
+            over a longer stretch of the line.",
         check: thickness_jump::check,
     },
     // ── Outline geometry, by the profile's formulas ──────────────────────────
     Rule {
         code: "OUTLINE_BURIED",
         default_severity: Severity::Warning,
-        summary: "B pushes the hull deeper than its width can show while A > 0.",
-        explanation: "The hull moves `B·z_max` away from the eye. Where that exceeds the \
-            outline width (`W·2A·…` of the profile) at one of the profile's target camera \
-            distances, the line disappears into the neighbouring surface there, although A \
-            asks for one. Erase the line with A = 0, or lower B.",
+        summary: "At a target view, B pushes the outline behind the model's own nearer \
+            surface, so the line vanishes there while A asks for one.",
+        explanation: "The hull is pushed `B·z_max` away from the eye. Its rim, beside the \
+            model's contour, disappears where that puts it behind a surface of the same \
+            model (hair over the forehead, the nose over the cheek): that is how B erases \
+            an overlap line. The silhouette against the background or against a surface \
+            farther back than the push stays at any B, so a lone convex shape is never \
+            buried. Judged from every 45° around the model, level and from 30° above, at \
+            each of the profile's target distances with the target field of view: the \
+            contour vertices of each view (on a triangle facing the eye and one facing \
+            away), the hull's outer edge there by the profile's width, and one ray from \
+            the eye through it into the placed model (a BVH over every drawn triangle, \
+            back faces culled): buried when the first surface lies behind the hull at \
+            B = 0 but in front of it pushed by B. One ray per contour vertex per view, \
+            nothing for a model without B. Where the line should show, lower B (the \
+            finding gives the B that keeps it); where the overlap line is meant to \
+            vanish, this is B at work.",
         check: outline_buried::check,
     },
     Rule {
         code: "OUTLINE_SUBPIXEL",
         default_severity: Severity::Warning,
-        summary: "At the profile's target view, the outline is under the minimum width in \
-            pixels over part of the mesh.",
-        explanation: "At the target resolution and the farthest target camera distance, the \
-            projected width of the hull (by A and G) falls below \
-            `target.min_outline_pixels`; such lines flicker. The finding gives the camera \
-            distance where that starts. Raise A or G there, or set A = 0 to drop the line.",
+        summary: "At the profile's target view, a whole line run stays under the minimum \
+            width in pixels, or a stretch of a wider line holds a low A that does not \
+            taper to 0.",
+        explanation: "At the target resolution and the farthest target camera distance, \
+            the projected width of the hull (by A and G) below `target.min_outline_pixels` \
+            flickers. A pen taper is not a fault: A falling to 0 passes through sub-pixel \
+            widths on its way. So the rule looks at line runs (connected regions with \
+            A > 0, welded across split corners) and reports a run that never reaches the \
+            width, and thin vertices of a wider run that no path of thin vertices with \
+            non-falling A links to an A = 0 vertex (a uniformly low A, a dip). The message \
+            says which; the finding gives the camera distance where it starts. Raise A or \
+            G there, or let the line taper to A = 0.",
         check: outline_subpixel::check,
+    },
+    Rule {
+        code: "OUTLINE_OPEN_BORDER",
+        default_severity: Severity::Warning,
+        summary: "Open border edges (used by one triangle, after welding split corners) \
+            carry A > 0, but the inverted hull draws no line along an open border.",
+        explanation: "The hull is the mesh itself, inflated, with front faces culled: \
+            beyond an open border (a card, a plane, a single-sided hair strand, a cloth \
+            edge) it has no back faces, so no outline shows there whatever A says. The \
+            preview draws what the engine draws (no line). The finding gives the number \
+            and total length of those edges and lists them (`values.edges`, vertex pairs), \
+            which the preview's `findings` view paints. Close the border (a back face, a \
+            rim) or set A = 0 along it.",
+        check: outline_open_border::check,
     },
     Rule {
         code: "HULL_CRACK",

@@ -5,11 +5,13 @@
 
 use std::borrow::Cow;
 
-use cel_profile::{Control, Profile, VertexColor, VertexColorLayout};
+use cel_profile::{Control, Profile, VertexColor};
 use cel_report::{Location, LocationKind};
 use cel_scene::{ColorSet, Primitive};
 
+use crate::burial::Surroundings;
 use crate::corners::Corners;
+use crate::topology::Topology;
 
 /// One primitive prepared for the rules.
 #[derive(Debug)]
@@ -30,8 +32,13 @@ pub struct PrimitiveView<'a> {
     painted: Option<&'a [[f32; 4]]>,
     /// Whether the usable `COLOR_0` has an alpha channel.
     painted_alpha: bool,
-    /// The profile's vertex-colour channels and standard values.
-    layout: VertexColorLayout,
+    /// Welded vertices and edges, computed on first use.
+    topology: std::sync::OnceLock<Topology>,
+    /// The drawn model around the primitive (for `OUTLINE_BURIED`).
+    pub surroundings: Option<Surroundings<'a>>,
+    /// For a primitive reduced to the vertices its indices reference, the
+    /// accessor index of each vertex ([`crate::units`]).
+    sources: Option<&'a [u32]>,
 }
 
 impl<'a> PrimitiveView<'a> {
@@ -58,8 +65,32 @@ impl<'a> PrimitiveView<'a> {
             vertex_area: std::sync::OnceLock::new(),
             painted,
             painted_alpha: color.is_some_and(|c| c.has_alpha()),
-            layout: profile.vertex_color,
+            topology: std::sync::OnceLock::new(),
+            surroundings: None,
+            sources: None,
         }
+    }
+
+    /// The same view with the drawn model around it and, for a reduced
+    /// primitive, the accessor index of each of its vertices.
+    pub fn in_context(
+        mut self,
+        surroundings: Option<Surroundings<'a>>,
+        sources: Option<&'a [u32]>,
+    ) -> Self {
+        self.surroundings = surroundings;
+        self.sources = sources;
+        self
+    }
+
+    /// The accessor index of vertex `i`: what findings report.
+    pub fn source_vertex(&self, i: u32) -> u32 {
+        self.sources.map_or(i, |s| s[i as usize])
+    }
+
+    /// Welded vertices, edges and neighbours ([`Topology`]).
+    pub fn topology(&self) -> &Topology {
+        self.topology.get_or_init(|| Topology::build(self))
     }
 
     /// True for triangle primitives, the only ones that get outlines.
@@ -86,11 +117,7 @@ impl<'a> PrimitiveView<'a> {
     /// The RGBA a shader reads at vertex `i` ([`VertexColor::read_rgba`];
     /// a `COLOR_0` the rules cannot use reads as none).
     pub fn rgba(&self, i: usize) -> [f32; 4] {
-        VertexColor::read_rgba(
-            self.painted.map(|values| values[i]),
-            self.painted_alpha,
-            &self.layout,
-        )
+        VertexColor::read_rgba(self.painted.map(|values| values[i]), self.painted_alpha)
     }
 
     /// The value of `control` at vertex `i`.
@@ -111,7 +138,7 @@ impl<'a> PrimitiveView<'a> {
         let mut location = Location::new(LocationKind::Vertex, self.len() as u64);
         for i in indices {
             let i = i as usize;
-            location.add_vertex(i, self.prim.positions[i]);
+            location.add_vertex(self.source_vertex(i as u32) as usize, self.prim.positions[i]);
         }
         location
     }
@@ -147,7 +174,7 @@ impl<'a> PrimitiveView<'a> {
             if !seen.contains(&position) {
                 seen.push(position);
                 location.first.push(cel_report::Sample {
-                    index: Some(i as u64),
+                    index: Some(self.source_vertex(i) as u64),
                     position: Some(position),
                     texel: None,
                 });

@@ -55,16 +55,18 @@ pub struct Geometry {
 impl Geometry {
     /// Flattens every mesh instance of `scene`. Meshes no node instances are
     /// drawn only when no node instances any mesh (a bare mesh library).
-    pub fn from_scene(scene: &Scene, profile: &Profile) -> Result<Geometry, PreviewError> {
+    /// The profile is not consulted: what a vertex's `COLOR_0` reads is the
+    /// same under every profile ([`VertexColor::read_rgba`]).
+    pub fn from_scene(scene: &Scene, _profile: &Profile) -> Result<Geometry, PreviewError> {
         let mut geometry = Geometry::default();
         for instance in scene.mesh_instances() {
             for primitive in &instance.mesh.primitives {
                 match instance.place(primitive) {
                     Placement::Posed(posed) => {
-                        geometry.push(&posed, Mat4::IDENTITY, profile, &scene.path)?
+                        geometry.push(&posed, Mat4::IDENTITY, &scene.path)?
                     }
                     Placement::Rigid { world, .. } => {
-                        geometry.push(primitive, world, profile, &scene.path)?
+                        geometry.push(primitive, world, &scene.path)?
                     }
                 }
             }
@@ -72,12 +74,13 @@ impl Geometry {
         Ok(geometry)
     }
 
-    /// Flattens primitives built in code, with an identity transform.
-    pub fn from_primitives(primitives: &[Primitive], profile: &Profile) -> Geometry {
+    /// Flattens primitives built in code, with an identity transform (the
+    /// profile is not consulted, as in [`Geometry::from_scene`]).
+    pub fn from_primitives(primitives: &[Primitive], _profile: &Profile) -> Geometry {
         let mut geometry = Geometry::default();
         for primitive in primitives {
             // Primitives made in code carry finite data; a NaN shows as a skipped triangle.
-            let _ = geometry.push(primitive, Mat4::IDENTITY, profile, Path::new("<memory>"));
+            let _ = geometry.push(primitive, Mat4::IDENTITY, Path::new("<memory>"));
         }
         geometry
     }
@@ -97,7 +100,6 @@ impl Geometry {
         &mut self,
         primitive: &Primitive,
         world: Mat4,
-        profile: &Profile,
         path: &Path,
     ) -> Result<(), PreviewError> {
         if !primitive.mode.is_triangles() {
@@ -177,7 +179,6 @@ impl Geometry {
             self.controls.push(VertexColor::read_rgba(
                 color.and_then(|c| c.values.get(v).copied()),
                 has_alpha,
-                &profile.vertex_color,
             ));
             self.uvs.push([uv(0, v), uv(1, v)]);
             self.source_vertex.push(v as u32);
@@ -207,12 +208,7 @@ mod tests {
         let p = Primitive::from_positions(vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]);
         let profile = Profile::ggxrd();
         let mut g = Geometry::default();
-        g.push(
-            &p,
-            Mat4::from_scale(Vec3::new(-1.0, 1.0, 1.0)),
-            &profile,
-            Path::new("m"),
-        )
+        g.push(&p, Mat4::from_scale(Vec3::new(-1.0, 1.0, 1.0)), Path::new("m"))
         .unwrap();
         assert_eq!(g.triangles, vec![[0, 2, 1]]);
         // No NORMAL: flat normals, mirrored with the mesh, and a note.
@@ -229,7 +225,7 @@ mod tests {
         let p = Primitive::from_positions(vec![[0.0; 3], [f32::NAN, 0.0, 0.0], [0.0; 3]]);
         let mut g = Geometry::default();
         let err = g
-            .push(&p, Mat4::IDENTITY, &Profile::ggxrd(), Path::new("m.gltf"))
+            .push(&p, Mat4::IDENTITY, Path::new("m.gltf"))
             .unwrap_err()
             .to_string();
         assert!(
@@ -239,9 +235,10 @@ mod tests {
     }
 
     #[test]
-    fn missing_colours_take_the_profile_standard() {
+    fn missing_colours_read_white_as_the_lint_says() {
         let p = Primitive::from_positions(vec![[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]);
         let g = Geometry::from_primitives(&[p], &Profile::ggxrd());
-        assert_eq!(g.controls, vec![[1.0, 0.5, 0.0, 0.5]; 3]);
+        assert_eq!(g.controls, vec![cel_profile::MISSING_COLOR; 3]);
+        assert_eq!(cel_profile::MISSING_COLOR, [1.0; 4]);
     }
 }

@@ -1,7 +1,7 @@
 //! The formulas of CONVENTIONS.md §4 and §5, as the one implementation that
 //! lint, lines and preview share. Angles are radians unless a name says `deg`.
 
-use crate::{Profile, ShadeFormula};
+use crate::{LengthUnit, Profile, ShadeFormula};
 
 fn lerp(a: f32, b: f32, t: f32) -> f32 {
     a + (b - a) * t
@@ -10,24 +10,38 @@ fn lerp(a: f32, b: f32, t: f32) -> f32 {
 impl Profile {
     /// The shade term `t` for vertex-colour R, `N·L` and ilm.G.
     ///
-    /// Additive (default): `t = R·(0.5·(N·L + 1) + k_g·(ilm.G − 0.5))`.
+    /// Additive (default): `t = 0.5·(N·L + R) + R·k_g·(ilm.G − 0.5)`.
+    /// Scaled: `t = R·(0.5·(N·L + 1) + k_g·(ilm.G − 0.5))`.
     /// Multiplicative: `t = N·L · 2·ilm.G · R`.
-    /// Either way the pixel is lit when `t ≥ 0.5` (see [`Profile::is_lit`]).
+    /// The pixel is lit when `t ≥ 0.5` (see [`Profile::is_lit`]).
     pub fn shade_term(&self, r_vc: f32, n_dot_l: f32, ilm_g: f32) -> f32 {
+        let k_g = self.shade.k_g;
         match self.shade.formula {
-            ShadeFormula::Additive => {
-                r_vc * (0.5 * (n_dot_l + 1.0) + self.shade.k_g * (ilm_g - 0.5))
-            }
+            ShadeFormula::Additive => 0.5 * (n_dot_l + r_vc) + r_vc * k_g * (ilm_g - 0.5),
+            ShadeFormula::Scaled => r_vc * (0.5 * (n_dot_l + 1.0) + k_g * (ilm_g - 0.5)),
             ShadeFormula::Multiplicative => n_dot_l * 2.0 * ilm_g * r_vc,
         }
     }
 
-    /// True where the toon shader puts the surface in light.
+    /// True where the toon shader puts the surface in light: `t ≥ 0.5`.
+    /// Two places are shadow whatever the term says (CONVENTIONS.md §5):
+    /// R = 0 under the additive formula, whose term reaches 0.5 there only
+    /// for a light exactly along the normal; and ilm.G < 0.25 under the
+    /// multiplicative one.
     pub fn is_lit(&self, r_vc: f32, n_dot_l: f32, ilm_g: f32) -> bool {
-        if self.shade.formula == ShadeFormula::Multiplicative && ilm_g < 0.25 {
+        if self.always_shadow_by_rule(r_vc, ilm_g) {
             return false;
         }
         self.shade_term(r_vc, n_dot_l, ilm_g) >= 0.5
+    }
+
+    /// The places [`Profile::is_lit`] puts in shadow before the shade term.
+    fn always_shadow_by_rule(&self, r_vc: f32, ilm_g: f32) -> bool {
+        match self.shade.formula {
+            ShadeFormula::Additive => r_vc <= 0.0,
+            ShadeFormula::Scaled => false,
+            ShadeFormula::Multiplicative => ilm_g < 0.25,
+        }
     }
 
     /// True where no light direction can light the surface (R = 0, or ilm.G
@@ -39,19 +53,60 @@ impl Profile {
     /// The lit test's one answer over a box of inputs, if it has one:
     /// `Some(lit)` when every shadow offset in `r_vc = [lo, hi]` and every
     /// `N·L` in `n_dot_l = [lo, hi]` gives `lit`, `None` when the box holds
-    /// both answers. Both shade terms are bilinear in R and N·L, so their
-    /// extremes over the box lie at its corners; the box is first widened by
-    /// a margin far above float rounding, so that a sample evaluated on its
-    /// own inside the box cannot come out the other way.
+    /// both answers. Every shade term is bilinear in R and N·L, so its
+    /// extremes over a box lie at the box's corners; the box is first
+    /// widened by a margin far above float rounding, so that a sample
+    /// evaluated on its own inside the box cannot come out the other way.
+    ///
+    /// The additive formula's R ≤ 0 rule splits a box that reaches R = 0:
+    /// its part at R ≤ 0 is shadow, so the box has one answer only when the
+    /// term stays under 0.5 over the rest, `R` in `[0, hi]` (corners again),
+    /// or when R is exactly 0 throughout (a mix of zeros is exactly zero).
     pub fn lit_over(&self, r_vc: [f32; 2], n_dot_l: [f32; 2], ilm_g: f32) -> Option<bool> {
         const MARGIN: f32 = 1e-4;
         let r = [r_vc[0] - MARGIN, r_vc[1] + MARGIN];
         let nl = [n_dot_l[0] - MARGIN, n_dot_l[1] + MARGIN];
-        let first = self.is_lit(r[0], nl[0], ilm_g);
-        [(r[0], nl[1]), (r[1], nl[0]), (r[1], nl[1])]
-            .iter()
-            .all(|&(r, nl)| self.is_lit(r, nl, ilm_g) == first)
-            .then_some(first)
+        let corners = |r: [f32; 2]| {
+            [(r[0], nl[0]), (r[0], nl[1]), (r[1], nl[0]), (r[1], nl[1])]
+                .map(|(r, nl)| self.shade_term(r, nl, ilm_g) >= 0.5)
+        };
+        if self.shade.formula == ShadeFormula::Additive && r[0] <= 0.0 {
+            // R exactly 0 at every corner stays exactly 0 in any mix of them.
+            if r[1] <= 0.0 || r_vc == [0.0, 0.0] {
+                return Some(false);
+            }
+            // Shadow at R ≤ 0; shadow elsewhere only where the term stays under 0.5.
+            return (!corners([0.0, r[1]]).contains(&true)).then_some(false);
+        }
+        if self.always_shadow_by_rule(r[0], ilm_g) {
+            // The multiplicative rule depends on ilm.G alone: the whole box.
+            return Some(false);
+        }
+        let lit = corners(r);
+        lit.iter().all(|&l| l == lit[0]).then_some(lit[0])
+    }
+
+    /// The smallest `N·L` that is lit at this R and ilm.G (CONVENTIONS.md
+    /// §5: additive `1 − R·(1 + 2·k_g·(ilm.G − 0.5))`), or infinity where no
+    /// light direction lights it.
+    pub fn lit_threshold(&self, r_vc: f32, ilm_g: f32) -> f32 {
+        if self.always_shadow_by_rule(r_vc, ilm_g) {
+            return f32::INFINITY;
+        }
+        let k_g = self.shade.k_g;
+        // t = slope·N·L + offset for each formula.
+        let (slope, offset) = match self.shade.formula {
+            ShadeFormula::Additive => (0.5, r_vc * (0.5 + k_g * (ilm_g - 0.5))),
+            ShadeFormula::Scaled => (0.5 * r_vc, r_vc * (0.5 + k_g * (ilm_g - 0.5))),
+            ShadeFormula::Multiplicative => (2.0 * ilm_g * r_vc, 0.0),
+        };
+        if slope > 0.0 {
+            (0.5 - offset) / slope
+        } else if offset >= 0.5 {
+            f32::NEG_INFINITY
+        } else {
+            f32::INFINITY
+        }
     }
 
     /// Specular weight: ilm.R where `max(N·H, 0)^shininess ≥ 1 − ilm.B`, else 0.
@@ -89,6 +144,32 @@ impl Profile {
     pub fn outline_width_target_pixels(&self, a: f32, g: f32, distance: f32) -> f32 {
         let fov = self.target.fov_deg.to_radians();
         self.outline_width_pixels(a, g, distance, fov, self.target.resolution[1] as f32)
+    }
+
+    /// The farthest target camera distance (`target.distances`), or the
+    /// reference distance `outline.d_ref` when the profile lists none.
+    pub fn farthest_target_distance(&self) -> f32 {
+        let far = self.target.distances.iter().copied().fold(0.0, f32::max);
+        if far > 0.0 {
+            far
+        } else {
+            self.outline.d_ref
+        }
+    }
+
+    /// The length of a mesh edge `world_length` long in the unit of
+    /// `tolerances.thickness_jump_per`: pixels at the target view from the
+    /// farthest target distance (seen square-on), or world units.
+    pub fn thickness_jump_length(&self, world_length: f32) -> f32 {
+        match self.tolerances.thickness_jump_per {
+            LengthUnit::WorldUnit => world_length,
+            LengthUnit::TargetPixel => world_to_pixels(
+                world_length,
+                self.farthest_target_distance(),
+                self.target.fov_deg.to_radians(),
+                self.target.resolution[1] as f32,
+            ),
+        }
     }
 
     /// How far the hull is pushed away from the eye, view-space world units: `B·z_max`.
@@ -135,11 +216,53 @@ mod tests {
     #[test]
     fn additive_shade_matches_conventions() {
         let p = Profile::ggxrd();
+        // R = 1 and neutral ilm.G: the terminator at N·L = 0.
         assert!(p.is_lit(1.0, 0.0, 0.5));
         assert!(!p.is_lit(1.0, -0.001, 0.5));
+        // R = 0.5 moves it to N·L = 0.5 (60° from the light).
+        assert!(p.is_lit(0.5, 0.5, 0.5));
+        assert!(!p.is_lit(0.5, 0.499, 0.5));
+        // R = 0 is shadow whatever ilm.G and the light say.
+        assert!(!p.is_lit(0.0, 1.0, 1.0));
         assert!(p.is_permanent_shadow(0.0, 0.5));
+        // Every painted R above 0 can be lit; only ilm.G < 0.25 takes that away.
+        assert!(!p.is_permanent_shadow(0.05, 0.5));
         assert!(p.is_permanent_shadow(1.0, 0.25 - 1e-3));
+        assert!(p.is_permanent_shadow(0.3, 0.2));
         assert!(p.is_lit(1.0, -1.0, 0.75));
+        // The closed form of CONVENTIONS §5: lit where N·L ≥ 1 − R·(1 + 2·k_g·(ilm.G − 0.5)).
+        for (r, g) in [(1.0, 0.5), (0.5, 0.5), (0.8, 0.3), (0.2, 0.9)] {
+            let threshold: f32 = 1.0 - r * (1.0 + 2.0 * p.shade.k_g * (g - 0.5));
+            assert!((p.lit_threshold(r, g) - threshold).abs() < 1e-6, "R {r} G {g}");
+            assert!(p.is_lit(r, threshold + 1e-4, g) && !p.is_lit(r, threshold - 1e-4, g));
+        }
+        assert_eq!(p.lit_threshold(0.0, 0.9), f32::INFINITY);
+    }
+
+    #[test]
+    fn scaled_shade_keeps_the_earlier_default() {
+        let p = Profile::builtin("ggxrd-scaled").unwrap();
+        assert!(p.is_lit(1.0, 0.0, 0.5));
+        assert!(!p.is_lit(1.0, -0.001, 0.5));
+        // Any R below 0.5 is permanent shadow at neutral ilm.G.
+        assert!(p.is_permanent_shadow(0.49, 0.5));
+        assert!(!p.is_permanent_shadow(0.51, 0.5));
+        assert!((p.lit_threshold(0.8, 0.5) - (1.0 / 0.8 - 1.0)).abs() < 1e-6);
+    }
+
+    #[test]
+    fn the_lit_threshold_agrees_with_the_lit_test_under_every_profile() {
+        for name in Profile::builtin_names() {
+            let p = Profile::builtin(name).unwrap();
+            for (r, g) in [(1.0, 0.5), (0.6, 0.4), (0.9, 0.7), (0.3, 0.6), (0.0, 0.5)] {
+                let threshold = p.lit_threshold(r, g);
+                for nl in [-1.0f32, -0.5, 0.0, 0.25, 0.5, 0.75, 1.0] {
+                    if (nl - threshold).abs() > 1e-4 {
+                        assert_eq!(p.is_lit(r, nl, g), nl > threshold, "{name} R {r} G {g} N·L {nl}");
+                    }
+                }
+            }
+        }
     }
 
     #[test]
@@ -156,7 +279,10 @@ mod tests {
         for name in Profile::builtin_names() {
             let profile = Profile::builtin(name).expect("built in");
             for _ in 0..4000 {
-                let (r0, nl0, g) = (next(), next() * 2.0 - 1.0, next());
+                // A quarter of the boxes start at R = 0, where the additive
+                // formula's R ≤ 0 rule meets the term.
+                let r0 = if next() < 0.25 { 0.0 } else { next() };
+                let (nl0, g) = (next() * 2.0 - 1.0, next());
                 let (dr, dnl) = (next() * 0.3, next() * 0.6);
                 let box_r = [r0, (r0 + dr).min(1.0)];
                 let box_nl = [nl0, (nl0 + dnl).min(1.0)];
@@ -173,6 +299,12 @@ mod tests {
         }
         // Both answers occur, so the test is not vacuous.
         assert!(decided[0] > 100 && decided[1] > 100, "{decided:?}");
+        // Boxes at R = 0 that reach the light have no single answer; those
+        // that stay away from it, or are exactly 0, are shadow.
+        let p = Profile::ggxrd();
+        assert_eq!(p.lit_over([0.0, 0.0], [-1.0, 1.0], 1.0), Some(false));
+        assert_eq!(p.lit_over([0.0, 0.3], [-1.0, -0.5], 0.5), Some(false));
+        assert_eq!(p.lit_over([0.0, 0.3], [0.5, 1.0], 0.5), None);
         // A box across the terminator has no single answer.
         let p = Profile::ggxrd();
         assert_eq!(p.lit_over([1.0, 1.0], [-0.1, 0.1], 0.5), None);

@@ -20,4 +20,4 @@ mod vertex_color;
 
 pub use load::ProfileError;
 pub use model::*;
-pub use vertex_color::VertexColor;
+pub use vertex_color::{VertexColor, MISSING_COLOR};

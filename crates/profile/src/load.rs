@@ -8,6 +8,7 @@ use crate::Profile;
 /// The built-in profiles, as the JSON files shipped in `profiles/`.
 const BUILTINS: &[(&str, &str)] = &[
     ("ggxrd", include_str!("../profiles/ggxrd.json")),
+    ("ggxrd-scaled", include_str!("../profiles/ggxrd-scaled.json")),
     (
         "ggxrd-multiplicative",
         include_str!("../profiles/ggxrd-multiplicative.json"),
@@ -18,7 +19,7 @@ const BUILTINS: &[(&str, &str)] = &[
 #[derive(Debug, thiserror::Error)]
 pub enum ProfileError {
     /// Neither a built-in name nor a readable file.
-    #[error("no built-in profile `{0}` and no such file (built-ins: ggxrd, ggxrd-multiplicative)")]
+    #[error("no built-in profile `{0}` and no such file (built-ins: ggxrd, ggxrd-scaled, ggxrd-multiplicative)")]
     NotFound(String),
     /// The file could not be read.
     #[error("{path}: {source}")]

@@ -128,12 +128,18 @@ pub struct LinesLayout {
     pub texcoord: u32,
 }
 
-/// The two shade formulas of CONVENTIONS.md §5 and §7.
+/// The shade formulas of CONVENTIONS.md §5 and §7.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum ShadeFormula {
-    /// `t = R·(0.5·(N·L+1) + k_g·(ilm.G − 0.5))`, lit when `t ≥ 0.5`.
+    /// The default (profile `ggxrd`):
+    /// `t = 0.5·(N·L + R) + R·k_g·(ilm.G − 0.5)`, lit when `t ≥ 0.5` and
+    /// R > 0. Every painted value of R moves the terminator.
     Additive,
+    /// The earlier default (profile `ggxrd-scaled`):
+    /// `t = R·(0.5·(N·L+1) + k_g·(ilm.G − 0.5))`, lit when `t ≥ 0.5`; any
+    /// R below 0.5 is permanent shadow at neutral ilm.G.
+    Scaled,
     /// `N·L · 2·ilm.G · R ≥ 0.5`, with `ilm.G < 0.25` permanent shadow.
     Multiplicative,
 }
@@ -184,6 +190,20 @@ fn default_min_outline_pixels() -> f32 {
     1.0
 }
 
+/// A unit of length on the model for per-length tolerances.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LengthUnit {
+    /// One pixel at the profile's target view (`target.resolution`,
+    /// `target.fov_deg`) from the farthest target distance, where a mesh
+    /// edge is shortest on screen: the same painted gradient gives the same
+    /// verdict at any tessellation and any model size on screen.
+    #[default]
+    TargetPixel,
+    /// One world unit (a metre in glTF).
+    WorldUnit,
+}
+
 /// Tolerances of the checks.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -192,8 +212,13 @@ pub struct Tolerances {
     pub seam_position: f32,
     /// Coincident corners may differ on a control by this much.
     pub seam_value: f32,
-    /// Largest change of A along one mesh edge before the line weight pops.
+    /// Largest change of A per unit of edge length before the line weight
+    /// pops (`THICKNESS_JUMP`); the unit is `thickness_jump_per`.
     pub thickness_jump: f32,
+    /// What `thickness_jump` is measured per. Optional in profile files;
+    /// a pixel of the target view by default.
+    #[serde(default)]
+    pub thickness_jump_per: LengthUnit,
     /// Normals of coincident corners further apart than this crack the hull, degrees.
     pub hull_crack_angle_deg: f32,
 }

@@ -33,6 +33,11 @@ pub struct VertexColor {
 /// colour): 1, which here means the thickest outline.
 const ALPHA_OF_RGB: f32 = 1.0;
 
+/// What a glTF renderer reads for a primitive without `COLOR_0`: white
+/// (CONVENTIONS.md §1), so A = 1 (the thickest outline) and B = 1 (the hull
+/// pushed back by the whole `z_max`) under the default layout.
+pub const MISSING_COLOR: [f32; 4] = [1.0; 4];
+
 impl VertexColor {
     /// Every control at the profile's standard value.
     pub fn standard(layout: &VertexColorLayout) -> VertexColor {
@@ -70,29 +75,26 @@ impl VertexColor {
     /// `COLOR_0` as decoded, `None` where the primitive has none; `has_alpha`
     /// says whether the stored colour had an A channel. A colour without
     /// alpha reads A = 1, as glTF readers fill it. A vertex without a colour
-    /// reads the profile's standard values here, where a glTF renderer reads
-    /// white (1, 1, 1, 1) (CONVENTIONS.md §1): the `None` arm below is the
-    /// one place that decides it.
+    /// reads white, [`MISSING_COLOR`], as a glTF renderer does
+    /// (CONVENTIONS.md §1), whatever the layout: every control at 1.
     ///
     /// The lint and the preview both read vertex colours through this one
-    /// function, so the preview shows what the lint assumed.
+    /// function, so the preview shows what the lint says the engine shows.
     ///
     /// ```
     /// use cel_profile::{Profile, VertexColor};
     /// let layout = Profile::ggxrd().vertex_color;
-    /// assert_eq!(VertexColor::read_rgba(Some([0.2, 0.5, 0.0, 0.3]), true, &layout), [0.2, 0.5, 0.0, 0.3]);
-    /// assert_eq!(VertexColor::read_rgba(Some([0.2, 0.5, 0.0, 0.3]), false, &layout), [0.2, 0.5, 0.0, 1.0]);
-    /// assert_eq!(VertexColor::read_rgba(None, false, &layout), [1.0, 0.5, 0.0, 0.5]);
+    /// assert_eq!(VertexColor::read_rgba(Some([0.2, 0.5, 0.0, 0.3]), true), [0.2, 0.5, 0.0, 0.3]);
+    /// assert_eq!(VertexColor::read_rgba(Some([0.2, 0.5, 0.0, 0.3]), false), [0.2, 0.5, 0.0, 1.0]);
+    /// let missing = VertexColor::from_rgba(VertexColor::read_rgba(None, false), &layout);
+    /// assert_eq!((missing.outline_thickness, missing.outline_z_offset), (1.0, 1.0));
+    /// assert_eq!(VertexColor::read_rgba(None, false), [1.0, 1.0, 1.0, 1.0]);
     /// ```
-    pub fn read_rgba(
-        stored: Option<[f32; 4]>,
-        has_alpha: bool,
-        layout: &VertexColorLayout,
-    ) -> [f32; 4] {
+    pub fn read_rgba(stored: Option<[f32; 4]>, has_alpha: bool) -> [f32; 4] {
         match stored {
             Some(rgba) if has_alpha => rgba,
             Some([r, g, b, _]) => [r, g, b, ALPHA_OF_RGB],
-            None => VertexColor::standard(layout).to_rgba(layout),
+            None => MISSING_COLOR,
         }
     }
 }
@@ -128,15 +130,18 @@ mod tests {
     }
 
     #[test]
-    fn missing_colours_take_the_profile_standard() {
-        let layout = Profile::ggxrd().vertex_color;
-        assert_eq!(
-            VertexColor::read_rgba(None, true, &layout),
-            [1.0, 0.5, 0.0, 0.5]
-        );
-        assert_eq!(
-            VertexColor::read_rgba(None, false, &swapped()),
-            [0.5, 0.5, 0.0, 1.0]
-        );
+    fn missing_colours_read_white_whatever_the_layout() {
+        for layout in [Profile::ggxrd().vertex_color, swapped()] {
+            let read = VertexColor::from_rgba(VertexColor::read_rgba(None, true), &layout);
+            assert_eq!(
+                [
+                    read.shadow_offset,
+                    read.outline_distance,
+                    read.outline_z_offset,
+                    read.outline_thickness
+                ],
+                [1.0; 4]
+            );
+        }
     }
 }

@@ -14,7 +14,8 @@ use crate::paint::b_limit;
 /// Figures for one piece.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Figures {
-    /// Largest change of A along one edge.
+    /// Largest change of A along one edge per unit of its length, in the
+    /// profile's `tolerances.thickness_jump_per` (what `THICKNESS_JUMP` judges).
     pub max_jump: f32,
     /// Largest disagreement of coincident corners on any channel.
     pub max_seam: f32,
@@ -69,9 +70,13 @@ pub fn measure(data: &PieceData, profile: &Profile) -> Figures {
         for k in 0..3 {
             let (i, j) = (tri[k], tri[(k + 1) % 3]);
             if let (Some(a), Some(b)) = (controls.get(i), controls.get(j)) {
-                f.max_jump = f
-                    .max_jump
-                    .max((a.outline_thickness - b.outline_thickness).abs());
+                let length = data.surface.positions[i].distance(data.surface.positions[j]);
+                if length > 0.0 {
+                    let change = (a.outline_thickness - b.outline_thickness).abs();
+                    f.max_jump = f
+                        .max_jump
+                        .max(change / profile.thickness_jump_length(length));
+                }
             }
         }
     }
@@ -155,15 +160,15 @@ mod tests {
     }
 
     #[test]
-    fn strands_and_nose_raise_b() {
+    fn the_nose_raises_b_and_strand_roots_on_the_cap_do_not() {
         let profile = Profile::ggxrd();
         let pieces = clean_pieces(&profile);
-        for piece in [Piece::Head, Piece::Bangs, Piece::BackHair] {
+        let head = measure(&pieces[Piece::Head.mesh()], &profile);
+        assert!(head.max_b > 0.05, "{head:?}");
+        for piece in [Piece::Bangs, Piece::BackHair, Piece::Torso] {
             let f = measure(&pieces[piece.mesh()], &profile);
-            assert!(f.max_b > 0.05, "{}: {f:?}", piece.name());
+            assert_eq!(f.max_b, 0.0, "{}: {f:?}", piece.name());
         }
-        let torso = measure(&pieces[Piece::Torso.mesh()], &profile);
-        assert_eq!(torso.max_b, 0.0);
     }
 }
 

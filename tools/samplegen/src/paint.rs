@@ -3,7 +3,7 @@
 //! (UV seams, hard edges, poles) always agree and A changes gently along every
 //! edge. Tolerances come from the profile's formulas:
 //!
-//! - B is raised under the nose and at the hair-strand roots, but never past
+//! - B is raised under the nose, but never past
 //!   [`b_limit`]: half the outline's world width at the nearest target
 //!   distance, so the hull is never pushed deeper than its width can show.
 //! - A never falls below [`a_floor`], so the outline stays at least one pixel
@@ -88,12 +88,9 @@ pub fn paint(piece: Piece, p: Vec3, t: f32, profile: &Profile) -> VertexColor {
         }
         Piece::Bangs | Piece::BackHair | Piece::HairTuft => {
             c.shadow_offset = 1.0 - 0.25 * (1.0 - smoothstep(0.0, 0.3, t));
+            // No B at the roots: a strand's root lies on the cap, so any
+            // push there hides its line against the cap (OUTLINE_BURIED).
             c.outline_thickness = lerp(0.56, 0.42, t);
-            // Erase the crease lines where the strands leave the cap (the
-            // tuft stands clear of the cap and keeps its line).
-            if piece != Piece::HairTuft {
-                c.outline_z_offset = 0.3 * (1.0 - smoothstep(0.05, 0.55, t));
-            }
         }
         Piece::Torso => {
             c.shadow_offset =

@@ -76,10 +76,6 @@ pub fn render(clean: &[PieceData], profile: &Profile, textures: &Textures) -> St
             &format!("{}", profile.tolerances.thickness_jump),
         )
         .replace("{{B_NOSE}}", &format!("{:.3}", b_of(Piece::Head)))
-        .replace(
-            "{{B_STRAND}}",
-            &format!("{:.3}", b_of(Piece::Bangs).max(b_of(Piece::BackHair))),
-        )
         .replace("{{SSS_ERROR}}", &sss_round_trip_error(textures).to_string())
         .replace("{{LINES}}", &lines.join("\n"))
         .replace("{{MISTAKES}}", &mistakes.join("\n"))

@@ -18,6 +18,7 @@ pub(crate) mod no_outline;
 pub(crate) mod normal_invalid;
 pub(crate) mod outline_buried;
 pub(crate) mod outline_normal_split;
+pub(crate) mod outline_open_border;
 pub(crate) mod outline_subpixel;
 pub(crate) mod thickness_jump;
 
@@ -143,4 +144,4 @@ fn share_finding(
 }
 
 #[cfg(test)]
-mod testing;
+pub(crate) mod testing;

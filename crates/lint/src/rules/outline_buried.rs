@@ -1,115 +1,103 @@
-//! `OUTLINE_BURIED`: vertices where, by the profile's formulas, the hull's
-//! depth offset (`B·z_max`, [`Profile::outline_z_offset`]) exceeds the outline
-//! width ([`Profile::outline_width_world`]) at some target camera distance
-//! of the profile (the reference view when it lists none) while A > 0: the
-//! line sinks into the neighbouring surface and cannot show there, although
-//! A asks for one (CONVENTIONS.md §1, §4).
+//! `OUTLINE_BURIED`: vertices whose outline B hides in some target view,
+//! because the hull pushed `B·z_max` away from the eye falls behind a nearer
+//! surface of the model itself (CONVENTIONS.md §4). That is what B is for
+//! on an overlap line; the finding says where it happens, so a B that hides
+//! more than meant stands out, and which B would keep the line. The method
+//! (contour vertices, one ray each per target view into the placed model)
+//! is [`crate::burial`]'s.
 
 use cel_profile::Profile;
 use cel_report::Finding;
 
-use super::{f, finding, num, Memo};
+use super::{f, finding, num};
+use crate::burial::buried_vertices;
 use crate::PrimitiveView;
-
-/// The narrowest outline width (world units) over the profile's target
-/// distances, for controls `a` and `g`.
-fn narrowest_width(profile: &Profile, a: f32, g: f32) -> f32 {
-    let o = &profile.outline;
-    if profile.target.distances.is_empty() {
-        return profile.outline_width_world(a, g, o.d_ref, o.fov_ref_deg.to_radians());
-    }
-    let fov = profile.target.fov_deg.to_radians();
-    profile
-        .target
-        .distances
-        .iter()
-        .map(|&d| profile.outline_width_world(a, g, d, fov))
-        .fold(f32::INFINITY, f32::min)
-}
-
-/// True when the hull at a vertex with these controls is buried at some
-/// target distance. The width is linear in A (`W·(2·A)·…`), so `unit`
-/// gives it for A = 1, once per value of G.
-fn is_buried(
-    profile: &Profile,
-    unit: &mut Memo<impl Fn(f32) -> f32>,
-    a: f32,
-    g: f32,
-    b: f32,
-) -> bool {
-    let z = profile.outline_z_offset(b);
-    a > crate::view::ZERO && z > 0.0 && z > a * unit.get(g)
-}
 
 /// The rule.
 pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
     view.painted()?;
-    let vc = &profile.vertex_color;
-    let mut buried = Vec::new();
-    let mut worst_b = 0f32;
-    let mut unit = Memo::new(|g| narrowest_width(profile, 1.0, g));
-    for i in 0..view.len() {
-        let a = view.control(i, vc.outline_thickness);
-        let g = view.control(i, vc.outline_distance);
-        let b = view.control(i, vc.outline_z_offset);
-        if is_buried(profile, &mut unit, a, g, b) {
-            buried.push(i as u32);
-            worst_b = worst_b.max(b);
-        }
+    if !view.is_triangles() {
+        return None;
     }
+    let surroundings = view.surroundings.as_ref()?;
+    let (buried, views) = buried_vertices(view, surroundings, profile);
     if buried.is_empty() {
         return None;
     }
-    let location = view.vertex_location(buried);
+    let z_offset = profile.vertex_color.outline_z_offset;
+    let b = z_offset.channel.letter();
+    let worst_b = buried
+        .iter()
+        .map(|v| view.control(v.vertex as usize, z_offset))
+        .fold(0.0f32, f32::max);
+    let keeps = buried
+        .iter()
+        .map(|v| v.keeps_below)
+        .fold(f32::INFINITY, f32::min)
+        .max(0.0);
+    let most_views = buried.iter().map(|v| v.views).max().unwrap_or(0);
+    let location = view.vertex_location(buried.iter().map(|v| v.vertex).collect());
     Some(
         finding(
             "OUTLINE_BURIED",
             format!(
-                "on {} of {} vertices the z-offset ({} up to {}) pushes the hull deeper than the outline is wide, while {} > 0: the line cannot show there",
+                "on {} of {} vertices the z-offset ({b} up to {}) pushes the outline behind the model's own nearer surface, so the line vanishes there (in up to {most_views} of {views} target views)",
                 location.count,
                 location.total,
-                vc.outline_z_offset.channel.letter(),
                 num(worst_b),
-                vc.outline_thickness.channel.letter()
             ),
         )
         .at_pointer(&view.color?.pointer)
         .with_values(serde_json::json!({
             "maxZOffsetValue": f(worst_b),
+            "keepsLineBelow": f(keeps),
             "zMax": f(profile.outline.z_max),
-            "width": f(profile.outline.width),
+            "views": views,
         }))
         .with_location(location)
         .with_hint(format!(
-            "to erase the line set {} = 0 there; to keep it, lower {}",
-            vc.outline_thickness.channel.letter(),
-            vc.outline_z_offset.channel.letter()
+            "where the line should show, lower {b} there (below {} keeps it in every target view); where it is an overlap line meant to vanish, this is {b} doing its job",
+            num(keeps)
         )),
     )
 }
 
 #[cfg(test)]
 mod tests {
-    use crate::rules::testing::{clean_grid, run};
+    use crate::rules::testing::{run, set_b, sphere, sphere_before_wall};
 
     #[test]
-    fn buried_means_deeper_than_wide_at_the_nearest_target_distance() {
-        let p = cel_profile::Profile::ggxrd();
-        let mut unit = super::Memo::new(|g| super::narrowest_width(&p, 1.0, g));
-        // ggxrd: A 0.5, G 0.5 at 1 m is 2/3 of W = 0.002 wide; B·z_max = B·0.01.
-        assert!(!super::is_buried(&p, &mut unit, 0.5, 0.5, 0.19));
-        assert!(super::is_buried(&p, &mut unit, 0.5, 0.5, 0.21));
-        assert!(!super::is_buried(&p, &mut unit, 0.0, 0.5, 1.0));
+    fn a_lone_sphere_keeps_its_outline_at_any_b() {
+        let mut ball = sphere(0.03, [0.0, 0.0, 0.0], 32, 16);
+        set_b(&mut ball, 1.0);
+        let f = run(super::check, &ball);
+        assert!(f.is_none(), "{f:#?}");
     }
 
     #[test]
-    fn high_b_with_a_line_gives_it_and_high_b_with_a_zero_does_not() {
-        let mut prim = clean_grid(3);
-        assert!(run(super::check, &prim).is_none());
-        prim.colors[0].values[4][2] = 0.9;
-        let f = run(super::check, &prim).expect("finding");
-        assert_eq!(f.location.unwrap().first[0].index, Some(4));
-        prim.colors[0].values[4][3] = 0.0;
-        assert!(run(super::check, &prim).is_none());
+    fn a_sphere_5_mm_before_a_wall_loses_its_overlap_line_to_b() {
+        // The sphere's outline ring stands 5 mm in front of the wall (its
+        // back half sunk in it, like a nose on a cheek).
+        for b in [0.5, 1.0] {
+            let scene = sphere_before_wall(0.005, b);
+            let f = run(super::check, &scene).unwrap_or_else(|| panic!("B {b}"));
+            assert!(f.message.contains("vanishes"), "{}", f.message);
+            assert!(!f.hint.as_deref().unwrap().contains("= 0"));
+            let keeps = f.values.as_ref().unwrap()["keepsLineBelow"].as_f64().unwrap();
+            assert!(keeps < b as f64, "{keeps}");
+            // Where the overlap is: the sphere's rim over the wall, never
+            // its front cap.
+            for s in &f.location.unwrap().first {
+                let z = s.position.unwrap()[2];
+                assert!(z < 0.005 + 0.03 * 0.5, "{z}");
+            }
+        }
+    }
+
+    #[test]
+    fn its_clean_twins_without_b_or_with_the_wall_farther_back_than_the_push() {
+        assert!(run(super::check, &sphere_before_wall(0.005, 0.0)).is_none());
+        // 5 cm in front of the wall: B = 1 pushes 1 cm, the line stays.
+        assert!(run(super::check, &sphere_before_wall(0.08, 1.0)).is_none());
     }
 }

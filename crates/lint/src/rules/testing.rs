@@ -95,10 +95,74 @@ pub fn split_column(prim: &mut Primitive, size: usize, column: usize) -> Vec<u32
     copies
 }
 
-/// Runs one rule on `prim` under ggxrd.
+/// Runs one rule on `prim` under ggxrd, the primitive drawn where it is
+/// stored and alone in the world.
 pub fn run(check: crate::Check, prim: &Primitive) -> Option<Finding> {
     let profile = Profile::ggxrd();
-    check(&crate::PrimitiveView::new(prim, &profile), &profile)
+    let world = crate::burial::World::of_primitive(prim);
+    let surroundings = crate::burial::Surroundings {
+        world: &world,
+        instances: None,
+    };
+    let view = crate::PrimitiveView::new(prim, &profile).in_context(Some(surroundings), None);
+    check(&view, &profile)
+}
+
+/// A UV sphere of `radius` around `centre`, poles on ±Y, painted with the
+/// standard controls, radial normals, the seam column duplicated (a UV seam).
+pub fn sphere(radius: f32, centre: [f32; 3], segments: usize, rings: usize) -> Primitive {
+    let layout = Profile::ggxrd().vertex_color;
+    let standard = VertexColor::standard(&layout).to_rgba(&layout);
+    let mut positions = Vec::new();
+    let mut normals = Vec::new();
+    for ring in 0..=rings {
+        let polar = std::f32::consts::PI * ring as f32 / rings as f32;
+        for seg in 0..=segments {
+            let azimuth = std::f32::consts::TAU * seg as f32 / segments as f32;
+            let n = [polar.sin() * azimuth.sin(), polar.cos(), polar.sin() * azimuth.cos()];
+            normals.push(n);
+            positions.push([0, 1, 2].map(|k| centre[k] + radius * n[k]));
+        }
+    }
+    let row = segments as u32 + 1;
+    let mut indices = Vec::new();
+    for ring in 0..rings as u32 {
+        for seg in 0..segments as u32 {
+            let (a, b) = (ring * row + seg, (ring + 1) * row + seg);
+            indices.extend([a, b, a + 1, a + 1, b, b + 1]);
+        }
+    }
+    let mut prim = Primitive::from_positions(positions);
+    prim.normals = Some(normals);
+    prim.indices = Some(indices);
+    let colors = vec![standard; prim.positions.len()];
+    set_colors(&mut prim, colors, ComponentType::F32, Dimensions::Vec4);
+    prim
+}
+
+/// Sets the outline z-offset (B) of every vertex.
+pub fn set_b(prim: &mut Primitive, b: f32) {
+    let layout = Profile::ggxrd().vertex_color;
+    for c in &mut prim.colors[0].values {
+        c[layout.outline_z_offset.channel.index()] = b;
+    }
+}
+
+/// One primitive: a 3 cm sphere painted with `b`, its centre `gap` in front
+/// of a 20 cm wall at z = 0 that faces it (+Z) and carries B = 0.
+pub fn sphere_before_wall(gap: f32, b: f32) -> Primitive {
+    let mut prim = sphere(0.03, [0.0, 0.0, gap], 48, 24);
+    set_b(&mut prim, b);
+    let wall = clean_grid(8);
+    let first = prim.positions.len() as u32;
+    for (p, c) in wall.positions.iter().zip(&wall.colors[0].values) {
+        prim.positions.push([0.2 * p[0] - 0.1, 0.2 * p[1] - 0.1, 0.0]);
+        prim.normals.as_mut().unwrap().push([0.0, 0.0, 1.0]);
+        prim.colors[0].values.push(*c);
+    }
+    let indices = prim.indices.as_mut().unwrap();
+    indices.extend(wall.indices.unwrap().iter().map(|i| first + i));
+    prim
 }
 
 /// The codes every rule finds on `prim` under ggxrd.
@@ -107,10 +171,80 @@ pub fn codes(prim: &Primitive) -> Vec<String> {
     findings.into_iter().map(|f| f.code).collect()
 }
 
+/// Sets A = 0 on the rim of a grid from [`clean_grid`]: the open border
+/// promises no line.
+pub fn no_line_on_the_rim(prim: &mut Primitive) {
+    let layout = Profile::ggxrd().vertex_color;
+    for (p, c) in prim.positions.iter().zip(&mut prim.colors[0].values) {
+        if p[0] == 0.0 || p[0] == 1.0 || p[1] == 0.0 || p[1] == 1.0 {
+            c[layout.outline_thickness.channel.index()] = 0.0;
+        }
+    }
+}
+
+/// A cube `size` wide around the origin as exporters write it: four
+/// vertices per face with the face's normal (split at every hard edge),
+/// A painted from 0.45 to 0.55 by height.
+pub fn cube(size: f32) -> Primitive {
+    let layout = Profile::ggxrd().vertex_color;
+    let standard = VertexColor::standard(&layout);
+    let h = size / 2.0;
+    let (mut positions, mut normals, mut colors, mut indices) = (vec![], vec![], vec![], vec![]);
+    for axis in 0..3 {
+        for sign in [-1.0f32, 1.0] {
+            let mut n = [0.0; 3];
+            n[axis] = sign;
+            // Two tangents with u × v = n, so the face winds counter-clockwise from outside.
+            let (u, v) = ((axis + 1) % 3, (axis + 2) % 3);
+            let first = positions.len() as u32;
+            for (a, b) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+                let mut p = [0.0; 3];
+                p[axis] = sign * h;
+                p[u] = a * h * sign;
+                p[v] = b * h;
+                positions.push(p);
+                normals.push(n);
+                let painted = VertexColor {
+                    outline_thickness: 0.5 + 0.1 * p[1] / size,
+                    ..standard
+                };
+                colors.push(painted.to_rgba(&layout));
+            }
+            indices.extend([first, first + 1, first + 2, first, first + 2, first + 3]);
+        }
+    }
+    let mut prim = Primitive::from_positions(positions);
+    prim.normals = Some(normals);
+    prim.indices = Some(indices);
+    set_colors(&mut prim, colors, ComponentType::F32, Dimensions::Vec4);
+    prim
+}
+
 #[test]
 fn the_clean_grid_passes_every_rule() {
-    assert_eq!(codes(&clean_grid(8)), Vec::<String>::new());
+    // NO_OUTLINE, an info, says how much of it the rim without a line is.
+    let mut grid = clean_grid(8);
+    no_line_on_the_rim(&mut grid);
+    assert_eq!(codes(&grid), ["NO_OUTLINE"]);
     let mut seamed = clean_grid(8);
+    no_line_on_the_rim(&mut seamed);
     split_column(&mut seamed, 8, 4);
-    assert_eq!(codes(&seamed), Vec::<String>::new());
+    assert_eq!(codes(&seamed), ["NO_OUTLINE"]);
+}
+
+#[test]
+fn the_cube_is_closed_and_faces_outwards() {
+    let cube = cube(1.0);
+    for t in cube.triangles() {
+        let [a, b, c] = t.map(|v| cube.positions[v as usize]);
+        let e1 = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+        let e2 = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
+        let n = [
+            e1[1] * e2[2] - e1[2] * e2[1],
+            e1[2] * e2[0] - e1[0] * e2[2],
+            e1[0] * e2[1] - e1[1] * e2[0],
+        ];
+        let centre = [0, 1, 2].map(|k| (a[k] + b[k] + c[k]) / 3.0);
+        assert!(n.iter().zip(centre).map(|(n, c)| n * c).sum::<f32>() > 0.0);
+    }
 }

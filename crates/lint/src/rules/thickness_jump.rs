@@ -1,9 +1,14 @@
-//! `THICKNESS_JUMP`: mesh edges along which the outline thickness changes by
-//! more than `tolerances.thickness_jump`, so the line weight pops instead of
-//! tapering. Each edge is counted once (edges are collected as sorted pairs
-//! and de-duplicated).
+//! `THICKNESS_JUMP`: mesh edges along which the outline thickness A changes
+//! faster than `tolerances.thickness_jump` per unit of length
+//! (`tolerances.thickness_jump_per`: a pixel of the target view from the
+//! farthest target distance by default, [`Profile::thickness_jump_length`]),
+//! so the line weight pops instead of tapering. Judged per length, the same
+//! painted gradient gives the same verdict on a coarse or a dense mesh, and a
+//! step across one short edge is a jump however small the mesh. Each edge is
+//! counted once (welded across split corners); edges shorter than the
+//! coincident-corner distance are split corners, which `CONTROL_SEAM` judges.
 
-use cel_profile::Profile;
+use cel_profile::{LengthUnit, Profile};
 use cel_report::{Finding, Location, LocationKind};
 
 use super::{f, finding, num};
@@ -15,46 +20,67 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
     let thickness = profile.vertex_color.outline_thickness;
     let tolerance = profile.tolerances.thickness_jump;
     let a = |i: u32| view.control(i as usize, thickness);
+    let position = |i: u32| view.prim.positions[i as usize];
     let mut edges = Vec::new();
     let mut worst = 0f32;
-    for t in view.triangles.iter() {
-        for (p, q) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
-            let jump = (a(p) - a(q)).abs();
-            if jump > tolerance {
-                worst = worst.max(jump);
-                edges.push((p.min(q), p.max(q)));
-            }
+    let mut worst_step = 0f32;
+    for e in &view.topology().edges {
+        let [p, q] = e.sides;
+        let step = (a(p) - a(q)).abs();
+        if step <= crate::view::ZERO {
+            continue;
+        }
+        let (u, v) = (position(p), position(q));
+        let world = ((u[0] - v[0]).powi(2) + (u[1] - v[1]).powi(2) + (u[2] - v[2]).powi(2)).sqrt();
+        let length = profile.thickness_jump_length(world);
+        let rate = step / length;
+        if rate > tolerance {
+            worst = worst.max(rate);
+            worst_step = worst_step.max(step);
+            edges.push((view.source_vertex(p.min(q)), view.source_vertex(p.max(q)), p.min(q)));
         }
     }
     if edges.is_empty() {
         return None;
     }
     edges.sort_unstable();
-    edges.dedup();
-    let total_edges = view.triangles.len() as u64 * 3 / 2;
+    let total_edges = view.topology().edges.len() as u64;
     let mut location = Location::new(LocationKind::Edge, total_edges.max(edges.len() as u64));
-    for &(p, _) in &edges {
-        location.add_vertex(p as usize, view.prim.positions[p as usize]);
+    for &(source, _, p) in &edges {
+        location.add_vertex(source as usize, position(p));
     }
+    let unit = match profile.tolerances.thickness_jump_per {
+        LengthUnit::TargetPixel => format!(
+            "px at the target view from {} m",
+            num(profile.farthest_target_distance())
+        ),
+        LengthUnit::WorldUnit => "world unit".to_string(),
+    };
     Some(
         finding(
             "THICKNESS_JUMP",
             format!(
-                "outline thickness ({}) jumps by up to {} along {} edge(s) (tolerance {}): the line weight pops",
+                "outline thickness ({}) changes by up to {} per {unit} along {} edge(s) (up to {} across one edge; tolerance {}): the line weight pops",
                 thickness.channel.letter(),
                 num(worst),
                 edges.len(),
+                num(worst_step),
                 num(tolerance)
             ),
         )
         .at_pointer(&view.color?.pointer)
         .with_values(serde_json::json!({
-            "maxJump": f(worst),
+            "maxChangePerLength": f(worst),
+            "maxStep": f(worst_step),
             "tolerance": f(tolerance),
+            "per": profile.tolerances.thickness_jump_per,
             "firstEdges": edges.iter().take(Location::MAX_SAMPLES).map(|e| [e.0, e.1]).collect::<Vec<_>>(),
         }))
         .with_location(location)
-        .with_hint("spread the change of thickness over several edges so the line tapers"),
+        .with_hint(format!(
+            "spread the change of {} over a longer stretch of the line so it tapers",
+            thickness.channel.letter()
+        )),
     )
 }
 
@@ -62,13 +88,47 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
 mod tests {
     use crate::rules::testing::{clean_grid, run};
 
+    /// A `size`×`size` grid one world unit wide, A rising linearly with x
+    /// by `gradient` per world unit from 0.2.
+    fn ramp(size: usize, gradient: f32, scale: f32) -> cel_scene::Primitive {
+        let mut prim = clean_grid(size);
+        for (p, c) in prim.positions.iter_mut().zip(&mut prim.colors[0].values) {
+            *p = p.map(|v| v * scale);
+            c[3] = 0.2 + gradient * p[0];
+        }
+        prim
+    }
+
     #[test]
     fn a_sudden_step_in_a_gives_it_the_gentle_taper_does_not() {
+        // 2 cm wide: each edge about 1.3 px at the farthest target view.
         let mut prim = clean_grid(4);
+        for p in &mut prim.positions {
+            *p = p.map(|v| v * 0.02);
+        }
         assert!(run(super::check, &prim).is_none());
         // Vertex 12 is the centre of the 5×5 grid: six edges meet there.
         prim.colors[0].values[12][3] = 1.0;
         let f = run(super::check, &prim).expect("finding");
         assert!(f.message.contains("6 edge(s)"), "{}", f.message);
+    }
+
+    #[test]
+    fn the_same_gradient_gives_the_same_verdict_at_any_density() {
+        // A strip 1 cm wide: at 8 m, 1080 rows and 30°, about 2.5 px.
+        let width = 0.01;
+        let profile = cel_profile::Profile::ggxrd();
+        let px_per_unit = profile.thickness_jump_length(width) / width;
+        let tolerance = profile.tolerances.thickness_jump;
+        // A per world unit of a steep ramp (1.5× the tolerance per pixel)
+        // and a gentle one (half of it).
+        let steep = 1.5 * tolerance * px_per_unit;
+        let gentle = 0.5 * tolerance * px_per_unit;
+        assert!(0.2 + steep * width <= 1.0);
+        for size in [4, 16] {
+            let f = run(super::check, &ramp(size, steep, width));
+            assert!(f.is_some(), "steep ramp on a {size}×{size} grid");
+            assert!(run(super::check, &ramp(size, gentle, width)).is_none(), "{size}");
+        }
     }
 }
