@@ -14,7 +14,8 @@ fn a_clean_asset_exits_0_with_a_validator_shaped_report_and_statistics() {
     let path = write(dir.path(), "clean.gltf", vec![grid(8)]);
     let (code, report) = lint_json(&path, &[]);
     assert_eq!(code, Some(0), "{report:#}");
-    assert_eq!(codes(&report), Vec::<String>::new());
+    // An info: the rim without a line.
+    assert_eq!(codes(&report), ["NO_OUTLINE"]);
     assert_eq!(report["issues"]["numErrors"], 0);
     assert_eq!(report["issues"]["truncated"], false);
     assert!(report["uri"].as_str().unwrap().ends_with("clean.gltf"));
@@ -22,8 +23,8 @@ fn a_clean_asset_exits_0_with_a_validator_shaped_report_and_statistics() {
     assert_eq!(stats["vertices"], 81 + 9);
     assert_eq!(stats["coincidentCorners"]["groups"], 9);
     let a = &stats["color"]["channels"]["A"];
-    assert!((a["min"].as_f64().unwrap() - 0.4).abs() < 1e-6);
-    assert!((a["max"].as_f64().unwrap() - 0.6).abs() < 1e-6);
+    assert_eq!(a["min"].as_f64().unwrap(), 0.0);
+    assert!((a["max"].as_f64().unwrap() - 0.575).abs() < 1e-6);
     assert_eq!(stats["color"]["channels"]["R"]["atStandard"], 1.0);
     let histogram: u64 = a["histogram"]
         .as_array()
@@ -38,23 +39,22 @@ fn a_clean_asset_exits_0_with_a_validator_shaped_report_and_statistics() {
 fn a_torn_seam_exits_1_with_one_finding_for_the_accessor() {
     let dir = tempfile::tempdir().unwrap();
     let mut mesh = grid(8);
-    for i in seam_copies(&mesh, 8) {
+    // Inside the rim only, so the border keeps A = 0.
+    for i in seam_copies(&mesh, 8).skip(1).take(7) {
         colors_mut(&mut mesh)[i][3] = 0.9;
     }
     let path = write(dir.path(), "seam.gltf", vec![mesh]);
     let (code, report) = lint_json(&path, &[]);
     assert_eq!(code, Some(1));
-    // The jump to 0.9 also pops the line weight along the copies' edges.
+    // Over edges an eighth of the grid long, the change to 0.9 is a gentle
+    // gradient at the target view, not a jump.
     assert_eq!(
         problems(&report),
-        vec![
-            ("CONTROL_SEAM".to_string(), COLOR.to_string()),
-            ("THICKNESS_JUMP".to_string(), COLOR.to_string())
-        ]
+        vec![("CONTROL_SEAM".to_string(), COLOR.to_string())]
     );
     let seam = &report["issues"]["messages"][0];
     assert_eq!(seam["severity"], 0);
-    assert_eq!(seam["location"]["count"], 18);
+    assert_eq!(seam["location"]["count"], 14);
     assert!(seam["hint"].as_str().unwrap().contains("weld"));
 }
 
@@ -66,17 +66,18 @@ fn ignore_only_severity_and_deny_warnings_change_findings_and_exit_code() {
         *c = [1.0; 4];
     }
     let path = write(dir.path(), "white.gltf", vec![mesh]);
-    // White everywhere: unpainted (warning), buried hull (B = 1, warning).
+    // White everywhere: unpainted (warning), A = 1 on the open rim
+    // (warning). B = 1 buries nothing: a flat card hides no overlap.
     let (code, report) = lint_json(&path, &[]);
     assert_eq!(code, Some(0), "{report:#}");
-    assert_eq!(codes(&report), vec!["COLOR_UNPAINTED", "OUTLINE_BURIED"]);
+    assert_eq!(codes(&report), vec!["COLOR_UNPAINTED", "OUTLINE_OPEN_BORDER"]);
     let (code, _) = lint_json(&path, &["--deny", "warnings"]);
     assert_eq!(code, Some(1));
     let (code, report) = lint_json(
         &path,
         &[
             "--ignore",
-            "color_unpainted,OUTLINE_BURIED",
+            "color_unpainted,OUTLINE_OPEN_BORDER",
             "--deny",
             "warnings",
         ],
@@ -114,7 +115,7 @@ fn profiles_by_name_and_file_and_bad_profiles_exit_2_naming_the_key() {
     std::fs::write(&file, profile.to_string()).unwrap();
     let (code, report) = lint_json(&path, &["--profile", file.to_str().unwrap()]);
     assert_eq!(code, Some(0));
-    assert_eq!(codes(&report), vec!["OUTLINE_SUBPIXEL"]);
+    assert_eq!(codes(&report), vec!["NO_OUTLINE", "OUTLINE_SUBPIXEL"]);
     profile["outline"]["widht"] = 1.0.into();
     std::fs::write(&file, profile.to_string()).unwrap();
     let out = celkit(&[
@@ -176,7 +177,10 @@ fn output_is_the_same_bytes_for_any_job_count_and_sarif_names_the_rules() {
     let dir = tempfile::tempdir().unwrap();
     for i in 0..4 {
         let mut mesh = grid(6);
-        colors_mut(&mut mesh)[[0, 1, 2, 4][i]][2] = 0.95; // away from the seam column 3
+        // A hairline dip two vertices inside the rim, off the seam column 3.
+        let dip = &mut colors_mut(&mut mesh)[[16, 18, 30, 32][i]];
+        dip[1] = 0.0;
+        dip[3] = 0.1;
         write(dir.path(), &format!("m{i}.gltf"), vec![mesh]);
     }
     let run = |jobs: &str, format: &str| {
@@ -195,10 +199,11 @@ fn output_is_the_same_bytes_for_any_job_count_and_sarif_names_the_rules() {
     let sarif: serde_json::Value = serde_json::from_slice(&run("2", "sarif")).unwrap();
     assert_eq!(sarif["version"], "2.1.0");
     let results = sarif["runs"][0]["results"].as_array().unwrap();
-    assert_eq!(results.len(), 4);
-    assert!(results.iter().all(|r| r["ruleId"] == "OUTLINE_BURIED"));
+    let rule = |r: &&serde_json::Value| r["ruleId"] == "OUTLINE_SUBPIXEL";
+    assert_eq!(results.iter().filter(rule).count(), 4);
+    assert!(results.iter().all(|r| rule(&r) || r["ruleId"] == "NO_OUTLINE"));
     let human = String::from_utf8(run("1", "human")).unwrap();
-    assert!(human.contains("warning[OUTLINE_BURIED]"), "{human}");
+    assert!(human.contains("warning[OUTLINE_SUBPIXEL]"), "{human}");
     assert!(human.contains(&format!("--> {COLOR}")), "{human}");
     assert!(!human.contains('\x1b'), "no colour when piped");
 }

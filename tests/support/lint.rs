@@ -9,8 +9,9 @@ use super::standard_color;
 use cel_scene::{write_new_asset, NewAsset, NewColor, NewMesh};
 
 /// A `size`×`size` quad grid, painted with the ggxrd standard values and a
-/// gentle taper of A, normals +Z. Split along the middle column like a UV
-/// seam, the copies agreeing on every control.
+/// gentle taper of A, normals +Z, with A = 0 on its rim (an open border
+/// promises no line). Split along the middle column like a UV seam, the
+/// copies agreeing on every control.
 pub fn grid(size: usize) -> NewMesh {
     let n = size + 1;
     let mut positions = Vec::new();
@@ -18,7 +19,9 @@ pub fn grid(size: usize) -> NewMesh {
     for y in 0..n {
         for x in 0..n {
             positions.push([x as f32 / size as f32, y as f32 / size as f32, 0.0]);
-            colors.push(standard_color(0.4 + 0.2 * x as f32 / size as f32));
+            let rim = x == 0 || y == 0 || x == size || y == size;
+            let a = if rim { 0.0 } else { 0.4 + 0.2 * x as f32 / size as f32 };
+            colors.push(standard_color(a));
         }
     }
     let mut indices = Vec::new();
