@@ -70,7 +70,10 @@ fn ignore_only_severity_and_deny_warnings_change_findings_and_exit_code() {
     // (warning). B = 1 buries nothing: a flat card hides no overlap.
     let (code, report) = lint_json(&path, &[]);
     assert_eq!(code, Some(0), "{report:#}");
-    assert_eq!(codes(&report), vec!["COLOR_UNPAINTED", "OUTLINE_OPEN_BORDER"]);
+    assert_eq!(
+        codes(&report),
+        vec!["COLOR_UNPAINTED", "OUTLINE_OPEN_BORDER"]
+    );
     let (code, _) = lint_json(&path, &["--deny", "warnings"]);
     assert_eq!(code, Some(1));
     let (code, report) = lint_json(
@@ -201,7 +204,9 @@ fn output_is_the_same_bytes_for_any_job_count_and_sarif_names_the_rules() {
     let results = sarif["runs"][0]["results"].as_array().unwrap();
     let rule = |r: &&serde_json::Value| r["ruleId"] == "OUTLINE_SUBPIXEL";
     assert_eq!(results.iter().filter(rule).count(), 4);
-    assert!(results.iter().all(|r| rule(&r) || r["ruleId"] == "NO_OUTLINE"));
+    assert!(results
+        .iter()
+        .all(|r| rule(&r) || r["ruleId"] == "NO_OUTLINE"));
     let human = String::from_utf8(run("1", "human")).unwrap();
     assert!(human.contains("warning[OUTLINE_SUBPIXEL]"), "{human}");
     assert!(human.contains(&format!("--> {COLOR}")), "{human}");

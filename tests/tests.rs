@@ -22,7 +22,11 @@ mod lint_samples;
 mod output_safety;
 mod render_cli;
 mod render_golden;
+<<<<<<< HEAD
 mod report_shape;
+=======
+mod render_truth;
+>>>>>>> 3f074bd (Preview: --view front faces a VRM 0.x character's face (Scene::facing, shown by info); the findings view marks every edge a finding lists and every primitive sharing its accessor; tests that an open border draws no line, that no COLOR_0 renders as white, and the facing)
 mod rules_doc;
 mod samples;
 mod sarif_schema;

@@ -20,7 +20,11 @@ pub fn grid(size: usize) -> NewMesh {
         for x in 0..n {
             positions.push([x as f32 / size as f32, y as f32 / size as f32, 0.0]);
             let rim = x == 0 || y == 0 || x == size || y == size;
-            let a = if rim { 0.0 } else { 0.4 + 0.2 * x as f32 / size as f32 };
+            let a = if rim {
+                0.0
+            } else {
+                0.4 + 0.2 * x as f32 / size as f32
+            };
             colors.push(standard_color(a));
         }
     }

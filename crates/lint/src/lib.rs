@@ -64,7 +64,8 @@ fn lint_unit(
     surroundings: Surroundings,
 ) -> (Vec<Finding>, Vec<serde_json::Value>) {
     use rayon::prelude::*;
-    let view = PrimitiveView::new(&unit.prim, profile).in_context(Some(surroundings), unit.sources());
+    let view =
+        PrimitiveView::new(&unit.prim, profile).in_context(Some(surroundings), unit.sources());
     // Rules are independent; collecting keeps the rule-table order.
     let (mut findings, stats) = rayon::join(
         || -> Vec<Finding> {

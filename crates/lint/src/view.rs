@@ -138,7 +138,10 @@ impl<'a> PrimitiveView<'a> {
         let mut location = Location::new(LocationKind::Vertex, self.len() as u64);
         for i in indices {
             let i = i as usize;
-            location.add_vertex(self.source_vertex(i as u32) as usize, self.prim.positions[i]);
+            location.add_vertex(
+                self.source_vertex(i as u32) as usize,
+                self.prim.positions[i],
+            );
         }
         location
     }

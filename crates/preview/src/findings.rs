@@ -2,9 +2,12 @@
 //! JSON by `cel_report`, or straight from the lint; of a file's reports, one
 //! per linted input, the model's own, picked by its `uri`), marking, for each
 //! finding, the primitive its `pointer` names (`/meshes/M/primitives/P/…`,
-//! or every primitive of a mesh or material) and the vertices its location
-//! samples list (triangle locations mark the triangle's corners). The renderer paints marked vertices in the finding's severity
-//! colour and tints the rest of a marked primitive.
+//! or every primitive of a mesh or material, and every primitive listed in
+//! `values.sharedBy`, the primitives of one shared accessor) and the
+//! vertices its location samples list (triangle locations mark the
+//! triangle's corners), and both ends of every edge in `values.edges` (an
+//! open border's edges). The renderer paints marked vertices in the
+//! finding's severity colour and tints the rest of a marked primitive.
 
 use std::path::Path;
 
@@ -142,13 +145,35 @@ impl FindingMarks {
         self.messages += 1;
         let pointer = finding.pointer.as_str();
         let level = level(finding.severity);
-        let (kind, indices) = match &finding.location {
+        let (kind, mut indices): (LocationKind, Vec<u64>) = match &finding.location {
             Some(location) => (
                 location.kind,
                 location.first.iter().filter_map(|s| s.index).collect(),
             ),
             None => (LocationKind::Vertex, Vec::new()),
         };
+        let values = finding.values.as_ref();
+        let listed = |key: &str| {
+            values
+                .and_then(|v| v.get(key))
+                .and_then(|v| v.as_array())
+                .cloned()
+                .unwrap_or_default()
+        };
+        if kind != LocationKind::Triangle {
+            for edge in listed("edges") {
+                indices.extend(
+                    edge.as_array()
+                        .into_iter()
+                        .flatten()
+                        .filter_map(|v| v.as_u64()),
+                );
+            }
+        }
+        let shared: Vec<String> = listed("sharedBy")
+            .iter()
+            .filter_map(|p| p.as_str().map(str::to_string))
+            .collect();
         let mut placed = false;
         for (i, item) in geometry.items.iter().enumerate() {
             let mesh_pointer = item
@@ -161,7 +186,10 @@ impl FindingMarks {
                 .copied()
                 .flatten()
                 .is_some_and(|m| under(pointer, &format!("/materials/{m}")));
-            let hit = under(pointer, &item.pointer) || pointer == mesh_pointer || material_hit;
+            let hit = under(pointer, &item.pointer)
+                || pointer == mesh_pointer
+                || material_hit
+                || shared.contains(&item.pointer);
             if !hit {
                 continue;
             }
@@ -169,9 +197,10 @@ impl FindingMarks {
             self.item[i] = self.item[i].max(level);
             let range =
                 item.first_vertex as usize..(item.first_vertex + item.vertex_count) as usize;
-            let mut mark = |source: u64| {
+            // One pass over the item, however many vertices the finding lists.
+            let mut mark = |sources: &std::collections::HashSet<u64>| {
                 for v in range.clone() {
-                    if geometry.source_vertex[v] as u64 == source {
+                    if sources.contains(&(geometry.source_vertex[v] as u64)) {
                         self.vertex[v] = self.vertex[v].max(level);
                     }
                 }
@@ -192,7 +221,9 @@ impl FindingMarks {
                     }
                 }
                 LocationKind::Texel => {}
-                LocationKind::Vertex | LocationKind::Edge => indices.iter().for_each(|&v| mark(v)),
+                LocationKind::Vertex | LocationKind::Edge => {
+                    mark(&indices.iter().copied().collect())
+                }
             }
         }
         if !placed {
@@ -245,6 +276,26 @@ mod tests {
             report_for(&reports[..1], Path::new("x.gltf"), here),
             Some(0)
         );
+    }
+
+    #[test]
+    fn border_edges_and_primitives_sharing_an_accessor_are_marked() {
+        let mut p = Primitive::from_positions(vec![[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]);
+        p.normals = Some(vec![[0.0, 0.0, 1.0]; 3]);
+        let mut q = p.clone();
+        q.pointer = "/meshes/0/primitives/1".into();
+        let g = Geometry::from_primitives(&[p, q], &Profile::ggxrd());
+        let report = json!({"issues": {"messages": [
+            {"code": "OUTLINE_OPEN_BORDER", "severity": 1,
+             "pointer": "/meshes/0/primitives/0/attributes/COLOR_0",
+             "location": {"kind": "edge", "count": 2, "total": 3, "first": [{"index": 0}]},
+             "values": {"edges": [[0, 1], [1, 2]],
+                        "sharedBy": ["/meshes/0/primitives/0", "/meshes/0/primitives/1"]}}
+        ]}});
+        let reports = reports_from_value(&report).unwrap();
+        let marks = FindingMarks::from_reports(&reports, &g, &[None, None]);
+        assert_eq!(marks.vertex, vec![3; 6]);
+        assert_eq!(marks.item, vec![3, 3]);
     }
 
     #[test]

@@ -18,6 +18,7 @@
 //! resolves. Both give the same bytes (tested).
 
 use cel_profile::Profile;
+use cel_scene::Facing;
 use glam::{Vec3, Vec4};
 use rayon::prelude::*;
 
@@ -46,13 +47,19 @@ pub fn bounding_sphere(model: &Model) -> Option<(Vec3, f32)> {
     Some((centre, radius))
 }
 
-/// The camera a frame of `model` uses.
+/// The camera a frame of `model` uses. The named views turn with the
+/// model's facing, so `front` looks at a VRM 0.x character's face (−Z) as
+/// at a glTF one's (+Z).
 pub fn frame_camera(model: &Model, options: &RenderOptions) -> Option<Camera> {
     let (centre, radius) = bounding_sphere(model)?;
+    let mut camera = options.camera;
+    if model.facing == Facing::MinusZ {
+        camera.yaw_deg += 180.0;
+    }
     Some(Camera::frame(
         centre,
         radius,
-        &options.camera,
+        &camera,
         options.width as f32 / options.height as f32,
     ))
 }

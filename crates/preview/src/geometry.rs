@@ -208,7 +208,11 @@ mod tests {
         let p = Primitive::from_positions(vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]);
         let profile = Profile::ggxrd();
         let mut g = Geometry::default();
-        g.push(&p, Mat4::from_scale(Vec3::new(-1.0, 1.0, 1.0)), Path::new("m"))
+        g.push(
+            &p,
+            Mat4::from_scale(Vec3::new(-1.0, 1.0, 1.0)),
+            Path::new("m"),
+        )
         .unwrap();
         assert_eq!(g.triangles, vec![[0, 2, 1]]);
         // No NORMAL: flat normals, mirrored with the mesh, and a note.

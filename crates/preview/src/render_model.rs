@@ -6,7 +6,7 @@ use std::path::Path;
 
 use cel_profile::Profile;
 use cel_report::Report;
-use cel_scene::Scene;
+use cel_scene::{Facing, Scene};
 
 use crate::findings::FindingMarks;
 use crate::geometry::Geometry;
@@ -24,6 +24,8 @@ pub struct Model {
     pub default_material: ShadingMaterial,
     /// Findings to paint in the `findings` debug view.
     pub marks: Option<FindingMarks>,
+    /// Where the model's face looks: the camera's `front` view faces it.
+    pub facing: Facing,
 }
 
 impl Model {
@@ -38,6 +40,7 @@ impl Model {
         Ok(Model {
             geometry,
             materials,
+            facing: scene.facing(),
             ..Model::default()
         })
     }

@@ -233,7 +233,10 @@ mod tests {
         // The closed form of CONVENTIONS §5: lit where N·L ≥ 1 − R·(1 + 2·k_g·(ilm.G − 0.5)).
         for (r, g) in [(1.0, 0.5), (0.5, 0.5), (0.8, 0.3), (0.2, 0.9)] {
             let threshold: f32 = 1.0 - r * (1.0 + 2.0 * p.shade.k_g * (g - 0.5));
-            assert!((p.lit_threshold(r, g) - threshold).abs() < 1e-6, "R {r} G {g}");
+            assert!(
+                (p.lit_threshold(r, g) - threshold).abs() < 1e-6,
+                "R {r} G {g}"
+            );
             assert!(p.is_lit(r, threshold + 1e-4, g) && !p.is_lit(r, threshold - 1e-4, g));
         }
         assert_eq!(p.lit_threshold(0.0, 0.9), f32::INFINITY);
@@ -258,7 +261,11 @@ mod tests {
                 let threshold = p.lit_threshold(r, g);
                 for nl in [-1.0f32, -0.5, 0.0, 0.25, 0.5, 0.75, 1.0] {
                     if (nl - threshold).abs() > 1e-4 {
-                        assert_eq!(p.is_lit(r, nl, g), nl > threshold, "{name} R {r} G {g} N·L {nl}");
+                        assert_eq!(
+                            p.is_lit(r, nl, g),
+                            nl > threshold,
+                            "{name} R {r} G {g} N·L {nl}"
+                        );
                     }
                 }
             }

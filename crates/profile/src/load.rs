@@ -8,7 +8,10 @@ use crate::Profile;
 /// The built-in profiles, as the JSON files shipped in `profiles/`.
 const BUILTINS: &[(&str, &str)] = &[
     ("ggxrd", include_str!("../profiles/ggxrd.json")),
-    ("ggxrd-scaled", include_str!("../profiles/ggxrd-scaled.json")),
+    (
+        "ggxrd-scaled",
+        include_str!("../profiles/ggxrd-scaled.json"),
+    ),
     (
         "ggxrd-multiplicative",
         include_str!("../profiles/ggxrd-multiplicative.json"),

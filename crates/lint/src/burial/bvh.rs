@@ -130,13 +130,10 @@ impl Bvh {
 }
 
 fn bounds(triangles: &[Occluder], lo: usize, hi: usize) -> Node {
-    let (min, max) = triangles[lo..hi]
-        .iter()
-        .flat_map(|t| t.corners)
-        .fold(
-            (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)),
-            |(a, b), c| (a.min(c), b.max(c)),
-        );
+    let (min, max) = triangles[lo..hi].iter().flat_map(|t| t.corners).fold(
+        (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)),
+        |(a, b), c| (a.min(c), b.max(c)),
+    );
     Node {
         min,
         max,
@@ -215,15 +212,22 @@ mod tests {
         }
         let bvh = Bvh::build(tris);
         let down = Vec3::new(0.0, 0.0, -1.0);
-        let hit = bvh.first_hit(Vec3::new(0.2, 0.3, 5.0), down, 100.0).unwrap();
+        let hit = bvh
+            .first_hit(Vec3::new(0.2, 0.3, 5.0), down, 100.0)
+            .unwrap();
         assert!((hit - 5.0).abs() < 1e-5, "{hit}");
         // From below, every quad faces away: all culled.
-        assert_eq!(bvh.first_hit(Vec3::new(0.2, 0.3, -100.0), -down, 200.0), None);
+        assert_eq!(
+            bvh.first_hit(Vec3::new(0.2, 0.3, -100.0), -down, 200.0),
+            None
+        );
         // Outside the quads' extent: a miss.
         assert_eq!(bvh.first_hit(Vec3::new(3.0, 0.0, 5.0), down, 100.0), None);
         // Closer than `max` only.
         assert_eq!(bvh.first_hit(Vec3::new(0.2, 0.3, 5.0), down, 4.0), None);
         let two = Bvh::build(quad(0.0, true));
-        assert!(two.first_hit(Vec3::new(0.0, 0.1, -3.0), -down, 10.0).is_some());
+        assert!(two
+            .first_hit(Vec3::new(0.0, 0.1, -3.0), -down, 10.0)
+            .is_some());
     }
 }

@@ -197,7 +197,11 @@ fn push_triangles(out: &mut Vec<Occluder>, placed: &Placed, prim: &Primitive, do
             continue;
         }
         out.push(Occluder {
-            corners: if placed.mirrored { [a, c, b] } else { [a, b, c] },
+            corners: if placed.mirrored {
+                [a, c, b]
+            } else {
+                [a, b, c]
+            },
             double_sided,
         });
     }
@@ -238,7 +242,10 @@ pub fn buried_vertices(
         .collect();
     let candidate: Vec<bool> = controls
         .iter()
-        .map(|c| c.outline_thickness > crate::view::ZERO && profile.outline_z_offset(c.outline_z_offset) > 0.0)
+        .map(|c| {
+            c.outline_thickness > crate::view::ZERO
+                && profile.outline_z_offset(c.outline_z_offset) > 0.0
+        })
         .collect();
     if !candidate.contains(&true) {
         return (Vec::new(), 0);
@@ -258,14 +265,21 @@ pub fn buried_vertices(
     for placed in &placements {
         for &(eye, forward) in &views {
             let contour = contour(view, placed, weld, eye);
-            for v in (0..view.len()).filter(|&v| candidate[v] && contour[weld[v] as usize] == FRONT | BACK) {
+            for v in (0..view.len())
+                .filter(|&v| candidate[v] && contour[weld[v] as usize] == FRONT | BACK)
+            {
                 let c = controls[v];
                 let p = placed.positions[v];
                 let depth = (p - eye).dot(forward);
                 if depth <= 0.0 {
                     continue;
                 }
-                let w = profile.outline_width_world(c.outline_thickness, c.outline_distance, depth, fov);
+                let w = profile.outline_width_world(
+                    c.outline_thickness,
+                    c.outline_distance,
+                    depth,
+                    fov,
+                );
                 let h = p + placed.directions[v] * w;
                 let to_h = h - eye;
                 let reach = to_h.length();
@@ -287,7 +301,10 @@ pub fn buried_vertices(
             }
         }
     }
-    (found.into_iter().flatten().collect(), views.len() * placements.len())
+    (
+        found.into_iter().flatten().collect(),
+        views.len() * placements.len(),
+    )
 }
 
 const FRONT: u8 = 1;
@@ -306,7 +323,11 @@ fn contour(view: &PrimitiveView, placed: &Placed, weld: &[u32], eye: Vec3) -> Ve
         if placed.mirrored {
             normal = -normal;
         }
-        let side = if normal.dot(eye - a) > 0.0 { FRONT } else { BACK };
+        let side = if normal.dot(eye - a) > 0.0 {
+            FRONT
+        } else {
+            BACK
+        };
         for &v in t {
             facing[weld[v as usize] as usize] |= side;
         }

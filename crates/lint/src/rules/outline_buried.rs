@@ -83,7 +83,9 @@ mod tests {
             let f = run(super::check, &scene).unwrap_or_else(|| panic!("B {b}"));
             assert!(f.message.contains("vanishes"), "{}", f.message);
             assert!(!f.hint.as_deref().unwrap().contains("= 0"));
-            let keeps = f.values.as_ref().unwrap()["keepsLineBelow"].as_f64().unwrap();
+            let keeps = f.values.as_ref().unwrap()["keepsLineBelow"]
+                .as_f64()
+                .unwrap();
             assert!(keeps < b as f64, "{keeps}");
             // Where the overlap is: the sphere's rim over the wall, never
             // its front cap.

@@ -31,8 +31,8 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
             continue;
         }
         let (u, v) = (position(p), position(q));
-        length += ((u[0] - v[0]).powi(2) + (u[1] - v[1]).powi(2) + (u[2] - v[2]).powi(2)).sqrt()
-            as f64;
+        length +=
+            ((u[0] - v[0]).powi(2) + (u[1] - v[1]).powi(2) + (u[2] - v[2]).powi(2)).sqrt() as f64;
         let (a, b) = (view.source_vertex(p), view.source_vertex(q));
         edges.push([a.min(b), a.max(b)]);
     }

@@ -40,7 +40,9 @@ fn thin_vertices(view: &PrimitiveView, width_px: &[f32], min_px: f32) -> Thin {
         let r = topo.weld[i] as usize;
         px[r] = px[r].max(width_px[i]);
     }
-    let reps: Vec<u32> = (0..n as u32).filter(|&v| topo.is_representative(v)).collect();
+    let reps: Vec<u32> = (0..n as u32)
+        .filter(|&v| topo.is_representative(v))
+        .collect();
     let lined = |v: u32| px[v as usize] > 0.0;
     let thin = |v: u32| lined(v) && px[v as usize] < min_px;
     // Line runs: connected regions of lined vertices.

@@ -119,7 +119,11 @@ pub fn sphere(radius: f32, centre: [f32; 3], segments: usize, rings: usize) -> P
         let polar = std::f32::consts::PI * ring as f32 / rings as f32;
         for seg in 0..=segments {
             let azimuth = std::f32::consts::TAU * seg as f32 / segments as f32;
-            let n = [polar.sin() * azimuth.sin(), polar.cos(), polar.sin() * azimuth.cos()];
+            let n = [
+                polar.sin() * azimuth.sin(),
+                polar.cos(),
+                polar.sin() * azimuth.cos(),
+            ];
             normals.push(n);
             positions.push([0, 1, 2].map(|k| centre[k] + radius * n[k]));
         }
@@ -156,7 +160,8 @@ pub fn sphere_before_wall(gap: f32, b: f32) -> Primitive {
     let wall = clean_grid(8);
     let first = prim.positions.len() as u32;
     for (p, c) in wall.positions.iter().zip(&wall.colors[0].values) {
-        prim.positions.push([0.2 * p[0] - 0.1, 0.2 * p[1] - 0.1, 0.0]);
+        prim.positions
+            .push([0.2 * p[0] - 0.1, 0.2 * p[1] - 0.1, 0.0]);
         prim.normals.as_mut().unwrap().push([0.0, 0.0, 1.0]);
         prim.colors[0].values.push(*c);
     }

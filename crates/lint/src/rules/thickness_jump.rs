@@ -37,7 +37,11 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
         if rate > tolerance {
             worst = worst.max(rate);
             worst_step = worst_step.max(step);
-            edges.push((view.source_vertex(p.min(q)), view.source_vertex(p.max(q)), p.min(q)));
+            edges.push((
+                view.source_vertex(p.min(q)),
+                view.source_vertex(p.max(q)),
+                p.min(q),
+            ));
         }
     }
     if edges.is_empty() {
@@ -128,7 +132,10 @@ mod tests {
         for size in [4, 16] {
             let f = run(super::check, &ramp(size, steep, width));
             assert!(f.is_some(), "steep ramp on a {size}×{size} grid");
-            assert!(run(super::check, &ramp(size, gentle, width)).is_none(), "{size}");
+            assert!(
+                run(super::check, &ramp(size, gentle, width)).is_none(),
+                "{size}"
+            );
         }
     }
 }

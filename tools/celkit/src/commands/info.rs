@@ -147,6 +147,7 @@ pub fn describe(scene: &Scene) -> Value {
         "animations": scene.animations,
         "textures": scene.textures.len(),
         "images": scene.images.len(),
+        "facing": scene.facing().describe(),
         "extensionsUsed": scene.extensions_used,
         "extensionsRequired": scene.extensions_required,
         "meshes": meshes,
@@ -207,6 +208,13 @@ pub fn human(d: &Value) -> String {
         format!(
             "{} meshes, {} primitives, {} vertices, {} triangles",
             d["meshCount"], d["primitiveCount"], d["vertices"], d["triangles"]
+        ),
+    );
+    line(
+        2,
+        format!(
+            "facing {} (what `render --view front` looks at)",
+            text_of(&d["facing"])
         ),
     );
     for m in d["meshes"].as_array().into_iter().flatten() {
