@@ -99,7 +99,7 @@ pub struct CheckArgs {
     /// UV set that samples the line texture (default from the profile).
     #[arg(long, value_name = "N")]
     texcoord: Option<u32>,
-    /// Profile: a built-in name (ggxrd, ggxrd-multiplicative) or a JSON file.
+    /// Profile: a built-in name (ggxrd, ggxrd-scaled, ggxrd-multiplicative) or a JSON file.
     #[arg(long, default_value = "ggxrd", value_name = "NAME|FILE")]
     profile: String,
     /// Paint the findings on the line texture into this PNG (one input file only).

@@ -23,7 +23,7 @@ pub struct Args {
     /// glTF / GLB files, or folders to search for .gltf and .glb files.
     #[arg(required_unless_present = "explain")]
     paths: Vec<PathBuf>,
-    /// Profile: a built-in name (ggxrd, ggxrd-multiplicative) or a JSON file.
+    /// Profile: a built-in name (ggxrd, ggxrd-scaled, ggxrd-multiplicative) or a JSON file.
     #[arg(long, default_value = "ggxrd", value_name = "NAME|FILE")]
     profile: String,
     #[command(flatten)]
