@@ -98,24 +98,21 @@ impl<'a> Unit<'a> {
 /// read (every attribute's accessor, and the topology), in the document
 /// order of each group's first member.
 pub fn units<'a>(primitives: impl Iterator<Item = &'a Primitive>) -> Vec<Unit<'a>> {
-    let mut groups: Vec<(Option<Vec<(String, usize)>>, Vec<&'a Primitive>)> = Vec::new();
+    let mut groups: Vec<Vec<&'a Primitive>> = Vec::new();
     let mut index: std::collections::HashMap<Vec<(String, usize)>, usize> = Default::default();
     for prim in primitives {
         match sharing_key(prim) {
             Some(key) => match index.get(&key) {
-                Some(&g) => groups[g].1.push(prim),
+                Some(&g) => groups[g].push(prim),
                 None => {
-                    index.insert(key.clone(), groups.len());
-                    groups.push((Some(key), vec![prim]));
+                    index.insert(key, groups.len());
+                    groups.push(vec![prim]);
                 }
             },
-            None => groups.push((None, vec![prim])),
+            None => groups.push(vec![prim]),
         }
     }
-    groups
-        .into_iter()
-        .map(|(_, members)| Unit::of(members))
-        .collect()
+    groups.into_iter().map(Unit::of).collect()
 }
 
 /// What two primitives must have in common to share vertex data: the

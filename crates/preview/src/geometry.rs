@@ -206,7 +206,6 @@ mod tests {
     #[test]
     fn mirrored_instances_flip_winding() {
         let p = Primitive::from_positions(vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]);
-        let profile = Profile::ggxrd();
         let mut g = Geometry::default();
         g.push(
             &p,

@@ -36,9 +36,8 @@ fn thin_vertices(view: &PrimitiveView, width_px: &[f32], min_px: f32) -> Thin {
     let n = view.len();
     // Per welded vertex: the widest of its copies.
     let mut px = vec![0f32; n];
-    for i in 0..n {
-        let r = topo.weld[i] as usize;
-        px[r] = px[r].max(width_px[i]);
+    for (&r, &w) in topo.weld.iter().zip(width_px) {
+        px[r as usize] = px[r as usize].max(w);
     }
     let reps: Vec<u32> = (0..n as u32)
         .filter(|&v| topo.is_representative(v))
