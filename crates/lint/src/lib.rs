@@ -160,3 +160,91 @@ pub fn lint_scene(scene: &Scene, profile: &Profile, uri: &str) -> Report {
     }
     report
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use cel_scene::{AccessorFormat, AttributeInfo, ComponentType, Dimensions};
+
+    /// Two primitives over one 8-vertex accessor (as VRM exports write a
+    /// mesh's submeshes): the first uses vertices 0–2, the second 4–6.
+    fn shared_pair() -> Vec<Primitive> {
+        let mut base = rules::testing::clean_grid(1);
+        let extra: Vec<[f32; 3]> = (0..4).map(|i| [2.0 + i as f32, 0.0, 0.0]).collect();
+        base.positions.extend(extra);
+        base.normals.as_mut().unwrap().extend([[0.0, 0.0, 1.0]; 4]);
+        let colors = &mut base.colors[0].values;
+        colors.extend([colors[0]; 4]);
+        colors[1][0] = 1.5; // out of range, on a vertex only the first uses
+        let format = AccessorFormat {
+            component: ComponentType::F32,
+            normalized: false,
+            dimensions: Dimensions::Vec4,
+        };
+        let attribute = |name: &str, accessor| AttributeInfo {
+            name: name.into(),
+            accessor,
+            format,
+            count: 8,
+            pointer: String::new(),
+        };
+        base.attributes = vec![attribute("POSITION", 0), attribute("COLOR_0", 1)];
+        let mut first = base.clone();
+        first.indices = Some(vec![0, 1, 2]);
+        let mut second = base;
+        second.index = 1;
+        second.pointer = "/meshes/0/primitives/1".into();
+        second.indices = Some(vec![4, 5, 6]);
+        vec![first, second]
+    }
+
+    #[test]
+    fn a_shared_accessor_gives_one_finding_naming_both_primitives_over_the_vertices_used() {
+        let prims = shared_pair();
+        let units = units::units(prims.iter());
+        assert_eq!(units.len(), 1);
+        let world = World::of_primitive(&units[0].prim);
+        let surroundings = Surroundings {
+            world: &world,
+            instances: None,
+        };
+        let profile = Profile::ggxrd();
+        let (findings, stats) = lint_unit(&units[0], &profile, surroundings);
+        let range: Vec<_> = findings
+            .iter()
+            .filter(|f| f.code == "COLOR_RANGE")
+            .collect();
+        assert_eq!(range.len(), 1);
+        let f = range[0];
+        let location = f.location.as_ref().unwrap();
+        // Six of the eight vertices are used; the finding's place is
+        // accessor vertex 1.
+        assert_eq!((location.count, location.total), (1, 6));
+        assert_eq!(location.first[0].index, Some(1));
+        let shared = &f.values.as_ref().unwrap()["sharedBy"];
+        assert_eq!(
+            shared,
+            &serde_json::json!(["/meshes/0/primitives/0", "/meshes/0/primitives/1"])
+        );
+        assert!(
+            f.message.contains("shared by 2 primitives"),
+            "{}",
+            f.message
+        );
+        // One statistics entry per primitive, over its own three vertices.
+        assert_eq!(stats.len(), 2);
+        assert_eq!(stats[1]["vertices"], 3);
+    }
+
+    #[test]
+    fn a_primitive_is_judged_on_the_vertices_its_indices_reference() {
+        let prims = shared_pair();
+        let (findings, stats) = lint_primitive(&prims[1], &Profile::ggxrd());
+        // Vertex 1 (out of range) is not the second primitive's.
+        assert!(findings.iter().all(|f| f.code != "COLOR_RANGE"));
+        assert_eq!(stats["vertices"], 3);
+        let (findings, _) = lint_primitive(&prims[0], &Profile::ggxrd());
+        let range = findings.iter().find(|f| f.code == "COLOR_RANGE").unwrap();
+        assert_eq!(range.location.as_ref().unwrap().total, 3);
+    }
+}

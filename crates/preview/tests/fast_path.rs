@@ -58,9 +58,21 @@ fn untextured_fast_path_equals_the_textured_path_with_default_texels() {
         // take the one-answer path; the terminator still needs samples.
         let constant = same_both_ways(&profile, |_| 1.0);
         let partial = same_both_ways(&profile, |_| 0.8);
+        // R below 0.5 (lit in part under the full-range formula, never under
+        // the scaled one), R = 0 (shadow by rule under the additive one) and
+        // zeros next to painted values, where a triangle's box of R reaches 0.
+        let low = same_both_ways(&profile, |_| 0.3);
+        same_both_ways(&profile, |_| 0.0);
+        same_both_ways(&profile, |i| if i % 3 == 0 { 0.0 } else { 0.6 });
         // Each picture has lit and shadowed samples, and edges between them.
         for (what, n) in [("varied", varied), ("1.0", constant), ("0.8", partial)] {
             assert!(n > 4, "{name}, R {what}: only {n} colours");
+        }
+        if name == "ggxrd" {
+            assert!(
+                low > 4,
+                "R 0.3 is lit in part under the full-range formula: {low}"
+            );
         }
     }
 }

@@ -42,4 +42,17 @@ mod tests {
         assert!(share > 0.2 && share < 0.6, "{share}");
         assert_eq!(f.severity, cel_report::Severity::Info);
     }
+
+    #[test]
+    fn r_below_a_half_is_always_shadow_only_under_the_scaled_formula() {
+        let mut prim = clean_grid(2);
+        for c in &mut prim.colors[0].values {
+            c[0] = 0.3;
+        }
+        assert!(run(super::check, &prim).is_none());
+        let scaled = cel_profile::Profile::builtin("ggxrd-scaled").unwrap();
+        let view = crate::PrimitiveView::new(&prim, &scaled);
+        let f = super::check(&view, &scaled).expect("finding");
+        assert_eq!(f.values.unwrap()["surfaceShare"], 1.0);
+    }
 }
