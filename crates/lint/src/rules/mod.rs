@@ -62,6 +62,11 @@ fn num(v: f32) -> String {
     format!("{:.3}", v)
 }
 
+/// The distance between two points.
+fn distance(a: [f32; 3], b: [f32; 3]) -> f32 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+}
+
 /// The angle between two vectors in degrees (0 for a zero vector).
 fn angle_deg(a: [f32; 3], b: [f32; 3]) -> f32 {
     let dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];

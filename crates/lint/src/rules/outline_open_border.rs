@@ -9,7 +9,7 @@
 use cel_profile::Profile;
 use cel_report::{Finding, Location, LocationKind};
 
-use super::{f, finding, num};
+use super::{distance, f, finding, num};
 use crate::PrimitiveView;
 
 /// At most this many border edges are listed in the finding's values.

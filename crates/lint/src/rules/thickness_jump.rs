@@ -11,7 +11,7 @@
 use cel_profile::{LengthUnit, Profile};
 use cel_report::{Finding, Location, LocationKind};
 
-use super::{f, finding, num};
+use super::{distance, f, finding, num};
 use crate::PrimitiveView;
 
 /// The rule.
@@ -30,9 +30,7 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
         if step <= crate::view::ZERO {
             continue;
         }
-        let (u, v) = (position(p), position(q));
-        let world = ((u[0] - v[0]).powi(2) + (u[1] - v[1]).powi(2) + (u[2] - v[2]).powi(2)).sqrt();
-        let length = profile.thickness_jump_length(world);
+        let length = profile.thickness_jump_length(distance(position(p), position(q)));
         let rate = step / length;
         if rate > tolerance {
             worst = worst.max(rate);
