@@ -30,9 +30,7 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
         if !(view.has_outline(p as usize, profile) || view.has_outline(q as usize, profile)) {
             continue;
         }
-        let (u, v) = (position(p), position(q));
-        length +=
-            ((u[0] - v[0]).powi(2) + (u[1] - v[1]).powi(2) + (u[2] - v[2]).powi(2)).sqrt() as f64;
+        length += distance(position(p), position(q)) as f64;
         let (a, b) = (view.source_vertex(p), view.source_vertex(q));
         edges.push([a.min(b), a.max(b)]);
     }
