@@ -56,7 +56,9 @@ impl Topology {
                 }
             }
         }
-        sides.sort_unstable_by_key(|s| s.0);
+        // A total order (edge, then the side's vertices): the first side of
+        // an edge does not depend on the sort.
+        sides.sort_unstable();
         let mut edges: Vec<Edge> = Vec::new();
         for (key, pair) in sides {
             let (a, b) = ((key >> 32) as u32, key as u32);
