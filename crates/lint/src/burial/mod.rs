@@ -237,17 +237,14 @@ pub fn buried_vertices(
     profile: &Profile,
 ) -> (Vec<Buried>, usize) {
     let vc = &profile.vertex_color;
-    let controls: Vec<VertexColor> = (0..view.len())
-        .map(|i| VertexColor::from_rgba(view.rgba(i), vc))
-        .collect();
-    let candidate: Vec<bool> = controls
-        .iter()
-        .map(|c| {
-            c.outline_thickness > crate::view::ZERO
-                && profile.outline_z_offset(c.outline_z_offset) > 0.0
+    let candidate: Vec<bool> = (0..view.len())
+        .map(|i| {
+            view.control(i, vc.outline_thickness) > crate::view::ZERO
+                && profile.outline_z_offset(view.control(i, vc.outline_z_offset)) > 0.0
         })
         .collect();
-    if !candidate.contains(&true) {
+    let candidates: Vec<usize> = (0..view.len()).filter(|&v| candidate[v]).collect();
+    if candidates.is_empty() {
         return (Vec::new(), 0);
     }
     let views = surroundings.world.views(profile);
@@ -265,10 +262,11 @@ pub fn buried_vertices(
     for placed in &placements {
         for &(eye, forward) in &views {
             let contour = contour(view, placed, weld, eye);
-            for v in (0..view.len())
-                .filter(|&v| candidate[v] && contour[weld[v] as usize] == FRONT | BACK)
+            for &v in candidates
+                .iter()
+                .filter(|&&v| contour[weld[v] as usize] == FRONT | BACK)
             {
-                let c = controls[v];
+                let c = VertexColor::from_rgba(view.rgba(v), vc);
                 let p = placed.positions[v];
                 let depth = (p - eye).dot(forward);
                 if depth <= 0.0 {

@@ -21,6 +21,8 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
     let tolerance = profile.tolerances.thickness_jump;
     let a = |i: u32| view.control(i as usize, thickness);
     let position = |i: u32| view.prim.positions[i as usize];
+    // The unit of length is a fixed multiple of a world unit: one formula call.
+    let per_world_unit = profile.thickness_jump_length(1.0);
     let mut edges = Vec::new();
     let mut worst = 0f32;
     let mut worst_step = 0f32;
@@ -30,7 +32,7 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
         if step <= crate::view::ZERO {
             continue;
         }
-        let length = profile.thickness_jump_length(distance(position(p), position(q)));
+        let length = per_world_unit * distance(position(p), position(q));
         let rate = step / length;
         if rate > tolerance {
             worst = worst.max(rate);
