@@ -2,8 +2,9 @@
 //! texture and channel the profile names (ilm.A on UV0 by default, or a
 //! separate line texture on another UV set), with nearest or bilinear
 //! filtering, or the minification-safe area filter of
-//! `cel_sampling::line_filter` over the pixel's UV footprint. The mask multiplies the shaded colour through
-//! `Profile::line_factor`.
+//! `cel_sampling::line_filter` over the sample's UV footprint (one sample's
+//! extent, so supersampling does not filter the lines twice). The mask
+//! multiplies the shaded colour through `Profile::line_factor`.
 
 use cel_profile::{LineTexture, Profile};
 use cel_sampling::line_filter::{line_sample, Footprint};
@@ -18,7 +19,7 @@ pub enum LineFilter {
     /// Bilinear: soft edges that work as anti-aliasing while a texel covers at least a pixel.
     #[default]
     Bilinear,
-    /// The box (area) filter over the pixel's footprint: bilinear when
+    /// The box (area) filter over the sample's footprint: bilinear when
     /// magnified, the true mean of the covered texels when minified.
     Area,
 }
@@ -56,7 +57,7 @@ pub fn sample_texture(
 }
 
 /// Samples a line mask: [`sample`], or for [`LineFilter::Area`] the area
-/// filter over `footprints[set]`, the pixel's extent in each UV set.
+/// filter over `footprints[set]`, the sample's extent in each UV set.
 fn sample_lines(
     bound: &BoundTexture,
     uvs: &[[f32; 2]; 2],
@@ -76,7 +77,7 @@ fn sample_lines(
     }
 }
 
-/// A pixel's footprint in the texture's own coordinates: through the linear
+/// A sample's footprint in the texture's own coordinates: through the linear
 /// part of its `KHR_texture_transform`, the bounding box of the transformed
 /// box (exact for scale, a little wide under rotation).
 fn transformed(footprint: Footprint, bound: &BoundTexture) -> Footprint {

@@ -1,5 +1,6 @@
 //! The resolve: every pixel as the box-filtered mean of its samples in
-//! linear light (background samples weighted by the background's alpha),
+//! linear light, each clamped to [0, 1] first (background samples weighted
+//! by the background's alpha),
 //! encoded to 8-bit sRGB through a table. A frame is resolved whole after
 //! rasterizing it whole, or band by band, each band rasterized and resolved
 //! while its buffers are in cache; both give the same bytes.
@@ -62,9 +63,12 @@ fn resolve_row(
                     *slot = Some(shading.prepare(id));
                 }
                 let c = shading.shade_prepared(slot.as_ref().expect("prepared"), x, y, edge);
-                acc[0] += c[0];
-                acc[1] += c[1];
-                acc[2] += c[2];
+                // Each sample is clamped to what the target holds before the
+                // mean, as an engine's 8-bit multisampled target stores it,
+                // so a highlight above 1 does not brighten its neighbours.
+                acc[0] += c[0].clamp(0.0, 1.0);
+                acc[1] += c[1].clamp(0.0, 1.0);
+                acc[2] += c[2].clamp(0.0, 1.0);
                 acc[3] += 1.0;
             }
         }

@@ -104,9 +104,13 @@ impl<'a> Shading<'a> {
         VertexColor::from_rgba(rgba, &self.frame.profile.vertex_color).shadow_offset
     }
 
-    /// Each UV set's screen derivatives per output pixel at sample `(x, y)`,
+    /// Each UV set's screen derivatives per sample at sample `(x, y)`,
     /// `[∂u/∂x, ∂u/∂y, ∂v/∂x, ∂v/∂y]`, by differences to the neighbouring
-    /// samples on the triangle's plane.
+    /// samples on the triangle's plane. Per sample, not per output pixel:
+    /// every sample is shaded and the resolve box-filters them, so a
+    /// footprint of a whole pixel would filter the texture twice (the
+    /// frame at 4×4 samples is then the frame at four times the size, one
+    /// sample each, box-downsampled).
     fn uv_derivatives(
         &self,
         t: &ScreenTriangle,
@@ -114,11 +118,10 @@ impl<'a> Shading<'a> {
         y: u32,
         uvs: &[[f32; 2]; 2],
     ) -> [[f32; 4]; 2] {
-        let per_pixel = self.frame.options.samples_per_side() as f32;
         let right = self.surface(t, x + 1, y).uvs();
         let down = self.surface(t, x, y + 1).uvs();
         [0, 1].map(|k| {
-            let d = |n: &[[f32; 2]; 2], c: usize| (n[k][c] - uvs[k][c]) * per_pixel;
+            let d = |n: &[[f32; 2]; 2], c: usize| n[k][c] - uvs[k][c];
             [d(&right, 0), d(&down, 0), d(&right, 1), d(&down, 1)]
         })
     }

@@ -4,3 +4,4 @@ mod clipping_and_threads;
 mod fast_path;
 mod minification;
 mod outline_width;
+mod supersampling;
