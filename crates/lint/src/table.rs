@@ -110,8 +110,8 @@ pub const RULES: &[Rule<Check>] = &[
         default_severity: Severity::Warning,
         summary: "B pushes the hull deeper than its width can show while A > 0.",
         explanation: "The hull moves `B·z_max` away from the eye. Where that exceeds the \
-            outline width (`W·2A·…` of the profile) at one of the profile's target camera \
-            distances, the line disappears into the neighbouring surface there, although A \
+            outline width (`W·2A·…` of the profile, within its optional pixel clamp) at one \
+            of the profile's target camera distances, the line disappears into the neighbouring surface there, although A \
             asks for one. Erase the line with A = 0, or lower B.",
         check: outline_buried::check,
     },
@@ -121,7 +121,8 @@ pub const RULES: &[Rule<Check>] = &[
         summary: "At the profile's target view, the outline is under the minimum width in \
             pixels over part of the mesh.",
         explanation: "At the target resolution and the farthest target camera distance, the \
-            projected width of the hull (by A and G) falls below \
+            projected width of the hull (by A and G, within the profile's optional pixel \
+            clamp `outline.min_px`/`outline.max_px`) falls below \
             `target.min_outline_pixels`; such lines flicker. The finding gives the camera \
             distance where that starts. Raise A or G there, or set A = 0 to drop the line.",
         check: outline_subpixel::check,

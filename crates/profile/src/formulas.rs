@@ -79,16 +79,68 @@ impl Profile {
         o.width * (2.0 * a) * lerp(1.0, screen_scale, g)
     }
 
-    /// Outline width in pixels on a viewport `height` pixels tall.
+    /// The profile's optional pixel clamp of the outline width
+    /// (`outline.min_px`, `outline.max_px`) applied to a width of `px`
+    /// pixels. A width of 0 (A = 0: no line) stays 0.
+    pub fn clamp_outline_pixels(&self, px: f32) -> f32 {
+        if px <= 0.0 {
+            return px;
+        }
+        let o = &self.outline;
+        let px = o.min_px.map_or(px, |min| px.max(min));
+        o.max_px.map_or(px, |max| px.min(max))
+    }
+
+    /// Outline width in pixels on a viewport `height` pixels tall: the
+    /// formula's world width at `depth` on screen, then the pixel clamp
+    /// ([`Profile::clamp_outline_pixels`]).
     pub fn outline_width_pixels(&self, a: f32, g: f32, depth: f32, fov: f32, height: f32) -> f32 {
         let world = self.outline_width_world(a, g, depth, fov);
-        world_to_pixels(world, depth, fov, height)
+        self.clamp_outline_pixels(world_to_pixels(world, depth, fov, height))
+    }
+
+    /// Outline width in world units at view depth `depth` on a viewport
+    /// `height` pixels tall: [`Profile::outline_width_world`] scaled so that
+    /// it shows as [`Profile::outline_width_pixels`], the pixel clamp
+    /// applied. Without a clamp it is the formula's width.
+    pub fn outline_width_world_on_viewport(
+        &self,
+        a: f32,
+        g: f32,
+        depth: f32,
+        fov: f32,
+        height: f32,
+    ) -> f32 {
+        let world = self.outline_width_world(a, g, depth, fov);
+        let px = world_to_pixels(world, depth, fov, height);
+        if px > 0.0 && px.is_finite() {
+            world * (self.clamp_outline_pixels(px) / px)
+        } else {
+            world
+        }
     }
 
     /// Outline width in pixels at the profile's target view and `distance`.
     pub fn outline_width_target_pixels(&self, a: f32, g: f32, distance: f32) -> f32 {
+        self.clamp_outline_pixels(self.outline_width_target_pixels_unclamped(a, g, distance))
+    }
+
+    /// [`Profile::outline_width_target_pixels`] before the pixel clamp:
+    /// linear in A, for a caller that scales one value of A to many and
+    /// then applies [`Profile::clamp_outline_pixels`].
+    pub fn outline_width_target_pixels_unclamped(&self, a: f32, g: f32, distance: f32) -> f32 {
         let fov = self.target.fov_deg.to_radians();
-        self.outline_width_pixels(a, g, distance, fov, self.target.resolution[1] as f32)
+        let world = self.outline_width_world(a, g, distance, fov);
+        world_to_pixels(world, distance, fov, self.target.resolution[1] as f32)
+    }
+
+    /// Outline width in world units at the profile's target view and
+    /// `distance`, the pixel clamp applied at the target resolution
+    /// ([`Profile::outline_width_world_on_viewport`]).
+    pub fn outline_width_target_world(&self, a: f32, g: f32, distance: f32) -> f32 {
+        let fov = self.target.fov_deg.to_radians();
+        let height = self.target.resolution[1] as f32;
+        self.outline_width_world_on_viewport(a, g, distance, fov, height)
     }
 
     /// How far the hull is pushed away from the eye, view-space world units: `B·z_max`.
@@ -98,10 +150,20 @@ impl Profile {
 
     /// The camera distance beyond which the outline of a vertex with
     /// thickness `a` and distance coefficient `g` is under `min_pixels` wide
-    /// at the target view; `None` when it never gets that thin, `Some(0)`
-    /// when it is that thin at every distance.
+    /// at the target view, the pixel clamp applied; `None` when it never
+    /// gets that thin, `Some(0)` when it is that thin at every distance.
     pub fn outline_subpixel_distance(&self, a: f32, g: f32, min_pixels: f32) -> Option<f32> {
         let o = &self.outline;
+        if a > 0.0 {
+            // A clamp on the right side of `min_pixels` decides alone; one
+            // on the other side does not move the distance.
+            if o.max_px.is_some_and(|max| max < min_pixels) {
+                return Some(0.0);
+            }
+            if o.min_px.is_some_and(|min| min >= min_pixels) {
+                return None;
+            }
+        }
         let t = (self.target.fov_deg.to_radians() * 0.5).tan();
         let t_ref = (o.fov_ref_deg.to_radians() * 0.5).tan();
         let h = self.target.resolution[1] as f32;
@@ -126,6 +188,7 @@ pub fn world_to_pixels(world: f32, depth: f32, fov: f32, height: f32) -> f32 {
 
 #[cfg(test)]
 mod tests {
+    use super::world_to_pixels;
     use crate::Profile;
 
     fn close(a: f32, b: f32) -> bool {
@@ -231,5 +294,61 @@ mod tests {
         assert_eq!(p.outline_subpixel_distance(0.5, 0.5, 1.0), None);
         assert_eq!(p.outline_subpixel_distance(0.5, 1.0, 1.0), None);
         assert_eq!(p.outline_subpixel_distance(0.0, 0.0, 1.0), Some(0.0));
+    }
+
+    #[test]
+    fn the_pixel_clamp_bounds_every_width_but_no_line() {
+        let mut p = Profile::ggxrd();
+        let fov = p.target.fov_deg.to_radians();
+        let unclamped: Vec<f32> = [0.01, 0.5, 1.0]
+            .iter()
+            .flat_map(|&a| [0.5, 3.0, 40.0].map(|d| p.outline_width_target_pixels(a, 0.0, d)))
+            .collect();
+        assert!(unclamped.iter().any(|&px| px < 1.5) && unclamped.iter().any(|&px| px > 4.0));
+        p.outline.min_px = Some(1.5);
+        p.outline.max_px = Some(4.0);
+        for a in [0.01, 0.5, 1.0] {
+            for d in [0.5, 3.0, 40.0] {
+                let px = p.outline_width_target_pixels(a, 0.0, d);
+                assert!((1.5..=4.0).contains(&px), "A {a} at {d}: {px}");
+                // The world width the hull uses shows as that many pixels.
+                let world = p.outline_width_target_world(a, 0.0, d);
+                assert!(
+                    close(world_to_pixels(world, d, fov, 1080.0), px),
+                    "A {a} at {d}"
+                );
+            }
+        }
+        // A = 0 is no line, clamp or not.
+        assert_eq!(p.outline_width_target_pixels(0.0, 0.5, 3.0), 0.0);
+        assert_eq!(p.outline_width_target_world(0.0, 0.5, 3.0), 0.0);
+        // A width inside the bounds is the formula's.
+        let q = Profile::ggxrd();
+        assert_eq!(
+            p.outline_width_target_pixels(0.5, 0.5, 3.0),
+            q.outline_width_target_pixels(0.5, 0.5, 3.0)
+        );
+    }
+
+    #[test]
+    fn the_subpixel_distance_sees_the_pixel_clamp() {
+        let mut p = Profile::ggxrd();
+        let plain = p.outline_subpixel_distance(0.1, 0.0, 1.0).unwrap();
+        // A floor at or above the limit: never under it.
+        p.outline.min_px = Some(1.0);
+        assert_eq!(p.outline_subpixel_distance(0.1, 0.0, 1.0), None);
+        // A floor below the limit does not move where the width crosses it.
+        p.outline.min_px = Some(0.5);
+        assert_eq!(p.outline_subpixel_distance(0.1, 0.0, 1.0), Some(plain));
+        // A ceiling below the limit: under it everywhere.
+        p.outline.min_px = None;
+        p.outline.max_px = Some(0.8);
+        assert_eq!(p.outline_subpixel_distance(0.5, 1.0, 1.0), Some(0.0));
+        p.outline.max_px = Some(3.0);
+        assert_eq!(p.outline_subpixel_distance(0.1, 0.0, 1.0), Some(plain));
+        // Where the width is crossed, the clamped width is the limit.
+        p.outline.min_px = Some(0.5);
+        let px = p.outline_width_target_pixels(0.1, 0.0, plain);
+        assert!(close(px, 1.0), "{px}");
     }
 }

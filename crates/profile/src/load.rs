@@ -173,6 +173,24 @@ impl Profile {
                 why: "must be two sizes from 1 to 65536 pixels",
             });
         }
+        let clamp = [
+            ("outline.min_px", self.outline.min_px),
+            ("outline.max_px", self.outline.max_px),
+        ];
+        for (key, value) in clamp {
+            if let Some(v) = value.filter(|v| !(v.is_finite() && *v > 0.0)) {
+                return Err(err(key, v, positive));
+            }
+        }
+        if let (Some(min), Some(max)) = (self.outline.min_px, self.outline.max_px) {
+            if min > max {
+                return Err(err(
+                    "outline.min_px",
+                    min,
+                    "must not be above outline.max_px",
+                ));
+            }
+        }
         for (i, d) in self.target.distances.iter().enumerate() {
             if !(d.is_finite() && *d > 0.0) {
                 return Err(err(&format!("target.distances[{i}]"), *d, positive));
@@ -219,6 +237,30 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("outline.width"), "{e}");
+    }
+
+    #[test]
+    fn the_pixel_clamp_is_off_by_default_and_range_checked() {
+        assert_eq!(Profile::ggxrd().outline.min_px, None);
+        assert_eq!(Profile::ggxrd().outline.max_px, None);
+        let with = |min: serde_json::Value, max: serde_json::Value| {
+            let mut v: serde_json::Value = serde_json::from_str(BUILTINS[0].1).unwrap();
+            v["outline"]["min_px"] = min;
+            v["outline"]["max_px"] = max;
+            Profile::from_json(&v.to_string(), "p.json")
+        };
+        let p = with(1.5.into(), 6.0.into()).unwrap();
+        assert_eq!((p.outline.min_px, p.outline.max_px), (Some(1.5), Some(6.0)));
+        for (min, max, key) in [
+            (0.0, 6.0, "outline.min_px"),
+            (1.0, -2.0, "outline.max_px"),
+            (7.0, 6.0, "outline.min_px"),
+        ] {
+            let e = with(min.into(), max.into()).unwrap_err().to_string();
+            assert!(e.starts_with(&format!("p.json: `{key}`")), "{e}");
+        }
+        // One side alone is fine.
+        assert!(with(serde_json::Value::Null, 3.0.into()).is_ok());
     }
 
     #[test]

@@ -162,6 +162,23 @@ pub struct Outline {
     pub fov_ref_deg: f32,
     /// Hull depth offset for B = 1, world units.
     pub z_max: f32,
+    /// Optional: the narrowest an outline may be on screen, in pixels of
+    /// the frame it is drawn in (the preview's output, the lint's
+    /// `target.resolution`); a thinner one is widened to it. A = 0 stays
+    /// no line. Off when absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub min_px: Option<f32>,
+    /// Optional: the widest an outline may be on screen, in pixels, as
+    /// `min_px`; a wider one is narrowed to it. Off when absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_px: Option<f32>,
+}
+
+impl Outline {
+    /// True when `min_px` or `max_px` is set: widths are then not linear in A.
+    pub fn has_pixel_clamp(&self) -> bool {
+        self.min_px.is_some() || self.max_px.is_some()
+    }
 }
 
 /// The view that pixel-size checks assume.

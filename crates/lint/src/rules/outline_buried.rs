@@ -1,6 +1,7 @@
 //! `OUTLINE_BURIED`: vertices where, by the profile's formulas, the hull's
 //! depth offset (`B·z_max`, [`Profile::outline_z_offset`]) exceeds the outline
-//! width ([`Profile::outline_width_world`]) at some target camera distance
+//! width ([`Profile::outline_width_target_world`], with the optional pixel
+//! clamp) at some target camera distance
 //! of the profile (the reference view when it lists none) while A > 0: the
 //! line sinks into the neighbouring surface and cannot show there, although
 //! A asks for one (CONVENTIONS.md §1, §4).
@@ -12,24 +13,26 @@ use super::{f, finding, num, Memo};
 use crate::PrimitiveView;
 
 /// The narrowest outline width (world units) over the profile's target
-/// distances, for controls `a` and `g`.
+/// distances, for controls `a` and `g`, the pixel clamp applied at the
+/// target resolution.
 fn narrowest_width(profile: &Profile, a: f32, g: f32) -> f32 {
     let o = &profile.outline;
     if profile.target.distances.is_empty() {
-        return profile.outline_width_world(a, g, o.d_ref, o.fov_ref_deg.to_radians());
+        let height = profile.target.resolution[1] as f32;
+        let fov = o.fov_ref_deg.to_radians();
+        return profile.outline_width_world_on_viewport(a, g, o.d_ref, fov, height);
     }
-    let fov = profile.target.fov_deg.to_radians();
     profile
         .target
         .distances
         .iter()
-        .map(|&d| profile.outline_width_world(a, g, d, fov))
+        .map(|&d| profile.outline_width_target_world(a, g, d))
         .fold(f32::INFINITY, f32::min)
 }
 
 /// True when the hull at a vertex with these controls is buried at some
-/// target distance. The width is linear in A (`W·(2·A)·…`), so `unit`
-/// gives it for A = 1, once per value of G.
+/// target distance. Without a pixel clamp the width is linear in A
+/// (`W·(2·A)·…`), so `unit` gives it for A = 1, once per value of G.
 fn is_buried(
     profile: &Profile,
     unit: &mut Memo<impl Fn(f32) -> f32>,
@@ -38,7 +41,15 @@ fn is_buried(
     b: f32,
 ) -> bool {
     let z = profile.outline_z_offset(b);
-    a > crate::view::ZERO && z > 0.0 && z > a * unit.get(g)
+    if !(a > crate::view::ZERO && z > 0.0) {
+        return false;
+    }
+    let width = if profile.outline.has_pixel_clamp() {
+        narrowest_width(profile, a, g)
+    } else {
+        a * unit.get(g)
+    };
+    z > width
 }
 
 /// The rule.
@@ -100,6 +111,11 @@ mod tests {
         assert!(!super::is_buried(&p, &mut unit, 0.5, 0.5, 0.19));
         assert!(super::is_buried(&p, &mut unit, 0.5, 0.5, 0.21));
         assert!(!super::is_buried(&p, &mut unit, 0.0, 0.5, 1.0));
+        // A pixel floor widens the thin line at 1 m past the offset.
+        let mut floored = p.clone();
+        floored.outline.min_px = Some(10.0);
+        let mut unit = super::Memo::new(|g| super::narrowest_width(&floored, 1.0, g));
+        assert!(!super::is_buried(&floored, &mut unit, 0.5, 0.5, 0.21));
     }
 
     #[test]

@@ -1,6 +1,7 @@
 //! `OUTLINE_SUBPIXEL`: vertices whose outline, at the profile's target
 //! resolution and farthest target camera distance, is narrower than
-//! `target.min_outline_pixels` ([`Profile::outline_width_target_pixels`]);
+//! `target.min_outline_pixels` ([`Profile::outline_width_target_pixels`],
+//! with the profile's optional pixel clamp `outline.min_px`/`max_px`);
 //! such lines flicker. The distance where that starts is the nearest
 //! [`Profile::outline_subpixel_distance`] over those vertices.
 
@@ -22,15 +23,16 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
     let mut thin = Vec::new();
     let mut starts = f32::INFINITY;
     let mut thinnest = f32::INFINITY;
-    let mut unit_px = Memo::new(|g| profile.outline_width_target_pixels(1.0, g, far));
+    let mut unit_px = Memo::new(|g| profile.outline_width_target_pixels_unclamped(1.0, g, far));
     for i in 0..view.len() {
         if !view.has_outline(i, profile) {
             continue;
         }
         let a = view.control(i, vc.outline_thickness);
         let g = view.control(i, vc.outline_distance);
-        // The width is linear in A (`W·(2·A)·…`): one formula call per value of G.
-        let px = a * unit_px.get(g);
+        // The width is linear in A (`W·(2·A)·…`) until the profile's pixel
+        // clamp: one formula call per value of G, then the clamp.
+        let px = profile.clamp_outline_pixels(a * unit_px.get(g));
         if px < min_px {
             thin.push(i as u32);
             thinnest = thinnest.min(px);
@@ -78,7 +80,7 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
 
 #[cfg(test)]
 mod tests {
-    use crate::rules::testing::{clean_grid, run};
+    use crate::rules::testing::{clean_grid, run, run_with};
 
     #[test]
     fn a_hairline_that_does_not_follow_distance_gives_it_the_standard_does_not() {
@@ -91,5 +93,22 @@ mod tests {
         let profile = cel_profile::Profile::ggxrd();
         let px = profile.outline_width_target_pixels(0.1, 0.0, starts as f32);
         assert!((px - 1.0).abs() < 1e-3, "{px}");
+    }
+
+    #[test]
+    fn a_pixel_floor_at_the_limit_keeps_a_hairline_from_flickering() {
+        let mut prim = clean_grid(3);
+        prim.colors[0].values[5][1] = 0.0;
+        prim.colors[0].values[5][3] = 0.1;
+        let mut profile = cel_profile::Profile::ggxrd();
+        profile.outline.min_px = Some(profile.target.min_outline_pixels);
+        assert!(run_with(super::check, &prim, &profile).is_none());
+        // A ceiling under the limit makes every line too thin, the standard ones too.
+        profile.outline.min_px = None;
+        profile.outline.max_px = Some(0.5);
+        let f = run_with(super::check, &clean_grid(3), &profile).expect("finding");
+        let location = f.location.unwrap();
+        assert_eq!(location.count, location.total);
+        assert_eq!(f.values.unwrap()["thinnestPixels"].as_f64(), Some(0.5));
     }
 }
