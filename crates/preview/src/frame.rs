@@ -138,7 +138,7 @@ impl<'a> Frame<'a> {
             .map(|p| camera.view_projection * p.extend(1.0))
             .collect();
         let hull = (options.outline == OutlineMode::Hull)
-            .then(|| hull_clip_positions(profile, &camera, geometry));
+            .then(|| hull_clip_positions(profile, &camera, options.height as f32, geometry));
         let model_triangles = geometry.triangles.len() as u32;
         let passes = if hull.is_some() { 2 } else { 1 };
         let total = model_triangles as usize * passes;
