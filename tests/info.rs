@@ -294,3 +294,26 @@ fn the_bundled_sample_names_its_ilm_and_sss_textures_in_extras() {
         assert_eq!(m["sssTexture"]["image"], "sss.png", "{m}");
     }
 }
+
+#[test]
+fn a_stored_light_is_shown_with_where_it_was_read() {
+    let tmp = tempfile::tempdir().unwrap();
+    let lit = textured_asset(tmp.path(), true);
+    let light = serde_json::json!({ "direction": [0.0, 1.0, 0.5], "color": [1.0, 0.9, 0.8] });
+    crate::support::store_light(&lit, "/nodes/0", light);
+    let (doc, _) = info_json(&[&lit], 0);
+    let l = &doc["assets"][0]["light"];
+    assert_eq!(l["pointer"], "/nodes/0/extras/celkit/light");
+    assert_eq!(l["direction"], serde_json::json!([0.0, 1.0, 0.5]));
+    assert_eq!(l["color"], serde_json::json!([1.0, 0.9, 0.8]));
+    let out = celkit(&["info".as_ref(), lit.as_os_str()]);
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.contains("light: direction [0.0,1.0,0.5], colour [1.0,0.9,0.8] (/nodes/0/extras/celkit/light; render uses it without --light)"),
+        "{text}"
+    );
+    // Without one, the JSON says null and the text says nothing.
+    let plain = textured_asset(tmp.path(), false);
+    let (doc, _) = info_json(&[&plain], 0);
+    assert!(doc["assets"][0]["light"].is_null());
+}

@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Output;
 
-use crate::support::{celkit, s, sample, standard_color, stderr};
+use crate::support::{celkit, code, s, sample, standard_color, stderr, store_light};
 use cel_scene::{write_new_asset, NewAsset, NewColor, NewMesh};
 use cel_testassets::assets_or_skip;
 
@@ -423,4 +423,88 @@ fn a_skinned_avatar_is_posed_by_its_skeleton_not_its_node_scale() {
         t_lo.y > lo.y + 0.8 * height,
         "teeth from {t_lo}, not in the head"
     );
+}
+
+/// How much redder the right of a front view's centre row is than the left
+/// (a sphere lit from +X is positive, from −X negative: the shadow is base
+/// × 0.7 grey, the light white or reddish), and the red minus green of the
+/// lit side.
+fn light_side(image: &image::RgbaImage) -> (i32, i32) {
+    let y = image.height() / 2;
+    let at = |x: u32| image.get_pixel(x, y).0.map(i32::from);
+    let (left, right) = (at(image.width() * 3 / 10), at(image.width() * 7 / 10));
+    let lit = if right[0] > left[0] { right } else { left };
+    (right[0] - left[0], lit[0] - lit[1])
+}
+
+#[test]
+fn each_model_of_a_batch_uses_its_stored_light_unless_light_is_given() {
+    let run = crate::support::texture::Run::new();
+    std::fs::create_dir(run.path("models")).unwrap();
+    let models = run.path("models");
+    let from_scene = sphere_file(&models, "scene_light.gltf", 0.5);
+    store_light(
+        &from_scene,
+        "/scenes/0",
+        serde_json::json!({ "direction": [1, 0, 0] }),
+    );
+    let from_node = sphere_file(&models, "node_light.gltf", 0.5);
+    let reddish = serde_json::json!({ "direction": [-1, 0, 0], "color": [1, 0.5, 0.5] });
+    store_light(&from_node, "/nodes/0", reddish);
+    sphere_file(&models, "no_light.gltf", 0.5);
+
+    let o = run.celkit(&["render", "models", "-o", "out", "--size", "64x64"]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    let err = stderr(&o);
+    assert!(
+        err.contains("scene_light.gltf: light from /scenes/0/extras/celkit/light: direction [1.0, 0.0, 0.0], colour [1.0, 1.0, 1.0]"),
+        "{err}"
+    );
+    assert!(
+        err.contains("node_light.gltf: light from /nodes/0/extras/celkit/light: direction [-1.0, 0.0, 0.0], colour [1.0, 0.5, 0.5]"),
+        "{err}"
+    );
+    assert!(!err.contains("no_light.gltf: light"), "{err}");
+    let picture = |name: &str| decode(&run.path("out").join(name));
+    let (side, red) = light_side(&picture("scene_light.gltf.png"));
+    assert!(side > 20 && red == 0, "lit from +X in white: {side}, {red}");
+    let (side, red) = light_side(&picture("node_light.gltf.png"));
+    assert!(side < -20 && red > 20, "lit from −X in red: {side}, {red}");
+    // The default light (0.3, 0.6, 0.7) is a little right of the eye.
+    let (side, _) = light_side(&picture("no_light.gltf.png"));
+    assert!((0..=20).contains(&side), "default light: {side}");
+
+    // --light wins over every stored light, and says so.
+    let o = run.celkit(&[
+        "render", "models", "-o", "given", "--size", "64x64", "--light", "0,0,1",
+    ]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    let err = stderr(&o);
+    assert!(
+        err.contains("scene_light.gltf: --light given; the model's light (/scenes/0/extras/celkit/light) is not used"),
+        "{err}"
+    );
+    for name in ["scene_light.gltf.png", "node_light.gltf.png"] {
+        let (side, red) = light_side(&decode(&run.path("given").join(name)));
+        assert!(
+            side.abs() <= 2 && red == 0,
+            "{name}: lit from the front: {side}, {red}"
+        );
+    }
+
+    // A malformed stored light is an error naming its place; the rest of the batch renders.
+    store_light(
+        &from_node,
+        "/nodes/0",
+        serde_json::json!({ "direction": [0, 0, 0] }),
+    );
+    let o = run.celkit(&["render", "models", "-o", "bad", "--size", "32x32"]);
+    assert_eq!(code(&o), 2, "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("node_light.gltf: /nodes/0/extras/celkit/light/direction: [0.0, 0.0, 0.0] must be finite and not zero"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(run.path("bad").join("scene_light.gltf.png").is_file());
+    assert!(!run.path("bad").join("node_light.gltf.png").exists());
 }

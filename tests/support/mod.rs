@@ -73,3 +73,13 @@ pub fn standard_color(outline_thickness: f32) -> [f32; 4] {
     };
     color.to_rgba(&layout)
 }
+
+/// Adds `light` as `extras.celkit.light` on the object at JSON pointer `at`
+/// (the scene or a node) of the `.gltf` at `path`.
+pub fn store_light(path: &Path, at: &str, light: serde_json::Value) {
+    let mut doc: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(path).expect("the glTF reads")).expect("JSON");
+    doc.pointer_mut(at).expect("the object exists")["extras"] =
+        serde_json::json!({ "celkit": { "light": light } });
+    std::fs::write(path, serde_json::to_vec(&doc).expect("JSON writes")).expect("written");
+}

@@ -32,6 +32,18 @@ impl Default for Lighting {
     }
 }
 
+impl Lighting {
+    /// This lighting with the direction and colour of the light a model
+    /// stores for itself (`extras.celkit.light`); the ambient stays.
+    pub fn with_stored(self, light: &cel_scene::StoredLight) -> Lighting {
+        Lighting {
+            direction: Vec3::from(light.direction).normalize(),
+            colour: light.color,
+            ..self
+        }
+    }
+}
+
 /// What the shader needs at one sample.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SurfaceSample {

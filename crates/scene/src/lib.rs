@@ -16,6 +16,7 @@ mod error;
 mod glb;
 mod images;
 mod json;
+mod light;
 mod load;
 mod materials;
 mod meshes;

@@ -1,6 +1,6 @@
 //! Reading `.gltf` / `.glb` into a [`Scene`]: the container, the JSON
 //! document (kept whole), the required-extension check, then buffers,
-//! meshes, materials and nodes, each in its own module.
+//! meshes, materials, nodes and the stored light, each in its own module.
 
 use std::path::{Path, PathBuf};
 
@@ -9,6 +9,7 @@ use serde_json::Value;
 use crate::asset_root::{open_regular, real_path};
 use crate::buffers::{read_buffers, read_views, Bin};
 use crate::json::Fields;
+use crate::light::read_light;
 use crate::materials::{read_images, read_materials, read_textures};
 use crate::meshes::read_meshes;
 use crate::nodes::read_nodes;
@@ -272,6 +273,7 @@ impl Scene {
         let nodes = read_nodes(f, doc)?;
         let skins = read_skins(f, doc, &bufs, nodes.len())?;
         let animations = f.list(doc, "animations", "")?.len();
+        let light = read_light(f, doc, &mut notes)?;
         // Buffers read from a file are not kept: their sources say where
         // they are (a compressed one read whole for decoding is dropped too).
         let buffer_sources: Vec<_> = bufs
@@ -297,6 +299,7 @@ impl Scene {
             images,
             skins,
             animations,
+            light,
             extensions_used,
             extensions_required,
             notes,

@@ -158,6 +158,7 @@ mod tests {
             extensions_used: Vec::new(),
             extensions_required: Vec::new(),
             notes: Vec::new(),
+            light: None,
         }
     }
 

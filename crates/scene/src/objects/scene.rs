@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use crate::{EncodedImage, Material, Mesh, Node, Primitive, Skin, TextureSource};
+use crate::{EncodedImage, Material, Mesh, Node, Primitive, Skin, StoredLight, TextureSource};
 
 /// A whole glTF asset.
 #[derive(Debug, Clone)]
@@ -39,6 +39,9 @@ pub struct Scene {
     pub skins: Vec<Skin>,
     /// Number of animations.
     pub animations: usize,
+    /// The light the model stores for itself (`extras.celkit.light` on the
+    /// default scene or a root node), if any.
+    pub light: Option<StoredLight>,
     /// `extensionsUsed`.
     pub extensions_used: Vec<String>,
     /// `extensionsRequired`.

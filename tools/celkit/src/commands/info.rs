@@ -1,6 +1,7 @@
 //! `celkit info`: what an asset holds — meshes, primitives, vertex and
 //! triangle counts, attributes with their stored formats, materials with
-//! their base/ilm/SSS textures, extensions — as text or JSON.
+//! their base/ilm/SSS textures, the model's own light, extensions — as text
+//! or JSON.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -151,6 +152,11 @@ pub fn describe(scene: &Scene) -> Value {
         "extensionsRequired": scene.extensions_required,
         "meshes": meshes,
         "materials": materials,
+        "light": scene.light.as_ref().map(|l| {
+            // The shortest decimals that read back as the stored f32s: 0.9, not 0.8999999761581421.
+            let short = |v: [f32; 3]| v.map(|c| c.to_string().parse::<f64>().unwrap_or(f64::NAN));
+            json!({ "direction": short(l.direction), "color": short(l.color), "pointer": l.pointer })
+        }),
         "notes": scene.notes,
     })
 }
@@ -276,6 +282,17 @@ pub fn human(d: &Value) -> String {
             d["nodes"], d["mirroredNodes"], d["skins"], d["animations"], d["textures"], d["images"]
         ),
     );
+    if let Some(light) = d["light"].as_object() {
+        line(
+            2,
+            format!(
+                "light: direction {}, colour {} ({}; render uses it without --light)",
+                light["direction"],
+                light["color"],
+                text_of(&light["pointer"])
+            ),
+        );
+    }
     let list = |v: &Value| {
         let items: Vec<String> = v.as_array().into_iter().flatten().map(text_of).collect();
         if items.is_empty() {

@@ -1,6 +1,7 @@
 //! `celkit render`: the CPU preview. Glue only: flags into
-//! `cel_preview::RenderOptions`, models loaded with `cel_scene`, PNGs written
-//! atomically, one summary for a batch.
+//! `cel_preview::RenderOptions` (each model's own light where no `--light`
+//! is given), models loaded with `cel_scene`, PNGs written atomically, one
+//! summary for a batch.
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -66,9 +67,11 @@ pub struct Args {
     /// Camera distance from the centre of the bounds (default: frame the model).
     #[arg(long, allow_negative_numbers = true)]
     distance: Option<f32>,
-    /// Light direction towards the light, world space, and optional colour: X,Y,Z[,R,G,B].
-    #[arg(long, default_value = "0.3,0.6,0.7", allow_hyphen_values = true)]
-    light: String,
+    /// Light direction towards the light, world space, and optional colour:
+    /// X,Y,Z[,R,G,B]. Without it each model's own light (extras.celkit.light)
+    /// is used, else 0.3,0.6,0.7 white.
+    #[arg(long, allow_hyphen_values = true)]
+    light: Option<String>,
     /// Ambient colour R,G,B (multiplies the SSS tint in shadow).
     #[arg(long, default_value = "1,1,1")]
     ambient: String,
@@ -128,8 +131,18 @@ fn parse_size(text: &str) -> Result<(u32, u32)> {
 /// Flags → options (checked again as a whole by `RenderOptions::validate`).
 fn options(args: &Args) -> Result<RenderOptions> {
     let (width, height) = parse_size(&args.size)?;
-    let light = numbers("light", &args.light, &[3, 6])?;
     let ambient = numbers("ambient", &args.ambient, &[3])?;
+    let mut lighting = Lighting {
+        ambient: [ambient[0], ambient[1], ambient[2]],
+        ..Lighting::default()
+    };
+    if let Some(text) = &args.light {
+        let light = numbers("light", text, &[3, 6])?;
+        lighting.direction = Vec3::new(light[0], light[1], light[2]);
+        if light.len() == 6 {
+            lighting.colour = [light[3], light[4], light[5]];
+        }
+    }
     let background = numbers("background", &args.background, &[4])?;
     let options = RenderOptions {
         width,
@@ -144,15 +157,7 @@ fn options(args: &Args) -> Result<RenderOptions> {
             fov_deg: args.fov,
             distance: args.distance,
         },
-        lighting: Lighting {
-            direction: Vec3::new(light[0], light[1], light[2]),
-            colour: if light.len() == 6 {
-                [light[3], light[4], light[5]]
-            } else {
-                [1.0; 3]
-            },
-            ambient: [ambient[0], ambient[1], ambient[2]],
-        },
+        lighting,
         background: [background[0], background[1], background[2], background[3]],
         ..RenderOptions::default()
     };
@@ -216,17 +221,55 @@ pub(crate) enum Findings<'a> {
     Lint,
 }
 
+/// What every model of a run is rendered with.
+pub(crate) struct Frames<'a> {
+    /// The frame's options.
+    pub options: &'a RenderOptions,
+    /// One picture per view (`None`: the shaded colour).
+    pub views: &'a [Option<DebugView>],
+    /// A turntable contact sheet of this many views.
+    pub sheet: Option<u32>,
+    /// The options' light was given (`--light`): a model's own light is
+    /// not used.
+    pub light_given: bool,
+}
+
+/// The options for `scene`: its stored light (`extras.celkit.light`) in
+/// place of the options' unless a light was given; says on stderr which.
+fn options_for(scene: &Scene, frames: &Frames) -> RenderOptions {
+    let mut options = frames.options.clone();
+    let Some(stored) = &scene.light else {
+        return options;
+    };
+    let path = scene.path.display();
+    if frames.light_given {
+        log!(
+            "{path}: --light given; the model's light ({}) is not used",
+            stored.pointer
+        );
+        return options;
+    }
+    options.lighting = options.lighting.with_stored(stored);
+    log!(
+        "{path}: light from {}: direction {:?}, colour {:?}",
+        stored.pointer,
+        stored.direction,
+        stored.color
+    );
+    options
+}
+
 /// Renders one loaded model into the PNG(s) under `output`; returns what it wrote.
 pub(crate) fn render_one(
     scene: &Scene,
     output: &Path,
     profile: &Profile,
-    options: &RenderOptions,
-    views: &[Option<DebugView>],
-    sheet: Option<u32>,
+    frames: &Frames,
     findings: Findings,
 ) -> Result<Vec<PathBuf>> {
     let path = &scene.path;
+    let options = &options_for(scene, frames);
+    let (views, sheet) = (frames.views, frames.sheet);
     let mut model = Model::from_scene(scene, profile)?;
     for note in scene.notes.iter().chain(&model.geometry.notes) {
         log!("{}: note: {note}", path.display());
@@ -323,6 +366,12 @@ pub fn run(args: Args) -> Result<ExitCode> {
             guard::check_output(&target)?;
         }
     }
+    let frames = Frames {
+        options: &options,
+        views: &views,
+        sheet: args.sheet,
+        light_given: args.light.is_some(),
+    };
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.jobs)
         .build()
@@ -334,9 +383,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
                 &loader.load(input)?,
                 output,
                 &profile,
-                &options,
-                &views,
-                args.sheet,
+                &frames,
                 match (&args.findings, args.lint) {
                     (Some(report), _) => Findings::Report(report),
                     (None, true) => Findings::Lint,

@@ -9,7 +9,7 @@ use cel_preview::{DebugView, RenderOptions};
 use cel_profile::Profile;
 
 use super::DemoPaths;
-use crate::commands::render::{render_one, Findings};
+use crate::commands::render::{render_one, Findings, Frames};
 
 /// The lint's JSON report for the mistakes sample, if the lint stage wrote one.
 fn lint_report(paths: &DemoPaths) -> Option<PathBuf> {
@@ -37,13 +37,17 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
         height: 512,
         ..RenderOptions::default()
     };
+    let frames = |options, views, sheet| Frames {
+        options,
+        views,
+        sheet,
+        light_given: false,
+    };
     let mut written = render_one(
         &paths.loader.load(&paths.clean_sample())?,
         &paths.output("render_character.png"),
         &profile,
-        &options,
-        &[None],
-        None,
+        &frames(&options, &[None], None),
         Findings::None,
     )?;
     let small = RenderOptions {
@@ -55,9 +59,7 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
         &paths.loader.load(&paths.clean_sample())?,
         &paths.output("render_character_sheet.png"),
         &profile,
-        &small,
-        &[None],
-        Some(8),
+        &frames(&small, &[None], Some(8)),
         Findings::None,
     )?);
     let report = lint_report(paths);
@@ -79,9 +81,7 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
         &paths.loader.load(&paths.mistakes_sample())?,
         &paths.output("render_mistakes.png"),
         &profile,
-        &options,
-        &views,
-        None,
+        &frames(&options, &views, None),
         findings,
     )?);
     Ok(written)
