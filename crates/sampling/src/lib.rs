@@ -18,7 +18,7 @@ mod mip;
 mod png_file;
 mod srgb;
 
-pub use mip::MipChain;
+pub use mip::{level_of_detail, mip_levels, MipChain};
 pub use png_file::{
     encode_png, png_chunk_types, Compression, PngColor, PngDepth, PngError, PngImage,
 };

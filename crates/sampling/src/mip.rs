@@ -45,11 +45,7 @@ impl MipChain {
         let (w, h) = (base.width() as f32, base.height() as f32);
         let rho_x = ((d[0] * w).powi(2) + (d[2] * h).powi(2)).sqrt();
         let rho_y = ((d[1] * w).powi(2) + (d[3] * h).powi(2)).sqrt();
-        let lod = rho_x
-            .max(rho_y)
-            .max(1e-8)
-            .log2()
-            .clamp(0.0, (self.levels.len() - 1) as f32);
+        let lod = level_of_detail(rho_x.max(rho_y), self.levels.len());
         let l0 = lod.floor() as usize;
         let l1 = (l0 + 1).min(self.levels.len() - 1);
         let f = lod - l0 as f32;
@@ -57,6 +53,34 @@ impl MipChain {
         let b = self.levels[l1].bilinear(uv, wrap_s, wrap_t);
         [0, 1, 2, 3].map(|c| a[c] * (1.0 - f) + b[c] * f)
     }
+}
+
+/// The number of levels of the mip chain of a `width × height` texture,
+/// halving (rounding down, at least 1) to 1×1.
+///
+/// ```
+/// assert_eq!(cel_sampling::mip_levels(256, 256), 9);
+/// assert_eq!(cel_sampling::mip_levels(4, 2), 3);
+/// ```
+pub fn mip_levels(width: u32, height: u32) -> usize {
+    (32 - width.max(height).max(1).leading_zeros()) as usize
+}
+
+/// OpenGL's level of detail for a footprint of `texels_per_pixel` (the
+/// larger screen derivative in level-0 texels) in a chain of `levels`:
+/// `log2`, clamped to the chain. Trilinear filtering reads the levels
+/// `floor` and `floor + 1` of it.
+///
+/// ```
+/// assert_eq!(cel_sampling::level_of_detail(0.5, 9), 0.0);
+/// assert_eq!(cel_sampling::level_of_detail(4.0, 9), 2.0);
+/// assert_eq!(cel_sampling::level_of_detail(1e6, 9), 8.0);
+/// ```
+pub fn level_of_detail(texels_per_pixel: f32, levels: usize) -> f32 {
+    texels_per_pixel
+        .max(1e-8)
+        .log2()
+        .clamp(0.0, levels.saturating_sub(1) as f32)
 }
 
 #[cfg(test)]

@@ -1,8 +1,10 @@
 //! Image bytes and decoding, on request only. The header's dimensions are
 //! read first and checked against a cap, and the decoder runs under
-//! `image::Limits`, so a hostile image cannot allocate without bound.
+//! `image::Limits`, so a hostile image cannot allocate without bound. A
+//! tool that needs only an image's size reads its header alone
+//! ([`Scene::image_size`], [`Scene::sidecar_size`]).
 
-use std::io::{Cursor, Read};
+use std::io::{BufRead, Cursor, Read, Seek};
 use std::path::Path;
 
 use crate::asset_root::open_regular;
@@ -60,6 +62,54 @@ impl Scene {
         }
     }
 
+    /// The width and height image `index` declares, read from its header
+    /// (for a file, only the header is read), checked as [`decode_image_bytes`]
+    /// checks them.
+    pub fn image_size(&self, index: usize) -> Result<(u32, u32), SceneError> {
+        let image_error = |reason| SceneError::Image {
+            path: self.path.clone(),
+            pointer: format!("/images/{index}"),
+            reason,
+        };
+        match self.images.get(index).map(|i| &i.source) {
+            Some(ImageSource::File(path)) => header_size(regular_reader(path)?).map_err(image_error),
+            Some(_) => header_size(Cursor::new(self.image_bytes(index)?)).map_err(image_error),
+            None => Err(self.image_error(index, "image does not exist")),
+        }
+    }
+
+    /// The width and height a sidecar texture (a
+    /// [`crate::CelTexture::Sidecar`] path) declares, from its header alone.
+    pub fn sidecar_size(&self, path: &Path) -> Result<(u32, u32), SceneError> {
+        header_size(regular_reader(path)?).map_err(|reason| SceneError::Io {
+            path: path.to_path_buf(),
+            source: std::io::Error::other(reason),
+        })
+    }
+
+    /// Frees the in-memory bytes of every buffer no image is stored in, for
+    /// a tool that has decoded the attributes and reads nothing more than
+    /// image headers (the lint).
+    pub fn release_attribute_buffers(&mut self) {
+        let mut keep = vec![false; self.buffers.len()];
+        for image in &self.images {
+            if let ImageSource::BufferView(view) = image.source {
+                let buffer = self
+                    .document
+                    .pointer(&format!("/bufferViews/{view}/buffer"))
+                    .and_then(serde_json::Value::as_u64);
+                if let Some(k) = buffer.and_then(|b| keep.get_mut(b as usize)) {
+                    *k = true;
+                }
+            }
+        }
+        for (bytes, keep) in self.buffers.iter_mut().zip(keep) {
+            if !keep {
+                *bytes = Vec::new();
+            }
+        }
+    }
+
     /// Decodes image `index` (PNG, JPEG, WebP, TGA, BMP).
     pub fn decode_image(&self, index: usize) -> Result<image::DynamicImage, SceneError> {
         let bytes = self.image_bytes(index)?;
@@ -108,6 +158,32 @@ fn read_regular(path: &Path) -> Result<Vec<u8>, SceneError> {
     Ok(bytes)
 }
 
+/// A buffered reader of the regular file at `path` (never a FIFO or a device).
+fn regular_reader(path: &Path) -> Result<std::io::BufReader<std::fs::File>, SceneError> {
+    open_regular(path)
+        .map(std::io::BufReader::new)
+        .map_err(|source| SceneError::Io {
+            path: path.to_path_buf(),
+            source,
+        })
+}
+
+/// The dimensions in an image header, refused when a side is 0 or over
+/// [`MAX_IMAGE_SIDE`].
+fn header_size(reader: impl BufRead + Seek) -> Result<(u32, u32), ImageDecodeError> {
+    let reader = image::ImageReader::new(reader)
+        .with_guessed_format()
+        .map_err(ImageDecodeError::Unreadable)?;
+    if reader.format().is_none() {
+        return Err(ImageDecodeError::UnknownFormat);
+    }
+    let (width, height) = reader.into_dimensions().map_err(ImageDecodeError::Header)?;
+    if width == 0 || height == 0 || width > MAX_IMAGE_SIDE || height > MAX_IMAGE_SIDE {
+        return Err(ImageDecodeError::Size { width, height });
+    }
+    Ok((width, height))
+}
+
 /// Decodes encoded image bytes after checking the header's dimensions.
 ///
 /// ```
@@ -120,20 +196,10 @@ fn read_regular(path: &Path) -> Result<Vec<u8>, SceneError> {
 /// assert!(cel_scene::decode_image_bytes(&png[..20]).is_err());
 /// ```
 pub fn decode_image_bytes(bytes: &[u8]) -> Result<image::DynamicImage, ImageDecodeError> {
-    let guess = || {
-        image::ImageReader::new(Cursor::new(bytes))
-            .with_guessed_format()
-            .map_err(ImageDecodeError::Unreadable)
-    };
-    let reader = guess()?;
-    if reader.format().is_none() {
-        return Err(ImageDecodeError::UnknownFormat);
-    }
-    let (width, height) = reader.into_dimensions().map_err(ImageDecodeError::Header)?;
-    if width == 0 || height == 0 || width > MAX_IMAGE_SIDE || height > MAX_IMAGE_SIDE {
-        return Err(ImageDecodeError::Size { width, height });
-    }
-    let mut reader = guess()?;
+    let (width, height) = header_size(Cursor::new(bytes))?;
+    let mut reader = image::ImageReader::new(Cursor::new(bytes))
+        .with_guessed_format()
+        .map_err(ImageDecodeError::Unreadable)?;
     let mut limits = image::Limits::default();
     limits.max_image_width = Some(MAX_IMAGE_SIDE);
     limits.max_image_height = Some(MAX_IMAGE_SIDE);
@@ -178,5 +244,27 @@ mod tests {
         let e = decode_image_bytes(&png_header(64, 64)).unwrap_err();
         assert!(matches!(e, ImageDecodeError::Corrupt(_)), "{e}");
         assert!(e.to_string().contains("does not decode"), "{e}");
+    }
+
+    #[test]
+    fn an_images_size_comes_from_its_header_alone() {
+        let dir = tempfile::tempdir().unwrap();
+        // Declares 64 × 32 with no pixel data: the size reads, a decode would not.
+        std::fs::write(dir.path().join("header_only.png"), png_header(64, 32)).unwrap();
+        std::fs::write(dir.path().join("huge.png"), png_header(40_000, 8)).unwrap();
+        let document = serde_json::json!({
+            "asset": {"version": "2.0"},
+            "images": [{"uri": "header_only.png"}, {"uri": "huge.png"}]
+        });
+        let path = dir.path().join("m.gltf");
+        let scene = Scene::from_document(&path, false, document, None).unwrap();
+        assert_eq!(scene.image_size(0).unwrap(), (64, 32));
+        let e = scene.image_size(1).unwrap_err();
+        assert!(e.to_string().contains("/images/1"), "{e}");
+        assert!(scene.image_size(2).is_err());
+        let sidecar = dir.path().join("header_only.png");
+        assert_eq!(scene.sidecar_size(&sidecar).unwrap(), (64, 32));
+        let e = scene.sidecar_size(&dir.path().join("missing.png")).unwrap_err();
+        assert!(e.to_string().contains("missing.png"), "{e}");
     }
 }

@@ -113,6 +113,28 @@ impl Scene {
         self.instances_of(mesh)
             .find_map(|node| MeshInstance::of_node(self, node))
     }
+
+    /// `primitive` (one of `mesh`'s) in world space as the first instance of
+    /// its mesh draws it: posed by the skin, or its positions moved by the
+    /// node's world matrix (normals and the rest as stored); unchanged when
+    /// no node instances the mesh. For checks that measure on the model in
+    /// world units (the line check, texture footprints).
+    pub fn placed_primitive(&self, primitive: &Primitive) -> Primitive {
+        match self
+            .first_instance_of(primitive.mesh)
+            .map(|instance| instance.place(primitive))
+        {
+            Some(Placement::Posed(posed)) => *posed,
+            Some(Placement::Rigid { world, .. }) => {
+                let mut moved = primitive.clone();
+                for p in &mut moved.positions {
+                    *p = world.transform_point3(glam::Vec3::from(*p)).to_array();
+                }
+                moved
+            }
+            None => primitive.clone(),
+        }
+    }
 }
 
 #[cfg(test)]

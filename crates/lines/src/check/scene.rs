@@ -15,7 +15,7 @@ use std::path::{Path, PathBuf};
 use cel_ink::Runs;
 use cel_profile::{Channel, LineTexture, Profile};
 use cel_report::Report;
-use cel_scene::{CelTexture, Placement, Primitive, Scene, UvTransform};
+use cel_scene::{CelTexture, Primitive, Scene, UvTransform};
 
 use super::{check_layout, check_preconditions, check_texture, UvLayout};
 use crate::overlay::Overlay;
@@ -103,20 +103,7 @@ fn as_checked(
     transform: Option<UvTransform>,
     texcoord: usize,
 ) -> Primitive {
-    let placement = scene
-        .first_instance_of(primitive.mesh)
-        .map(|instance| instance.place(primitive));
-    let mut placed = match placement {
-        Some(Placement::Posed(posed)) => *posed,
-        Some(Placement::Rigid { world, .. }) => {
-            let mut moved = primitive.clone();
-            for p in &mut moved.positions {
-                *p = world.transform_point3(glam::Vec3::from(*p)).to_array();
-            }
-            moved
-        }
-        None => primitive.clone(),
-    };
+    let mut placed = scene.placed_primitive(primitive);
     if let (Some(t), Some(uvs)) = (transform, placed.texcoords.get_mut(texcoord)) {
         for uv in uvs.iter_mut() {
             *uv = t.apply(*uv);

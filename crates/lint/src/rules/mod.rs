@@ -19,6 +19,7 @@ pub(crate) mod normal_invalid;
 pub(crate) mod outline_buried;
 pub(crate) mod outline_normal_split;
 pub(crate) mod outline_subpixel;
+pub(crate) mod texture_bleed;
 pub(crate) mod thickness_jump;
 
 /// A finding of `code` at its default severity.

@@ -96,12 +96,12 @@ pub fn split_column(prim: &mut Primitive, size: usize, column: usize) -> Vec<u32
 }
 
 /// Runs one rule on `prim` under ggxrd.
-pub fn run(check: crate::Check, prim: &Primitive) -> Option<Finding> {
+pub fn run(check: crate::PrimitiveCheck, prim: &Primitive) -> Option<Finding> {
     run_with(check, prim, &Profile::ggxrd())
 }
 
 /// Runs one rule on `prim` under `profile`.
-pub fn run_with(check: crate::Check, prim: &Primitive, profile: &Profile) -> Option<Finding> {
+pub fn run_with(check: crate::PrimitiveCheck, prim: &Primitive, profile: &Profile) -> Option<Finding> {
     check(&crate::PrimitiveView::new(prim, profile), profile)
 }
 
