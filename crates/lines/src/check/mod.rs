@@ -15,6 +15,8 @@ mod oblique;
 pub mod rules;
 mod scene;
 mod seam;
+mod seam_edges;
+mod stops_at_seam;
 mod width;
 
 use cel_ink::Runs;

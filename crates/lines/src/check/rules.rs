@@ -6,7 +6,8 @@ use cel_report::{Finding, Rule, Severity};
 use cel_scene::Primitive;
 
 use super::{
-    degenerate, diagonal, flipped, minification, no_texcoord, oblique, seam, width, UvLayout,
+    degenerate, diagonal, flipped, minification, no_texcoord, oblique, seam, stops_at_seam, width,
+    UvLayout,
 };
 
 /// Ink texels off any horizontal or vertical run (the code `celkit texcheck`
@@ -18,6 +19,8 @@ pub const OBLIQUE: &str = "LINE_OBLIQUE_TOPOLOGY";
 pub const WIDTH: &str = "LINE_WIDTH";
 /// A UV seam through a line.
 pub const SEAM: &str = "LINE_SEAM_CUT";
+/// A line that stops just short of a UV seam.
+pub const STOPS_AT_SEAM: &str = "LINE_STOPS_AT_SEAM";
 /// Texels under a pixel at the target view.
 pub const MINIFIED: &str = "LINE_MINIFIED";
 /// UV triangles under a line wound against their island.
@@ -88,6 +91,19 @@ pub const RULES: &[Rule<LinesCheck>] = &[
                       line's own row) are fine. Move the seam off the line or make the line \
                       continue across it in the texture.",
         check: LinesCheck::Layout(seam::check),
+    },
+    Rule {
+        code: STOPS_AT_SEAM,
+        default_severity: Severity::Warning,
+        summary: "lines that stop within two texels of a UV seam instead of continuing across it",
+        explanation: "A line that runs round a part (a belt, a cuff, a collar) meets the UV seam \
+                      where the part is cut open. If the ink stops short of the seam on its side \
+                      (to keep the seam edge off the ink), the model shows a gap there as wide \
+                      as the two stops together; stopping exactly on the seam fades the line, \
+                      since the filter reads half paper. Draw the line on across the seam, past \
+                      the island's edge into the gutter on both sides, so both sides of the seam \
+                      read the same ink.",
+        check: LinesCheck::Layout(stops_at_seam::check),
     },
     Rule {
         code: MINIFIED,

@@ -1,17 +1,13 @@
-//! `LINE_SEAM_CUT`: UV seams that cut a line. Corners closer than the
-//! profile's `seam_position` tolerance (a fraction of the bounding-box
-//! diagonal) are one place on the model; an edge between two such places
-//! that appears in two triangles with different UVs is a seam. The seam
-//! cuts a line when the two sides' UV edges pass over different ink
+//! `LINE_SEAM_CUT`: UV seams ([`super::seam_edges`]) that cut a line. The
+//! seam cuts a line when the two sides' UV edges pass over different ink
 //! (sampled every quarter texel, at the same places along the edge):
 //! bilinear filtering then reads different texels on each side, and the
 //! line breaks or jumps. Two sides over the same ink (a seam moved along
 //! the line's own row) carry the line across unbroken.
 
-use std::collections::BTreeMap;
-
 use cel_report::{Finding, Location, LocationKind, Sample};
 
+use super::seam_edges::seam_edges;
 use super::{rules, UvLayout};
 
 fn length(a: [f64; 2], b: [f64; 2]) -> f64 {
@@ -37,62 +33,17 @@ fn ink_along(layout: &UvLayout, a: [f64; 2], b: [f64; 2], steps: usize) -> Vec<O
 /// Runs the rule.
 pub fn check(layout: &UvLayout) -> Option<Finding> {
     let p = layout.primitive;
-    let (min, max) = p.bounds()?;
-    let diagonal =
-        ((max[0] - min[0]).powi(2) + (max[1] - min[1]).powi(2) + (max[2] - min[2]).powi(2)).sqrt();
-    let cell = (layout.profile.tolerances.seam_position * diagonal).max(f32::MIN_POSITIVE) as f64;
-    let place = |v: u32| p.positions[v as usize].map(|c| (c as f64 / cell).round() as i64);
-    // Edge between two places → (triangle, vertex pair, texel ends) in place order.
-    type Side = (usize, [u32; 2], [[f64; 2]; 2]);
-    let mut edges: BTreeMap<([i64; 3], [i64; 3]), Vec<Side>> = BTreeMap::new();
-    for t in &layout.triangles {
-        for k in 0..3 {
-            let (i, j) = (k, (k + 1) % 3);
-            let (pa, pb) = (place(t.vertices[i]), place(t.vertices[j]));
-            if pa == pb {
-                continue;
-            }
-            let side = if pa < pb {
-                (
-                    (pa, pb),
-                    (
-                        t.index,
-                        [t.vertices[i], t.vertices[j]],
-                        [t.texel[i], t.texel[j]],
-                    ),
-                )
-            } else {
-                (
-                    (pb, pa),
-                    (
-                        t.index,
-                        [t.vertices[j], t.vertices[i]],
-                        [t.texel[j], t.texel[i]],
-                    ),
-                )
-            };
-            edges.entry(side.0).or_default().push(side.1);
-        }
-    }
-    let mut location = Location::new(LocationKind::Edge, edges.len() as u64);
+    let edges = seam_edges(layout)?;
+    let mut location = Location::new(LocationKind::Edge, edges.edges as u64);
     let mut first = None;
-    for sides in edges.values() {
-        if sides.len() != 2 {
-            continue;
-        }
-        let (a, b) = (&sides[0], &sides[1]);
-        let differs = (0..2)
-            .any(|e| (a.2[e][0] - b.2[e][0]).abs() > 0.01 || (a.2[e][1] - b.2[e][1]).abs() > 0.01);
-        if !differs {
-            continue;
-        }
+    for [a, b] in &edges.seams {
         // Quarter-texel steps along the longer of the two UV edges.
-        let steps = (length(a.2[0], a.2[1]).max(length(b.2[0], b.2[1])) * 4.0)
+        let steps = (length(a.texel[0], a.texel[1]).max(length(b.texel[0], b.texel[1])) * 4.0)
             .ceil()
             .max(1.0) as usize;
         let (ink_a, ink_b) = (
-            ink_along(layout, a.2[0], a.2[1], steps),
-            ink_along(layout, b.2[0], b.2[1], steps),
+            ink_along(layout, a.texel[0], a.texel[1], steps),
+            ink_along(layout, b.texel[0], b.texel[1], steps),
         );
         let same_ink = ink_a
             .iter()
@@ -103,8 +54,8 @@ pub fn check(layout: &UvLayout) -> Option<Finding> {
         }
         let ink = ink_a.iter().chain(&ink_b).find_map(|t| *t);
         if let Some(texel) = ink {
-            let vertex = a.1[0];
-            first.get_or_insert((a.0, texel));
+            let vertex = a.vertices[0];
+            first.get_or_insert((a.triangle, texel));
             location.add(Sample {
                 index: Some(vertex as u64),
                 position: Some(p.positions[vertex as usize]),

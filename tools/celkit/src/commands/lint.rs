@@ -40,8 +40,8 @@ pub fn lint_file(
     filter: &FilterOptions,
 ) -> Result<Report> {
     let mut scene = loader.load(path)?;
-    // The lint reads only the decoded attributes: free the raw buffers early.
-    scene.buffers = Vec::new();
+    // The lint reads the decoded attributes and image headers: free the rest early.
+    scene.release_attribute_buffers();
     let mut report = cel_lint::lint_scene(&scene, profile, &path.display().to_string());
     filter.apply(&mut report);
     Ok(report)
