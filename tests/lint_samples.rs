@@ -1,39 +1,38 @@
 //! The bundled samples: the seeded-mistake copy gives exactly the mistakes
-//! its README lists (code and pointer, warning level or worse) and no other;
-//! the clean sample lints clean.
+//! its README lists (code and pointer, warning level or worse) and no other,
+//! to `celkit lint` and to `celkit lines check`; the clean sample passes both.
 
 use std::path::{Path, PathBuf};
 
 use crate::support::lint::{lint_json, problems};
+use crate::support::mistake_table;
 
 fn samples() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("samples")
 }
 
-/// The `| code | pointer | what |` table under "## Seeded mistakes".
-fn seeded_mistakes() -> Vec<(String, String)> {
-    let readme = std::fs::read_to_string(samples().join("README.md")).expect("samples/README.md");
-    let section = readme
-        .split("## Seeded mistakes")
-        .nth(1)
-        .expect("a Seeded mistakes section");
-    let mut rows: Vec<(String, String)> = section
-        .lines()
-        .skip_while(|l| !l.starts_with("| code"))
-        .skip(2) // header and rule
-        .take_while(|l| l.starts_with('|'))
-        .map(|l| {
-            let cells: Vec<&str> = l.split('|').map(str::trim).collect();
-            (cells[1].to_string(), cells[2].to_string())
-        })
+/// The (code, pointer) pairs of the seeded-mistake table for `command`, sorted.
+fn seeded_mistakes(command: &str) -> Vec<(String, String)> {
+    let mut rows: Vec<(String, String)> = mistake_table()
+        .into_iter()
+        .filter(|[_, c, _, _]| c == command)
+        .map(|[code, _, pointer, _]| (code, pointer))
         .collect();
     rows.sort();
     rows
 }
 
+/// Runs `celkit lines check PATH --format json`: the exit code and its one report.
+fn lines_check_json(path: &Path, extra: &[&str]) -> (Option<i32>, serde_json::Value) {
+    let mut args = vec!["lines", "check", path.to_str().unwrap(), "--format", "json"];
+    args.extend_from_slice(extra);
+    let out = crate::support::celkit(&args);
+    (out.status.code(), crate::support::report::only_report(&out))
+}
+
 #[test]
 fn the_mistakes_sample_gives_exactly_its_seeded_mistakes() {
-    let expected = seeded_mistakes();
+    let expected = seeded_mistakes("lint");
     assert!(expected.len() >= 5, "{expected:?}");
     let (code, report) = lint_json(&samples().join("character_mistakes.gltf"), &[]);
     assert_eq!(code, Some(1));
@@ -59,4 +58,21 @@ fn the_clean_sample_lints_clean_even_denying_warnings() {
         report["info"]["primitives"].as_array().unwrap().len(),
         primitives
     );
+}
+
+#[test]
+fn the_mistakes_sample_gives_exactly_its_seeded_line_mistakes() {
+    let expected = seeded_mistakes("lines check");
+    assert_eq!(expected.len(), 1, "{expected:?}");
+    let (code, report) = lines_check_json(&samples().join("character_mistakes.gltf"), &[]);
+    assert_eq!(code, Some(0), "{report:#}");
+    assert_eq!(problems(&report), expected);
+}
+
+#[test]
+fn the_clean_samples_line_layout_checks_clean_even_denying_warnings() {
+    let (code, report) =
+        lines_check_json(&samples().join("character.gltf"), &["--deny", "warnings"]);
+    assert_eq!(code, Some(0), "{report:#}");
+    assert_eq!(problems(&report), Vec::<(String, String)>::new());
 }

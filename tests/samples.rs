@@ -5,7 +5,7 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use crate::support::samples_dir;
+use crate::support::{mistake_table, samples_dir};
 use serde_json::Value;
 
 /// Every file under `dir`, by path relative to it.
@@ -165,41 +165,28 @@ fn accessors_fit_their_buffer_and_materials_name_existing_textures() {
     }
 }
 
-/// The rows of the "## Seeded mistakes" table: (code, pointer, what).
-fn mistake_table() -> Vec<[String; 3]> {
-    let readme = std::fs::read_to_string(samples_dir().join("README.md")).unwrap();
-    let section = readme.split("## Seeded mistakes").nth(1).expect("section");
-    section
-        .lines()
-        .filter(|l| l.starts_with('|'))
-        .skip(2)
-        .map(|l| {
-            let cells: Vec<String> = l
-                .trim_matches('|')
-                .split('|')
-                .map(|c| c.trim().to_string())
-                .collect();
-            [cells[0].clone(), cells[1].clone(), cells[2].clone()]
-        })
-        .collect()
-}
-
 #[test]
 fn readme_mistake_table_points_at_distinct_existing_places() {
     let rows = mistake_table();
     assert!(rows.len() >= 7, "{rows:?}");
     let (doc, _) = document("character_mistakes.gltf");
-    let mut pointers = std::collections::BTreeSet::new();
+    let mut places = std::collections::BTreeSet::new();
     let mut meshes = std::collections::BTreeSet::new();
-    for [code, pointer, what] in &rows {
+    for [code, command, pointer, what] in &rows {
         assert!(
             code.chars().all(|c| c.is_ascii_uppercase() || c == '_'),
             "{code}"
         );
+        assert!(
+            ["lint", "lines check"].contains(&command.as_str()),
+            "{command}"
+        );
         assert!(!what.is_empty());
-        assert!(pointers.insert(pointer.clone()), "{pointer} twice");
-        let mesh: usize = pointer.split('/').nth(2).unwrap().parse().unwrap();
-        assert!(meshes.insert(mesh), "two mistakes on mesh {mesh}");
+        assert!(
+            places.insert((command.clone(), pointer.clone())),
+            "{pointer} twice"
+        );
+        meshes.insert(pointer.split('/').nth(2).unwrap().parse::<usize>().unwrap());
         if code == "COLOR_MISSING" {
             let (attributes, name) = pointer.rsplit_once('/').unwrap();
             assert!(
@@ -221,9 +208,13 @@ fn readme_mistake_table_points_at_distinct_existing_places() {
         "OUTLINE_BURIED",
         "HULL_CRACK",
         "COLOR_UNPAINTED",
+        "TEXTURE_BLEED",
+        "LINE_STOPS_AT_SEAM",
     ] {
         assert!(rows.iter().any(|r| r[0] == code), "{code} not seeded");
     }
+    // Every mesh carries a mistake.
+    assert_eq!(meshes.len(), doc["meshes"].as_array().unwrap().len());
 }
 
 #[test]
@@ -290,46 +281,4 @@ fn samples_load_with_the_expected_attribute_formats() {
         [false, false, false, false, true, true, true, false, false, false]
     );
     assert!(bad.meshes[5].primitives[0].outline_normals.is_none());
-}
-
-/// `celkit lint --format json FILE`: exit code and the (code, pointer) of
-/// every warning and error.
-fn lint(file: &Path) -> (i32, std::collections::BTreeSet<(String, String)>) {
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_celkit"))
-        .args(["lint", "--format", "json"])
-        .arg(file)
-        .output()
-        .unwrap();
-    let report = crate::support::report::only_report(&out);
-    let findings = report["issues"]["messages"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .filter(|m| m["severity"].as_u64().unwrap() <= 1)
-        .map(|m| {
-            (
-                m["code"].as_str().unwrap().to_string(),
-                m["pointer"].as_str().unwrap().to_string(),
-            )
-        })
-        .collect();
-    (out.status.code().unwrap(), findings)
-}
-
-#[test]
-fn clean_sample_lints_clean() {
-    let (code, findings) = lint(&samples_dir().join("character.gltf"));
-    assert!(findings.is_empty(), "{findings:?}");
-    assert_eq!(code, 0);
-}
-
-#[test]
-fn mistakes_sample_gives_exactly_the_readme_table() {
-    let (code, findings) = lint(&samples_dir().join("character_mistakes.gltf"));
-    let expected: std::collections::BTreeSet<(String, String)> = mistake_table()
-        .into_iter()
-        .map(|[c, p, _]| (c, p))
-        .collect();
-    assert_eq!(findings, expected);
-    assert_eq!(code, 1);
 }

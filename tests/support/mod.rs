@@ -58,6 +58,36 @@ pub fn copy_mistakes_sample(dir: &Path, name: &str) {
         .expect("copy the sample");
 }
 
+/// The rows of the "## Seeded mistakes" table of `samples/README.md`:
+/// `[code, command, pointer, what]`.
+pub fn mistake_table() -> Vec<[String; 4]> {
+    let readme =
+        std::fs::read_to_string(samples_dir().join("README.md")).expect("samples/README.md");
+    let section = readme
+        .split("## Seeded mistakes")
+        .nth(1)
+        .expect("a Seeded mistakes section");
+    section
+        .lines()
+        .skip_while(|l| !l.starts_with("| code"))
+        .skip(2) // header and rule
+        .take_while(|l| l.starts_with('|'))
+        .map(|l| {
+            let cells: Vec<String> = l
+                .trim_matches('|')
+                .split('|')
+                .map(|c| c.trim().to_string())
+                .collect();
+            [
+                cells[0].clone(),
+                cells[1].clone(),
+                cells[2].clone(),
+                cells[3].clone(),
+            ]
+        })
+        .collect()
+}
+
 /// A file in `samples/`, as a string argument.
 pub fn sample(name: &str) -> String {
     samples_dir().join(name).to_string_lossy().into_owned()

@@ -91,6 +91,15 @@ pub fn hand_region(side: f32) -> Region {
     Region::new(if side > 0.0 { 216.0 } else { 232.0 }, 96.0, 16.0, 32.0)
 }
 
+/// Every cell of the atlas, one per UV island.
+pub fn cells() -> Vec<Region> {
+    let mut cells = vec![HEAD, HAIR, TORSO, arm_region(1.0), arm_region(-1.0)];
+    cells.extend((0..BANGS + BACK_STRANDS).map(strand_region));
+    cells.push(strand_region(TUFT_SLOT));
+    cells.extend([hand_region(1.0), hand_region(-1.0)]);
+    cells
+}
+
 /// Torso lattice rows that line edges need (both sides of every line).
 pub fn torso_line_rows() -> Vec<f32> {
     let [_, y0, _, y1] = POCKET;
@@ -117,19 +126,12 @@ fn segment(from: [f32; 2], to: [f32; 2]) -> Value {
     json!({ "from": texel(from), "to": texel(to), "width": LINE_WIDTH as u32 })
 }
 
-/// How far a ring line stops short of its region's edges, texels: the
-/// region's left and right edges are the UV seam at the back, and a seam
-/// edge over ink would break the line there (bilinear filtering reads
-/// different texels on each side).
-pub const SEAM_GAP: f32 = 1.0;
-
-/// A line round a lathed piece at atlas row `y`, stopping [`SEAM_GAP`] short
-/// of the UV seam.
+/// A line round a lathed piece at atlas row `y`, over the whole width of its
+/// cell: across the island and on into the gutter on both sides, so that
+/// both sides of the UV seam at the back (the island's left and right
+/// edges, one place on the model) read ink and the line runs on unbroken.
 fn ring(region: Region, y: f32) -> Value {
-    segment(
-        [region.x + SEAM_GAP, y],
-        [region.x + region.w - SEAM_GAP, y],
-    )
+    segment([region.x, y], [region.x + region.w, y])
 }
 
 /// The line-texture spec: every line in atlas texels.
@@ -168,7 +170,7 @@ pub fn line_notes() -> Vec<[String; 3]> {
     let w = LINE_WIDTH;
     let t = TORSO.y;
     let [x0, y0, x1, y1] = POCKET;
-    let arm = arm_region(1.0);
+    let (left, right) = (arm_region(1.0), arm_region(-1.0));
     vec![
         [
             "cheek lines".into(),
@@ -186,8 +188,8 @@ pub fn line_notes() -> Vec<[String; 3]> {
             "collar stitch".into(),
             format!(
                 "x {}..{}, y {}..{}",
-                neck_region().x + SEAM_GAP,
-                neck_region().x + NECK_SPAN - SEAM_GAP,
+                neck_region().x,
+                neck_region().x + NECK_SPAN,
                 t + COLLAR_LINE_ROW,
                 t + COLLAR_LINE_ROW + w
             ),
@@ -196,7 +198,9 @@ pub fn line_notes() -> Vec<[String; 3]> {
         [
             "belt".into(),
             format!(
-                "x 1..127, y {}..{} and {}..{}",
+                "x {}..{}, y {}..{} and {}..{}",
+                TORSO.x,
+                TORSO.x + TORSO.w,
                 t + BELT_ROWS[0],
                 t + BELT_ROWS[0] + w,
                 t + BELT_ROWS[1],
@@ -212,9 +216,13 @@ pub fn line_notes() -> Vec<[String; 3]> {
         [
             "cuffs".into(),
             format!(
-                "x 129..191 and 193..255, y {}..{}",
-                arm.y + CUFF_LINE_ROW,
-                arm.y + CUFF_LINE_ROW + w
+                "x {}..{} and {}..{}, y {}..{}",
+                left.x,
+                left.x + left.w,
+                right.x,
+                right.x + right.w,
+                left.y + CUFF_LINE_ROW,
+                left.y + CUFF_LINE_ROW + w
             ),
             "arms: a ring on each cuff band, below its top rim".into(),
         ],
@@ -292,6 +300,46 @@ mod tests {
         assert_eq!(inked, 6 * 5 - 2); // only the 2×1 inside stays paper
         assert_eq!(t[2 * ATLAS_USIZE + 2], 1.0);
         assert_eq!(t[2 * ATLAS_USIZE + 3], 1.0);
+    }
+
+    #[test]
+    fn cells_tile_the_atlas_without_overlap() {
+        let cells = cells();
+        let area: f32 = cells.iter().map(|c| c.w * c.h).sum();
+        assert_eq!(area, 256.0 * 256.0);
+        for (i, a) in cells.iter().enumerate() {
+            assert!(a.x >= 0.0 && a.y >= 0.0 && a.x + a.w <= 256.0 && a.y + a.h <= 256.0);
+            for b in &cells[i + 1..] {
+                let apart =
+                    a.x + a.w <= b.x || b.x + b.w <= a.x || a.y + a.h <= b.y || b.y + b.h <= a.y;
+                assert!(apart, "{a:?} overlaps {b:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn every_island_keeps_its_gutter_inside_its_cell() {
+        // Each triangle lies in one cell, at least a gutter from its edges:
+        // neighbouring islands are two gutters apart, none touches the texture's edge.
+        let g = crate::grid::GUTTER;
+        let cells = cells();
+        let profile = cel_profile::Profile::ggxrd();
+        for data in crate::character::clean_pieces(&profile) {
+            for tri in data.surface.triangles() {
+                let texels = tri.map(|v| data.surface.uvs[v].map(|c| c * 256.0));
+                let inside = |c: &Region| {
+                    texels.iter().all(|[x, y]| {
+                        (c.x + g..=c.x + c.w - g).contains(x)
+                            && (c.y + g..=c.y + c.h - g).contains(y)
+                    })
+                };
+                assert!(
+                    cells.iter().any(inside),
+                    "{}: triangle {tri:?} at {texels:?} is in no cell's island",
+                    data.piece.name()
+                );
+            }
+        }
     }
 
     #[test]

@@ -13,7 +13,7 @@ use glam::Vec3;
 
 use crate::atlas;
 use crate::det;
-use crate::grid::{build, columns, rows, Surface};
+use crate::grid::{build, columns, rows, Surface, GUTTER};
 use crate::strand::{back_strands, bangs, strands, tuft};
 
 /// The pieces of the character, one glTF mesh (one primitive) each.
@@ -158,14 +158,15 @@ pub fn smoothstep(e0: f32, e1: f32, x: f32) -> f32 {
     t * t * (3.0 - 2.0 * t)
 }
 
-/// Head latitude (degrees from the top) at head texel rows. The rows around
-/// the cheek line are spread wider on the model than the rest, so one texel
-/// of the line still covers a pixel at the farthest target distance.
+/// Head latitude (degrees from the top) at head texel rows, from the
+/// island's first row to its last. The rows around the cheek line are
+/// spread wider on the model than the rest, so one texel of the line still
+/// covers a pixel at the farthest target distance.
 const HEAD_LATITUDE: [(f32, [f32; 1]); 4] = [
-    (0.0, [0.0]),
+    (GUTTER, [0.0]),
     (68.0, [90.0]),
     (78.0, [118.0]),
-    (128.0, [180.0]),
+    (128.0 - GUTTER, [180.0]),
 ];
 
 /// Head: the skull plus a nose bump.
@@ -181,7 +182,7 @@ fn head() -> Surface {
         &rows(r.h, 4.0, &extra, &[]),
         &columns(r.w, 4.0, &[]),
         |t, s| {
-            let [latitude] = table(&HEAD_LATITUDE, t * r.h);
+            let [latitude] = table(&HEAD_LATITUDE, r.island_row(t));
             let dir = sphere_dir(latitude / 180.0, s);
             let nose_dir = Vec3::new(0.0, -0.1, 1.0).normalize();
             let bump = 0.012 * det::exp(-(1.0 - dir.dot(nose_dir)) / 0.02);
@@ -224,7 +225,7 @@ fn table<const N: usize>(keys: &[(f32, [f32; N])], row: f32) -> [f32; N] {
 
 /// Torso lathe profile: texel row → (y, half-width x, half-depth z).
 const TORSO_PROFILE: [(f32, [f32; 3]); 13] = [
-    (0.0, [0.63, 0.0, 0.0]),
+    (GUTTER, [0.63, 0.0, 0.0]),
     (4.0, [0.625, 0.036, 0.036]),
     (28.0, [0.515, 0.04, 0.039]),
     (atlas::COLLAR_RIM, [0.50, 0.055, 0.05]),
@@ -236,7 +237,7 @@ const TORSO_PROFILE: [(f32, [f32; 3]); 13] = [
     (100.0, [0.12, 0.14, 0.095]),
     (120.0, [0.03, 0.12, 0.08]),
     (124.0, [0.005, 0.09, 0.06]),
-    (128.0, [0.0, 0.0, 0.0]),
+    (128.0 - GUTTER, [0.0, 0.0, 0.0]),
 ];
 
 /// Torso with neck: a lathe whose collar rim is a hard edge. The neck and
@@ -251,7 +252,7 @@ fn torso() -> Surface {
         &rows(r.h, 4.0, &line_rows, &[atlas::COLLAR_RIM]),
         &columns(r.w, 4.0, &atlas::torso_line_columns()),
         |t, s| {
-            let [y, rx, rz] = table(&TORSO_PROFILE, t * r.h);
+            let [y, rx, rz] = table(&TORSO_PROFILE, r.island_row(t));
             let phi = TAU * s;
             Vec3::new(-rx * det::sin(phi), y, -0.005 - rz * det::cos(phi))
         },
@@ -260,14 +261,16 @@ fn torso() -> Surface {
     let centre = (r.x + r.w * 0.5) / atlas_size;
     for uv in &mut surface.uvs {
         let row = uv[1] * atlas_size - r.y;
-        uv[0] = centre + (uv[0] - centre) * atlas::torso_span(row) / r.w;
+        // The island keeps its gutter inside the narrower span too.
+        uv[0] = centre
+            + (uv[0] - centre) * (atlas::torso_span(row) - 2.0 * GUTTER) / (r.w - 2.0 * GUTTER);
     }
     surface
 }
 
 /// Arm lathe profile along the arm axis: texel row → (t along the arm, radius).
 const ARM_PROFILE: [(f32, [f32; 2]); 10] = [
-    (0.0, [0.0, 0.0]),
+    (GUTTER, [0.0, 0.0]),
     (4.0, [0.015, 0.035]),
     (12.0, [0.06, 0.048]),
     (56.0, [0.45, 0.04]),
@@ -276,7 +279,7 @@ const ARM_PROFILE: [(f32, [f32; 2]); 10] = [
     (104.0, [0.81, 0.05]),
     (114.0, [0.93, 0.049]),
     (120.0, [0.932, 0.03]),
-    (128.0, [0.934, 0.0]),
+    (128.0 - GUTTER, [0.934, 0.0]),
 ];
 
 /// The cuff's hard rims (arm texel rows): the sleeve's end, the cuff band's
@@ -314,7 +317,7 @@ fn arm(side: f32) -> Surface {
         ),
         &columns(r.w, 4.0, &[]),
         |t, s| {
-            let [along, radius] = table(&ARM_PROFILE, t * r.h);
+            let [along, radius] = table(&ARM_PROFILE, r.island_row(t));
             let phi = TAU * s;
             shoulder
                 + axis * (along * ARM_LENGTH)

@@ -205,40 +205,78 @@ pub fn line_texel_spacing(surface: &crate::grid::Surface, lines: &[f32]) -> Opti
     smallest
 }
 
-/// Texels of line ink under UV-seam edges: edges between two vertices that
-/// each have a coincident copy with other UVs, sampled every quarter texel.
-pub fn seam_ink(surface: &crate::grid::Surface, lines: &[f32]) -> Vec<[f32; 2]> {
+/// Where a UV seam runs through the line texture: one point of a seam
+/// edge as each of its two sides maps it, and whether each reads ink.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SeamSample {
+    /// Texel coordinates on the first side.
+    pub a: [f32; 2],
+    /// Texel coordinates on the second side.
+    pub b: [f32; 2],
+    /// Ink under the first side.
+    pub ink_a: bool,
+    /// Ink under the second side.
+    pub ink_b: bool,
+}
+
+/// Every quarter texel along every UV-seam edge (an edge between two
+/// positions that appears in two triangles with different UVs), both sides
+/// sampled at the same places along the edge.
+pub fn seam_ink(surface: &crate::grid::Surface, lines: &[f32]) -> Vec<SeamSample> {
     let size = crate::grid::ATLAS as f32;
-    let mut uvs_at: HashMap<[u32; 3], Vec<[f32; 2]>> = HashMap::new();
-    for (p, uv) in surface.positions.iter().zip(&surface.uvs) {
-        uvs_at.entry(position_key(*p)).or_default().push(*uv);
-    }
-    let on_seam = |i: usize| {
-        uvs_at[&position_key(surface.positions[i])]
-            .iter()
-            .any(|uv| *uv != surface.uvs[i])
-    };
-    let mut hits = Vec::new();
+    // Edge between two positions (in key order) → its UV ends as each triangle maps them.
+    let mut sides: HashMap<([u32; 3], [u32; 3]), Vec<[glam::Vec2; 2]>> = HashMap::new();
     for tri in surface.triangles() {
         for k in 0..3 {
             let (i, j) = (tri[k], tri[(k + 1) % 3]);
-            if surface.positions[i] == surface.positions[j] || !on_seam(i) || !on_seam(j) {
+            let (ki, kj) = (
+                position_key(surface.positions[i]),
+                position_key(surface.positions[j]),
+            );
+            if ki == kj {
                 continue;
             }
-            let (a, b) = (
-                glam::Vec2::from(surface.uvs[i]) * size,
-                glam::Vec2::from(surface.uvs[j]) * size,
-            );
-            let steps = ((b - a).length() * 4.0).ceil().max(1.0) as usize;
-            for s in 0..=steps {
-                let q = a + (b - a) * (s as f32 / steps as f32);
-                if inked(lines, q.x, q.y) {
-                    hits.push(q.to_array());
-                }
-            }
+            let uv = |v: usize| glam::Vec2::from(surface.uvs[v]) * size;
+            let (key, ends) = if ki < kj {
+                ((ki, kj), [uv(i), uv(j)])
+            } else {
+                ((kj, ki), [uv(j), uv(i)])
+            };
+            sides.entry(key).or_default().push(ends);
         }
     }
-    hits
+    let mut samples = Vec::new();
+    for pair in sides.values().filter(|p| p.len() == 2 && p[0] != p[1]) {
+        let ([a0, a1], [b0, b1]) = (pair[0], pair[1]);
+        let steps = ((a1 - a0).length().max((b1 - b0).length()) * 4.0)
+            .ceil()
+            .max(1.0) as usize;
+        for s in 0..=steps {
+            let f = s as f32 / steps as f32;
+            let (a, b) = (a0 + (a1 - a0) * f, b0 + (b1 - b0) * f);
+            samples.push(SeamSample {
+                a: a.to_array(),
+                b: b.to_array(),
+                ink_a: inked(lines, a.x, a.y),
+                ink_b: inked(lines, b.x, b.y),
+            });
+        }
+    }
+    samples.sort_by(|x, y| x.a.partial_cmp(&y.a).unwrap_or(std::cmp::Ordering::Equal));
+    samples
+}
+
+/// The atlas texel rows where a line crosses a UV seam of `surface` (both
+/// sides of the seam read ink), sorted.
+pub fn lines_across_seams(surface: &crate::grid::Surface, lines: &[f32]) -> Vec<u32> {
+    let mut rows: Vec<u32> = seam_ink(surface, lines)
+        .iter()
+        .filter(|s| s.ink_a && s.ink_b)
+        .map(|s| s.a[1].floor() as u32)
+        .collect();
+    rows.sort_unstable();
+    rows.dedup();
+    rows
 }
 
 #[cfg(test)]
@@ -308,33 +346,64 @@ mod line_tests {
         assert!((line_texel_spacing(&surface, &lines).unwrap() - 0.025).abs() < 1e-6);
     }
 
+    /// The atlas rows every ring line of `piece` inks.
+    fn ring_rows(piece: Piece) -> Vec<u32> {
+        let (t, a) = (crate::atlas::TORSO.y, crate::atlas::arm_region(1.0).y);
+        let rows = |first: f32| [first as u32, first as u32 + 1];
+        match piece {
+            Piece::Torso => [crate::atlas::COLLAR_LINE_ROW]
+                .into_iter()
+                .chain(crate::atlas::BELT_ROWS)
+                .flat_map(|y| rows(t + y))
+                .collect(),
+            Piece::ArmLeft | Piece::ArmRight => rows(a + crate::atlas::CUFF_LINE_ROW).to_vec(),
+            _ => Vec::new(),
+        }
+    }
+
     #[test]
-    fn ring_lines_stop_short_of_the_uv_seam() {
+    fn ring_lines_run_on_across_the_uv_seam() {
         let profile = Profile::ggxrd();
         let lines = lines();
         for data in clean_pieces(&profile) {
-            let hits = seam_ink(&data.surface, &lines);
+            let name = data.piece.name();
+            let samples = seam_ink(&data.surface, &lines);
+            let jumps: Vec<_> = samples.iter().filter(|s| s.ink_a != s.ink_b).collect();
             assert!(
-                hits.is_empty(),
-                "{}: seam over ink at {:?}",
-                data.piece.name(),
-                &hits[..1]
+                jumps.is_empty(),
+                "{name}: the line jumps at the seam: {:?}",
+                &jumps[..1]
+            );
+            assert_eq!(
+                lines_across_seams(&data.surface, &lines),
+                ring_rows(data.piece),
+                "{name}"
             );
         }
     }
 
     #[test]
-    fn seam_ink_finds_a_line_drawn_across_the_seam() {
-        // The twin that fails: the belt drawn over the full width of the torso region.
+    fn a_ring_that_stops_short_of_the_seam_or_on_one_side_is_caught() {
+        // The twins that fail: the belt's top line stopping a texel short of
+        // the seam on both sides, or ending one texel early on the right.
         let profile = Profile::ggxrd();
-        let mut spec = crate::atlas::line_spec();
-        let y = crate::atlas::TORSO.y + crate::atlas::BELT_ROWS[0];
-        spec["segments"]
-            .as_array_mut()
-            .unwrap()
-            .push(serde_json::json!({ "from": [0, y as u32], "to": [128, y as u32], "width": 2 }));
-        let lines = crate::atlas::render_lines(&spec);
         let torso = &clean_pieces(&profile)[Piece::Torso.mesh()];
-        assert!(!seam_ink(&torso.surface, &lines).is_empty());
+        let y = crate::atlas::TORSO.y + crate::atlas::BELT_ROWS[0];
+        let with_belt = |from: u32, to: u32| {
+            let mut spec = crate::atlas::line_spec();
+            let segments = spec["segments"].as_array_mut().unwrap();
+            segments.retain(|s| s["from"][1] != y as u32);
+            segments.push(
+                serde_json::json!({ "from": [from, y as u32], "to": [to, y as u32], "width": 2 }),
+            );
+            crate::atlas::render_lines(&spec)
+        };
+        let short = with_belt(2, 126);
+        let crossing = lines_across_seams(&torso.surface, &short);
+        assert!(!crossing.contains(&(y as u32)), "{crossing:?}");
+        let one_sided = with_belt(0, 127);
+        assert!(seam_ink(&torso.surface, &one_sided)
+            .iter()
+            .any(|s| s.ink_a != s.ink_b));
     }
 }

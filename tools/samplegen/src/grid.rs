@@ -4,6 +4,12 @@
 //! texture fall exactly on rings and columns of mesh edges (CONVENTIONS.md §6:
 //! the topology follows the drawn lines).
 //!
+//! Each region is a cell of the atlas; its UV island stays [`GUTTER`] texels
+//! inside the cell on every side, so neighbouring islands are two gutters
+//! apart and no island touches the texture's edge: bilinear filtering at an
+//! island's border reads only its own cell (the gutter texels are painted
+//! with the island's colours and lines), however the sampler wraps.
+//!
 //! A row may be a pole (all its columns meet in one point: no degenerate
 //! triangles are emitted there) or a hard edge (two vertex rings at one
 //! position, one per side, so each side gets its own smoothing group). The
@@ -15,6 +21,9 @@ use glam::Vec3;
 
 /// Side of the square texture atlas every sample texture uses, in texels.
 pub const ATLAS: u32 = 256;
+
+/// Texels between a UV island and the edge of its atlas cell, on every side.
+pub const GUTTER: f32 = 1.0;
 
 /// A rectangle of the atlas, in texels.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -34,12 +43,19 @@ impl Region {
     pub const fn new(x: f32, y: f32, w: f32, h: f32) -> Region {
         Region { x, y, w, h }
     }
+
+    /// The region's texel row (from its top) of lattice parameter `t`: the
+    /// island runs from row [`GUTTER`] (t = 0) to `h − GUTTER` (t = 1).
+    pub fn island_row(&self, t: f32) -> f32 {
+        GUTTER + t * (self.h - 2.0 * GUTTER)
+    }
 }
 
 /// One ring of the lattice.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Row {
-    /// Texel row inside the region (0 at the region's top).
+    /// Texel row inside the region (0 at the region's top; the island's
+    /// first row is [`GUTTER`]).
     pub texel: f32,
     /// The ring is a hard edge: split into two vertex rings.
     pub hard: bool,
@@ -56,7 +72,7 @@ pub struct Surface {
     pub uvs: Vec<[f32; 2]>,
     /// Smoothing group of each vertex: hard rows start a new group.
     pub groups: Vec<u32>,
-    /// Lattice parameter `t` in [0, 1] (row position) of each vertex.
+    /// Lattice parameter `t` in [0, 1] (row position on the island) of each vertex.
     pub t: Vec<f32>,
     /// Triangle list.
     pub indices: Vec<u32>,
@@ -84,41 +100,45 @@ impl Surface {
     }
 }
 
-/// Rows every `step` texels from 0 to `height`, poles at both ends, plus the
-/// `extra` rows, with `hard` rows marked. Duplicates are merged.
-pub fn rows(height: f32, step: f32, extra: &[f32], hard: &[f32]) -> Vec<Row> {
-    let mut texels: Vec<f32> = (0..)
+/// The grid lines of an island from [`GUTTER`] to `size − GUTTER`: both
+/// ends, every multiple of `step` (counted from the cell's edge) between
+/// them, and `extra`, sorted, duplicates merged.
+fn grid_lines(size: f32, step: f32, extra: &[f32]) -> Vec<f32> {
+    let (first, last) = (GUTTER, size - GUTTER);
+    let mut lines: Vec<f32> = (1..)
         .map(|k| k as f32 * step)
-        .take_while(|&v| v <= height)
+        .take_while(|&v| v < last)
+        .filter(|&v| v > first)
+        .chain([first, last])
         .chain(extra.iter().copied())
-        .chain(hard.iter().copied())
         .collect();
-    texels.sort_by(f32::total_cmp);
-    texels.dedup();
-    texels
+    lines.sort_by(f32::total_cmp);
+    lines.dedup();
+    lines
+}
+
+/// Rows of an island of a region `height` texels tall (see [`grid_lines`]),
+/// poles at both ends, plus the `extra` rows, with `hard` rows marked.
+pub fn rows(height: f32, step: f32, extra: &[f32], hard: &[f32]) -> Vec<Row> {
+    let all: Vec<f32> = extra.iter().chain(hard).copied().collect();
+    grid_lines(height, step, &all)
         .into_iter()
         .map(|texel| Row {
             texel,
             hard: hard.contains(&texel),
-            pole: texel == 0.0 || texel == height,
+            pole: texel == GUTTER || texel == height - GUTTER,
         })
         .collect()
 }
 
-/// Columns every `step` texels from 0 to `width`, plus `extra`.
+/// Columns of an island of a region `width` texels wide (see [`grid_lines`]), plus `extra`.
 pub fn columns(width: f32, step: f32, extra: &[f32]) -> Vec<f32> {
-    let mut cols: Vec<f32> = (0..)
-        .map(|k| k as f32 * step)
-        .take_while(|&v| v <= width)
-        .chain(extra.iter().copied())
-        .collect();
-    cols.sort_by(f32::total_cmp);
-    cols.dedup();
-    cols
+    grid_lines(width, step, extra)
 }
 
 /// Builds the lattice: `place(t, s)` gives the position for row parameter
-/// `t` = texel / height and column parameter `s` = texel / width in [0, 1).
+/// `t` and column parameter `s` in [0, 1) over the island (`t` = 0 at row
+/// [`GUTTER`], 1 at `height − GUTTER`; likewise `s` across).
 pub fn build(
     region: Region,
     rows: &[Row],
@@ -132,7 +152,7 @@ pub fn build(
     let mut rings: Vec<(usize, usize)> = Vec::with_capacity(rows.len());
     let mut group = 0u32;
     for row in rows {
-        let t = row.texel / region.h;
+        let t = (row.texel - GUTTER) / (region.h - 2.0 * GUTTER);
         // Adding zero turns -0.0 into 0.0, so printed positions stay tidy.
         let place = |t: f32, s: f32| place(t, s) + Vec3::ZERO;
         let ring_positions: Vec<Vec3> = if row.pole {
@@ -140,7 +160,7 @@ pub fn build(
         } else {
             let mut ring: Vec<Vec3> = cols[..ncols - 1]
                 .iter()
-                .map(|&c| place(t, c / region.w))
+                .map(|&c| place(t, (c - GUTTER) / (region.w - 2.0 * GUTTER)))
                 .collect();
             ring.push(ring[0]);
             ring
@@ -238,6 +258,12 @@ mod tests {
         }
         // 4 bands of 8 quads, the 2 pole bands give one triangle per quad.
         assert_eq!(s.indices.len() / 3, 8 * 2 * 2 + 8 * 2);
+        // The island keeps its gutter inside the region.
+        for uv in &s.uvs {
+            let (x, y) = (uv[0] * 256.0, uv[1] * 256.0);
+            assert!((GUTTER..=32.0 - GUTTER).contains(&x), "{x}");
+            assert!((GUTTER..=16.0 - GUTTER).contains(&y), "{y}");
+        }
     }
 
     #[test]

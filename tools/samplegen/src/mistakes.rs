@@ -1,7 +1,9 @@
 //! The seeded-mistake copy of the character: the mistakes a technical artist
-//! or an exporter makes with cel-shading vertex data, one per lint rule, each
-//! confined to one piece so that each finding points at its own accessor.
-//! The table in samples/README.md is generated from [`MISTAKES`].
+//! or an exporter makes with cel-shading vertex data and UV layouts, one per
+//! rule of `celkit lint` and one for the seams of `celkit lines check`, each
+//! confined to one piece and one attribute so that each finding points at
+//! its own accessor. The table in samples/README.md is generated from
+//! [`MISTAKES`].
 
 use cel_profile::{Profile, VertexColor};
 use glam::Vec3;
@@ -10,11 +12,32 @@ use crate::atlas;
 use crate::body::{smoothstep, Piece, HEAD_CENTRE};
 use crate::character::{ColorFormat, PieceData};
 
+/// The command whose rule catches a mistake.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Checker {
+    /// `celkit lint`.
+    Lint,
+    /// `celkit lines check`.
+    LinesCheck,
+}
+
+impl Checker {
+    /// The command as the README's table names it.
+    pub fn command(self) -> &'static str {
+        match self {
+            Checker::Lint => "lint",
+            Checker::LinesCheck => "lines check",
+        }
+    }
+}
+
 /// One seeded mistake.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Mistake {
-    /// The lint rule that must catch it.
+    /// The rule that must catch it.
     pub code: &'static str,
+    /// The command that runs the rule.
+    pub checker: Checker,
     /// The piece it is on.
     pub piece: Piece,
     /// The attribute the finding points at (for a missing attribute, where
@@ -36,62 +59,86 @@ impl Mistake {
 }
 
 /// Every seeded mistake, in mesh order.
-pub const MISTAKES: [Mistake; 10] = [
+pub const MISTAKES: [Mistake; 12] = [
     Mistake {
+        checker: Checker::Lint,
         code: "COLOR_RANGE",
         piece: Piece::Head,
         attribute: "COLOR_0",
         what: "Head: R painted up to 1.3 on both cheeks with an additive brush; float COLOR_0 outside [0, 1].",
     },
     Mistake {
+        checker: Checker::Lint,
         code: "COLOR_SRGB_SUSPECT",
         piece: Piece::Hair,
         attribute: "COLOR_0",
         what: "Hair cap: R, G and B exported as sRGB colour and decoded to linear; G reads 0.216 instead of 0.5 (A untouched).",
     },
     Mistake {
+        checker: Checker::Lint,
         code: "OUTLINE_BURIED",
         piece: Piece::Bangs,
         attribute: "COLOR_0",
         what: "Bangs: B raised to 0.8 along most of each strand to erase crease lines, but A left at about 0.5; the hull sinks behind the forehead.",
     },
     Mistake {
+        checker: Checker::Lint,
+        code: "TEXTURE_BLEED",
+        piece: Piece::Bangs,
+        attribute: "TEXCOORD_0",
+        what: "Bangs: the first four strands' UV islands stretched to the right edge of their atlas cells, one texel from the next strand's island: each strand's border reads its neighbour's texels.",
+    },
+    Mistake {
+        checker: Checker::Lint,
         code: "COLOR_UNPAINTED",
         piece: Piece::BackHair,
         attribute: "COLOR_0",
         what: "Back hair strands: every vertex at the same RGBA (the standard values); nothing was painted.",
     },
     Mistake {
+        checker: Checker::Lint,
         code: "CONTROL_SEAM",
         piece: Piece::Torso,
         attribute: "COLOR_0",
         what: "Torso: A is 0.15 higher on the right-hand copies of the UV seam down the back (below the collar), so the outline tears along the seam.",
     },
     Mistake {
+        checker: Checker::LinesCheck,
+        code: "LINE_STOPS_AT_SEAM",
+        piece: Piece::Torso,
+        attribute: "TEXCOORD_0",
+        what: "Torso: the neck and collar rows unwrapped two texels wider on each side, so the collar line, drawn for the narrower layout, stops a texel short of the UV seam on both sides: a gap in the line at the back.",
+    },
+    Mistake {
+        checker: Checker::Lint,
         code: "HULL_CRACK",
         piece: Piece::ArmLeft,
         attribute: "NORMAL",
         what: "Left arm: _OUTLINE_NORMAL dropped; the cuff's hard rims split the shading normals where A > 0.",
     },
     Mistake {
+        checker: Checker::Lint,
         code: "THICKNESS_JUMP",
         piece: Piece::ArmRight,
         attribute: "COLOR_0",
         what: "Right arm: A steps from 0.5 to 0.9 across one ring of edges at the elbow (a hard brush).",
     },
     Mistake {
+        checker: Checker::Lint,
         code: "COLOR_NO_ALPHA",
         piece: Piece::HandLeft,
         attribute: "COLOR_0",
         what: "Left fist: COLOR_0 exported as float VEC3, so A reads 1.0 (the thickest outline).",
     },
     Mistake {
+        checker: Checker::Lint,
         code: "COLOR_MISSING",
         piece: Piece::HandRight,
         attribute: "COLOR_0",
         what: "Right fist: the exporter dropped COLOR_0.",
     },
     Mistake {
+        checker: Checker::Lint,
         code: "OUTLINE_SUBPIXEL",
         piece: Piece::HairTuft,
         attribute: "COLOR_0",
@@ -106,6 +153,41 @@ pub fn srgb_to_linear(v: f32) -> f32 {
         v / 12.92
     } else {
         crate::det::powf((v + 0.055) / 1.055, 2.4)
+    }
+}
+
+/// The atlas size as a float.
+const ATLAS: f32 = crate::grid::ATLAS as f32;
+
+/// `TEXTURE_BLEED`: the right edge of the first four bangs' islands moved
+/// onto the edge of their cells, one texel from the next strand's island
+/// (the last strand keeps its gutter, so only the bangs meet each other).
+fn stretch_bangs(uvs: &mut [[f32; 2]]) {
+    let g = crate::grid::GUTTER;
+    for uv in uvs {
+        for k in 0..atlas::BANGS - 1 {
+            let cell = atlas::strand_region(k);
+            if uv[0] * ATLAS == cell.x + cell.w - g {
+                uv[0] = (cell.x + cell.w) / ATLAS;
+            }
+        }
+    }
+}
+
+/// `LINE_STOPS_AT_SEAM`: the neck and collar rows (those unwrapped onto
+/// the narrow span) spread two texels further on each side, so the island
+/// runs a texel past the ends of the collar line drawn for the narrow span
+/// (ink to the cell's edge, the island's edge a gutter inside it).
+fn widen_neck(uvs: &mut [[f32; 2]]) {
+    let r = atlas::TORSO;
+    let centre = (r.x + r.w * 0.5) / ATLAS;
+    let narrow = atlas::NECK_SPAN - 2.0 * crate::grid::GUTTER;
+    for uv in uvs {
+        let row = uv[1] * ATLAS - r.y;
+        let half = atlas::torso_span(row) * 0.5 - crate::grid::GUTTER;
+        if row <= atlas::NECK_SPAN_ROWS[0] && half > 0.0 {
+            uv[0] = centre + (uv[0] - centre) * (narrow + 4.0) / narrow;
+        }
     }
 }
 
@@ -148,24 +230,27 @@ pub fn apply(data: &mut PieceData, profile: &Profile) {
                     k.outline_z_offset = 0.8 * (1.0 - smoothstep(0.6, 1.0, t))
                 });
             }
+            stretch_bangs(&mut data.surface.uvs);
         }
         Piece::BackHair => {
             let standard = VertexColor::standard(layout).to_rgba(layout);
             data.colors.iter_mut().for_each(|c| *c = standard);
         }
         Piece::Torso => {
-            let seam_u = (atlas::TORSO.x + atlas::TORSO.w) / crate::grid::ATLAS as f32;
+            let seam_u =
+                (atlas::TORSO.x + atlas::TORSO.w - crate::grid::GUTTER) / crate::grid::ATLAS as f32;
             for (c, uv) in data.colors.iter_mut().zip(&s.uvs) {
                 if uv[0] == seam_u {
                     edit(c, &|k| k.outline_thickness += 0.15);
                 }
             }
+            widen_neck(&mut data.surface.uvs);
         }
         Piece::ArmLeft => data.outline = None,
         Piece::ArmRight => {
-            let h = atlas::arm_region(-1.0).h;
+            let arm = atlas::arm_region(-1.0);
             for (c, &t) in data.colors.iter_mut().zip(&s.t) {
-                if t * h > 56.0 {
+                if arm.island_row(t) > 56.0 {
                     edit(c, &|k| k.outline_thickness += 0.4);
                 }
             }
@@ -194,9 +279,47 @@ mod tests {
     }
 
     #[test]
-    fn one_mistake_per_piece_in_mesh_order() {
-        for (k, m) in MISTAKES.iter().enumerate() {
-            assert_eq!(m.piece.mesh(), k, "{}", m.code);
+    fn one_mistake_per_rule_and_accessor_in_mesh_order() {
+        let mut seen = std::collections::BTreeSet::new();
+        for pair in MISTAKES.windows(2) {
+            assert!(pair[0].piece.mesh() <= pair[1].piece.mesh(), "{pair:?}");
+        }
+        for m in &MISTAKES {
+            assert!(seen.insert(m.code), "{} twice", m.code);
+            assert!(
+                MISTAKES
+                    .iter()
+                    .filter(|o| o.pointer() == m.pointer() && o.checker == m.checker)
+                    .count()
+                    == 1,
+                "{}: two mistakes on {}",
+                m.code,
+                m.pointer()
+            );
+        }
+        // Every piece carries one.
+        let pieces: std::collections::BTreeSet<usize> =
+            MISTAKES.iter().map(|m| m.piece.mesh()).collect();
+        assert_eq!(pieces.len(), Piece::ALL.len());
+    }
+
+    #[test]
+    fn the_layout_mistakes_move_only_their_own_uvs() {
+        let (clean, bad, _) = seeded();
+        for (c, b) in clean.iter().zip(&bad) {
+            let moved = c
+                .surface
+                .uvs
+                .iter()
+                .zip(&b.surface.uvs)
+                .filter(|(x, y)| x != y)
+                .count();
+            match c.piece {
+                // The four stretched bangs' right-hand columns: 33 rows of vertices each.
+                Piece::Bangs => assert_eq!(moved, 4 * 9, "bangs"),
+                Piece::Torso => assert!(moved > 0, "torso"),
+                _ => assert_eq!(moved, 0, "{}", c.piece.name()),
+            }
         }
     }
 

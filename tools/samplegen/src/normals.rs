@@ -65,12 +65,14 @@ mod tests {
     fn can() -> Surface {
         let rows = rows(12.0, 2.0, &[], &[2.0, 10.0]);
         let cols = columns(16.0, 2.0, &[]);
-        build(Region::new(0.0, 0.0, 16.0, 12.0), &rows, &cols, |t, s| {
+        let region = Region::new(0.0, 0.0, 16.0, 12.0);
+        build(region, &rows, &cols, |t, s| {
             let phi = std::f32::consts::TAU * s;
-            let (r, y) = match t {
-                t if t <= 2.0 / 12.0 => (t * 6.0, 1.0),
-                t if t >= 10.0 / 12.0 => ((1.0 - t) * 6.0, -1.0),
-                t => (1.0, 1.0 - 2.0 * (t - 2.0 / 12.0) / (8.0 / 12.0)),
+            // Caps from the poles (rows 1 and 11) to the rims (rows 2 and 10).
+            let (r, y) = match region.island_row(t) {
+                row if row <= 2.0 => (row - 1.0, 1.0),
+                row if row >= 10.0 => (11.0 - row, -1.0),
+                row => (1.0, 1.0 - 2.0 * (row - 2.0) / 8.0),
             };
             Vec3::new(r * phi.sin(), y, r * phi.cos())
         })

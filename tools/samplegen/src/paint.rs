@@ -102,7 +102,7 @@ pub fn paint(piece: Piece, p: Vec3, t: f32, profile: &Profile) -> VertexColor {
         }
         Piece::ArmLeft | Piece::ArmRight => {
             c.shadow_offset = 1.0 - 0.45 * armpit(p);
-            let row = t * crate::atlas::arm_region(1.0).h;
+            let row = crate::atlas::arm_region(1.0).island_row(t);
             c.outline_thickness =
                 0.5 + 0.08 * det::exp(-((row - body::CUFF_RIMS[1]) / 6.0).powi(2));
         }

@@ -58,7 +58,15 @@ pub fn render(clean: &[PieceData], profile: &Profile, textures: &Textures) -> St
     let b_of = |p: Piece| figures[p.mesh()].max_b;
     let mistakes: Vec<String> = crate::mistakes::MISTAKES
         .iter()
-        .map(|m| format!("| {} | {} | {} |", m.code, m.pointer(), m.what))
+        .map(|m| {
+            format!(
+                "| {} | {} | {} | {} |",
+                m.code,
+                m.checker.command(),
+                m.pointer(),
+                m.what
+            )
+        })
         .collect();
     let lines: Vec<String> = crate::atlas::line_notes()
         .iter()
@@ -68,6 +76,7 @@ pub fn render(clean: &[PieceData], profile: &Profile, textures: &Textures) -> St
     TEMPLATE
         .replace("{{TRIANGLES}}", &triangles.to_string())
         .replace("{{MESHES}}", &clean.len().to_string())
+        .replace("{{GUTTER}}", &crate::grid::GUTTER.to_string())
         .replace("{{PIECES}}", &pieces.join("\n"))
         .replace("{{A_FLOOR}}", &format!("{:.2}", a_floor(profile, g)))
         .replace("{{MAX_JUMP}}", &format!("{max_jump:.3}"))
