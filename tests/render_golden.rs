@@ -1,6 +1,8 @@
-//! Golden images of `celkit render`: the samples (shaded, hull and post
-//! outlines, a contact sheet), two real models, and every debug view of the
-//! seeded-mistake sample with a fixed findings report.
+//! Golden images of `celkit render`: the samples (shaded from the front,
+//! the back and the side, hull and post outlines, a contact sheet), two real
+//! models, and every debug view of the seeded-mistake sample with a fixed
+//! findings report. (What the back view must not show, a stripe or a broken
+//! line at the UV seams, is measured in `render_seams`.)
 //!
 //! Tolerance: a pixel matches when every RGBA channel is within 3/255 of the
 //! golden; at most 0.5 % of the pixels may miss. Re-bless deliberately with
@@ -77,6 +79,16 @@ fn golden_samples() {
         "character.png",
         &sample("character.gltf"),
         &["--size", "128x128"],
+    );
+    check(
+        "character_back.png",
+        &sample("character.gltf"),
+        &["--size", "128x128", "--view", "back"],
+    );
+    check(
+        "character_side.png",
+        &sample("character.gltf"),
+        &["--size", "128x128", "--view", "side"],
     );
     check(
         "character_post.png",

@@ -22,6 +22,7 @@ mod lint_samples;
 mod output_safety;
 mod render_cli;
 mod render_golden;
+mod render_seams;
 mod report_shape;
 mod rules_doc;
 mod samples;

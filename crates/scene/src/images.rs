@@ -72,7 +72,9 @@ impl Scene {
             reason,
         };
         match self.images.get(index).map(|i| &i.source) {
-            Some(ImageSource::File(path)) => header_size(regular_reader(path)?).map_err(image_error),
+            Some(ImageSource::File(path)) => {
+                header_size(regular_reader(path)?).map_err(image_error)
+            }
             Some(_) => header_size(Cursor::new(self.image_bytes(index)?)).map_err(image_error),
             None => Err(self.image_error(index, "image does not exist")),
         }
@@ -264,7 +266,9 @@ mod tests {
         assert!(scene.image_size(2).is_err());
         let sidecar = dir.path().join("header_only.png");
         assert_eq!(scene.sidecar_size(&sidecar).unwrap(), (64, 32));
-        let e = scene.sidecar_size(&dir.path().join("missing.png")).unwrap_err();
+        let e = scene
+            .sidecar_size(&dir.path().join("missing.png"))
+            .unwrap_err();
         assert!(e.to_string().contains("missing.png"), "{e}");
     }
 }
