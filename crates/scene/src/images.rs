@@ -271,4 +271,32 @@ mod tests {
             .unwrap_err();
         assert!(e.to_string().contains("missing.png"), "{e}");
     }
+
+    #[test]
+    fn releasing_attribute_buffers_keeps_the_ones_images_live_in() {
+        use base64::Engine;
+        // Buffer 0 holds attribute bytes, buffer 1 a PNG in a buffer view.
+        let png = png_header(16, 8);
+        let uri = |bytes: &[u8]| {
+            format!(
+                "data:application/octet-stream;base64,{}",
+                base64::engine::general_purpose::STANDARD.encode(bytes)
+            )
+        };
+        let document = serde_json::json!({
+            "asset": {"version": "2.0"},
+            "buffers": [
+                {"byteLength": 12, "uri": uri(&[0; 12])},
+                {"byteLength": png.len(), "uri": uri(&png)}
+            ],
+            "bufferViews": [{"buffer": 1, "byteLength": png.len()}],
+            "images": [{"bufferView": 0, "mimeType": "image/png"}]
+        });
+        let path = Path::new("embedded.gltf");
+        let mut scene = Scene::from_document(path, false, document, None).unwrap();
+        scene.release_attribute_buffers();
+        assert!(scene.buffers[0].is_empty());
+        assert_eq!(scene.buffers[1], png);
+        assert_eq!(scene.image_size(0).unwrap(), (16, 8));
+    }
 }
