@@ -1,28 +1,16 @@
-//! Which texels the filter reads for a triangle, and where two islands read
-//! the same ones.
+//! Which texels the filter reads for a triangle.
 //!
 //! Bilinear filtering at a point reads the texels whose centre lies less
 //! than one texel away along each axis (nearest: the texel under the point,
 //! half a texel), so a triangle reads every texel whose centre is within
-//! that open square of it (a separating-axis test per texel). At mip level
+//! that open square of it: row by row, the texels whose centre lies in the
+//! triangle's extent along the row's band, widened by the radius. At mip level
 //! L the same holds in level-L texels, each the box average of 2^L × 2^L
 //! texels below it. Texel indices outside the image go through the
 //! sampler's wrap mode; a texel reached that way is reached across the
 //! texture's edge.
-//!
-//! A triangle reading level L needs every level-0 texel under the level-L
-//! texels it reads to hold its island's colour, and so does every triangle
-//! reading a lower level for the texels it reads there. So, level by level
-//! (only up to the highest level any triangle reads), each triangle reading
-//! that level claims its texels, and each triangle reading a lower level
-//! claims the level's texels above its own: a texel claimed by two groups,
-//! at least one of them reading that level, is a bleed for both triangles.
-//! Two claims that both come from lower levels meet (if at all) at a lower
-//! level, where they are found.
 
 use cel_sampling::Wrap;
-
-use super::triangles::TriangleSet;
 
 /// Slack for points on a boundary, in texels: a texel centre exactly one
 /// texel from a sample gets weight 0 and is not read.
@@ -69,14 +57,14 @@ impl Level {
     }
 
     /// The texel of this level above texel `index` of `lower` (a lower level).
-    fn above(&self, lower: &Level, index: usize) -> usize {
+    pub fn above(&self, lower: &Level, index: usize) -> usize {
         let (x, y) = (index % lower.width as usize, index / lower.width as usize);
         let up = |v: usize, from: u32, to: u32| (v as u64 * to as u64 / from as u64) as usize;
         up(y, lower.height, self.height) * self.width as usize + up(x, lower.width, self.width)
     }
 
     /// The level-0 texel at this level's texel `index` (its top-left one).
-    fn base_texel(&self, index: usize) -> [u32; 2] {
+    pub fn base_texel(&self, index: usize) -> [u32; 2] {
         let (x, y) = (index % self.width as usize, index / self.width as usize);
         [
             (x as f64 / self.scale[0]) as u32,
@@ -93,59 +81,42 @@ fn candidates(lo: f64, hi: f64, r: f64, size: u32) -> Option<std::ops::RangeIncl
     (last - first <= size as i64 + 2).then_some(first..=last)
 }
 
-/// True when the open square of half-size `r` around `c` meets triangle `t`
-/// (separating axes: x, y and the three edge normals).
-fn reaches(t: &[[f64; 2]; 3], c: [f64; 2], r: f64) -> bool {
-    let separated = |n: [f64; 2], half: f64| {
-        let length = n[0].hypot(n[1]);
-        if length == 0.0 {
-            return false;
-        }
-        let proj = t.map(|p| n[0] * p[0] + n[1] * p[1]);
-        let (lo, hi) = (
-            proj.iter().copied().fold(f64::INFINITY, f64::min),
-            proj.iter().copied().fold(f64::NEG_INFINITY, f64::max),
-        );
-        let centre = n[0] * c[0] + n[1] * c[1];
-        hi <= centre - half + EPS * length || lo >= centre + half - EPS * length
+/// The x-extent of triangle `t` within the rows `lo..=hi` (one row when
+/// they are equal), or `None` where it does not reach them.
+fn x_extent(t: &[[f64; 2]; 3], lo: f64, hi: f64) -> Option<(f64, f64)> {
+    let (mut min, mut max) = (f64::INFINITY, f64::NEG_INFINITY);
+    let mut take = |x: f64| {
+        min = min.min(x);
+        max = max.max(x);
     };
-    if separated([1.0, 0.0], r) || separated([0.0, 1.0], r) {
-        return false;
-    }
-    (0..3).all(|k| {
+    for k in 0..3 {
         let (a, b) = (t[k], t[(k + 1) % 3]);
-        let n = [a[1] - b[1], b[0] - a[0]];
-        !separated(n, r * (n[0].abs() + n[1].abs()))
-    })
-}
-
-/// True when `c` lies strictly inside triangle `t` (either winding).
-fn strictly_inside(t: &[[f64; 2]; 3], c: [f64; 2]) -> bool {
-    let side = |a: [f64; 2], b: [f64; 2]| {
-        let length = (b[0] - a[0]).hypot(b[1] - a[1]);
-        let s = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
-        if s > EPS * length {
-            1
-        } else if s < -EPS * length {
-            -1
-        } else {
-            0
+        if (lo..=hi).contains(&a[1]) {
+            take(a[0]);
         }
-    };
-    let s = [side(t[0], t[1]), side(t[1], t[2]), side(t[2], t[0])];
-    s == [1, 1, 1] || s == [-1, -1, -1]
+        for y in [lo, hi] {
+            if (a[1] - y) * (b[1] - y) < 0.0 {
+                take(a[0] + (y - a[1]) / (b[1] - a[1]) * (b[0] - a[0]));
+            }
+        }
+    }
+    (min <= max).then_some((min, max))
 }
 
-/// The texels of `level` (wrapped by `wrap`, each once) whose centre passes
-/// `test` against the level-0 triangle `texel`, searching within `r` of it;
-/// each with whether it was reached across the texture's edge.
-fn texels_where(
+/// Calls `found` with each texel of `level` (wrapped by `wrap`; a texel may
+/// come more than once where the triangle wraps onto itself) whose centre
+/// lies less than `r` texels from the level-0 triangle `texel` along each
+/// axis (the open square of half-size `r` around the centre meets the
+/// triangle), or, for `r` = 0, strictly inside it; and whether it was
+/// reached across the texture's edge. Row by row: the triangle's x-extent
+/// within the row's band, widened by `r`.
+fn texels_within(
     texel: &[[f64; 2]; 3],
     level: &Level,
     wrap: [Wrap; 2],
     r: f64,
-    test: impl Fn(&[[f64; 2]; 3], [f64; 2]) -> bool,
-) -> Vec<(usize, bool)> {
+    mut found: impl FnMut(usize, bool),
+) {
     let t = level.scaled(texel);
     let bound = |k: usize| {
         let lo = t.iter().map(|p| p[k]).fold(f64::INFINITY, f64::min);
@@ -153,175 +124,134 @@ fn texels_where(
         (lo, hi)
     };
     let ((x0, x1), (y0, y1)) = (bound(0), bound(1));
-    let (Some(xs), Some(ys)) = (
+    let (Some(_), Some(ys)) = (
         candidates(x0, x1, r, level.width),
         candidates(y0, y1, r, level.height),
     ) else {
         // It tiles the texture: it reads all of it.
-        return (0..level.texels()).map(|i| (i, false)).collect();
+        (0..level.texels()).for_each(|i| found(i, false));
+        return;
     };
-    let mut out = Vec::new();
+    let (w, h) = (level.width as i64, level.height as i64);
     for y in ys {
-        for x in xs.clone() {
-            if !test(&t, [x as f64 + 0.5, y as f64 + 0.5]) {
-                continue;
-            }
-            let (wx, wy) = (
-                wrap[0].texel(x, level.width),
-                wrap[1].texel(y, level.height),
+        let cy = y as f64 + 0.5;
+        let (lo, hi) = if r > 0.0 {
+            (cy - r + EPS, cy + r - EPS)
+        } else {
+            (cy, cy)
+        };
+        let Some((xmin, xmax)) = x_extent(&t, lo, hi) else {
+            continue;
+        };
+        if r == 0.0 && !(y0 + EPS < cy && cy < y1 - EPS) {
+            continue;
+        }
+        // Texel centres x + ½ strictly inside (xmin − r, xmax + r), by more than EPS.
+        let first = (xmin - r + EPS - 0.5).floor() as i64 + 1;
+        let last = (xmax + r - EPS - 0.5).ceil() as i64 - 1;
+        let wy = wrap[1].texel(y, level.height) as usize;
+        for x in first..=last {
+            let across = x < 0 || x >= w || y < 0 || y >= h;
+            found(
+                wy * level.width as usize + wrap[0].texel(x, level.width) as usize,
+                across,
             );
-            let across = x < 0 || x >= level.width as i64 || y < 0 || y >= level.height as i64;
-            out.push((wy as usize * level.width as usize + wx as usize, across));
         }
     }
-    out.sort_unstable();
-    out.dedup_by_key(|(i, _)| *i);
-    out
 }
 
-/// The texels of `level` the filter reads for samples on the level-0
-/// triangle `texel`: centres within `radius` texels (1 bilinear, ½ nearest).
+/// Calls `found` with each texel of `level` the filter reads for samples
+/// on the level-0 triangle `texel` (centres within `radius` texels: 1
+/// bilinear, ½ nearest), and whether it is reached across the edge.
 pub fn reach(
     texel: &[[f64; 2]; 3],
     level: &Level,
     wrap: [Wrap; 2],
     radius: f64,
-) -> Vec<(usize, bool)> {
-    texels_where(texel, level, wrap, radius, |t, c| reaches(t, c, radius))
+    found: impl FnMut(usize, bool),
+) {
+    texels_within(texel, level, wrap, radius, found)
 }
 
-/// The texels of `level` whose centre lies strictly inside the level-0 triangle `texel`.
-pub fn inside(texel: &[[f64; 2]; 3], level: &Level, wrap: [Wrap; 2]) -> Vec<usize> {
-    texels_where(texel, level, wrap, 0.0, strictly_inside)
-        .into_iter()
-        .map(|(i, _)| i)
-        .collect()
+/// Calls `found` with each texel of `level` whose centre lies strictly
+/// inside the level-0 triangle `texel`.
+pub fn inside(texel: &[[f64; 2]; 3], level: &Level, wrap: [Wrap; 2], mut found: impl FnMut(usize)) {
+    texels_within(texel, level, wrap, 0.0, |i, _| found(i))
 }
 
-/// A triangle's filter reads texels another island reads too.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Bleed {
-    /// The lowest mip level where it happens.
-    pub level: u32,
-    /// A level-0 texel where it happens.
-    pub texel: [u32; 2],
-    /// The other triangle (index in the set).
-    pub other: usize,
-    /// This triangle reaches the texel across the texture's edge.
-    pub across_edge: bool,
-}
+#[cfg(test)]
+mod tests {
+    use super::*;
 
-/// Where two groups claim one texel of a level: the first triangle reading
-/// it at the level, and the first of another group to read it there or to
-/// need it from a lower level.
-#[derive(Debug, Clone, Copy)]
-struct Conflict {
-    first: usize,
-    full: Option<usize>,
-    lower: Option<usize>,
-}
-
-const NONE: u32 = u32::MAX;
-
-/// Every triangle's claims on `level`: the texels it reads there when it
-/// reads that level (`full`), else the level's texels above those it reads
-/// at its own level; each with whether it reached it across the edge.
-fn claims(set: &TriangleSet, i: usize, level: &Level) -> (bool, Vec<(usize, bool)>) {
-    let t = &set.triangles[i];
-    let wrap = set.uses[t.usage].sampling.wrap;
-    let radius = if set.uses[t.usage].sampling.nearest {
-        0.5
-    } else {
-        1.0
-    };
-    if t.level >= level.number {
-        return (true, reach(&t.texel, level, wrap, radius));
+    /// The open square of half-size `r` around `c` meets triangle `t`, by
+    /// separating axes (x, y and the edge normals): the definition the row
+    /// scan must agree with.
+    fn meets(t: &[[f64; 2]; 3], c: [f64; 2], r: f64) -> bool {
+        let separated = |n: [f64; 2], half: f64| {
+            let length = n[0].hypot(n[1]);
+            if length == 0.0 {
+                return false;
+            }
+            let proj = t.map(|p| n[0] * p[0] + n[1] * p[1]);
+            let lo = proj.iter().copied().fold(f64::INFINITY, f64::min);
+            let hi = proj.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            let centre = n[0] * c[0] + n[1] * c[1];
+            hi <= centre - half + EPS * length || lo >= centre + half - EPS * length
+        };
+        !separated([1.0, 0.0], r)
+            && !separated([0.0, 1.0], r)
+            && (0..3).all(|k| {
+                let (a, b) = (t[k], t[(k + 1) % 3]);
+                let n = [a[1] - b[1], b[0] - a[0]];
+                !separated(n, r * (n[0].abs() + n[1].abs()))
+            })
     }
-    let own = Level::new(set.size, t.level);
-    let mut above: Vec<(usize, bool)> = reach(&t.texel, &own, wrap, radius)
-        .into_iter()
-        .map(|(texel, across)| (level.above(&own, texel), across))
-        .collect();
-    above.sort_unstable();
-    above.dedup_by_key(|(texel, _)| *texel);
-    (false, above)
-}
 
-/// Every triangle of `set` that bleeds, with its first bleed (lowest level),
-/// in set order; `groups` from [`super::islands::groups`].
-pub fn bleeds(set: &TriangleSet, groups: &[u32]) -> Vec<(usize, Bleed)> {
-    let n = set.triangles.len();
-    let mut found: Vec<Option<Bleed>> = vec![None; n];
-    let top = set.triangles.iter().map(|t| t.level).max().unwrap_or(0);
-    for number in 0..=top {
-        let level = Level::new(set.size, number);
-        // The first triangle reading each texel at this level, then where another group meets it.
-        let mut first = vec![NONE; level.texels()];
-        let mut conflicts: std::collections::HashMap<usize, Conflict> = Default::default();
-        for full in [true, false] {
-            let claimants = (0..n).filter(|&i| (set.triangles[i].level >= number) == full);
-            for i in claimants {
-                let (_, texels) = claims(set, i, &level);
-                for (texel, _) in texels {
-                    let owner = first[texel];
-                    if owner == NONE {
-                        if full {
-                            first[texel] = i as u32;
-                        }
-                        continue;
-                    }
-                    let owner = owner as usize;
-                    if groups[owner] == groups[i] {
-                        continue;
-                    }
-                    let c = conflicts.entry(texel).or_insert(Conflict {
-                        first: owner,
-                        full: None,
-                        lower: None,
-                    });
-                    if full {
-                        c.full.get_or_insert(i);
-                    } else {
-                        c.lower.get_or_insert(i);
-                    }
-                }
-            }
-        }
-        if conflicts.is_empty() {
-            continue;
-        }
-        // Every triangle claiming a texel where another group reads (or needs) it bleeds.
-        for i in 0..n {
-            if found[i].is_some() {
-                continue;
-            }
-            let (full, texels) = claims(set, i, &level);
-            for (texel, across) in texels {
-                let Some(c) = conflicts.get(&texel) else {
-                    continue;
-                };
-                let other_group = |j: &usize| groups[*j] != groups[i];
-                let readers = [Some(c.first), c.full].into_iter().flatten();
-                let other = if full {
-                    readers.chain(c.lower).find(other_group)
-                } else {
-                    readers.into_iter().find(other_group)
-                };
-                if let Some(other) = other {
-                    found[i] = Some(Bleed {
-                        level: number,
-                        texel: level.base_texel(texel),
-                        other,
-                        across_edge: across,
-                    });
-                    break;
-                }
+    #[test]
+    fn the_row_scan_reads_exactly_the_texels_within_the_filter_radius() {
+        // Random triangles (a fixed linear congruential sequence) in a 64² level,
+        // some on texel boundaries and half texels, some thin.
+        let mut state = 12345u64;
+        let mut next = |scale: f64| {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((state >> 33) as f64 / (1u64 << 31) as f64 * scale * 4.0).round() / 4.0
+        };
+        let level = Level::base((64, 64));
+        for case in 0..300 {
+            let origin = [next(48.0) + 4.0, next(48.0) + 4.0];
+            let t = [0, 1, 2].map(|_| [origin[0] + next(10.0), origin[1] + next(10.0)]);
+            for r in [0.5, 1.0] {
+                let mut scanned = Vec::new();
+                reach(&t, &level, [Wrap::Clamp; 2], r, |i, _| scanned.push(i));
+                scanned.sort_unstable();
+                let brute: Vec<usize> = (0..64 * 64)
+                    .filter(|&i| meets(&t, [(i % 64) as f64 + 0.5, (i / 64) as f64 + 0.5], r))
+                    .collect();
+                assert_eq!(scanned, brute, "case {case}, r {r}, triangle {t:?}");
             }
         }
     }
-    found
-        .into_iter()
-        .enumerate()
-        .filter_map(|(i, b)| Some((i, b?)))
-        .collect()
+
+    #[test]
+    fn texels_past_the_edge_wrap_and_say_so() {
+        let level = Level::base((8, 8));
+        let t = [[0.0, 2.0], [2.0, 2.0], [0.0, 4.0]];
+        let mut reached = Vec::new();
+        reach(&t, &level, [Wrap::Repeat; 2], 1.0, |i, across| {
+            reached.push((i % 8, i / 8, across))
+        });
+        assert!(reached.contains(&(7, 2, true)), "{reached:?}");
+        assert!(reached.contains(&(0, 2, false)), "{reached:?}");
+        let mut inner = Vec::new();
+        inside(
+            &[[0.0, 0.0], [4.0, 0.0], [0.0, 4.0]],
+            &level,
+            [Wrap::Repeat; 2],
+            |i| inner.push(i),
+        );
+        // Centres (0.5, 0.5) … strictly inside x + y < 4.
+        assert_eq!(inner.len(), 6, "{inner:?}");
+    }
 }

@@ -7,8 +7,6 @@
 //! that cover the same texel centre (stacked, mirrored or instanced UVs)
 //! are merged into one group: they are meant to show the same texels.
 
-use std::collections::HashMap;
-
 use cel_profile::Profile;
 
 use super::footprint::{inside, Level};
@@ -56,18 +54,31 @@ fn cell_size(set: &TriangleSet, profile: &Profile) -> f64 {
     (profile.tolerances.seam_position as f64 * diagonal).max(f64::MIN_POSITIVE)
 }
 
+/// A corner as one place on the model (world cell) and one in the texture (1/256 texel).
+type CornerKey = ([i64; 3], [i64; 2]);
+
 /// The group of every triangle of `set` (the lowest triangle index in it).
 pub fn groups(set: &TriangleSet, profile: &Profile) -> Vec<u32> {
     let n = set.triangles.len();
     let mut sets = Sets::new(n);
     let cell = cell_size(set, profile);
-    let mut first_at: HashMap<([i64; 3], [i64; 2]), u32> = HashMap::new();
-    for (i, t) in set.triangles.iter().enumerate() {
-        for k in 0..3 {
-            let place = t.world[k].map(|c| (c as f64 / cell).round() as i64);
-            let texel = t.texel[k].map(|c| (c * 256.0).round() as i64);
-            let first = *first_at.entry((place, texel)).or_insert(i as u32);
-            sets.union(first, i as u32);
+    // Every corner by (place, texel); runs of equal keys are one UV vertex.
+    let mut corners: Vec<(CornerKey, u32)> = set
+        .triangles
+        .iter()
+        .enumerate()
+        .flat_map(|(i, t)| {
+            (0..3).map(move |k| {
+                let place = t.world[k].map(|c| (c as f64 / cell).round() as i64);
+                let texel = t.texel[k].map(|c| (c * 256.0).round() as i64);
+                ((place, texel), i as u32)
+            })
+        })
+        .collect();
+    corners.sort_unstable();
+    for pair in corners.windows(2) {
+        if pair[0].0 == pair[1].0 {
+            sets.union(pair[0].1, pair[1].1);
         }
     }
     // Stacked islands: the first triangle covering each texel centre.
@@ -75,14 +86,14 @@ pub fn groups(set: &TriangleSet, profile: &Profile) -> Vec<u32> {
     let mut owner = vec![u32::MAX; level.texels()];
     for (i, t) in set.triangles.iter().enumerate() {
         let wrap = set.uses[t.usage].sampling.wrap;
-        for texel in inside(&t.texel, &level, wrap) {
+        inside(&t.texel, &level, wrap, |texel| {
             let cell = &mut owner[texel];
             if *cell == u32::MAX {
                 *cell = i as u32;
             } else {
                 sets.union(*cell, i as u32);
             }
-        }
+        });
     }
     (0..n as u32).map(|i| sets.find(i)).collect()
 }

@@ -11,6 +11,7 @@
 //! bleed: whatever colour it holds, one island's border shows the other's.
 //! Only sizes and samplers are read, never a texel value.
 
+mod claims;
 mod footprint;
 mod islands;
 mod triangles;
@@ -21,7 +22,7 @@ use std::collections::BTreeMap;
 use cel_profile::Profile;
 use cel_scene::Scene;
 
-pub use footprint::Bleed;
+pub use claims::Bleed;
 use triangles::TriangleSet;
 use uses::TextureUse;
 
@@ -102,7 +103,7 @@ pub fn analyse(scene: &Scene, profile: &Profile) -> Analysis {
             None => {
                 let set = triangles::TriangleSet::new(scene, profile, image_uses, size);
                 let groups = islands::groups(&set, profile);
-                let bleeds = footprint::bleeds(&set, &groups);
+                let bleeds = claims::bleeds(&set, &groups);
                 layouts.push((size, image_uses, bleeds, set));
                 layouts.last().expect("just pushed")
             }
