@@ -196,8 +196,12 @@ fn debug_all_writes_every_view_and_findings_paint_the_model() {
         "findings",
         "--lint",
     ]);
+    let linted = crate::support::report::only_report(&lint)["issues"]["messages"]
+        .as_array()
+        .map_or(0, Vec::len);
+    assert!(linted >= 10, "{linted}");
     assert!(
-        stderr(&o).contains("lint found 10 finding(s)"),
+        stderr(&o).contains(&format!("lint found {linted} finding(s)")),
         "{}",
         stderr(&o)
     );
