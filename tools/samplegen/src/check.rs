@@ -219,13 +219,16 @@ pub struct SeamSample {
     pub ink_b: bool,
 }
 
+/// A position's exact bits, so equal positions meet in one map entry.
+type PositionKey = [u32; 3];
+
 /// Every quarter texel along every UV-seam edge (an edge between two
 /// positions that appears in two triangles with different UVs), both sides
 /// sampled at the same places along the edge.
 pub fn seam_ink(surface: &crate::grid::Surface, lines: &[f32]) -> Vec<SeamSample> {
     let size = crate::grid::ATLAS as f32;
     // Edge between two positions (in key order) → its UV ends as each triangle maps them.
-    let mut sides: HashMap<([u32; 3], [u32; 3]), Vec<[glam::Vec2; 2]>> = HashMap::new();
+    let mut sides: HashMap<(PositionKey, PositionKey), Vec<[glam::Vec2; 2]>> = HashMap::new();
     for tri in surface.triangles() {
         for k in 0..3 {
             let (i, j) = (tri[k], tri[(k + 1) % 3]);

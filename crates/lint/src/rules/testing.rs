@@ -101,7 +101,11 @@ pub fn run(check: crate::PrimitiveCheck, prim: &Primitive) -> Option<Finding> {
 }
 
 /// Runs one rule on `prim` under `profile`.
-pub fn run_with(check: crate::PrimitiveCheck, prim: &Primitive, profile: &Profile) -> Option<Finding> {
+pub fn run_with(
+    check: crate::PrimitiveCheck,
+    prim: &Primitive,
+    profile: &Profile,
+) -> Option<Finding> {
     check(&crate::PrimitiveView::new(prim, profile), profile)
 }
 
