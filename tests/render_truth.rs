@@ -112,7 +112,7 @@ fn an_open_border_draws_no_outline_and_a_closed_cube_does() {
     // The lint says the same: the card's border promises a line it cannot get.
     let lint = celkit(&["lint", s(&card), "--format", "json"]);
     let report: serde_json::Value = serde_json::from_slice(&lint.stdout).unwrap();
-    let codes: Vec<&str> = report["issues"]["messages"]
+    let codes: Vec<&str> = report[0]["issues"]["messages"]
         .as_array()
         .unwrap()
         .iter()

@@ -2,9 +2,11 @@
 //! glTF assets (CONVENTIONS.md §1 and §4), and the bakes that fix what they find.
 //!
 //! [`lint_scene`] runs every rule of [`RULES`] on every triangle primitive
-//! and returns one [`cel_report::Report`] with one finding per accessor per
+//! (and the scene rules once over the whole scene: texture footprints) and
+//! returns one [`cel_report::Report`] with one finding per accessor per
 //! rule, plus per-primitive channel statistics in `Report.info`.
-//! [`lint_primitive`] does the same for one primitive built in code.
+//! [`lint_primitive`] runs the per-primitive rules on one primitive built
+//! in code.
 //!
 //! ```
 //! use cel_scene::{ColorSet, AccessorFormat, ComponentType, Dimensions, Primitive};
@@ -28,11 +30,12 @@ pub mod fix;
 mod rules;
 pub mod stats;
 mod table;
+mod texture_islands;
 pub mod topology;
 pub mod units;
 mod view;
 
-pub use table::{rule, Check, RULES};
+pub use table::{rule, Check, PrimitiveCheck, SceneCheck, SceneOutcome, RULES};
 pub use view::PrimitiveView;
 
 use cel_profile::Profile;
@@ -42,9 +45,9 @@ use cel_scene::{Primitive, Scene};
 use burial::{Surroundings, World};
 use units::Unit;
 
-/// Runs every rule on one primitive built in code (its own surroundings,
-/// where it is stored): its findings (in rule-table order) and its
-/// statistics object for `Report.info`.
+/// Runs every per-primitive rule on one primitive built in code (its own
+/// surroundings, where it is stored): its findings (in rule-table order)
+/// and its statistics object for `Report.info`.
 pub fn lint_primitive(prim: &Primitive, profile: &Profile) -> (Vec<Finding>, serde_json::Value) {
     let unit = Unit::single(prim);
     let world = World::of_primitive(&unit.prim);
@@ -71,7 +74,10 @@ fn lint_unit(
         || -> Vec<Finding> {
             RULES
                 .par_iter()
-                .map(|rule| (rule.check)(&view, profile))
+                .map(|rule| match rule.check {
+                    Check::Primitive(check) => check(&view, profile),
+                    Check::Scene(_) => None,
+                })
                 .collect::<Vec<_>>()
                 .into_iter()
                 .flatten()
@@ -119,33 +125,57 @@ fn name_every_member(finding: &mut Finding, pointers: &[&str]) {
 }
 
 /// Lints every primitive of `scene` (in parallel, output in document
-/// order) into one report named `uri`. Primitives that share their vertex
-/// accessors are linted once, together ([`units`]).
+/// order) and runs the scene rules, into one report named `uri`.
+/// Primitives that share their vertex accessors are linted once, together
+/// ([`units`]).
 pub fn lint_scene(scene: &Scene, profile: &Profile, uri: &str) -> Report {
     use rayon::prelude::*;
     let units = units::units(scene.primitives());
     let world = World::of_scene(scene);
-    let results: Vec<_> = units
-        .par_iter()
-        .map(|unit| {
-            let instances = scene
-                .mesh_instances()
-                .filter(|i| i.mesh.index == unit.members[0].mesh)
-                .collect();
-            let surroundings = Surroundings {
-                world: &world,
-                instances: Some(instances),
-            };
-            lint_unit(unit, profile, surroundings)
-        })
-        .collect();
+    let (results, scene_outcomes) = rayon::join(
+        || -> Vec<_> {
+            units
+                .par_iter()
+                .map(|unit| {
+                    let instances = scene
+                        .mesh_instances()
+                        .filter(|i| i.mesh.index == unit.members[0].mesh)
+                        .collect();
+                    let surroundings = Surroundings {
+                        world: &world,
+                        instances: Some(instances),
+                    };
+                    lint_unit(unit, profile, surroundings)
+                })
+                .collect()
+        },
+        || -> Vec<SceneOutcome> {
+            RULES
+                .iter()
+                .filter_map(|rule| match rule.check {
+                    Check::Scene(check) => Some(check(scene, profile)),
+                    Check::Primitive(_) => None,
+                })
+                .collect()
+        },
+    );
     let mut report = Report::new(uri);
     let mut primitive_stats = Vec::new();
     for (findings, stats) in results {
         report.findings.extend(findings);
         primitive_stats.extend(stats);
     }
+    let mut not_checked = Vec::new();
+    for outcome in scene_outcomes {
+        report.findings.extend(outcome.findings);
+        not_checked.extend(outcome.not_checked);
+    }
     report.sort();
+    if !not_checked.is_empty() {
+        report
+            .info
+            .insert("notChecked".into(), serde_json::json!(not_checked));
+    }
     report
         .info
         .insert("profile".into(), serde_json::json!(profile.name));

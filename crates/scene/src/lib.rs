@@ -17,6 +17,7 @@ mod facing;
 mod glb;
 mod images;
 mod json;
+mod light;
 mod load;
 mod materials;
 mod meshes;

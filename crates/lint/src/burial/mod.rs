@@ -258,6 +258,7 @@ pub fn buried_vertices(
     let weld = &view.topology().weld;
     let bvh = &surroundings.world.built().bvh;
     let fov = profile.target.fov_deg.to_radians();
+    let height = profile.target.resolution[1] as f32;
     let mut found: Vec<Option<Buried>> = vec![None; view.len()];
     for placed in &placements {
         for &(eye, forward) in &views {
@@ -272,11 +273,12 @@ pub fn buried_vertices(
                 if depth <= 0.0 {
                     continue;
                 }
-                let w = profile.outline_width_world(
+                let w = profile.outline_width_world_on_viewport(
                     c.outline_thickness,
                     c.outline_distance,
                     depth,
                     fov,
+                    height,
                 );
                 let h = p + placed.directions[v] * w;
                 let to_h = h - eye;

@@ -20,6 +20,7 @@ pub(crate) mod outline_buried;
 pub(crate) mod outline_normal_split;
 pub(crate) mod outline_open_border;
 pub(crate) mod outline_subpixel;
+pub(crate) mod texture_bleed;
 pub(crate) mod thickness_jump;
 
 /// A finding of `code` at its default severity.

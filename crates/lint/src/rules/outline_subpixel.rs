@@ -1,6 +1,7 @@
 //! `OUTLINE_SUBPIXEL`: outlines that stay under `target.min_outline_pixels`
 //! at the profile's target resolution from the farthest target distance
-//! ([`Profile::outline_width_target_pixels`]), which flicker. A pen taper is
+//! ([`Profile::outline_width_target_pixels`], with the profile's optional
+//! pixel clamp `outline.min_px`/`max_px`), which flicker. A pen taper is
 //! not one of them: A falling to 0 at the end of a line passes through
 //! sub-pixel widths on its way, as the technique wants ("thick at the
 //! cheek, thin at the chin"). So the rule looks at line runs, the connected
@@ -104,13 +105,14 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
     }
     let min_px = profile.target.min_outline_pixels;
     let vc = &profile.vertex_color;
-    let mut unit_px = Memo::new(|g| profile.outline_width_target_pixels(1.0, g, far));
-    // The width is linear in A (`W·(2·A)·…`): one formula call per value of G.
+    let mut unit_px = Memo::new(|g| profile.outline_width_target_pixels_unclamped(1.0, g, far));
+    // The width is linear in A (`W·(2·A)·…`) until the profile's pixel
+    // clamp: one formula call per value of G, then the clamp.
     let width_px: Vec<f32> = (0..view.len())
         .map(|i| {
-            let a = view.control(i, vc.outline_thickness);
-            if a > crate::view::ZERO {
-                a * unit_px.get(view.control(i, vc.outline_distance))
+            if view.has_outline(i, profile) {
+                let a = view.control(i, vc.outline_thickness);
+                profile.clamp_outline_pixels(a * unit_px.get(view.control(i, vc.outline_distance)))
             } else {
                 0.0
             }
@@ -194,7 +196,7 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
 
 #[cfg(test)]
 mod tests {
-    use crate::rules::testing::{clean_grid, run};
+    use crate::rules::testing::{clean_grid, run, run_with};
 
     /// A 10×1 strip of quads with A by column.
     fn strip(a: impl Fn(usize) -> f32) -> cel_scene::Primitive {
@@ -237,5 +239,22 @@ mod tests {
         // The same line tapering from 0.2 to 0 never reaches a pixel either.
         let thin_taper = strip(|x| 0.2 * (10 - x) as f32 / 10.0);
         assert!(run(super::check, &thin_taper).is_some());
+    }
+    #[test]
+    fn a_pixel_floor_at_the_limit_keeps_a_hairline_from_flickering() {
+        let mut prim = clean_grid(3);
+        prim.colors[0].values[5][1] = 0.0;
+        prim.colors[0].values[5][3] = 0.1;
+        let mut profile = cel_profile::Profile::ggxrd();
+        assert!(run_with(super::check, &prim, &profile).is_some());
+        profile.outline.min_px = Some(profile.target.min_outline_pixels);
+        assert!(run_with(super::check, &prim, &profile).is_none());
+        // A ceiling under the limit makes every line too thin, the standard ones too.
+        profile.outline.min_px = None;
+        profile.outline.max_px = Some(0.5);
+        let f = run_with(super::check, &clean_grid(3), &profile).expect("finding");
+        let location = f.location.unwrap();
+        assert_eq!(location.count, location.total);
+        assert_eq!(f.values.unwrap()["thinnestPixels"].as_f64(), Some(0.5));
     }
 }

@@ -97,15 +97,24 @@ pub fn split_column(prim: &mut Primitive, size: usize, column: usize) -> Vec<u32
 
 /// Runs one rule on `prim` under ggxrd, the primitive drawn where it is
 /// stored and alone in the world.
-pub fn run(check: crate::Check, prim: &Primitive) -> Option<Finding> {
-    let profile = Profile::ggxrd();
+pub fn run(check: crate::PrimitiveCheck, prim: &Primitive) -> Option<Finding> {
+    run_with(check, prim, &Profile::ggxrd())
+}
+
+/// Runs one rule on `prim` under `profile`, the primitive drawn where it is
+/// stored and alone in the world.
+pub fn run_with(
+    check: crate::PrimitiveCheck,
+    prim: &Primitive,
+    profile: &Profile,
+) -> Option<Finding> {
     let world = crate::burial::World::of_primitive(prim);
     let surroundings = crate::burial::Surroundings {
         world: &world,
         instances: None,
     };
-    let view = crate::PrimitiveView::new(prim, &profile).in_context(Some(surroundings), None);
-    check(&view, &profile)
+    let view = crate::PrimitiveView::new(prim, profile).in_context(Some(surroundings), None);
+    check(&view, profile)
 }
 
 /// A UV sphere of `radius` around `centre`, poles on ±Y, painted with the
