@@ -13,10 +13,7 @@ use cel_report::Location;
 use cel_scene::ColorSet;
 use rayon::prelude::*;
 
-use crate::rules::{
-    always_shadow, color_range, color_srgb_suspect, color_unpainted, no_outline, outline_buried,
-    outline_subpixel, thickness_jump,
-};
+use crate::rules::{always_shadow, color_range, color_srgb_suspect, color_unpainted, no_outline};
 use crate::stats::ChannelTally;
 
 /// Vertices (or triangles) per unit of parallel work.
@@ -97,10 +94,6 @@ pub(crate) struct PaintedScan<'p> {
     pub unpainted: color_unpainted::Tally,
     /// `COLOR_SRGB_SUSPECT`.
     pub srgb: color_srgb_suspect::Tally,
-    /// `OUTLINE_BURIED`.
-    pub buried: outline_buried::Tally<'p>,
-    /// `OUTLINE_SUBPIXEL`.
-    pub subpixel: outline_subpixel::Tally<'p>,
     /// `ALWAYS_SHADOW`.
     pub shadow: always_shadow::Tally<'p>,
     /// `NO_OUTLINE`.
@@ -112,8 +105,6 @@ impl<'p> PaintedScan<'p> {
         PaintedScan {
             unpainted: color_unpainted::Tally::default(),
             srgb: color_srgb_suspect::Tally::new(),
-            buried: outline_buried::Tally::new(profile),
-            subpixel: outline_subpixel::Tally::new(profile),
             shadow: always_shadow::Tally::new(profile),
             no_outline: no_outline::Tally::new(profile),
         }
@@ -128,8 +119,6 @@ impl PaintedScan<'_> {
     fn vertex(&mut self, i: usize, stored: &[f32; 4], read: &[f32; 4]) {
         self.unpainted.vertex(i, stored);
         self.srgb.vertex(i, stored);
-        self.buried.vertex(i, read);
-        self.subpixel.vertex(i, read);
         self.shadow.vertex(i, read);
         self.no_outline.vertex(i, read);
     }
@@ -137,8 +126,6 @@ impl PaintedScan<'_> {
     fn merge(&mut self, later: Self) {
         self.unpainted.merge(later.unpainted);
         self.srgb.merge(later.srgb);
-        self.buried.merge(later.buried);
-        self.subpixel.merge(later.subpixel);
         self.shadow.merge(later.shadow);
         self.no_outline.merge(later.no_outline);
     }
@@ -176,8 +163,7 @@ impl<'p> ColorScan<'p> {
                 }
                 range.vertex(i, rgba);
                 if let Some(rules) = &mut rules {
-                    let read =
-                        VertexColor::read_rgba(Some(*rgba), has_alpha, &profile.vertex_color);
+                    let read = VertexColor::read_rgba(Some(*rgba), has_alpha);
                     rules.vertex(i, rgba, &read);
                 }
             }
@@ -203,8 +189,6 @@ impl<'p> ColorScan<'p> {
 /// What the one pass over the triangles found.
 #[derive(Debug, Default)]
 pub(crate) struct TriangleScan {
-    /// `THICKNESS_JUMP`.
-    pub jumps: thickness_jump::Tally,
     /// Surface areas for the share rules, when any vertex is flagged.
     pub area: Option<SurfaceArea>,
 }
@@ -232,21 +216,13 @@ impl TriangleScan {
         profile: &Profile,
     ) -> Self {
         let fold = |chunk: Range<usize>| {
-            let mut jumps = thickness_jump::Tally::new(profile);
             let mut area = SurfaceArea::default();
             let mut shadow = always_shadow::Tally::new(profile);
             let no_outline = no_outline::Tally::new(profile);
             for t in &triangles[chunk] {
                 // What a shader reads at the corners.
-                let read = t.map(|v| {
-                    VertexColor::read_rgba(
-                        Some(values[v as usize]),
-                        has_alpha,
-                        &profile.vertex_color,
-                    )
-                });
+                let read = t.map(|v| VertexColor::read_rgba(Some(values[v as usize]), has_alpha));
                 let rgba = [&read[0], &read[1], &read[2]];
-                jumps.triangle(t, rgba);
                 if with_area {
                     let a = triangle_area(t.map(|v| positions[v as usize]));
                     if a.is_finite() {
@@ -261,21 +237,17 @@ impl TriangleScan {
                 }
             }
             TriangleScan {
-                jumps,
                 area: with_area.then_some(area),
             }
         };
-        let mut scan = fold_chunks(triangles.len(), fold, |all, later| {
-            all.jumps.merge(later.jumps);
+        fold_chunks(triangles.len(), fold, |all, later| {
             if let (Some(a), Some(b)) = (&mut all.area, later.area) {
                 a.total += b.total;
                 a.shadow += b.shadow;
                 a.no_outline += b.no_outline;
             }
         })
-        .unwrap_or_else(|| fold(0..0));
-        scan.jumps.finish();
-        scan
+        .unwrap_or_else(|| fold(0..0))
     }
 }
 

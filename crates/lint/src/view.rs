@@ -10,8 +10,10 @@ use cel_profile::{Control, Profile, VertexColor, VertexColorLayout};
 use cel_report::{Location, LocationKind};
 use cel_scene::{ColorSet, Primitive};
 
+use crate::burial::Surroundings;
 use crate::corners::Corners;
 use crate::scan::{ColorScan, Flagged, PaintedScan, SurfaceArea, TriangleScan};
+use crate::topology::Topology;
 
 /// One primitive prepared for the rules.
 #[derive(Debug)]
@@ -35,6 +37,13 @@ pub struct PrimitiveView<'a> {
     colors: Option<ColorScan<'a>>,
     /// The pass over the triangles, when the colours are usable.
     triangle_scan: Option<TriangleScan>,
+    /// Welded vertices and edges, computed on first use.
+    topology: std::sync::OnceLock<Topology>,
+    /// The drawn model around the primitive (for `OUTLINE_BURIED`).
+    pub surroundings: Option<Surroundings<'a>>,
+    /// For a primitive reduced to the vertices its indices reference, the
+    /// accessor index of each vertex ([`crate::units`]).
+    sources: Option<&'a [u32]>,
 }
 
 impl<'a> PrimitiveView<'a> {
@@ -80,7 +89,32 @@ impl<'a> PrimitiveView<'a> {
             layout: profile.vertex_color,
             colors,
             triangle_scan,
+            topology: std::sync::OnceLock::new(),
+            surroundings: None,
+            sources: None,
         }
+    }
+
+    /// The same view with the drawn model around it and, for a reduced
+    /// primitive, the accessor index of each of its vertices.
+    pub fn in_context(
+        mut self,
+        surroundings: Option<Surroundings<'a>>,
+        sources: Option<&'a [u32]>,
+    ) -> Self {
+        self.surroundings = surroundings;
+        self.sources = sources;
+        self
+    }
+
+    /// The accessor index of vertex `i`: what findings report.
+    pub fn source_vertex(&self, i: u32) -> u32 {
+        self.sources.map_or(i, |s| s[i as usize])
+    }
+
+    /// Welded vertices, edges and neighbours ([`Topology`]).
+    pub fn topology(&self) -> &Topology {
+        self.topology.get_or_init(|| Topology::build(self))
     }
 
     /// True for triangle primitives, the only ones that get outlines.
@@ -107,11 +141,7 @@ impl<'a> PrimitiveView<'a> {
     /// The RGBA a shader reads at vertex `i` ([`VertexColor::read_rgba`];
     /// a `COLOR_0` the rules cannot use reads as none).
     pub fn rgba(&self, i: usize) -> [f32; 4] {
-        VertexColor::read_rgba(
-            self.painted.map(|values| values[i]),
-            self.painted_alpha,
-            &self.layout,
-        )
+        VertexColor::read_rgba(self.painted.map(|values| values[i]), self.painted_alpha)
     }
 
     /// The value of `control` at vertex `i`.
@@ -132,7 +162,10 @@ impl<'a> PrimitiveView<'a> {
         let mut location = Location::new(LocationKind::Vertex, self.len() as u64);
         for i in indices {
             let i = i as usize;
-            location.add_vertex(i, self.prim.positions[i]);
+            location.add_vertex(
+                self.source_vertex(i as u32) as usize,
+                self.prim.positions[i],
+            );
         }
         location
     }
@@ -167,7 +200,10 @@ impl<'a> PrimitiveView<'a> {
     pub(crate) fn flagged_location(&self, flagged: &Flagged) -> Location {
         let mut location = Location::new(LocationKind::Vertex, self.len() as u64);
         for &i in &flagged.first {
-            location.add_vertex(i as usize, self.prim.positions[i as usize]);
+            location.add_vertex(
+                self.source_vertex(i) as usize,
+                self.prim.positions[i as usize],
+            );
         }
         location.count = flagged.count;
         location
@@ -202,7 +238,7 @@ impl<'a> PrimitiveView<'a> {
             if !seen.contains(&position) {
                 seen.push(position);
                 location.first.push(cel_report::Sample {
-                    index: Some(i as u64),
+                    index: Some(self.source_vertex(i) as u64),
                     position: Some(position),
                     texel: None,
                 });

@@ -19,7 +19,9 @@ pub(crate) mod no_outline;
 pub(crate) mod normal_invalid;
 pub(crate) mod outline_buried;
 pub(crate) mod outline_normal_split;
+pub(crate) mod outline_open_border;
 pub(crate) mod outline_subpixel;
+pub(crate) mod texture_bleed;
 pub(crate) mod thickness_jump;
 
 /// A finding of `code` at its default severity.
@@ -60,6 +62,11 @@ impl<F: Fn(f32) -> f32> Memo<F> {
 /// Formats a value for messages: three decimals, no trailing noise.
 fn num(v: f32) -> String {
     format!("{:.3}", v)
+}
+
+/// The distance between two points.
+fn distance(a: [f32; 3], b: [f32; 3]) -> f32 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
 }
 
 /// The angle between two vectors in degrees (0 for a zero vector).
@@ -150,4 +157,4 @@ fn share_finding(
 }
 
 #[cfg(test)]
-mod testing;
+pub(crate) mod testing;
