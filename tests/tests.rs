@@ -24,6 +24,8 @@ mod mutation;
 mod output_safety;
 mod render_cli;
 mod render_golden;
+mod render_seams;
+mod render_truth;
 mod report_shape;
 mod rules_doc;
 mod samples;

@@ -9,6 +9,10 @@ use crate::Profile;
 const BUILTINS: &[(&str, &str)] = &[
     ("ggxrd", include_str!("../profiles/ggxrd.json")),
     (
+        "ggxrd-scaled",
+        include_str!("../profiles/ggxrd-scaled.json"),
+    ),
+    (
         "ggxrd-multiplicative",
         include_str!("../profiles/ggxrd-multiplicative.json"),
     ),
@@ -18,7 +22,7 @@ const BUILTINS: &[(&str, &str)] = &[
 #[derive(Debug, thiserror::Error)]
 pub enum ProfileError {
     /// Neither a built-in name nor a readable file.
-    #[error("no built-in profile `{0}` and no such file (built-ins: ggxrd, ggxrd-multiplicative)")]
+    #[error("no built-in profile `{0}` and no such file (built-ins: ggxrd, ggxrd-scaled, ggxrd-multiplicative)")]
     NotFound(String),
     /// The file could not be read.
     #[error("{path}: {source}")]
@@ -132,6 +136,15 @@ impl Profile {
                 format!("must be two sizes from 1 to {MAX_RESOLUTION} pixels ({r} is not)"),
             ));
         }
+        if let (Some(min), Some(max)) = (self.outline.min_px, self.outline.max_px) {
+            if min > max {
+                return Err(range_error(
+                    "outline.min_px".into(),
+                    min.to_string(),
+                    "must not be above outline.max_px".into(),
+                ));
+            }
+        }
         if self.lines.texcoord > MAX_TEXCOORD {
             return Err(range_error(
                 "lines.texcoord".into(),
@@ -212,10 +225,11 @@ impl Profile {
                 self.tolerances.seam_value,
                 Range::UNIT,
             ),
+            // A change of A per unit of length (a target pixel or a world unit).
             (
                 "tolerances.thickness_jump",
                 self.tolerances.thickness_jump,
-                Range::UNIT,
+                Range::above(0.0, 1e6),
             ),
             // An angle between two normals.
             (
@@ -225,6 +239,16 @@ impl Profile {
             ),
         ];
         ranges.extend(fixed.into_iter().map(|(k, v, r)| (k.to_string(), v, r)));
+        // The optional pixel clamp of the outline width, pixels.
+        let clamp = [
+            ("outline.min_px", self.outline.min_px),
+            ("outline.max_px", self.outline.max_px),
+        ];
+        for (key, value) in clamp {
+            if let Some(v) = value {
+                ranges.push((key.to_string(), v, Range::above(0.0, MAX_RESOLUTION as f32)));
+            }
+        }
         for (i, &d) in self.target.distances.iter().enumerate() {
             // Camera distances in metres.
             ranges.push((
@@ -362,6 +386,30 @@ mod tests {
             e.contains("`target.distances[1]` = 1000000000: must be a number in (0, 10000]"),
             "{e}"
         );
+    }
+
+    #[test]
+    fn the_pixel_clamp_is_off_by_default_and_range_checked() {
+        assert_eq!(Profile::ggxrd().outline.min_px, None);
+        assert_eq!(Profile::ggxrd().outline.max_px, None);
+        let with = |min: serde_json::Value, max: serde_json::Value| {
+            let mut v: serde_json::Value = serde_json::from_str(BUILTINS[0].1).unwrap();
+            v["outline"]["min_px"] = min;
+            v["outline"]["max_px"] = max;
+            Profile::from_json(&v.to_string(), "p.json")
+        };
+        let p = with(1.5.into(), 6.0.into()).unwrap();
+        assert_eq!((p.outline.min_px, p.outline.max_px), (Some(1.5), Some(6.0)));
+        for (min, max, key) in [
+            (0.0, 6.0, "outline.min_px"),
+            (1.0, -2.0, "outline.max_px"),
+            (7.0, 6.0, "outline.min_px"),
+        ] {
+            let e = with(min.into(), max.into()).unwrap_err().to_string();
+            assert!(e.starts_with(&format!("p.json: `{key}`")), "{e}");
+        }
+        // One side alone is fine.
+        assert!(with(serde_json::Value::Null, 3.0.into()).is_ok());
     }
 
     #[test]

@@ -2,9 +2,10 @@
 //! [`cel_limits::decode_image`]: the header's dimensions are read first and
 //! checked against a cap, the decoded bytes are charged to the scene's
 //! memory budget, and the decoder runs under `image::Limits`, so a hostile
-//! image cannot allocate without bound.
+//! image cannot allocate without bound. A tool that needs only an image's
+//! size reads its header alone ([`Scene::image_size`], [`Scene::sidecar_size`]).
 
-use std::io::Read;
+use std::io::{BufRead, Cursor, Read, Seek};
 use std::path::Path;
 
 use cel_limits::{ImageLimitError, ImageLimits, Meter};
@@ -60,6 +61,56 @@ impl Scene {
                     Some(Some(source)) => source.read_range(offset, length),
                     _ => Ok(self.buffers[buffer][offset as usize..end as usize].to_vec()),
                 }
+            }
+        }
+    }
+
+    /// The width and height image `index` declares, read from its header
+    /// (for a file, only the header is read), checked as [`decode_image_bytes`]
+    /// checks them.
+    pub fn image_size(&self, index: usize) -> Result<(u32, u32), SceneError> {
+        let image_error = |reason| SceneError::Image {
+            path: self.path.clone(),
+            pointer: format!("/images/{index}"),
+            reason,
+        };
+        match self.images.get(index).map(|i| &i.source) {
+            Some(ImageSource::File(path)) => {
+                header_size(regular_reader(path)?).map_err(image_error)
+            }
+            Some(_) => header_size(Cursor::new(self.image_bytes(index)?)).map_err(image_error),
+            None => Err(self.image_error(index, "image does not exist")),
+        }
+    }
+
+    /// The width and height a sidecar texture (a
+    /// [`crate::CelTexture::Sidecar`] path) declares, from its header alone.
+    pub fn sidecar_size(&self, path: &Path) -> Result<(u32, u32), SceneError> {
+        header_size(regular_reader(path)?).map_err(|reason| SceneError::Io {
+            path: path.to_path_buf(),
+            source: std::io::Error::other(reason),
+        })
+    }
+
+    /// Frees the in-memory bytes of every buffer no image is stored in, for
+    /// a tool that has decoded the attributes and reads nothing more than
+    /// image headers (the lint).
+    pub fn release_attribute_buffers(&mut self) {
+        let mut keep = vec![false; self.buffers.len()];
+        for image in &self.images {
+            if let ImageSource::BufferView(view) = image.source {
+                let buffer = self
+                    .document
+                    .pointer(&format!("/bufferViews/{view}/buffer"))
+                    .and_then(serde_json::Value::as_u64);
+                if let Some(k) = buffer.and_then(|b| keep.get_mut(b as usize)) {
+                    *k = true;
+                }
+            }
+        }
+        for (bytes, keep) in self.buffers.iter_mut().zip(keep) {
+            if !keep {
+                *bytes = Vec::new();
             }
         }
     }
@@ -124,6 +175,43 @@ fn read_regular(path: &Path) -> Result<Vec<u8>, SceneError> {
         .and_then(|mut f| f.read_to_end(&mut bytes))
         .map_err(io)?;
     Ok(bytes)
+}
+
+/// A buffered reader of the regular file at `path` (never a FIFO or a device).
+fn regular_reader(path: &Path) -> Result<std::io::BufReader<std::fs::File>, SceneError> {
+    open_regular(path)
+        .map(std::io::BufReader::new)
+        .map_err(|source| SceneError::Io {
+            path: path.to_path_buf(),
+            source,
+        })
+}
+
+/// The dimensions in an image header, refused when a side is 0 or over
+/// [`MAX_IMAGE_SIDE`].
+fn header_size(reader: impl BufRead + Seek) -> Result<(u32, u32), ImageLimitError> {
+    let reader = image::ImageReader::new(reader)
+        .with_guessed_format()
+        .map_err(|e| ImageLimitError::Header(image::ImageError::IoError(e)))?;
+    if reader.format().is_none() {
+        return Err(ImageLimitError::UnknownFormat);
+    }
+    let (width, height) = reader.into_dimensions().map_err(ImageLimitError::Header)?;
+    let limits = image_limits();
+    if width == 0 || height == 0 {
+        return Err(ImageLimitError::Empty { width, height });
+    }
+    if width > limits.max_side
+        || height > limits.max_side
+        || u64::from(width) * u64::from(height) > limits.max_texels
+    {
+        return Err(ImageLimitError::TooLarge {
+            width,
+            height,
+            limits,
+        });
+    }
+    Ok((width, height))
 }
 
 fn image_limits() -> ImageLimits {
@@ -196,5 +284,57 @@ mod tests {
                 .contains("(8192×8192 Rgba8, decoding) needs 512 MiB"),
             "{e}"
         );
+    }
+
+    #[test]
+    fn an_images_size_comes_from_its_header_alone() {
+        let dir = tempfile::tempdir().unwrap();
+        // Declares 64 × 32 with no pixel data: the size reads, a decode would not.
+        std::fs::write(dir.path().join("header_only.png"), png_header(64, 32)).unwrap();
+        std::fs::write(dir.path().join("huge.png"), png_header(40_000, 8)).unwrap();
+        let document = serde_json::json!({
+            "asset": {"version": "2.0"},
+            "images": [{"uri": "header_only.png"}, {"uri": "huge.png"}]
+        });
+        let path = dir.path().join("m.gltf");
+        let scene = Scene::from_document(&path, false, document, None).unwrap();
+        assert_eq!(scene.image_size(0).unwrap(), (64, 32));
+        let e = scene.image_size(1).unwrap_err();
+        assert!(e.to_string().contains("/images/1"), "{e}");
+        assert!(scene.image_size(2).is_err());
+        let sidecar = dir.path().join("header_only.png");
+        assert_eq!(scene.sidecar_size(&sidecar).unwrap(), (64, 32));
+        let e = scene
+            .sidecar_size(&dir.path().join("missing.png"))
+            .unwrap_err();
+        assert!(e.to_string().contains("missing.png"), "{e}");
+    }
+
+    #[test]
+    fn releasing_attribute_buffers_keeps_the_ones_images_live_in() {
+        use base64::Engine;
+        // Buffer 0 holds attribute bytes, buffer 1 a PNG in a buffer view.
+        let png = png_header(16, 8);
+        let uri = |bytes: &[u8]| {
+            format!(
+                "data:application/octet-stream;base64,{}",
+                base64::engine::general_purpose::STANDARD.encode(bytes)
+            )
+        };
+        let document = serde_json::json!({
+            "asset": {"version": "2.0"},
+            "buffers": [
+                {"byteLength": 12, "uri": uri(&[0; 12])},
+                {"byteLength": png.len(), "uri": uri(&png)}
+            ],
+            "bufferViews": [{"buffer": 1, "byteLength": png.len()}],
+            "images": [{"bufferView": 0, "mimeType": "image/png"}]
+        });
+        let path = Path::new("embedded.gltf");
+        let mut scene = Scene::from_document(path, false, document, None).unwrap();
+        scene.release_attribute_buffers();
+        assert!(scene.buffers[0].is_empty());
+        assert_eq!(scene.buffers[1], png);
+        assert_eq!(scene.image_size(0).unwrap(), (16, 8));
     }
 }
