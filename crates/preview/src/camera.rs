@@ -113,6 +113,23 @@ impl Camera {
         }
     }
 
+    /// The same camera with the picture moved by `pixels` (right, down) on
+    /// a `width`×`height` viewport: a translation after the projection, so
+    /// depth and every view-space quantity stay as they were.
+    pub fn shifted(mut self, pixels: [f32; 2], width: u32, height: u32) -> Camera {
+        if pixels == [0.0, 0.0] {
+            return self;
+        }
+        let ndc = Vec3::new(
+            2.0 * pixels[0] / width as f32,
+            -2.0 * pixels[1] / height as f32,
+            0.0,
+        );
+        self.projection = Mat4::from_translation(ndc) * self.projection;
+        self.view_projection = self.projection * self.view;
+        self
+    }
+
     /// Depth of a world point along the view axis (positive in front of the eye).
     pub fn view_depth(&self, world: Vec3) -> f32 {
         -self.view.transform_point3(world).z
@@ -137,5 +154,23 @@ mod tests {
         let c = Camera::frame(Vec3::ZERO, 1.0, &side, 1.0);
         assert!((c.eye - Vec3::new(5.0, 0.0, 0.0)).length() < 1e-4);
         assert!((c.view_depth(Vec3::ZERO) - 5.0).abs() < 1e-4);
+    }
+
+    #[test]
+    fn a_shift_moves_the_picture_by_that_many_pixels_and_keeps_depth() {
+        let c = Camera::frame(Vec3::ZERO, 1.0, &CameraOptions::default(), 2.0);
+        let s = c.shifted([0.25, -0.5], 200, 100);
+        let to_pixels = |camera: &Camera, p: Vec3| {
+            let clip = camera.view_projection * p.extend(1.0);
+            let ndc = clip.truncate() / clip.w;
+            ((ndc.x + 1.0) * 100.0, (1.0 - ndc.y) * 50.0, ndc.z)
+        };
+        for p in [Vec3::ZERO, Vec3::new(0.3, -0.2, 0.4)] {
+            let (a, b) = (to_pixels(&c, p), to_pixels(&s, p));
+            assert!((b.0 - a.0 - 0.25).abs() < 1e-3, "{a:?} {b:?}");
+            assert!((b.1 - a.1 + 0.5).abs() < 1e-3, "{a:?} {b:?}");
+            assert!((b.2 - a.2).abs() < 1e-6);
+        }
+        assert_eq!(c.shifted([0.0, 0.0], 200, 100), c);
     }
 }

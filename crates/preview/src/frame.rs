@@ -49,19 +49,21 @@ pub fn bounding_sphere(model: &Model) -> Option<(Vec3, f32)> {
 
 /// The camera a frame of `model` uses. The named views turn with the
 /// model's facing, so `front` looks at a VRM 0.x character's face (−Z) as
-/// at a glTF one's (+Z).
+/// at a glTF one's (+Z); the projection is moved by the options'
+/// `pixel_shift`.
 pub fn frame_camera(model: &Model, options: &RenderOptions) -> Option<Camera> {
     let (centre, radius) = bounding_sphere(model)?;
     let mut camera = options.camera;
     if model.facing == Facing::MinusZ {
         camera.yaw_deg += 180.0;
     }
-    Some(Camera::frame(
+    let camera = Camera::frame(
         centre,
         radius,
         &camera,
         options.width as f32 / options.height as f32,
-    ))
+    );
+    Some(camera.shifted(options.pixel_shift, options.width, options.height))
 }
 
 /// A frame with its camera placed and its triangles set up on the sample

@@ -47,6 +47,11 @@ pub struct RenderOptions {
     pub background: [f32; 4],
     /// A debug view instead of the shaded colour.
     pub debug: Option<DebugView>,
+    /// Moves the whole picture by a fraction of a pixel (right, down), each
+    /// within [−1, 1]: frames shifted by the offsets of a finer sample grid
+    /// and averaged are supersampled beyond the ordered grid's 16 samples,
+    /// and frames shifted a little at a time show sub-pixel motion.
+    pub pixel_shift: [f32; 2],
 }
 
 impl Default for RenderOptions {
@@ -63,6 +68,7 @@ impl Default for RenderOptions {
             lighting: Lighting::default(),
             background: [0.6, 0.6, 0.62, 1.0],
             debug: None,
+            pixel_shift: [0.0, 0.0],
         }
     }
 }
@@ -126,6 +132,12 @@ impl RenderOptions {
             return bad(
                 "lighting/background/line_colour",
                 "colours must be finite".into(),
+            );
+        }
+        if !self.pixel_shift.iter().all(|s| s.abs() <= 1.0) {
+            return bad(
+                "pixel_shift",
+                format!("{:?} is outside [-1, 1]", self.pixel_shift),
             );
         }
         if !(self.post.width_px > 0.0 && self.post.width_px <= 64.0) {
