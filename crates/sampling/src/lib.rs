@@ -13,6 +13,7 @@
 //! assert_eq!(t.bilinear([0.5, 0.5], Wrap::Clamp, Wrap::Clamp)[0], 0.5);
 //! ```
 
+pub mod distance_line;
 pub mod line_filter;
 mod mip;
 mod png_file;

@@ -6,11 +6,11 @@
 //! bilinear interpolation, so lines keep Motomura's soft edge; under
 //! minification each pixel gets the true mean of the texels it covers, so
 //! a thin line neither vanishes nor flickers under sub-pixel motion: summed
-//! over a row of pixels, the ink is the same for every shift. This is the
-//! 1-D analytic line of CONVENTIONS.md §6 evaluated across the warped v
-//! (and along u), generalised to any texture of horizontal and vertical
-//! lines. Based on the box prefilter of area sampling (Crow's summed-area
-//! tables compute the same integral).
+//! over a row of pixels, the ink is the same for every shift. It filters
+//! texels, so the one-texel minimum keeps a magnified line as soft as
+//! bilinear: it is not the distance-field line of CONVENTIONS.md §6, which
+//! is [`crate::distance_line`]. Based on the box prefilter of area sampling
+//! (Crow's summed-area tables compute the same integral).
 
 use crate::{Texture, Wrap};
 
@@ -34,8 +34,8 @@ impl Footprint {
 }
 
 /// Box weights of texels `first..first + weights.len()` for a box of
-/// `width ≥ 1` texels centred at `centre` (texel units).
-fn box_weights(centre: f32, width: f32) -> (i64, Vec<f32>) {
+/// `width` texels centred at `centre` (texel units).
+pub(crate) fn box_weights(centre: f32, width: f32) -> (i64, Vec<f32>) {
     let (a, b) = (centre - width / 2.0, centre + width / 2.0);
     let first = a.floor() as i64;
     let last = (b.ceil() as i64 - 1).max(first);
