@@ -113,6 +113,11 @@ fn golden_samples() {
         &["--size", "64x64", "--line-filter", "area"],
     );
     check(
+        "character_distance_lines.png",
+        &sample("character.gltf"),
+        &["--size", "64x64", "--line-filter", "distance"],
+    );
+    check(
         "character_sheet.png",
         &sample("character.gltf"),
         &["--size", "48x48", "--sheet", "4"],

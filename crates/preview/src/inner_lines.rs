@@ -1,10 +1,12 @@
 //! Motomura inner lines (CONVENTIONS.md §6): the line mask sampled from the
 //! texture and channel the profile names (ilm.A on UV0 by default, or a
 //! separate line texture on another UV set), with nearest or bilinear
-//! filtering, or the minification-safe area filter of
-//! `cel_sampling::line_filter` over the sample's UV footprint (one sample's
-//! extent, so supersampling does not filter the lines twice). The mask
-//! multiplies the shaded colour through `Profile::line_factor`.
+//! filtering, the minification-safe area filter of
+//! `cel_sampling::line_filter`, or the distance-field line of
+//! `cel_sampling::distance_line`; the last two over the sample's UV
+//! footprint (one sample's extent, so supersampling does not filter the
+//! lines twice). The mask multiplies the shaded colour through
+//! `Profile::line_factor`.
 
 use cel_profile::{LineTexture, Profile};
 use cel_sampling::line_filter::{line_sample, Footprint};
@@ -22,6 +24,10 @@ pub enum LineFilter {
     /// The box (area) filter over the sample's footprint: bilinear when
     /// magnified, the true mean of the covered texels when minified.
     Area,
+    /// The distance-field line of §6: lines as bands derived from the
+    /// mask's runs, covered by the 1-D distance to their edges over the
+    /// sample's footprint; sharp when magnified, steady when minified.
+    Distance,
 }
 
 /// Samples a bound texture at the interpolated UV sets.
@@ -29,7 +35,7 @@ pub fn sample(bound: &BoundTexture, uvs: &[[f32; 2]; 2], filter: LineFilter) -> 
     let uv = bound.uv(uvs);
     match filter {
         LineFilter::Nearest => bound.texture.nearest(uv, bound.wrap_s, bound.wrap_t),
-        LineFilter::Bilinear | LineFilter::Area => {
+        LineFilter::Bilinear | LineFilter::Area | LineFilter::Distance => {
             bound.texture.bilinear(uv, bound.wrap_s, bound.wrap_t)
         }
     }
@@ -56,24 +62,35 @@ pub fn sample_texture(
     }
 }
 
-/// Samples a line mask: [`sample`], or for [`LineFilter::Area`] the area
-/// filter over `footprints[set]`, the sample's extent in each UV set.
+/// Channel `channel` of a line mask: [`sample`], or for [`LineFilter::Area`]
+/// and [`LineFilter::Distance`] the filter over the sample's extent from
+/// `derivatives[set]` (each UV set's screen derivatives per sample).
 fn sample_lines(
     bound: &BoundTexture,
     uvs: &[[f32; 2]; 2],
+    channel: usize,
     filter: LineFilter,
-    footprints: &[Footprint; 2],
-) -> [f32; 4] {
+    derivatives: &[[f32; 4]; 2],
+) -> f32 {
     let set = (bound.texcoord as usize).min(1);
     match filter {
-        LineFilter::Area => line_sample(
-            &bound.texture,
+        LineFilter::Area => {
+            let [a, b, c, d] = derivatives[set];
+            line_sample(
+                &bound.texture,
+                bound.uv(uvs),
+                transformed(Footprint::from_derivatives(a, b, c, d), bound),
+                bound.wrap_s,
+                bound.wrap_t,
+            )[channel]
+        }
+        LineFilter::Distance => bound.line_fields.get(&bound.texture, channel).mask(
             bound.uv(uvs),
-            transformed(footprints[set], bound),
+            bound.derivatives(derivatives[set]),
             bound.wrap_s,
             bound.wrap_t,
         ),
-        _ => sample(bound, uvs, filter),
+        _ => sample(bound, uvs, filter)[channel],
     }
 }
 
@@ -95,14 +112,16 @@ fn transformed(footprint: Footprint, bound: &BoundTexture) -> Footprint {
 
 /// The line mask (1 paper, 0 ink) at a sample; `ilm` is the ilm texel
 /// already sampled for shading, reused for the ilm-hosted mask where that
-/// lookup was the plain bilinear one the filter asks for.
+/// lookup was the plain bilinear one the filter asks for. `derivatives`
+/// are each UV set's screen derivatives per sample (read by the area and
+/// distance filters only).
 pub fn line_mask(
     profile: &Profile,
     material: &ShadingMaterial,
     uvs: &[[f32; 2]; 2],
     ilm: [f32; 4],
     filter: LineFilter,
-    footprints: &[Footprint; 2],
+    derivatives: &[[f32; 4]; 2],
 ) -> f32 {
     let channel = profile.lines.channel.index();
     match profile.lines.texture {
@@ -114,7 +133,7 @@ pub fn line_mask(
                 if b.texcoord == bound.texcoord && filter == LineFilter::Bilinear && plain_lookup {
                     ilm[channel]
                 } else {
-                    sample_lines(&b, uvs, filter, footprints)[channel]
+                    sample_lines(&b, uvs, channel, filter, derivatives)
                 }
             }
             None => 1.0,
@@ -122,7 +141,7 @@ pub fn line_mask(
         LineTexture::Separate => material
             .line
             .as_ref()
-            .map(|b| sample_lines(b, uvs, filter, footprints)[channel])
+            .map(|b| sample_lines(b, uvs, channel, filter, derivatives))
             .unwrap_or(1.0),
     }
 }
@@ -131,23 +150,18 @@ pub fn line_mask(
 mod tests {
     use super::*;
     use cel_sampling::{Texture, Wrap};
-    use std::sync::Arc;
 
-    const NONE: [Footprint; 2] = [Footprint { du: 0.0, dv: 0.0 }; 2];
+    const NONE: [[f32; 4]; 2] = [[0.0; 4]; 2];
 
     /// A one-row ilm of `width` texels whose A is ink at column `ink`, clamped, no mipmaps.
     fn one_ink_column(width: u32, ink: u32) -> BoundTexture {
-        BoundTexture {
-            texture: Arc::new(Texture::from_fn(width, 1, |x, _| {
+        BoundTexture::new(
+            Texture::from_fn(width, 1, |x, _| {
                 [0.0, 0.5, 0.0, if x == ink { 0.0 } else { 1.0 }]
-            })),
-            texcoord: 0,
-            wrap_s: Wrap::Clamp,
-            wrap_t: Wrap::Clamp,
-            nearest: false,
-            transform: None,
-            mips: None,
-        }
+            }),
+            Wrap::Clamp,
+            Wrap::Clamp,
+        )
     }
 
     fn stripes() -> BoundTexture {
@@ -191,10 +205,7 @@ mod tests {
             ilm: Some(lines),
             ..ShadingMaterial::default()
         };
-        let wide = [Footprint {
-            du: 16.0 / 64.0,
-            dv: 0.0,
-        }; 2];
+        let wide = [[16.0 / 64.0, 0.0, 0.0, 0.0]; 2];
         for centre in [20.5, 22.0, 26.0] {
             let uvs = [[centre / 64.0, 0.5], [0.0, 0.0]];
             let area = line_mask(&p, &material, &uvs, [0.0; 4], LineFilter::Area, &wide);

@@ -26,6 +26,7 @@ pub mod geometry;
 pub mod hull;
 mod image_out;
 pub mod inner_lines;
+pub mod line_fields;
 pub mod materials;
 mod memory;
 mod options;

@@ -17,6 +17,7 @@ use std::sync::Arc;
 use cel_sampling::{MipChain, Texture, Wrap};
 use cel_scene::{CelTexture, Material, Scene, TextureRef, UvTransform};
 
+use crate::line_fields::LineFields;
 use crate::PreviewError;
 
 /// ilm value of a material without an ilm texture.
@@ -45,9 +46,25 @@ pub struct BoundTexture {
     /// Box-filtered mipmaps for minified colour and ilm lookups, where the
     /// sampler's `minFilter` asks for them (`None`: level 0, bilinear).
     pub mips: Option<Arc<MipChain>>,
+    /// The texture's distance-field lines, derived on first use.
+    pub line_fields: Arc<LineFields>,
 }
 
 impl BoundTexture {
+    /// `texture` on UV set 0 with these wraps, bilinear, no mipmaps, no transform.
+    pub fn new(texture: Texture, wrap_s: Wrap, wrap_t: Wrap) -> BoundTexture {
+        BoundTexture {
+            texture: Arc::new(texture),
+            texcoord: 0,
+            wrap_s,
+            wrap_t,
+            nearest: false,
+            transform: None,
+            mips: None,
+            line_fields: Arc::default(),
+        }
+    }
+
     /// The texture's coordinate at a sample: its UV set, transformed.
     pub fn uv(&self, uvs: &[[f32; 2]; 2]) -> [f32; 2] {
         let uv = uvs[(self.texcoord as usize).min(1)];
@@ -160,6 +177,7 @@ fn bind_ref(scene: &Scene, r: &TextureRef, srgb: bool) -> Result<BoundTexture, P
         wrap_t: sampler.map(|s| s.wrap_t).unwrap_or_default(),
         nearest: sampler.is_some_and(|s| s.mag_filter == cel_scene::Filter::Nearest),
         transform: r.transform,
+        line_fields: Arc::default(),
     })
 }
 
@@ -185,6 +203,7 @@ fn bind_cel(
                 wrap_t: Wrap::Repeat,
                 nearest: false,
                 transform: None,
+                line_fields: Arc::default(),
             })
         }
     }

@@ -10,7 +10,6 @@
 //! terminator) no sample evaluates it at all.
 
 use cel_profile::VertexColor;
-use cel_sampling::line_filter::Footprint;
 use glam::{Vec3, Vec4};
 use rayon::prelude::*;
 
@@ -268,8 +267,8 @@ impl<'a> Shading<'a> {
             || material.sss.is_some()
             || material.line.is_some();
         let uvs = if textured { s.uvs() } else { [[0.0; 2]; 2] };
-        let area = options.line_filter == LineFilter::Area;
-        let derivatives = if textured && (material.has_mipmaps() || area) {
+        let footprinted = matches!(options.line_filter, LineFilter::Area | LineFilter::Distance);
+        let derivatives = if textured && (material.has_mipmaps() || footprinted) {
             self.uv_derivatives(t, x, y, &uvs)
         } else {
             [[0.0; 4]; 2]
@@ -303,11 +302,7 @@ impl<'a> Shading<'a> {
                     &uvs,
                     ilm,
                     options.line_filter,
-                    &if area {
-                        derivatives.map(|[a, b, c, d]| Footprint::from_derivatives(a, b, c, d))
-                    } else {
-                        [Footprint::default(); 2]
-                    },
+                    &derivatives,
                 )
             } else {
                 1.0
@@ -336,7 +331,7 @@ impl<'a> Shading<'a> {
                         uvs,
                         ilm,
                         frame.options.line_filter,
-                        &[Footprint::default(); 2],
+                        &[[0.0; 4]; 2],
                     ))
                 } else {
                     heat(ilm[c.index()])

@@ -146,6 +146,19 @@ pub fn tessellated_square(n: u32) -> Primitive {
     p
 }
 
+/// [`tessellated_square`] with UVs: `u` from 0 at the left to 1 at the
+/// right, `v` from 0 at the top to 1 at the bottom (texture rows run across
+/// the screen, row 0 at the top, seen from +Z).
+pub fn textured_square(n: u32) -> Primitive {
+    let mut p = tessellated_square(n);
+    p.texcoords = vec![p
+        .positions
+        .iter()
+        .map(|q| [(q[0] + 1.0) / 2.0, (1.0 - q[1]) / 2.0])
+        .collect()];
+    p
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -2,8 +2,6 @@
 //! sphere rendered with no textures, and with 1×1 textures holding the
 //! defaults (which forces the general, textured path), gives the same bytes.
 
-use std::sync::Arc;
-
 use cel_preview::geometry::Geometry;
 use cel_preview::materials::{BoundTexture, DEFAULT_ILM, DEFAULT_SSS};
 use cel_preview::shapes::bumpy_sphere;
@@ -20,15 +18,7 @@ fn same_both_ways(profile: &Profile, shadow_offset: impl Fn(usize) -> f32) -> us
     }
     let mut plain = Model::from_geometry(Geometry::from_primitives(&[sphere], profile));
     plain.default_material.base_factor = [0.9, 0.6, 0.3, 1.0];
-    let bound = |v: [f32; 4]| BoundTexture {
-        texture: Arc::new(Texture::constant(v)),
-        texcoord: 0,
-        wrap_s: Wrap::Repeat,
-        wrap_t: Wrap::Repeat,
-        nearest: false,
-        transform: None,
-        mips: None,
-    };
+    let bound = |v: [f32; 4]| BoundTexture::new(Texture::constant(v), Wrap::Repeat, Wrap::Repeat);
     let mut textured = plain.clone();
     textured.default_material.ilm = Some(bound(DEFAULT_ILM));
     textured.default_material.sss = Some(bound(DEFAULT_SSS));

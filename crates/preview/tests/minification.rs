@@ -13,29 +13,15 @@ use cel_sampling::{MipChain, Texture, Wrap};
 /// The spread (max − min) of the red channel over the centre of the frame.
 fn spread(mips: bool) -> u8 {
     let profile = Profile::ggxrd();
-    let mut square = cel_scene::Primitive::from_positions(vec![
-        [-1.0, -1.0, 0.0],
-        [1.0, -1.0, 0.0],
-        [1.0, 1.0, 0.0],
-        [-1.0, 1.0, 0.0],
-    ]);
-    square.indices = Some(vec![0, 1, 2, 0, 2, 3]);
-    square.normals = Some(vec![[0.0, 0.0, 1.0]; 4]);
-    square.texcoords = vec![vec![[0.0, 1.0], [1.0, 1.0], [1.0, 0.0], [0.0, 0.0]]];
+    let square = cel_preview::shapes::textured_square(1);
     let mut model = Model::from_geometry(Geometry::from_primitives(&[square], &profile));
     let checker = Texture::from_fn(256, 256, |x, y| {
         let v = ((x + y) % 2) as f32;
         [v, v, v, 1.0]
     });
-    model.default_material.base = Some(BoundTexture {
-        mips: mips.then(|| Arc::new(MipChain::new(&checker))),
-        texture: Arc::new(checker),
-        texcoord: 0,
-        wrap_s: Wrap::Repeat,
-        wrap_t: Wrap::Repeat,
-        nearest: false,
-        transform: None,
-    });
+    let mut base = BoundTexture::new(checker, Wrap::Repeat, Wrap::Repeat);
+    base.mips = mips.then(|| Arc::new(MipChain::new(&base.texture)));
+    model.default_material.base = Some(base);
     let options = RenderOptions {
         width: 40,
         height: 40,

@@ -83,7 +83,10 @@ fn ink_in(spans: &[[u32; 2]], window: [f32; 2], size: u32, wrap: Wrap) -> f32 {
     };
     match wrap {
         Wrap::Repeat => {
-            let (k0, k1) = ((window[0] / n).floor() as i64, (window[1] / n).floor() as i64);
+            let (k0, k1) = (
+                (window[0] / n).floor() as i64,
+                (window[1] / n).floor() as i64,
+            );
             (k0..=k1).map(|k| sum_at(k as f32 * n)).sum()
         }
         Wrap::Clamp => {
@@ -225,13 +228,8 @@ impl LineField {
         let fu = fit(d[0].hypot(d[1]) * w);
         let fv = fit(d[2].hypot(d[3]) * h);
         let sizes = [self.width, self.height];
-        let horizontal = LineField::coverage(
-            &self.rows_in_column,
-            at,
-            [fu, fv],
-            [wrap_s, wrap_t],
-            sizes,
-        );
+        let horizontal =
+            LineField::coverage(&self.rows_in_column, at, [fu, fv], [wrap_s, wrap_t], sizes);
         let vertical = LineField::coverage(
             &self.columns_in_row,
             [at[1], at[0]],

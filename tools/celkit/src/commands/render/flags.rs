@@ -34,6 +34,8 @@ pub enum LineFilterFlag {
     Bilinear,
     /// Minification-safe: the box filter over the pixel's footprint.
     Area,
+    /// The distance-field line: sharp when magnified, steady when minified.
+    Distance,
 }
 
 impl From<LineFilterFlag> for LineFilter {
@@ -42,6 +44,7 @@ impl From<LineFilterFlag> for LineFilter {
             LineFilterFlag::Nearest => LineFilter::Nearest,
             LineFilterFlag::Bilinear => LineFilter::Bilinear,
             LineFilterFlag::Area => LineFilter::Area,
+            LineFilterFlag::Distance => LineFilter::Distance,
         }
     }
 }
