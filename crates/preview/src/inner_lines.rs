@@ -24,6 +24,9 @@ pub enum LineFilter {
     /// The box (area) filter over the sample's footprint: bilinear when
     /// magnified, the true mean of the covered texels when minified.
     Area,
+    /// Trilinear over the texture's box mipmaps where it has them (as an
+    /// engine samples a mip-mapped line texture), bilinear otherwise.
+    Mip,
     /// The distance-field line of §6: lines as bands derived from the
     /// mask's runs, covered by the 1-D distance to their edges over the
     /// sample's footprint; sharp when magnified, steady when minified.
@@ -35,7 +38,7 @@ pub fn sample(bound: &BoundTexture, uvs: &[[f32; 2]; 2], filter: LineFilter) -> 
     let uv = bound.uv(uvs);
     match filter {
         LineFilter::Nearest => bound.texture.nearest(uv, bound.wrap_s, bound.wrap_t),
-        LineFilter::Bilinear | LineFilter::Area | LineFilter::Distance => {
+        LineFilter::Bilinear | LineFilter::Area | LineFilter::Mip | LineFilter::Distance => {
             bound.texture.bilinear(uv, bound.wrap_s, bound.wrap_t)
         }
     }
@@ -62,8 +65,8 @@ pub fn sample_texture(
     }
 }
 
-/// Channel `channel` of a line mask: [`sample`], or for [`LineFilter::Area`]
-/// and [`LineFilter::Distance`] the filter over the sample's extent from
+/// Channel `channel` of a line mask: [`sample`], or for [`LineFilter::Area`],
+/// [`LineFilter::Mip`] and [`LineFilter::Distance`] the filter over the sample's extent from
 /// `derivatives[set]` (each UV set's screen derivatives per sample).
 fn sample_lines(
     bound: &BoundTexture,
@@ -84,6 +87,15 @@ fn sample_lines(
                 bound.wrap_t,
             )[channel]
         }
+        LineFilter::Mip => match &bound.mips {
+            Some(mips) => mips.sample(
+                bound.uv(uvs),
+                bound.derivatives(derivatives[set]),
+                bound.wrap_s,
+                bound.wrap_t,
+            )[channel],
+            None => sample(bound, uvs, LineFilter::Bilinear)[channel],
+        },
         LineFilter::Distance => bound.line_fields.get(&bound.texture, channel).mask(
             bound.uv(uvs),
             bound.derivatives(derivatives[set]),
@@ -150,6 +162,7 @@ pub fn line_mask(
 mod tests {
     use super::*;
     use cel_sampling::{Texture, Wrap};
+    use std::sync::Arc;
 
     const NONE: [[f32; 4]; 2] = [[0.0; 4]; 2];
 
@@ -218,6 +231,34 @@ mod tests {
             line_mask(&p, &material, &uvs, ilm, LineFilter::Bilinear, &wide),
             1.0
         );
+    }
+
+    #[test]
+    fn the_mip_filter_sees_a_minified_line_through_the_mipmaps() {
+        let p = Profile::ggxrd();
+        let mut lines = one_ink_column(64, 20);
+        lines.mips = Some(Arc::new(cel_sampling::MipChain::new(&lines.texture)));
+        let material = ShadingMaterial {
+            ilm: Some(lines),
+            ..ShadingMaterial::default()
+        };
+        let uvs = [[23.5 / 64.0, 0.5], [0.0, 0.0]];
+        let at = |filter, du: f32| {
+            line_mask(
+                &p,
+                &material,
+                &uvs,
+                [0.0; 4],
+                filter,
+                &[[du, 0.0, 0.0, 0.0]; 2],
+            )
+        };
+        // Sixteen texels per sample: level 4, where column 20 is a sixteenth of a texel.
+        let mip = at(LineFilter::Mip, 16.0 / 64.0);
+        assert!((0.9..0.97).contains(&mip), "{mip}");
+        assert_eq!(at(LineFilter::Bilinear, 16.0 / 64.0), 1.0);
+        // Magnified it is bilinear.
+        assert_eq!(at(LineFilter::Mip, 0.1 / 64.0), 1.0);
     }
 
     #[test]

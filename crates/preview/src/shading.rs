@@ -267,7 +267,10 @@ impl<'a> Shading<'a> {
             || material.sss.is_some()
             || material.line.is_some();
         let uvs = if textured { s.uvs() } else { [[0.0; 2]; 2] };
-        let footprinted = matches!(options.line_filter, LineFilter::Area | LineFilter::Distance);
+        let footprinted = matches!(
+            options.line_filter,
+            LineFilter::Area | LineFilter::Mip | LineFilter::Distance
+        );
         let derivatives = if textured && (material.has_mipmaps() || footprinted) {
             self.uv_derivatives(t, x, y, &uvs)
         } else {

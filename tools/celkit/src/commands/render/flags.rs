@@ -34,6 +34,8 @@ pub enum LineFilterFlag {
     Bilinear,
     /// Minification-safe: the box filter over the pixel's footprint.
     Area,
+    /// Trilinear over the line texture's mipmaps (where its sampler has them), as an engine does.
+    Mip,
     /// The distance-field line: sharp when magnified, steady when minified.
     Distance,
 }
@@ -44,6 +46,7 @@ impl From<LineFilterFlag> for LineFilter {
             LineFilterFlag::Nearest => LineFilter::Nearest,
             LineFilterFlag::Bilinear => LineFilter::Bilinear,
             LineFilterFlag::Area => LineFilter::Area,
+            LineFilterFlag::Mip => LineFilter::Mip,
             LineFilterFlag::Distance => LineFilter::Distance,
         }
     }
