@@ -4,6 +4,10 @@
 //! area's charts go through this, so the charts are always drawn from the
 //! CSV, never from memory.
 
+pub mod font;
+pub mod output;
+pub mod scatter;
+
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -82,6 +86,7 @@ pub fn draw_with_linear(
     linear_through: Option<&str>,
     output: &Path,
 ) -> Result<()> {
+    font::ensure()?;
     let (header, rows) = read_csv(csv)?;
     let col = |name: &str| {
         header

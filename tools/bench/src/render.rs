@@ -5,7 +5,9 @@
 //! (`../shared/peers/llvmpipe_render.py --samples 4 --per-sample`,
 //! `LP_NUM_THREADS=2`) on the sphere GLB the peer's script writes, in the
 //! same run. Both frame the bounding sphere at `R / sin(fov/2)`, fov 30°.
-//! Writes `target/bench/render/render.csv` and a chart of ms per method.
+//! Writes `target/bench/render/render.csv` and a chart of ms per renderer
+//! and outline (`render.svg`, `render.png`), each a point with the spread
+//! over rounds.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -43,6 +45,8 @@ struct Row {
     method: String,
     outline: &'static str,
     ms: f64,
+    /// Fastest and slowest round.
+    spread: [f64; 2],
 }
 
 /// The peer on `glb` at the benchmark's size, 4 samples each shaded, on
@@ -165,24 +169,32 @@ pub fn run(args: RenderArgs) -> Result<()> {
         .map(|(method, outline, ms)| Row {
             method,
             outline,
+            spread: [
+                ms.iter().cloned().fold(f64::INFINITY, f64::min),
+                ms.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
+            ],
             ms: stats::median(&ms),
         })
         .collect();
     let samples = (args.size as f64).powi(2) * 4.0;
     let mut csv = String::from(
-        "method,outline,threads,size,samples_per_pixel,ms,triangles_per_s,samples_per_s,x\n",
+        "method,outline,threads,size,samples_per_pixel,ms,ms_min,ms_max,triangles_per_s,samples_per_s,x,name\n",
     );
     for (k, r) in rows.iter().enumerate() {
         csv += &format!(
-            "{},{},{},{},4,{:.2},{:.0},{:.0},{}\n",
+            "{},{},{},{},4,{:.2},{:.2},{:.2},{:.0},{:.0},{},{} {}\n",
             r.method,
             r.outline,
             args.threads,
             args.size,
             r.ms,
+            r.spread[0],
+            r.spread[1],
             triangles / (r.ms / 1e3),
             samples / (r.ms / 1e3),
-            k
+            k,
+            r.method,
+            r.outline
         );
     }
     let csv_path = out.join("render.csv");
@@ -200,15 +212,22 @@ pub fn run(args: RenderArgs) -> Result<()> {
         agreement(&args, glb, out)?;
     }
     println!("machine: {}", stats::machine());
-    let chart = chart::Chart {
-        title: "render: ms per 1024² 4× frame, 100k-triangle sphere",
-        x: "x",
-        y: "ms",
+    let chart = chart::scatter::Scatter {
+        title:
+            "render: ms per 1024² 4× frame, 100k-triangle sphere (bars: fastest to slowest round)",
+        x: ("x", "renderer and outline"),
+        y: ("ms", "ms per frame (median of rounds)"),
+        y_spread: Some(("ms_min", "ms_max")),
+        x_spread: None,
         series: "method",
+        label: None,
+        filter: &[],
         log_x: false,
         log_y: false,
+        join: false,
+        categories: Some("name"),
     };
-    chart::draw(&csv_path, &chart, &out.join("render.svg"))?;
+    chart::scatter::draw(&csv_path, chart, &out.join("render"))?;
     Ok(())
 }
 
