@@ -11,8 +11,8 @@
 //! rendered at eight sub-pixel camera shifts. CSV and charts go to
 //! `target/bench/lines/`.
 
-mod curves;
-mod metrics;
+pub(crate) mod curves;
+pub(crate) mod metrics;
 mod raster;
 
 use std::fmt::Write as _;

@@ -4,6 +4,7 @@
 //!
 //! `cargo run --release -p cel-bench -- <area>`; `--help` lists the areas.
 
+mod accuracy;
 mod chart;
 mod lines;
 mod lint;
@@ -24,6 +25,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Area {
+    /// Error against cost for outlines, supersampling and Motomura line methods (CSV, SVG and PNG charts).
+    Accuracy(accuracy::AccuracyArgs),
     /// Draw a chart from an existing CSV (see `chart --help`).
     Chart(chart::ChartArgs),
     /// Motomura strips against painted line textures: staircase, width, flicker, minification remedies.
@@ -40,6 +43,7 @@ enum Area {
 
 fn main() -> anyhow::Result<()> {
     match Cli::parse().area {
+        Area::Accuracy(args) => accuracy::run(args),
         Area::Chart(args) => chart::run(args),
         Area::Lines(args) => lines::run(args),
         Area::Lint(args) => lint::run(args),

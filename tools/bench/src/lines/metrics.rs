@@ -88,6 +88,63 @@ pub fn profile(
     Profile { centre, width }
 }
 
+/// The edge of the ink profile at each station: the distance (px) over
+/// which the ink rises from 10 % to 90 % of its peak, the mean of both
+/// sides of the line, and the peak itself.
+pub fn edges(
+    image: &[f32],
+    size: usize,
+    stations: &[([f64; 2], [f64; 2])],
+    reach: f64,
+) -> (Vec<f64>, Vec<f64>) {
+    let steps = (reach * 4.0).ceil() as i64;
+    let mut rises = Vec::with_capacity(stations.len());
+    let mut peaks = Vec::with_capacity(stations.len());
+    for (p, n) in stations {
+        let values: Vec<f64> = (-steps..=steps)
+            .map(|k| {
+                let t = k as f64 / 4.0;
+                sample(image, size, [p[0] + n[0] * t, p[1] + n[1] * t])
+            })
+            .collect();
+        let peak = values.iter().cloned().fold(0.0, f64::max);
+        // Where the profile first reaches `level`, walking inwards, in px.
+        let reach_at = |level: f64, order: &mut dyn Iterator<Item = usize>| -> Option<f64> {
+            let mut previous: Option<usize> = None;
+            for i in order {
+                if values[i] >= level {
+                    let Some(j) = previous else {
+                        return Some(0.0);
+                    };
+                    let f = (level - values[j]) / (values[i] - values[j]);
+                    return Some((j as f64 + f * (i as f64 - j as f64)) / 4.0);
+                }
+                previous = Some(i);
+            }
+            None
+        };
+        let side = |forward: bool| -> Option<f64> {
+            let order = || -> Box<dyn Iterator<Item = usize>> {
+                if forward {
+                    Box::new(0..values.len())
+                } else {
+                    Box::new((0..values.len()).rev())
+                }
+            };
+            let low = reach_at(0.1 * peak, &mut order())?;
+            let high = reach_at(0.9 * peak, &mut order())?;
+            Some((high - low).abs())
+        };
+        let rise = match (side(true), side(false)) {
+            (Some(a), Some(b)) if peak > 1e-6 => (a + b) / 2.0,
+            _ => f64::NAN,
+        };
+        rises.push(rise);
+        peaks.push(peak);
+    }
+    (rises, peaks)
+}
+
 /// Staircase, width error and width variation of `m` against `reference`.
 pub fn compare(m: &Profile, reference: &Profile) -> [f64; 3] {
     let n = m.width.len().max(1) as f64;
