@@ -281,7 +281,7 @@ pub fn run(args: AccuracyArgs) -> Result<()> {
         lines::Sweep {
             densities: vec![0.125, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0],
             offsets: vec![0, 1, 2, 3],
-            pans: pans(4),
+            pans: pans(3),
             samples: vec![1, 4, 16],
             runs,
         }

@@ -286,12 +286,49 @@ fn mean(v: &[f64]) -> f64 {
     finite.iter().sum::<f64>() / finite.len().max(1) as f64
 }
 
-/// The analytic circle's profiles at each pan: stations, profile, peak.
+/// The analytic circle's profiles at each pan: stations, profile, edge rise, peak.
 struct Reference {
     pan: [f32; 2],
     stations: Vec<([f64; 2], [f64; 2])>,
     profile: metrics::Profile,
+    rise: f64,
     peak: f64,
+}
+
+/// The analytic line's own rise and flicker (what the metrics read on a
+/// perfect line), as rows of the method `analytic` at every sample count.
+fn analytic_rows(refs: &[Reference], density: f64, samples: &[u32]) -> Vec<Row> {
+    let profiles: Vec<metrics::Profile> = refs
+        .iter()
+        .map(|r| metrics::Profile {
+            centre: r.profile.centre.clone(),
+            width: r.profile.width.clone(),
+        })
+        .collect();
+    let rises: Vec<f64> = refs.iter().map(|r| r.rise).collect();
+    let flicker = metrics::flicker(&profiles);
+    let mut rows = Vec::new();
+    for s in samples {
+        for (metric, value) in [
+            ("staircase_px", Spread::of(&[0.0])),
+            ("width_error_px", Spread::of(&[0.0])),
+            ("rise_10_90_px", Spread::of(&rises)),
+            ("peak_contrast_error", Spread::of(&[0.0])),
+            ("flicker_px", Spread::of(&[flicker])),
+        ] {
+            rows.push(Row {
+                scene: format!("{s}spp"),
+                setting: format!("{density}"),
+                method: "analytic".into(),
+                metric: metric.into(),
+                value,
+                ms: Spread::of(&[0.0]),
+                bytes: 0,
+                label: String::new(),
+            });
+        }
+    }
+    rows
 }
 
 fn references(curve: &TestCurve, pans: &[[f32; 2]]) -> Vec<Reference> {
@@ -302,11 +339,12 @@ fn references(curve: &TestCurve, pans: &[[f32; 2]]) -> Vec<Reference> {
             let stations = metrics::stations(curve, shift);
             let image = reference(curve, shift, SCREEN as usize, WIDTH_PX);
             let profile = metrics::profile(&image, SCREEN as usize, &stations, reach);
-            let (_, peaks) = metrics::edges(&image, SCREEN as usize, &stations, reach);
+            let (rises, peaks) = metrics::edges(&image, SCREEN as usize, &stations, reach);
             Reference {
                 pan,
                 stations,
                 profile,
+                rise: mean(&rises),
                 peak: mean(&peaks),
             }
         })
@@ -356,6 +394,7 @@ pub fn measure(sweep: &Sweep, profile: &Profile) -> Result<Vec<Row>> {
         // The analytic reference, per camera (strip and square frame alike).
         let strip_refs = references(&strips[0].curve, &sweep.pans);
         let paint_refs = references(&paint.curve, &sweep.pans);
+        rows.extend(analytic_rows(&strip_refs, density, &sweep.samples));
         for &samples in &sweep.samples {
             for method in Method::ALL {
                 let mut repeats = Repeats::default();
