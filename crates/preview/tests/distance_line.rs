@@ -11,7 +11,8 @@ use cel_preview::geometry::Geometry;
 use cel_preview::materials::BoundTexture;
 use cel_preview::{render, LineFilter, Model, OutlineMode, RenderOptions};
 use cel_profile::Profile;
-use cel_sampling::{srgb_to_linear, Texture, Wrap};
+use cel_sampling::{srgb_to_linear, MipChain, Texture, Wrap};
+use std::sync::Arc;
 
 /// Frame size in pixels.
 const SIZE: u32 = 64;
@@ -25,7 +26,10 @@ fn square(size: u32, ink: impl Fn(u32) -> bool) -> Model {
     let ilm = Texture::from_fn(size, size, |_, y| {
         [0.0, 0.5, 0.0, if ink(y) { 0.0 } else { 1.0 }]
     });
-    model.default_material.ilm = Some(BoundTexture::new(ilm, Wrap::Clamp, Wrap::Clamp));
+    // With box mipmaps, for `--line-filter mip`; the other filters ignore them.
+    let mut bound = BoundTexture::new(ilm, Wrap::Clamp, Wrap::Clamp);
+    bound.mips = Some(Arc::new(MipChain::new(&bound.texture)));
+    model.default_material.ilm = Some(bound);
     model
 }
 
@@ -38,7 +42,7 @@ fn red(model: &Model, options: &RenderOptions) -> Vec<f32> {
 
 /// Per pixel, the share of ink the frame shows (0 paper, 1 ink), for an
 /// ilm of `size` rows with ink where `ink` says.
-fn ink_image(
+pub(crate) fn ink_image(
     size: u32,
     ink: impl Fn(u32) -> bool,
     filter: LineFilter,
@@ -70,7 +74,7 @@ fn ink_image(
 }
 
 /// The column of pixels through the middle of the frame.
-fn middle_column(image: &[f32]) -> Vec<f32> {
+pub(crate) fn middle_column(image: &[f32]) -> Vec<f32> {
     (0..SIZE)
         .map(|y| image[(y * SIZE + SIZE / 2) as usize])
         .collect()
@@ -78,7 +82,7 @@ fn middle_column(image: &[f32]) -> Vec<f32> {
 
 /// Pixels the square spans down the middle column: its texel density is
 /// this over the texture's size.
-fn square_height_px() -> f32 {
+pub(crate) fn square_height_px() -> f32 {
     let all = ink_image(4, |_| true, LineFilter::Nearest, 4, 0.0);
     middle_column(&all).iter().sum()
 }

@@ -18,7 +18,7 @@ use cel_scene::Primitive;
 const SIZE: u32 = 400;
 const RADIUS: f32 = 0.5;
 
-fn profile() -> Profile {
+pub(crate) fn profile() -> Profile {
     let mut p = Profile::ggxrd();
     // A wider base width than the built-in 3 mm, so widths are several pixels.
     p.outline.width = 0.02;
@@ -57,7 +57,7 @@ fn black_hull(
 }
 
 /// Measured rim width in pixels for controls (A, G), camera distance and fov.
-fn measured(profile: &Profile, a: f32, g: f32, distance: f32, fov_deg: f32) -> f32 {
+pub(crate) fn measured(profile: &Profile, a: f32, g: f32, distance: f32, fov_deg: f32) -> f32 {
     let mut sphere = uv_sphere(256, 128, RADIUS);
     sphere.colors[0]
         .values
@@ -71,7 +71,7 @@ fn measured(profile: &Profile, a: f32, g: f32, distance: f32, fov_deg: f32) -> f
 }
 
 /// The formula at the silhouette's view depth (`D − R²/D` for a sphere).
-fn expected(profile: &Profile, a: f32, g: f32, distance: f32, fov_deg: f32) -> f32 {
+pub(crate) fn expected(profile: &Profile, a: f32, g: f32, distance: f32, fov_deg: f32) -> f32 {
     let depth = distance - RADIUS * RADIUS / distance;
     profile.outline_width_pixels(a, g, depth, fov_deg.to_radians(), SIZE as f32)
 }

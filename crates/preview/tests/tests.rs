@@ -5,4 +5,5 @@ mod distance_line;
 mod fast_path;
 mod minification;
 mod outline_width;
+mod stability;
 mod supersampling;
