@@ -4,6 +4,23 @@
 //! area's charts go through this, so the charts are always drawn from the
 //! CSV, never from memory.
 
+/// Builds `$builder`'s coordinates on linear or logarithmic axes and runs
+/// the macro `$plot` on the chart context (plotters gives each of the four
+/// combinations its own type, so the drawing code is expanded for each).
+macro_rules! on_axes {
+    ($builder:expr, $x:expr, $y:expr, $log_x:expr, $log_y:expr, $plot:ident) => {
+        match ($log_x, $log_y) {
+            (false, false) => $plot!($builder.build_cartesian_2d($x, $y)?),
+            (true, false) => $plot!($builder.build_cartesian_2d(($x).log_scale(), $y)?),
+            (false, true) => $plot!($builder.build_cartesian_2d($x, ($y).log_scale())?),
+            (true, true) => {
+                $plot!($builder.build_cartesian_2d(($x).log_scale(), ($y).log_scale())?)
+            }
+        }
+    };
+}
+pub(crate) use on_axes;
+
 pub mod font;
 pub mod output;
 pub mod scatter;
@@ -209,14 +226,7 @@ pub fn draw_with_linear(
                 .draw()?;
         }};
     }
-    match (chart.log_x, chart.log_y) {
-        (false, false) => plot!(builder.build_cartesian_2d(x0..x1, y0..y1)?),
-        (true, false) => plot!(builder.build_cartesian_2d((x0..x1).log_scale(), y0..y1)?),
-        (false, true) => plot!(builder.build_cartesian_2d(x0..x1, (y0..y1).log_scale())?),
-        (true, true) => {
-            plot!(builder.build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale())?)
-        }
-    }
+    on_axes!(builder, x0..x1, y0..y1, chart.log_x, chart.log_y, plot);
     root.present()?;
     Ok(())
 }

@@ -251,14 +251,7 @@ impl Drawing for Plot<'_> {
                     .draw()?;
             }};
         }
-        match (spec.log_x, spec.log_y) {
-            (false, false) => plot!(builder.build_cartesian_2d(x0..x1, y0..y1)?),
-            (true, false) => plot!(builder.build_cartesian_2d((x0..x1).log_scale(), y0..y1)?),
-            (false, true) => plot!(builder.build_cartesian_2d(x0..x1, (y0..y1).log_scale())?),
-            (true, true) => {
-                plot!(builder.build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale())?)
-            }
-        }
+        super::on_axes!(builder, x0..x1, y0..y1, spec.log_x, spec.log_y, plot);
         Ok(())
     }
 }
