@@ -55,24 +55,29 @@ pub fn sample_texture(
     }
 }
 
-/// Samples a line mask: [`sample`], or for [`LineFilter::Area`] the area
-/// filter over `footprints[set]`, the pixel's extent in each UV set.
+/// Samples a line mask in UV set `set`: nearest or bilinear, or for
+/// [`LineFilter::Area`] the area filter over `footprints[set]`, the pixel's
+/// extent in each UV set.
 fn sample_lines(
     bound: &BoundTexture,
+    set: u32,
     uvs: &[[f32; 2]; 2],
     filter: LineFilter,
     footprints: &[Footprint; 2],
 ) -> [f32; 4] {
-    let set = (bound.texcoord as usize).min(1);
+    let set = set.min(1);
+    let uv = bound.uv_in_set(uvs, set);
+    let texture = &bound.texture;
     match filter {
         LineFilter::Area => line_sample(
-            &bound.texture,
-            bound.uv(uvs),
-            transformed(footprints[set], bound),
+            texture,
+            uv,
+            transformed(footprints[set as usize], bound),
             bound.wrap_s,
             bound.wrap_t,
         ),
-        _ => sample(bound, uvs, filter),
+        LineFilter::Nearest => texture.nearest(uv, bound.wrap_s, bound.wrap_t),
+        LineFilter::Bilinear => texture.bilinear(uv, bound.wrap_s, bound.wrap_t),
     }
 }
 
@@ -107,13 +112,12 @@ pub fn line_mask(
     match profile.lines.texture {
         LineTexture::Ilm => match &material.ilm {
             Some(bound) => {
-                let mut b = bound.clone();
-                b.texcoord = profile.lines.texcoord;
+                let set = profile.lines.texcoord;
                 let plain_lookup = !bound.nearest && bound.mips.is_none();
-                if b.texcoord == bound.texcoord && filter == LineFilter::Bilinear && plain_lookup {
+                if set == bound.texcoord && filter == LineFilter::Bilinear && plain_lookup {
                     ilm[channel]
                 } else {
-                    sample_lines(&b, uvs, filter, footprints)[channel]
+                    sample_lines(bound, set, uvs, filter, footprints)[channel]
                 }
             }
             None => 1.0,
@@ -121,7 +125,7 @@ pub fn line_mask(
         LineTexture::Separate => material
             .line
             .as_ref()
-            .map(|b| sample_lines(b, uvs, filter, footprints)[channel])
+            .map(|b| sample_lines(b, b.texcoord, uvs, filter, footprints)[channel])
             .unwrap_or(1.0),
     }
 }

@@ -35,7 +35,9 @@ mod resolve;
 mod shading;
 pub mod shapes;
 mod surface;
+mod texture_cache;
 pub mod toon;
+mod uniform_lit;
 
 pub use camera::{Camera, CameraOptions, View};
 pub use debug_views::DebugView;

@@ -1,5 +1,6 @@
-//! Materials as the shader reads them: each celkit texture decoded once to
-//! linear `f32` (base colour and SSS through the sRGB curve, ilm and line
+//! Materials as the shader reads them: each celkit texture bound to its
+//! image, decoded once per scene ([`crate::texture_cache`]) and read as
+//! linear values (base colour and SSS through the sRGB curve, ilm and line
 //! masks as data), with the glTF sampler's wrap modes, and the documented
 //! defaults where a material has no such texture:
 //!
@@ -17,6 +18,7 @@ use std::sync::Arc;
 use cel_sampling::{MipChain, Texture, Wrap};
 use cel_scene::{CelTexture, Material, Scene, TextureRef, UvTransform};
 
+use crate::texture_cache::{sidecar_key, ImageKey, TextureCache};
 use crate::PreviewError;
 
 /// ilm value of a material without an ilm texture.
@@ -29,7 +31,7 @@ pub const DEFAULT_OUTLINE: [f32; 4] = [0.03, 0.02, 0.02, 1.0];
 /// A decoded texture and how to address it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BoundTexture {
-    /// Linear texels.
+    /// The texels as decoded, read as linear values.
     pub texture: Arc<Texture>,
     /// `TEXCOORD_n` set (0 or 1 are interpolated).
     pub texcoord: u32,
@@ -50,7 +52,13 @@ pub struct BoundTexture {
 impl BoundTexture {
     /// The texture's coordinate at a sample: its UV set, transformed.
     pub fn uv(&self, uvs: &[[f32; 2]; 2]) -> [f32; 2] {
-        let uv = uvs[(self.texcoord as usize).min(1)];
+        self.uv_in_set(uvs, self.texcoord)
+    }
+
+    /// The texture's coordinate in UV set `set` (the line mask may name
+    /// another set than the texture's own), transformed.
+    pub fn uv_in_set(&self, uvs: &[[f32; 2]; 2], set: u32) -> [f32; 2] {
+        let uv = uvs[(set as usize).min(1)];
         match &self.transform {
             Some(t) => t.apply(uv),
             None => uv,
@@ -108,11 +116,6 @@ impl Default for ShadingMaterial {
     }
 }
 
-fn to_texture(image: image::DynamicImage, srgb: bool) -> Option<Texture> {
-    let rgba = image.to_rgba8();
-    Texture::from_rgba8(rgba.width(), rgba.height(), rgba.as_raw(), srgb)
-}
-
 fn texture_error(path: &Path, pointer: &str, reason: impl ToString) -> PreviewError {
     PreviewError::Texture {
         path: path.to_path_buf(),
@@ -121,17 +124,21 @@ fn texture_error(path: &Path, pointer: &str, reason: impl ToString) -> PreviewEr
     }
 }
 
-fn bind_ref(scene: &Scene, r: &TextureRef, srgb: bool) -> Result<BoundTexture, PreviewError> {
-    let image = scene
-        .decode_texture(r.texture)
-        .map_err(|e| texture_error(&scene.path, &r.pointer, e))?;
-    let texture = to_texture(image, srgb)
-        .ok_or_else(|| texture_error(&scene.path, &r.pointer, "empty image"))?;
+fn bind_ref(
+    scene: &Scene,
+    cache: &mut TextureCache,
+    r: &TextureRef,
+    srgb: bool,
+) -> Result<BoundTexture, PreviewError> {
     let sampler = scene.textures.get(r.texture);
+    let key = ImageKey::Image(sampler.and_then(|s| s.source).unwrap_or(usize::MAX));
+    let texture = cache
+        .view(&key, srgb, || scene.decode_texture(r.texture))
+        .map_err(|e| texture_error(&scene.path, &r.pointer, e))?;
     let mipmaps = sampler.is_none_or(|s| s.mipmaps);
     Ok(BoundTexture {
-        mips: mipmaps.then(|| Arc::new(MipChain::new(&texture))),
-        texture: Arc::new(texture),
+        mips: mipmaps.then(|| cache.mips(&key, srgb, &texture)),
+        texture,
         texcoord: r.texcoord,
         wrap_s: sampler.map(|s| s.wrap_s).unwrap_or_default(),
         wrap_t: sampler.map(|s| s.wrap_t).unwrap_or_default(),
@@ -142,22 +149,21 @@ fn bind_ref(scene: &Scene, r: &TextureRef, srgb: bool) -> Result<BoundTexture, P
 
 fn bind_cel(
     scene: &Scene,
+    cache: &mut TextureCache,
     cel: &CelTexture,
-    srgb: bool,
-    texcoord: u32,
+    (srgb, texcoord): (bool, u32),
     pointer: &str,
 ) -> Result<BoundTexture, PreviewError> {
     match cel {
-        CelTexture::Extras(r) => bind_ref(scene, r, srgb),
+        CelTexture::Extras(r) => bind_ref(scene, cache, r, srgb),
         CelTexture::Sidecar(path) => {
-            let image = scene
-                .decode_sidecar(path)
+            let key = sidecar_key(path);
+            let texture = cache
+                .view(&key, srgb, || scene.decode_sidecar(path))
                 .map_err(|e| texture_error(&scene.path, pointer, e))?;
-            let texture = to_texture(image, srgb)
-                .ok_or_else(|| texture_error(path, pointer, "empty image"))?;
             Ok(BoundTexture {
-                mips: Some(Arc::new(MipChain::new(&texture))),
-                texture: Arc::new(texture),
+                mips: Some(cache.mips(&key, srgb, &texture)),
+                texture,
                 texcoord,
                 wrap_s: Wrap::Repeat,
                 wrap_t: Wrap::Repeat,
@@ -177,10 +183,12 @@ impl ShadingMaterial {
             .any(|b| b.as_ref().is_some_and(|b| b.mips.is_some()))
     }
 
-    /// Decodes the textures of `material`. `line_texcoord` is the UV set the
-    /// profile names for the line mask (used for sidecar files, which carry none).
-    pub fn from_scene(
+    /// Binds the textures of `material`, decoding each image the first time
+    /// `cache` sees it. `line_texcoord` is the UV set the profile names for
+    /// the line mask (used for sidecar files, which carry none).
+    pub(crate) fn from_scene(
         scene: &Scene,
+        cache: &mut TextureCache,
         material: &Material,
         line_texcoord: u32,
     ) -> Result<ShadingMaterial, PreviewError> {
@@ -188,11 +196,11 @@ impl ShadingMaterial {
         let base = material
             .base_color_texture
             .as_ref()
-            .map(|r| bind_ref(scene, r, true))
+            .map(|r| bind_ref(scene, cache, r, true))
             .transpose()?;
-        let cel = |t: &Option<CelTexture>, srgb: bool, uv: u32| {
+        let mut cel = |t: &Option<CelTexture>, srgb: bool, uv: u32| {
             t.as_ref()
-                .map(|c| bind_cel(scene, c, srgb, uv, pointer))
+                .map(|c| bind_cel(scene, cache, c, (srgb, uv), pointer))
                 .transpose()
         };
         Ok(ShadingMaterial {

@@ -1,6 +1,7 @@
 //! A model ready to render: the flattened geometry, one shading material
 //! per glTF material (plus glTF's default material), and optional finding
-//! marks. Building it is the only step that reads texture files.
+//! marks. Building it is the only step that reads texture files, and it
+//! decodes each image once.
 
 use std::path::Path;
 
@@ -11,6 +12,7 @@ use cel_scene::Scene;
 use crate::findings::FindingMarks;
 use crate::geometry::Geometry;
 use crate::materials::ShadingMaterial;
+use crate::texture_cache::TextureCache;
 use crate::PreviewError;
 
 /// Geometry, materials and marks.
@@ -30,10 +32,11 @@ impl Model {
     /// Flattens `scene` and decodes its textures.
     pub fn from_scene(scene: &Scene, profile: &Profile) -> Result<Model, PreviewError> {
         let geometry = Geometry::from_scene(scene, profile)?;
+        let mut cache = TextureCache::default();
         let materials = scene
             .materials
             .iter()
-            .map(|m| ShadingMaterial::from_scene(scene, m, profile.lines.texcoord))
+            .map(|m| ShadingMaterial::from_scene(scene, &mut cache, m, profile.lines.texcoord))
             .collect::<Result<_, _>>()?;
         Ok(Model {
             geometry,

@@ -4,14 +4,17 @@
 //! for mipmaps and the area line filter) and goes through the toon shader,
 //! or paints a debug view instead.
 //!
-//! Untextured materials take a fast path with the same formulas: their lit
-//! and shadow colours are computed once per draw item, and where the lit
-//! test has one answer over a whole triangle (most triangles away from the
-//! terminator) no sample evaluates it at all.
+//! Two fast paths give the general path's bytes with less work. Untextured
+//! materials compute their lit and shadow colours once per draw item.
+//! Textured ones keep what a triangle's samples share (corners, normals,
+//! UVs) and look each texture up once per sample, only where the colour
+//! needs it (no SSS lookup on a lit sample). For both, where the lit test
+//! has one answer over a whole triangle (most triangles away from the
+//! terminator, [`crate::uniform_lit`]), no sample evaluates it at all.
 
 use cel_profile::VertexColor;
 use cel_sampling::line_filter::Footprint;
-use glam::{Vec3, Vec4};
+use glam::{Vec2, Vec3, Vec4};
 use rayon::prelude::*;
 
 use crate::debug_views::{heat, vector_colour, DebugView, OUTLINE_WIDTH_SCALE_PX};
@@ -22,6 +25,19 @@ use crate::materials::{BoundTexture, ShadingMaterial, DEFAULT_ILM, DEFAULT_SSS};
 use crate::raster::{ScreenTriangle, Visibility, EMPTY};
 use crate::surface::Surface;
 use crate::toon::{toon, toon_colour, Lighting, SurfaceSample};
+use crate::uniform_lit::{texel_range, uniform_lit};
+
+/// How the samples of a triangle are shaded.
+#[derive(Clone, Copy)]
+enum Path {
+    /// Untextured: the lit and the shadow colour, which no sample varies.
+    Plain([[f32; 3]; 2]),
+    /// Textured: the same formulas as the general path, from what the
+    /// triangle's samples share.
+    Textured,
+    /// Debug views: [`Shading::shade_sample`].
+    General,
+}
 
 /// What every sample of one visible triangle shares, gathered once per run
 /// of samples on it (the resolve visits samples triangle-coherently).
@@ -32,15 +48,17 @@ pub(crate) struct Prepared<'a> {
     /// Set for hull triangles: the outline colour.
     hull: Option<[f32; 3]>,
     material: &'a ShadingMaterial,
-    /// Untextured, no debug view: the fast path applies.
-    plain: bool,
+    path: Path,
+    /// Corner normals, negated on a back face.
     normals: [Vec3; 3],
     /// The shadow-offset control (`COLOR_0` R by default) at each corner.
     shadow_offset: Vec3,
-    /// Fast path: the lit and the shadow colour (no texture varies them).
-    colours: [[f32; 3]; 2],
-    /// Fast path: the lit test's answer where it is the same at every
-    /// sample of the triangle (most triangles away from the terminator).
+    /// Corner positions (the eye vector of the specular term).
+    positions: [Vec3; 3],
+    /// Each UV set at each corner.
+    uvs: [[Vec2; 3]; 2],
+    /// The lit test's answer where it is the same at every sample of the
+    /// triangle (most triangles away from the terminator).
     uniform: Option<bool>,
 }
 
@@ -56,6 +74,9 @@ pub(crate) struct Shading<'a> {
     light: Lighting,
     /// Per draw item, see [`PlainColours`].
     plain: Vec<PlainColours>,
+    /// Per model triangle of the frame, the lit test's one answer (0 none,
+    /// 1 shadow, 2 lit), decided once per frame.
+    uniform: Vec<u8>,
 }
 
 fn tex(
@@ -79,9 +100,45 @@ impl<'a> Shading<'a> {
             frame,
             light,
             plain: Vec::new(),
+            uniform: Vec::new(),
         };
         shading.plain = shading.plain_colours();
+        shading.uniform = frame.triangles[..frame.late]
+            .par_iter()
+            .map(|t| match shading.triangle_lit(t) {
+                None => 0,
+                Some(lit) => 1 + lit as u8,
+            })
+            .collect();
         shading
+    }
+
+    /// The corners of the model triangle `triangle` was set up from.
+    fn corners(&self, triangle: &ScreenTriangle) -> [usize; 3] {
+        let g = &self.frame.model.geometry;
+        g.triangles[self.frame.model_triangle(triangle)].map(|i| i as usize)
+    }
+
+    /// The lit test's one answer over model triangle `t`, if it has one and
+    /// a fast path can use it.
+    fn triangle_lit(&self, t: &ScreenTriangle) -> Option<bool> {
+        let g = &self.frame.model.geometry;
+        let profile = self.frame.profile;
+        let corners = self.corners(t);
+        let item = g.vertex_item[corners[0]] as usize;
+        if self.frame.options.debug.is_some() {
+            return None;
+        }
+        let material = self.material(item);
+        let channel = profile.ilm.shadow_threshold.index();
+        let ilm_g = match &material.ilm {
+            None => [DEFAULT_ILM[channel]; 2],
+            Some(bound) => texel_range(bound, &corners.map(|i| g.uvs[i]), channel)?,
+        };
+        let sign = if t.front { 1.0 } else { -1.0 };
+        let normals = corners.map(|i| g.normals[i] * sign);
+        let shadow_offset = Vec3::from_array(corners.map(|i| self.shadow_offset(g.controls[i])));
+        uniform_lit(profile, self.light.direction, normals, shadow_offset, ilm_g)
     }
 
     fn surface(&self, t: &ScreenTriangle, x: u32, y: u32) -> Surface<'_> {
@@ -160,15 +217,18 @@ impl<'a> Shading<'a> {
         let g = &self.frame.model.geometry;
         let triangle = &self.frame.triangles[id as usize];
         let hull = self.frame.is_hull(triangle);
-        let corners = g.triangles[self.frame.model_triangle(triangle)].map(|i| i as usize);
+        let corners = self.corners(triangle);
         let item = g.vertex_item[corners[0]] as usize;
         let material = self.material(item);
         let sign = if triangle.front { 1.0 } else { -1.0 };
-        let plain = self.plain[item];
-        let normals = corners.map(|i| g.normals[i] * sign);
-        let shadow_offset = Vec3::from_array(corners.map(|i| self.shadow_offset(g.controls[i])));
-        let uniform = match plain {
-            Some(_) if !hull => self.uniform_lit(normals, shadow_offset),
+        let path = match self.plain[item] {
+            Some(colours) => Path::Plain(colours),
+            None if self.frame.options.debug.is_none() => Path::Textured,
+            None => Path::General,
+        };
+        let uniform = match self.uniform.get(id as usize) {
+            Some(1) => Some(false),
+            Some(2) => Some(true),
             _ => None,
         };
         Prepared {
@@ -182,41 +242,17 @@ impl<'a> Shading<'a> {
                 ]
             }),
             material,
-            plain: plain.is_some(),
-            normals,
-            shadow_offset,
-            colours: plain.unwrap_or([[0.0; 3]; 2]),
+            path,
+            normals: corners.map(|i| g.normals[i] * sign),
+            shadow_offset: Vec3::from_array(corners.map(|i| self.shadow_offset(g.controls[i]))),
+            positions: corners.map(|i| g.positions[i]),
+            uvs: [0, 1].map(|k| corners.map(|i| Vec2::from_array(g.uvs[i][k]))),
             uniform,
         }
     }
 
-    /// The fast path's lit test for a whole triangle, where one answer holds
-    /// at every sample: a sample's shadow offset is a convex mix of the
-    /// corners', and its `N·L` (interpolated normal, normalized) is at least
-    /// the smallest corner `n·L` over the longest corner normal when that is
-    /// positive, at most the largest over the longest when that is negative.
-    fn uniform_lit(&self, normals: [Vec3; 3], shadow_offset: Vec3) -> Option<bool> {
-        let profile = self.frame.profile;
-        let dots = normals.map(|n| n.dot(self.light.direction));
-        let longest = normals.iter().map(|n| n.length()).fold(0.0f32, f32::max);
-        if longest == 0.0 || !dots.iter().all(|d| d.is_finite()) {
-            return None;
-        }
-        let (lo, hi) = (
-            dots[0].min(dots[1]).min(dots[2]),
-            dots[0].max(dots[1]).max(dots[2]),
-        );
-        let n_dot_l = [
-            if lo >= 0.0 { lo / longest } else { -1.0 },
-            if hi <= 0.0 { hi / longest } else { 1.0 },
-        ];
-        let r_vc = [shadow_offset.min_element(), shadow_offset.max_element()];
-        let ilm_g = DEFAULT_ILM[profile.ilm.shadow_threshold.index()];
-        profile.lit_over(r_vc, n_dot_l, ilm_g)
-    }
-
     /// Linear RGB of sample `(x, y)` on a prepared triangle; `edge` marks a
-    /// post-outline edge. Untextured materials take the fast path (the same
+    /// post-outline edge. Undebugged materials take a fast path (the same
     /// formulas, fewer lookups).
     pub(crate) fn shade_prepared(&self, p: &Prepared, x: u32, y: u32, edge: bool) -> [f32; 3] {
         if let Some(c) = p.hull {
@@ -226,20 +262,97 @@ impl<'a> Shading<'a> {
             let c = p.material.outline_color;
             return [c[0], c[1], c[2]];
         }
-        if !p.plain {
-            return self.shade_sample(p.id, x, y, edge);
-        }
+        let colours = match p.path {
+            Path::General => return self.shade_sample(p.id, x, y, edge),
+            Path::Textured => return self.shade_textured(p, x, y),
+            Path::Plain(colours) => colours,
+        };
         if let Some(lit) = p.uniform {
-            return p.colours[if lit { 0 } else { 1 }];
+            return colours[if lit { 0 } else { 1 }];
         }
-        let profile = self.frame.profile;
-        let [b0, b1, b2] = p.triangle.barycentrics(x, y);
-        let normal =
-            (p.normals[0] * b0 + p.normals[1] * b1 + p.normals[2] * b2).normalize_or_zero();
-        let r_vc = p.shadow_offset.dot(Vec3::new(b0, b1, b2));
-        let ilm_g = DEFAULT_ILM[profile.ilm.shadow_threshold.index()];
-        let lit = profile.is_lit(r_vc, normal.dot(self.light.direction), ilm_g);
-        p.colours[if lit { 0 } else { 1 }]
+        let weights = p.triangle.barycentrics(x, y);
+        let ilm_g = DEFAULT_ILM[self.frame.profile.ilm.shadow_threshold.index()];
+        let lit = self.lit_at(p, weights, ilm_g);
+        colours[if lit { 0 } else { 1 }]
+    }
+
+    /// The interpolated shading normal at `weights` (as [`Surface::normal`]).
+    fn normal_at(p: &Prepared, [b0, b1, b2]: [f32; 3]) -> Vec3 {
+        (p.normals[0] * b0 + p.normals[1] * b1 + p.normals[2] * b2).normalize_or_zero()
+    }
+
+    /// The lit test at `weights` on a prepared triangle.
+    fn lit_at(&self, p: &Prepared, weights: [f32; 3], ilm_g: f32) -> bool {
+        let normal = Self::normal_at(p, weights);
+        let r_vc = p.shadow_offset.dot(Vec3::from_array(weights));
+        let n_dot_l = normal.dot(self.light.direction);
+        self.frame.profile.is_lit(r_vc, n_dot_l, ilm_g)
+    }
+
+    /// A textured sample on the fast path: the general path's formulas (see
+    /// [`Shading::shade_sample`]) with the triangle's shared data, each
+    /// texture looked up once, and only the lookups the colour reads.
+    fn shade_textured(&self, p: &Prepared, x: u32, y: u32) -> [f32; 3] {
+        let frame = self.frame;
+        let (profile, options, material) = (frame.profile, frame.options, p.material);
+        let weights = p.triangle.barycentrics(x, y);
+        let [b0, b1, b2] = weights;
+        let mix = |k: usize| (p.uvs[k][0] * b0 + p.uvs[k][1] * b1 + p.uvs[k][2] * b2).to_array();
+        let uvs = [mix(0), mix(1)];
+        let area = options.line_filter == LineFilter::Area;
+        let derivatives = if material.has_mipmaps() || area {
+            self.uv_derivatives(p.triangle, x, y, &uvs)
+        } else {
+            [[0.0; 4]; 2]
+        };
+        let ilm = tex(&material.ilm, &uvs, &derivatives, DEFAULT_ILM);
+        let lit = match p.uniform {
+            Some(lit) => lit,
+            None => self.lit_at(p, weights, ilm[profile.ilm.shadow_threshold.index()]),
+        };
+        let base = match &material.base {
+            Some(_) => (Vec4::from_array(tex(&material.base, &uvs, &derivatives, [1.0; 4]))
+                * Vec4::from_array(material.base_factor))
+            .to_array(),
+            None => material.base_factor,
+        };
+        // What the colour of a lit sample reads: the specular term's normal
+        // and eye vector where ilm.R is not 0; of a shadowed one: the SSS.
+        let specular = lit && ilm[profile.ilm.specular_intensity.index()] != 0.0;
+        let (normal, to_eye) = if specular {
+            let position = p.positions[0] * b0 + p.positions[1] * b1 + p.positions[2] * b2;
+            (
+                Self::normal_at(p, weights),
+                (frame.camera.eye - position).normalize_or_zero(),
+            )
+        } else {
+            (Vec3::Z, Vec3::Z)
+        };
+        let sample = SurfaceSample {
+            normal,
+            to_eye,
+            shadow_offset: 0.0,
+            base,
+            ilm,
+            sss: if lit {
+                DEFAULT_SSS
+            } else {
+                tex(&material.sss, &uvs, &derivatives, DEFAULT_SSS)
+            },
+            line_mask: line_mask(
+                profile,
+                material,
+                &uvs,
+                ilm,
+                options.line_filter,
+                &if area {
+                    derivatives.map(|[a, b, c, d]| Footprint::from_derivatives(a, b, c, d))
+                } else {
+                    [Footprint::default(); 2]
+                },
+            ),
+        };
+        toon_colour(profile, &self.light, lit, &sample, options.line_colour)
     }
 
     /// Linear RGB of a covered sample.
@@ -402,5 +515,71 @@ impl<'a> Shading<'a> {
                 (frame.camera.view_depth(s.position()), s.normal())
             })
             .unzip()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::options::RenderOptions;
+    use crate::raster::rasterize;
+    use crate::render_model::Model;
+    use cel_profile::Profile;
+    use cel_sampling::MipChain;
+    use std::sync::Arc;
+
+    /// Shades every covered sample of a frame of `model` both ways and
+    /// asserts the same colour; returns how many model samples took the
+    /// one-answer lit test.
+    fn fast_equals_general(model: &Model, profile: &Profile, options: &RenderOptions) -> usize {
+        let frame = Frame::new(model, profile, options).unwrap();
+        let shading = Shading::new(&frame);
+        let visibility = rasterize(frame.grid, &frame.triangles, frame.late);
+        let mut decided = 0;
+        for (i, &id) in visibility.ids.iter().enumerate() {
+            if id == EMPTY {
+                continue;
+            }
+            let (x, y) = (i as u32 % frame.grid.width, i as u32 / frame.grid.width);
+            let prepared = shading.prepare(id);
+            decided += (prepared.hull.is_none() && prepared.uniform.is_some()) as usize;
+            let fast = shading.shade_prepared(&prepared, x, y, false);
+            let general = shading.shade_sample(id, x, y, false);
+            assert_eq!(fast, general, "sample ({x}, {y}) on triangle {id}");
+        }
+        decided
+    }
+
+    #[test]
+    fn textured_fast_path_shades_every_sample_like_the_general_path() {
+        let scene = cel_scene::Scene::load(std::path::Path::new("../../samples/character.gltf"))
+            .unwrap_or_else(|e| panic!("{e}"));
+        for name in Profile::builtin_names() {
+            let profile = Profile::builtin(name).unwrap();
+            let mut model = Model::from_scene(&scene, &profile).unwrap();
+            let options = RenderOptions {
+                width: 64,
+                height: 64,
+                ssaa: 4,
+                ..RenderOptions::default()
+            };
+            let decided = fast_equals_general(&model, &profile, &options);
+            assert!(decided > 1000, "{name}: {decided} samples decided per triangle");
+            // Mip-mapped textures and the area line filter: derivatives on
+            // the fast path too.
+            for material in &mut model.materials {
+                for bound in [&mut material.base, &mut material.ilm, &mut material.sss]
+                    .into_iter()
+                    .flatten()
+                {
+                    bound.mips = Some(Arc::new(MipChain::new(&bound.texture)));
+                }
+            }
+            let area = RenderOptions {
+                line_filter: LineFilter::Area,
+                ..options.clone()
+            };
+            fast_equals_general(&model, &profile, &area);
+        }
     }
 }

@@ -39,18 +39,37 @@ impl Profile {
     /// The lit test's one answer over a box of inputs, if it has one:
     /// `Some(lit)` when every shadow offset in `r_vc = [lo, hi]` and every
     /// `N·L` in `n_dot_l = [lo, hi]` gives `lit`, `None` when the box holds
-    /// both answers. Both shade terms are bilinear in R and N·L, so their
-    /// extremes over the box lie at its corners; the box is first widened by
-    /// a margin far above float rounding, so that a sample evaluated on its
-    /// own inside the box cannot come out the other way.
+    /// both answers. See [`Profile::lit_over_range`].
     pub fn lit_over(&self, r_vc: [f32; 2], n_dot_l: [f32; 2], ilm_g: f32) -> Option<bool> {
+        self.lit_over_range(r_vc, n_dot_l, [ilm_g, ilm_g])
+    }
+
+    /// [`Profile::lit_over`] with ilm.G too in a range `[lo, hi]` (a
+    /// triangle of a textured material: the texels its UVs reach). Every
+    /// shade term is multilinear in R, N·L and ilm.G, so its extremes over
+    /// the box lie at the corners; the multiplicative variant's step at
+    /// ilm.G = 0.25 adds the corners on that plane. The box is first widened
+    /// by a margin far above float rounding, so that a sample evaluated on
+    /// its own inside the box cannot come out the other way.
+    pub fn lit_over_range(
+        &self,
+        r_vc: [f32; 2],
+        n_dot_l: [f32; 2],
+        ilm_g: [f32; 2],
+    ) -> Option<bool> {
         const MARGIN: f32 = 1e-4;
+        const STEP: f32 = 0.25;
         let r = [r_vc[0] - MARGIN, r_vc[1] + MARGIN];
         let nl = [n_dot_l[0] - MARGIN, n_dot_l[1] + MARGIN];
-        let first = self.is_lit(r[0], nl[0], ilm_g);
-        [(r[0], nl[1]), (r[1], nl[0]), (r[1], nl[1])]
-            .iter()
-            .all(|&(r, nl)| self.is_lit(r, nl, ilm_g) == first)
+        let (g0, g1) = (ilm_g[0] - MARGIN, ilm_g[1] + MARGIN);
+        let step = self.shade.formula == ShadeFormula::Multiplicative && g0 < STEP && STEP < g1;
+        let gs = [g0, g1, if step { STEP } else { g1 }];
+        let first = self.is_lit(r[0], nl[0], g0);
+        gs.iter()
+            .all(|&g| {
+                r.iter()
+                    .all(|&r| nl.iter().all(|&nl| self.is_lit(r, nl, g) == first))
+            })
             .then_some(first)
     }
 
@@ -156,17 +175,24 @@ mod tests {
         for name in Profile::builtin_names() {
             let profile = Profile::builtin(name).expect("built in");
             for _ in 0..4000 {
-                let (r0, nl0, g) = (next(), next() * 2.0 - 1.0, next());
-                let (dr, dnl) = (next() * 0.3, next() * 0.6);
+                let (r0, nl0, g0) = (next(), next() * 2.0 - 1.0, next());
+                let (dr, dnl, dg) = (next() * 0.3, next() * 0.6, next() * 0.2);
                 let box_r = [r0, (r0 + dr).min(1.0)];
                 let box_nl = [nl0, (nl0 + dnl).min(1.0)];
-                let Some(lit) = profile.lit_over(box_r, box_nl, g) else {
+                // Half the boxes hold one ilm.G, half a range of them.
+                let box_g = [g0, if next() < 0.5 { g0 } else { (g0 + dg).min(1.0) }];
+                let answer = profile.lit_over_range(box_r, box_nl, box_g);
+                if box_g[0] == box_g[1] {
+                    assert_eq!(answer, profile.lit_over(box_r, box_nl, g0));
+                }
+                let Some(lit) = answer else {
                     continue;
                 };
                 decided[lit as usize] += 1;
                 for _ in 0..16 {
                     let r = box_r[0] + (box_r[1] - box_r[0]) * next();
                     let nl = box_nl[0] + (box_nl[1] - box_nl[0]) * next();
+                    let g = box_g[0] + (box_g[1] - box_g[0]) * next();
                     assert_eq!(profile.is_lit(r, nl, g), lit, "R {r} N·L {nl} G {g}");
                 }
             }
@@ -178,6 +204,20 @@ mod tests {
         assert_eq!(p.lit_over([1.0, 1.0], [-0.1, 0.1], 0.5), None);
         assert_eq!(p.lit_over([1.0, 1.0], [0.2, 0.9], 0.5), Some(true));
         assert_eq!(p.lit_over([1.0, 1.0], [-0.9, -0.2], 0.5), Some(false));
+        // ilm.G from neutral to "always lit" on a lit face stays lit; a range
+        // that reaches permanent shadow does not.
+        assert_eq!(
+            p.lit_over_range([1.0, 1.0], [0.2, 0.9], [0.5, 0.8]),
+            Some(true)
+        );
+        assert_eq!(p.lit_over_range([1.0, 1.0], [0.2, 0.9], [0.1, 0.5]), None);
+        // The multiplicative step inside the range: no single answer on a lit face.
+        let m = Profile::builtin("ggxrd-multiplicative").unwrap();
+        assert_eq!(m.lit_over_range([1.0, 1.0], [0.9, 1.0], [0.2, 0.9]), None);
+        assert_eq!(
+            m.lit_over_range([1.0, 1.0], [0.9, 1.0], [0.3, 0.9]),
+            Some(true)
+        );
     }
 
     #[test]
