@@ -33,6 +33,7 @@ pub mod raster;
 mod render_model;
 mod resolve;
 mod shading;
+mod shared_taps;
 pub mod shapes;
 mod surface;
 mod texture_cache;

@@ -23,6 +23,7 @@ use crate::frame::Frame;
 use crate::inner_lines::{line_mask, sample_texture, LineFilter};
 use crate::materials::{BoundTexture, ShadingMaterial, DEFAULT_ILM, DEFAULT_SSS};
 use crate::raster::{ScreenTriangle, Visibility, EMPTY};
+use crate::shared_taps::SharedTaps;
 use crate::surface::Surface;
 use crate::toon::{toon, toon_colour, Lighting, SurfaceSample};
 use crate::uniform_lit::{texel_range, uniform_lit};
@@ -305,13 +306,18 @@ impl<'a> Shading<'a> {
         } else {
             [[0.0; 4]; 2]
         };
-        let ilm = tex(&material.ilm, &uvs, &derivatives, DEFAULT_ILM);
+        let mut taps = SharedTaps::default();
+        let mut tex = |bound: &Option<BoundTexture>, default: [f32; 4]| match bound {
+            Some(b) => taps.lookup(b, &uvs, &derivatives),
+            None => default,
+        };
+        let ilm = tex(&material.ilm, DEFAULT_ILM);
         let lit = match p.uniform {
             Some(lit) => lit,
             None => self.lit_at(p, weights, ilm[profile.ilm.shadow_threshold.index()]),
         };
         let base = match &material.base {
-            Some(_) => (Vec4::from_array(tex(&material.base, &uvs, &derivatives, [1.0; 4]))
+            Some(_) => (Vec4::from_array(tex(&material.base, [1.0; 4]))
                 * Vec4::from_array(material.base_factor))
             .to_array(),
             None => material.base_factor,
@@ -337,7 +343,7 @@ impl<'a> Shading<'a> {
             sss: if lit {
                 DEFAULT_SSS
             } else {
-                tex(&material.sss, &uvs, &derivatives, DEFAULT_SSS)
+                tex(&material.sss, DEFAULT_SSS)
             },
             line_mask: line_mask(
                 profile,

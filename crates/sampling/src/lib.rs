@@ -26,7 +26,7 @@ pub use png_file::{
     encode_png, png_chunk_types, Compression, PngColor, PngDepth, PngError, PngImage,
 };
 pub use srgb::{linear_to_srgb, srgb_to_linear};
-pub use texture::Texture;
+pub use texture::{Taps, Texture};
 
 /// How coordinates outside [0, 1] map back into the texture.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -42,8 +42,13 @@ pub enum Wrap {
 
 impl Wrap {
     /// Maps an integer texel coordinate into `0..size`.
+    #[inline]
     pub fn texel(self, i: i64, size: u32) -> u32 {
         let n = size as i64;
+        if (0..n).contains(&i) {
+            // Inside the texture every mode is the identity (and no division runs).
+            return i as u32;
+        }
         let wrapped = match self {
             Wrap::Repeat => i.rem_euclid(n),
             Wrap::Clamp => i.clamp(0, n - 1),

@@ -16,6 +16,37 @@ pub struct Texture {
     texels: Arc<Texels>,
     /// The colour channels of integer texels are sRGB-coded (alpha never is).
     srgb: bool,
+    /// 8-bit codes to linear values: the colour channels' table (the sRGB
+    /// curve or `code / 255`) and the data table, held here so that a
+    /// lookup does not go through the tables' one-time initialisation.
+    tables: (&'static [f32; 256], &'static [f32; 256]),
+}
+
+/// The four texels and weights of one bilinear lookup: worked out once for
+/// a UV, and read from every texture of that size and those wrap modes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Taps {
+    size: (u32, u32),
+    at: [usize; 4],
+    weights: [f32; 4],
+}
+
+/// `(⌊v⌋ as i64, v − ⌊v⌋)` without the library call that `f32::floor` is on
+/// baseline x86-64, with the same bits: below 2²³ in magnitude the
+/// truncation is exact; above it every `f32` is an integer.
+#[inline]
+fn floor_split(v: f32) -> (i64, f32) {
+    if v.abs() >= 8_388_608.0 {
+        return (v as i64, v - v);
+    }
+    let t = v as i64;
+    let t = if (t as f32) > v { t - 1 } else { t };
+    (t, v - t as f32)
+}
+
+fn tables(srgb: bool) -> (&'static [f32; 256], &'static [f32; 256]) {
+    let data = unorm8_linear();
+    (if srgb { unorm8_srgb() } else { data }, data)
 }
 
 impl Texture {
@@ -36,6 +67,7 @@ impl Texture {
             height,
             texels: Arc::new(texels),
             srgb,
+            tables: tables(srgb),
         })
     }
 
@@ -101,6 +133,7 @@ impl Texture {
     pub fn with_srgb(&self, srgb: bool) -> Texture {
         Texture {
             srgb,
+            tables: tables(srgb),
             ..self.clone()
         }
     }
@@ -143,8 +176,7 @@ impl Texture {
         match &*self.texels {
             Texels::Float(t) => at.map(|i| t[i]),
             Texels::Unorm8(t) => {
-                let data = unorm8_linear();
-                let colour = if self.srgb { unorm8_srgb() } else { data };
+                let (colour, data) = self.tables;
                 at.map(|i| {
                     let p = &t[4 * i..4 * i + 4];
                     [
@@ -185,11 +217,15 @@ impl Texture {
     /// Bilinear lookup at `uv` between the four nearest texel centres.
     #[inline]
     pub fn bilinear(&self, uv: [f32; 2], wrap_s: Wrap, wrap_t: Wrap) -> [f32; 4] {
-        let fx = uv[0] * self.width as f32 - 0.5;
-        let fy = uv[1] * self.height as f32 - 0.5;
-        let (x0, y0) = (fx.floor(), fy.floor());
-        let (tx, ty) = (fx - x0, fy - y0);
-        let (x0, y0) = (x0 as i64, y0 as i64);
+        self.filter(&self.taps(uv, wrap_s, wrap_t))
+    }
+
+    /// The taps of a bilinear lookup at `uv`, for this texture or any other
+    /// of its size ([`Texture::filter`]).
+    #[inline]
+    pub fn taps(&self, uv: [f32; 2], wrap_s: Wrap, wrap_t: Wrap) -> Taps {
+        let (x0, tx) = floor_split(uv[0] * self.width as f32 - 0.5);
+        let (y0, ty) = floor_split(uv[1] * self.height as f32 - 0.5);
         let xs = [
             wrap_s.texel(x0, self.width) as usize,
             wrap_s.texel(x0 + 1, self.width) as usize,
@@ -199,20 +235,65 @@ impl Texture {
             wrap_t.texel(y0, self.height) as usize * w,
             wrap_t.texel(y0 + 1, self.height) as usize * w,
         ];
-        let taps = self.fetch([rows[0] + xs[0], rows[0] + xs[1], rows[1] + xs[0], rows[1] + xs[1]]);
-        let weights = [
-            (1.0 - ty) * (1.0 - tx),
-            (1.0 - ty) * tx,
-            ty * (1.0 - tx),
-            ty * tx,
-        ];
-        // Summed tap by tap in this order: the same bits as the scalar loop.
+        Taps {
+            size: (self.width, self.height),
+            at: [rows[0] + xs[0], rows[0] + xs[1], rows[1] + xs[0], rows[1] + xs[1]],
+            weights: [
+                (1.0 - ty) * (1.0 - tx),
+                (1.0 - ty) * tx,
+                ty * (1.0 - tx),
+                ty * tx,
+            ],
+        }
+    }
+
+    /// The bilinear lookup of `taps`, which must come from a texture of
+    /// this size.
+    #[inline]
+    pub fn filter(&self, taps: &Taps) -> [f32; 4] {
+        assert_eq!(taps.size, (self.width, self.height), "taps of another size");
+        let texels = self.fetch(taps.at);
+        // Summed tap by tap in this order: the same bits as a scalar loop.
         let mut out = [0.0f32; 4];
-        for (t, w) in taps.iter().zip(weights) {
+        for (t, w) in texels.iter().zip(taps.weights) {
             for c in 0..4 {
                 out[c] += w * t[c];
             }
         }
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_split_floor_is_floor() {
+        let mut v = -70_000.0f32;
+        while v < 70_000.0 {
+            for x in [v, v + 0.5, -v - 0.25, f32::from_bits(v.to_bits() + 1)] {
+                let (i, f) = floor_split(x);
+                assert_eq!((i, f), (x.floor() as i64, x - x.floor()), "{x}");
+            }
+            v += 13.37;
+        }
+        for x in [1e20f32, -1e20, 8_388_608.5, -0.0, 0.99999994, -1e-30] {
+            let (i, f) = floor_split(x);
+            assert_eq!((i, f), (x.floor() as i64, x - x.floor()), "{x}");
+        }
+        let (i, f) = floor_split(f32::NAN);
+        assert_eq!(i, f32::NAN.floor() as i64);
+        assert!(f.is_nan());
+    }
+
+    #[test]
+    fn taps_of_one_texture_read_another_of_its_size() {
+        let a = Texture::from_fn(4, 4, |x, y| [x as f32, y as f32, 0.0, 1.0]);
+        let b = Texture::from_rgba8(4, 4, &[200; 64], true).unwrap();
+        let uv = [0.3, 0.8];
+        let taps = a.taps(uv, Wrap::Repeat, Wrap::Clamp);
+        assert_eq!(a.filter(&taps), a.bilinear(uv, Wrap::Repeat, Wrap::Clamp));
+        assert_eq!(b.filter(&taps), b.bilinear(uv, Wrap::Repeat, Wrap::Clamp));
     }
 }

@@ -91,19 +91,19 @@ fn asset(vertices: usize) -> NewAsset {
 }
 
 /// One timed process run.
-struct Run {
+pub(crate) struct Run {
     /// Wall time, ms.
-    wall_ms: f64,
+    pub(crate) wall_ms: f64,
     /// User + system CPU time, ms.
     cpu_ms: f64,
     /// Peak resident set, KiB.
-    peak_kib: u64,
+    pub(crate) peak_kib: u64,
     /// What it printed on stdout.
-    stdout: String,
+    pub(crate) stdout: String,
 }
 
 /// Runs `program args` under `/usr/bin/time`.
-fn timed(program: &Path, args: &[&str]) -> Result<Run> {
+pub(crate) fn timed(program: &Path, args: &[&str]) -> Result<Run> {
     let start = Instant::now();
     let out = Command::new("/usr/bin/time")
         .arg("-f")

@@ -11,6 +11,7 @@ mod load;
 mod pack;
 mod render;
 mod render_agreement;
+mod render_models;
 mod stats;
 
 use clap::{Parser, Subcommand};
@@ -34,7 +35,7 @@ enum Area {
     Load(load::LoadArgs),
     /// Channel packing against ImageMagick: four greyscale PNGs into one RGBA PNG.
     Pack(pack::PackArgs),
-    /// Time a preview frame against the llvmpipe peer.
+    /// Time a preview frame against the llvmpipe peer (sphere and textured characters), and the memory of whole renders.
     Render(render::RenderArgs),
 }
 

@@ -1,11 +1,22 @@
-//! `cel-bench render`: one frame of the 100k-triangle benchmark sphere
-//! (built in code with the layout of `../shared/peers/make_big_mesh.py`),
-//! 1024×1024, 4× supersampling, on a 2-thread pool, timed for celkit's
-//! renderer with hull, post and no outlines, against the llvmpipe peer
+//! `cel-bench render`: one frame, 1024×1024, 4 samples each shaded, on a
+//! 2-thread pool, timed for celkit's renderer against the llvmpipe peer
 //! (`../shared/peers/llvmpipe_render.py --samples 4 --per-sample`,
-//! `LP_NUM_THREADS=2`) on the sphere GLB the peer's script writes, in the
-//! same run. Both frame the bounding sphere at `R / sin(fov/2)`, fov 30°.
-//! Writes `target/bench/render/render.csv` and a chart of ms per method.
+//! `LP_NUM_THREADS=2`) in the same run, on three models: the 100k-triangle
+//! benchmark sphere (untextured; built in code with the layout of
+//! `make_big_mesh.py`, the peer reads the GLB that script writes; hull,
+//! post and no outline), the bundled sample character (10k triangles,
+//! textured) and the sample subdivided to about 100k triangles, both with
+//! the hull and against the peer's `--textured` mode. Both frame the
+//! bounding sphere at `R / sin(fov/2)`, fov 30°. Each round times every
+//! method once, celkit and the peer alternating.
+//!
+//! Then whole processes under `/usr/bin/time` (wall time and peak resident
+//! memory): `celkit render` of each model at the same settings (load +
+//! frame + PNG), and the memory rows at 256², one sample: the sample with
+//! its three maps at 2048², with an 8192² RGBA8 base colour, and the
+//! gltfpack avatar of the shared assets. Writes `target/bench/render/`
+//! `render.csv` (frames, with the peak memory of a whole run),
+//! `render_memory.csv`, and a chart of ms per model and method.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -14,8 +25,11 @@ use anyhow::{bail, Context, Result};
 use cel_preview::geometry::Geometry;
 use cel_preview::shapes::bumpy_sphere;
 use cel_preview::{bounding_sphere, render, Model, OutlineMode, RenderOptions};
+use cel_profile::Profile;
+use cel_scene::Scene;
 
-use crate::{chart, stats};
+use crate::lint::timed;
+use crate::{chart, render_models, stats};
 
 /// `cel-bench render` arguments.
 #[derive(clap::Args)]
@@ -34,15 +48,40 @@ pub struct RenderArgs {
     /// Folder of the peer scripts.
     #[arg(long, default_value = "../shared/peers")]
     peers: PathBuf,
+    /// The release `celkit` binary timed as a whole process.
+    #[arg(long, default_value = "target/release/celkit")]
+    celkit: PathBuf,
+    /// The gltfpack avatar of the memory rows (skipped when missing).
+    #[arg(
+        long,
+        default_value = "../shared/assets/models/VALID_Avatar_Hispanic_F_2_Casual/Hispanic_F_2_Casual.glb"
+    )]
+    avatar: PathBuf,
     /// Skip the llvmpipe peer (celkit only).
     #[arg(long)]
     no_peer: bool,
 }
 
+/// One benchmark model: what celkit renders and the file the peer (and a
+/// whole `celkit render`) reads.
+struct Bench {
+    name: &'static str,
+    model: Model,
+    file: PathBuf,
+    /// The peer's `--textured` mode.
+    textured: bool,
+    triangles: usize,
+}
+
 struct Row {
-    method: String,
+    method: &'static str,
+    model: &'static str,
     outline: &'static str,
+    triangles: usize,
     ms: f64,
+    process_ms: Option<f64>,
+    peak_mb: Option<f64>,
+    x: usize,
 }
 
 /// The peer on `glb` at the benchmark's size, 4 samples each shaded, on
@@ -71,54 +110,72 @@ pub fn frame_like_the_peer(model: &Model, options: &mut RenderOptions) -> Result
     Ok(())
 }
 
-fn peer_ms(args: &RenderArgs, glb: &Path, outline: &str) -> Result<f64> {
-    let output = peer_command(args, glb)
-        .args([
-            "--frames",
-            &args.runs.max(3).to_string(),
-            "--outline",
-            outline,
-        ])
-        .output()
-        .context("cannot run python3 for the llvmpipe peer")?;
-    let stdout = String::from_utf8_lossy(&output.stdout);
-    let line = stdout.lines().last().unwrap_or("");
+/// The peer's median frame time on `bench` and the peak memory of its
+/// process, MiB.
+fn peer_ms(args: &RenderArgs, bench: &Bench, outline: &str) -> Result<(f64, f64)> {
+    let script = args.peers.join("llvmpipe_render.py");
+    let (size, frames) = (args.size.to_string(), args.runs.max(3).to_string());
+    let mut argv = vec![
+        script.to_str().context("peer path")?,
+        bench.file.to_str().context("model path")?,
+        "--size",
+        &size,
+        "--samples",
+        "4",
+        "--per-sample",
+        "--threads",
+    ];
+    let threads = args.threads.to_string();
+    argv.extend([threads.as_str(), "--frames", &frames, "--outline", outline]);
+    if bench.textured {
+        argv.push("--textured");
+    }
+    let run = timed(Path::new("python3"), &argv)
+        .context("cannot run python3 for the llvmpipe peer (see its README for the install)")?;
+    let line = run.stdout.lines().last().unwrap_or("");
     let ms = line
         .split_whitespace()
         .find_map(|f| f.strip_prefix("ms_per_frame_median="))
         .and_then(|v| v.parse().ok());
     match ms {
-        Some(ms) => Ok(ms),
-        None => bail!(
-            "llvmpipe peer gave no timing (see its README for the install steps): {}",
-            String::from_utf8_lossy(&output.stderr)
-                .lines()
-                .last()
-                .unwrap_or("")
-        ),
+        Some(ms) => Ok((ms, run.peak_kib as f64 / 1024.0)),
+        None => bail!("llvmpipe peer gave no timing: {line}"),
     }
 }
 
-/// Runs the render benchmark.
-pub fn run(args: RenderArgs) -> Result<()> {
-    let out = Path::new("target/bench/render");
-    std::fs::create_dir_all(out)?;
-    let profile = cel_profile::Profile::ggxrd();
+/// A whole `celkit render` of `file` (load + frame + PNG) under
+/// `/usr/bin/time`: wall ms and peak resident MiB.
+fn celkit_process(args: &RenderArgs, file: &Path, size: u32, ssaa: u32) -> Result<(f64, f64)> {
+    let out = Path::new("target/bench/render/process.png");
+    let size = format!("{size}x{size}");
+    let ssaa = ssaa.to_string();
+    let argv = [
+        "render",
+        file.to_str().context("model path")?,
+        "-o",
+        out.to_str().context("output path")?,
+        "--overwrite",
+        "--size",
+        &size,
+        "--ssaa",
+        &ssaa,
+        "--outline",
+        "hull",
+    ];
+    let run = timed(&args.celkit, &argv).with_context(|| {
+        format!(
+            "cannot run {} (cargo build --release first)",
+            args.celkit.display()
+        )
+    })?;
+    Ok((run.wall_ms, run.peak_kib as f64 / 1024.0))
+}
+
+/// The models of the frame rows.
+fn benches(args: &RenderArgs, out: &Path, profile: &Profile) -> Result<Vec<Bench>> {
     let sphere = bumpy_sphere(250, 201, 0.04);
-    let triangles = sphere.triangles().len() as f64;
-    let model = Model::from_geometry(Geometry::from_primitives(&[sphere], &profile));
-    let mut options = RenderOptions {
-        width: args.size,
-        height: args.size,
-        ssaa: 4,
-        ..RenderOptions::default()
-    };
-    frame_like_the_peer(&model, &mut options)?;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(args.threads)
-        .build()?;
-    let glb = Path::new("target/peers/sphere_100k.glb");
-    if !args.no_peer && !glb.exists() {
+    let glb = PathBuf::from("target/peers/sphere_100k.glb");
+    if !glb.exists() {
         let status = Command::new("python3")
             .arg(args.peers.join("make_big_mesh.py"))
             .args(["--out-dir", "target/peers", "--only", "100k"])
@@ -128,87 +185,217 @@ pub fn run(args: RenderArgs) -> Result<()> {
             bail!("make_big_mesh.py failed");
         }
     }
+    let mut benches = vec![Bench {
+        name: "sphere",
+        triangles: sphere.triangles().len(),
+        model: Model::from_geometry(Geometry::from_primitives(&[sphere], profile)),
+        file: glb,
+        textured: false,
+    }];
+    for (name, file) in [
+        ("character", PathBuf::from(render_models::SAMPLE)),
+        ("character_100k", render_models::subdivided_sample(out)?),
+    ] {
+        let scene = Scene::load(&file).with_context(|| file.display().to_string())?;
+        benches.push(Bench {
+            name,
+            triangles: scene.triangle_count(),
+            model: Model::from_scene(&scene, profile)?,
+            file,
+            textured: true,
+        });
+    }
+    Ok(benches)
+}
+
+/// Runs the render benchmark.
+pub fn run(args: RenderArgs) -> Result<()> {
+    let out = Path::new("target/bench/render");
+    std::fs::create_dir_all(out)?;
+    // `celkit render` frames on the global pool: the same threads as the peer.
+    std::env::set_var("RAYON_NUM_THREADS", args.threads.to_string());
+    let profile = cel_profile::Profile::ggxrd();
+    let benches = benches(&args, out, &profile)?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.threads)
+        .build()?;
     let modes = [
         (OutlineMode::Hull, "hull"),
         (OutlineMode::Post, "post"),
         (OutlineMode::None, "none"),
     ];
-    let mut times: Vec<(String, &'static str, Vec<f64>)> = Vec::new();
-    let mut record = |method: &str, outline: &'static str, ms: f64| match times
-        .iter_mut()
-        .find(|(m, o, _)| m == method && *o == outline)
-    {
-        Some(entry) => entry.2.push(ms),
-        None => times.push((method.to_string(), outline, vec![ms])),
+    type Times = Vec<(&'static str, usize, &'static str, Vec<f64>, Vec<f64>)>;
+    let mut times: Times = Vec::new();
+    let mut record = |method: &'static str, x: usize, outline: &'static str, ms: f64, peak: f64| {
+        match times
+            .iter_mut()
+            .find(|(m, b, o, _, _)| *m == method && *b == x && *o == outline)
+        {
+            Some(entry) => {
+                entry.3.push(ms);
+                entry.4.push(peak);
+            }
+            None => times.push((method, x, outline, vec![ms], vec![peak])),
+        }
     };
     for round in 0..args.runs.max(1) {
-        for (outline, name) in modes {
-            let o = RenderOptions {
-                outline,
-                ..options.clone()
+        for (x, bench) in benches.iter().enumerate() {
+            let mut options = RenderOptions {
+                width: args.size,
+                height: args.size,
+                ssaa: 4,
+                ..RenderOptions::default()
             };
-            pool.install(|| render(&model, &profile, &o))?; // warm-up
-            let ms = stats::time_ms(3, || {
-                pool.install(|| render(&model, &profile, &o).expect("renders"));
-            });
-            record("celkit", name, ms);
-        }
-        if !args.no_peer {
-            for name in ["hull", "none"] {
-                record("llvmpipe", name, peer_ms(&args, glb, name)?);
+            frame_like_the_peer(&bench.model, &mut options)?;
+            // The textured characters: the hull, as users render them.
+            let outlines = if bench.textured { &modes[..1] } else { &modes[..] };
+            for &(outline, name) in outlines {
+                let o = RenderOptions {
+                    outline,
+                    ..options.clone()
+                };
+                pool.install(|| render(&bench.model, &profile, &o))?; // warm-up
+                let ms = stats::time_ms(3, || {
+                    pool.install(|| render(&bench.model, &profile, &o).expect("renders"));
+                });
+                record("celkit", x, name, ms, f64::NAN);
+            }
+            if !args.no_peer {
+                let outlines: &[&'static str] = if bench.textured {
+                    &["hull"]
+                } else {
+                    &["hull", "none"]
+                };
+                for &name in outlines {
+                    let (ms, peak) = peer_ms(&args, bench, name)?;
+                    record("llvmpipe", x, name, ms, peak);
+                }
             }
         }
         eprintln!("round {} of {} done", round + 1, args.runs.max(1));
     }
-    let rows: Vec<Row> = times
+    let mut rows: Vec<Row> = times
         .into_iter()
-        .map(|(method, outline, ms)| Row {
+        .map(|(method, x, outline, ms, peak)| Row {
             method,
+            model: benches[x].name,
             outline,
+            triangles: benches[x].triangles,
             ms: stats::median(&ms),
+            process_ms: None,
+            peak_mb: (method == "llvmpipe").then(|| stats::median(&peak)),
+            x,
         })
         .collect();
-    let samples = (args.size as f64).powi(2) * 4.0;
-    let mut csv = String::from(
-        "method,outline,threads,size,samples_per_pixel,ms,triangles_per_s,samples_per_s,x\n",
-    );
-    for (k, r) in rows.iter().enumerate() {
-        csv += &format!(
-            "{},{},{},{},4,{:.2},{:.0},{:.0},{}\n",
-            r.method,
-            r.outline,
-            args.threads,
-            args.size,
-            r.ms,
-            triangles / (r.ms / 1e3),
-            samples / (r.ms / 1e3),
-            k
-        );
+    // Whole `celkit render` processes of the hull rows.
+    for row in rows
+        .iter_mut()
+        .filter(|r| r.method == "celkit" && r.outline == "hull")
+    {
+        let file = &benches[row.x].file;
+        let runs: Vec<(f64, f64)> = (0..3)
+            .map(|_| celkit_process(&args, file, args.size, 4))
+            .collect::<Result<_>>()?;
+        row.process_ms = Some(stats::median(&runs.iter().map(|r| r.0).collect::<Vec<_>>()));
+        row.peak_mb = Some(stats::median(&runs.iter().map(|r| r.1).collect::<Vec<_>>()));
     }
     let csv_path = out.join("render.csv");
+    let csv = frame_csv(&args, &rows);
     std::fs::write(&csv_path, &csv)?;
     print!("{csv}");
-    let hull = |m: &str| {
-        rows.iter()
-            .find(|r| r.method == m && r.outline == "hull")
-            .map(|r| r.ms)
-    };
-    if let (Some(c), Some(l)) = (hull("celkit"), hull("llvmpipe")) {
-        println!("ratio celkit/llvmpipe (hull, 4x) = {:.3}", c / l);
+    for bench in &benches {
+        let hull = |m: &str| {
+            rows.iter()
+                .find(|r| r.method == m && r.outline == "hull" && r.model == bench.name)
+                .map(|r| r.ms)
+        };
+        if let (Some(c), Some(l)) = (hull("celkit"), hull("llvmpipe")) {
+            println!(
+                "ratio celkit/llvmpipe ({}, hull, 4x) = {:.3}",
+                bench.name,
+                c / l
+            );
+        }
     }
+    memory_rows(&args, out)?;
     if !args.no_peer {
-        agreement(&args, glb, out)?;
+        agreement(&args, &benches[0].file, out)?;
     }
     println!("machine: {}", stats::machine());
     let chart = chart::Chart {
-        title: "render: ms per 1024² 4× frame, 100k-triangle sphere",
+        title: "render: ms per 1024² frame, 4 samples each shaded (0 sphere, 1 character, 2 character 100k)",
         x: "x",
         y: "ms",
-        series: "method",
+        series: "series",
         log_x: false,
         log_y: false,
     };
     chart::draw(&csv_path, &chart, &out.join("render.svg"))?;
+    Ok(())
+}
+
+/// The frame rows as CSV.
+fn frame_csv(args: &RenderArgs, rows: &[Row]) -> String {
+    let samples = (args.size as f64).powi(2) * 4.0;
+    let mut csv = String::from(
+        "method,model,outline,series,threads,size,samples_per_pixel,triangles,ms,triangles_per_s,samples_per_s,process_ms,peak_mb,x\n",
+    );
+    let some = |v: Option<f64>| v.map(|v| format!("{v:.1}")).unwrap_or_default();
+    for r in rows {
+        csv += &format!(
+            "{},{},{},{} {},{},{},4,{},{:.2},{:.0},{:.0},{},{},{}\n",
+            r.method,
+            r.model,
+            r.outline,
+            r.method,
+            r.outline,
+            args.threads,
+            args.size,
+            r.triangles,
+            r.ms,
+            r.triangles as f64 / (r.ms / 1e3),
+            samples / (r.ms / 1e3),
+            some(r.process_ms),
+            some(r.peak_mb),
+            r.x
+        );
+    }
+    csv
+}
+
+/// The memory rows: whole `celkit render` runs at 256², one sample, of
+/// large textures (median of three runs each).
+fn memory_rows(args: &RenderArgs, out: &Path) -> Result<()> {
+    let mut models = vec![
+        (
+            "character_maps_2048",
+            render_models::resized_sample(
+                out,
+                "character_2048",
+                &[("base", 2048), ("ilm", 2048), ("sss", 2048)],
+            )?,
+        ),
+        (
+            "character_base_8192",
+            render_models::resized_sample(out, "character_8192", &[("base", 8192)])?,
+        ),
+    ];
+    if args.avatar.exists() {
+        models.push(("avatar", args.avatar.clone()));
+    } else {
+        eprintln!("{} not found: no avatar row", args.avatar.display());
+    }
+    let mut csv = String::from("model,size,samples_per_pixel,process_ms,peak_mb\n");
+    for (name, file) in models {
+        let runs: Vec<(f64, f64)> = (0..3)
+            .map(|_| celkit_process(args, &file, 256, 1))
+            .collect::<Result<_>>()?;
+        let ms = stats::median(&runs.iter().map(|r| r.0).collect::<Vec<_>>());
+        let peak = stats::median(&runs.iter().map(|r| r.1).collect::<Vec<_>>());
+        csv += &format!("{name},256,1,{ms:.1},{peak:.1}\n");
+    }
+    std::fs::write(out.join("render_memory.csv"), &csv)?;
+    print!("{csv}");
     Ok(())
 }
 
