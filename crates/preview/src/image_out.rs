@@ -52,7 +52,7 @@ impl Image {
             depth: PngDepth::Eight,
             samples: &self.rgba,
         };
-        encode_png(&image, Compression::Balanced).map_err(|e| PreviewError::Encode(e.to_string()))
+        encode_png(&image, Compression::Fast).map_err(|e| PreviewError::Encode(e.to_string()))
     }
 
     /// Lays `images` (all one size) out left to right, top to bottom,

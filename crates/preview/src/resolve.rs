@@ -61,7 +61,11 @@ fn resolve_row(
                 if slot.as_ref().map(|p| p.id) != Some(id) {
                     *slot = Some(shading.prepare(id));
                 }
-                let c = shading.shade_prepared(slot.as_ref().expect("prepared"), x, y, edge);
+                let p = slot.as_ref().expect("prepared");
+                let c = match p.fixed {
+                    Some(c) if !edge => c,
+                    _ => shading.shade_prepared(p, x, y, edge),
+                };
                 acc[0] += c[0];
                 acc[1] += c[1];
                 acc[2] += c[2];
@@ -72,7 +76,10 @@ fn resolve_row(
         let o = px as usize * 4;
         for c in 0..3 {
             let premultiplied = acc[c] * inv;
-            row[o + c] = encode(if alpha > 0.0 {
+            row[o + c] = encode(if alpha == 1.0 {
+                // A pixel wholly covered (the most of them): x / 1 is x.
+                premultiplied
+            } else if alpha > 0.0 {
                 premultiplied / alpha
             } else {
                 0.0

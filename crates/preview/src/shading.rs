@@ -23,7 +23,7 @@ use crate::frame::Frame;
 use crate::inner_lines::{line_mask, sample_texture, LineFilter};
 use crate::materials::{BoundTexture, ShadingMaterial, DEFAULT_ILM, DEFAULT_SSS};
 use crate::raster::{ScreenTriangle, Visibility, EMPTY};
-use crate::shared_taps::SharedTaps;
+use crate::shared_taps::{plan, SharedTaps};
 use crate::surface::Surface;
 use crate::toon::{toon, toon_colour, Lighting, SurfaceSample};
 use crate::uniform_lit::{texel_range, uniform_lit};
@@ -45,6 +45,10 @@ enum Path {
 pub(crate) struct Prepared<'a> {
     /// The triangle's index in the frame.
     pub(crate) id: u32,
+    /// The one colour of every sample that is not a post-outline edge,
+    /// where no sample varies it: a hull triangle, or an untextured one
+    /// with one lit answer.
+    pub(crate) fixed: Option<[f32; 3]>,
     triangle: &'a ScreenTriangle,
     /// Set for hull triangles: the outline colour.
     hull: Option<[f32; 3]>,
@@ -61,6 +65,9 @@ pub(crate) struct Prepared<'a> {
     /// The lit test's answer where it is the same at every sample of the
     /// triangle (most triangles away from the terminator).
     uniform: Option<bool>,
+    /// Which texture lookups reuse the taps of the one before
+    /// ([`crate::shared_taps::plan`]).
+    taps_plan: [bool; 3],
 }
 
 /// A draw item's shading on the untextured fast path: its lit and shadow
@@ -75,6 +82,8 @@ pub(crate) struct Shading<'a> {
     light: Lighting,
     /// Per draw item, see [`PlainColours`].
     plain: Vec<PlainColours>,
+    /// Per draw item, the [`crate::shared_taps::plan`] of its material.
+    taps_plans: Vec<[bool; 3]>,
     /// Per model triangle of the frame, the lit test's one answer (0 none,
     /// 1 shadow, 2 lit), decided once per frame.
     uniform: Vec<u8>,
@@ -101,9 +110,16 @@ impl<'a> Shading<'a> {
             frame,
             light,
             plain: Vec::new(),
+            taps_plans: Vec::new(),
             uniform: Vec::new(),
         };
         shading.plain = shading.plain_colours();
+        shading.taps_plans = (0..frame.model.geometry.items.len())
+            .map(|item| {
+                let m = shading.material(item);
+                plan([&m.ilm, &m.base, &m.sss])
+            })
+            .collect();
         shading.uniform = frame.triangles[..frame.late]
             .par_iter()
             .map(|t| match shading.triangle_lit(t) {
@@ -232,16 +248,23 @@ impl<'a> Shading<'a> {
             Some(2) => Some(true),
             _ => None,
         };
+        let hull = hull.then(|| {
+            [
+                material.outline_color[0],
+                material.outline_color[1],
+                material.outline_color[2],
+            ]
+        });
+        let fixed = match (hull, path, uniform) {
+            (Some(c), _, _) => Some(c),
+            (None, Path::Plain(colours), Some(lit)) => Some(colours[if lit { 0 } else { 1 }]),
+            _ => None,
+        };
         Prepared {
             id,
+            fixed,
             triangle,
-            hull: hull.then(|| {
-                [
-                    material.outline_color[0],
-                    material.outline_color[1],
-                    material.outline_color[2],
-                ]
-            }),
+            hull,
             material,
             path,
             normals: corners.map(|i| g.normals[i] * sign),
@@ -249,6 +272,7 @@ impl<'a> Shading<'a> {
             positions: corners.map(|i| g.positions[i]),
             uvs: [0, 1].map(|k| corners.map(|i| Vec2::from_array(g.uvs[i][k]))),
             uniform,
+            taps_plan: self.taps_plans.get(item).copied().unwrap_or_default(),
         }
     }
 
@@ -307,17 +331,18 @@ impl<'a> Shading<'a> {
             [[0.0; 4]; 2]
         };
         let mut taps = SharedTaps::default();
-        let mut tex = |bound: &Option<BoundTexture>, default: [f32; 4]| match bound {
-            Some(b) => taps.lookup(b, &uvs, &derivatives),
+        let mut tex = |bound: &Option<BoundTexture>, shares: bool, default: [f32; 4]| match bound {
+            Some(b) => taps.lookup(b, shares, &uvs, &derivatives),
             None => default,
         };
-        let ilm = tex(&material.ilm, DEFAULT_ILM);
+        let [ilm_shares, base_shares, sss_shares] = p.taps_plan;
+        let ilm = tex(&material.ilm, ilm_shares, DEFAULT_ILM);
         let lit = match p.uniform {
             Some(lit) => lit,
             None => self.lit_at(p, weights, ilm[profile.ilm.shadow_threshold.index()]),
         };
         let base = match &material.base {
-            Some(_) => (Vec4::from_array(tex(&material.base, [1.0; 4]))
+            Some(_) => (Vec4::from_array(tex(&material.base, base_shares, [1.0; 4]))
                 * Vec4::from_array(material.base_factor))
             .to_array(),
             None => material.base_factor,
@@ -343,7 +368,7 @@ impl<'a> Shading<'a> {
             sss: if lit {
                 DEFAULT_SSS
             } else {
-                tex(&material.sss, DEFAULT_SSS)
+                tex(&material.sss, sss_shares, DEFAULT_SSS)
             },
             line_mask: line_mask(
                 profile,

@@ -20,39 +20,60 @@ struct Layout {
     wrap: (Wrap, Wrap),
 }
 
+impl Layout {
+    /// The layout of a plain bilinear lookup (`None` for nearest or mipmaps).
+    fn of(bound: &BoundTexture) -> Option<Layout> {
+        (!bound.nearest && bound.mips.is_none()).then(|| Layout {
+            texcoord: bound.texcoord.min(1),
+            transform: bound.transform,
+            size: (bound.texture.width(), bound.texture.height()),
+            wrap: (bound.wrap_s, bound.wrap_t),
+        })
+    }
+}
+
+/// For the lookups of a sample in the order made (ilm, base colour, SSS):
+/// whether each can reuse the taps of the plain lookup before it.
+pub(crate) fn plan(lookups: [&Option<BoundTexture>; 3]) -> [bool; 3] {
+    let mut previous: Option<Layout> = None;
+    lookups.map(|bound| match bound.as_ref().and_then(Layout::of) {
+        Some(layout) => {
+            let shares = previous == Some(layout);
+            previous = Some(layout);
+            shares
+        }
+        None => false,
+    })
+}
+
 /// The taps of the last plain lookup of one sample.
 #[derive(Default)]
 pub(crate) struct SharedTaps {
-    last: Option<(Layout, Taps)>,
+    last: Option<Taps>,
 }
 
 impl SharedTaps {
-    /// `bound` at the sample's UV sets, as [`sample_texture`] gives it.
+    /// `bound` at the sample's UV sets, as [`sample_texture`] gives it;
+    /// `shares` (from [`plan`]) reuses the last plain lookup's taps.
     #[inline]
     pub(crate) fn lookup(
         &mut self,
         bound: &BoundTexture,
+        shares: bool,
         uvs: &[[f32; 2]; 2],
         derivatives: &[[f32; 4]; 2],
     ) -> [f32; 4] {
         if bound.nearest || bound.mips.is_some() {
             return sample_texture(bound, uvs, derivatives);
         }
-        let texture = &bound.texture;
-        let layout = Layout {
-            texcoord: bound.texcoord.min(1),
-            transform: bound.transform,
-            size: (texture.width(), texture.height()),
-            wrap: (bound.wrap_s, bound.wrap_t),
-        };
-        let taps = match &self.last {
-            Some((l, taps)) if *l == layout => *taps,
+        let taps = match self.last {
+            Some(taps) if shares => taps,
             _ => {
-                let taps = texture.taps(bound.uv(uvs), bound.wrap_s, bound.wrap_t);
-                self.last = Some((layout, taps));
+                let taps = bound.texture.taps(bound.uv(uvs), bound.wrap_s, bound.wrap_t);
+                self.last = Some(taps);
                 taps
             }
         };
-        texture.filter(&taps)
+        bound.texture.filter(&taps)
     }
 }

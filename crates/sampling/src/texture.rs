@@ -170,36 +170,43 @@ impl Texture {
         Texture::sized(width, height, texels, srgb).expect("a level of matching size")
     }
 
-    /// Linear texels at row-major indices `at`, decoded in one pass.
+    /// Linear texels at row-major indices `at`, decoded in one pass (the
+    /// storage is matched once for all of them).
     #[inline]
     fn fetch<const N: usize>(&self, at: [usize; N]) -> [[f32; 4]; N] {
+        let mut out = [[0.0; 4]; N];
         match &*self.texels {
-            Texels::Float(t) => at.map(|i| t[i]),
+            Texels::Float(t) => {
+                for (o, &i) in out.iter_mut().zip(&at) {
+                    *o = t[i];
+                }
+            }
             Texels::Unorm8(t) => {
                 let (colour, data) = self.tables;
-                at.map(|i| {
-                    let p = &t[4 * i..4 * i + 4];
-                    [
+                for (o, &i) in out.iter_mut().zip(&at) {
+                    let p: &[u8; 4] = t[4 * i..4 * i + 4].try_into().expect("four codes");
+                    *o = [
                         colour[p[0] as usize],
                         colour[p[1] as usize],
                         colour[p[2] as usize],
                         data[p[3] as usize],
-                    ]
-                })
+                    ];
+                }
             }
             Texels::Unorm16(t) => {
                 let srgb = self.srgb.then(unorm16_srgb);
-                at.map(|i| {
+                let data = |c: u16| c as f32 / 65535.0;
+                let colour = |c: u16| match srgb {
+                    Some(table) => table[c as usize],
+                    None => data(c),
+                };
+                for (o, &i) in out.iter_mut().zip(&at) {
                     let p = &t[4 * i..4 * i + 4];
-                    let data = |c: u16| c as f32 / 65535.0;
-                    let colour = |c: u16| match srgb {
-                        Some(table) => table[c as usize],
-                        None => data(c),
-                    };
-                    [colour(p[0]), colour(p[1]), colour(p[2]), data(p[3])]
-                })
+                    *o = [colour(p[0]), colour(p[1]), colour(p[2]), data(p[3])];
+                }
             }
         }
+        out
     }
 
     /// Texel `(x, y)`, both in range, linear.

@@ -60,6 +60,12 @@ pub struct RenderArgs {
     /// Skip the llvmpipe peer (celkit only).
     #[arg(long)]
     no_peer: bool,
+    /// Only these frame models (sphere, character, character_100k); all by default.
+    #[arg(long, value_delimiter = ',')]
+    only: Vec<String>,
+    /// Skip the whole-process and memory rows.
+    #[arg(long)]
+    no_process: bool,
 }
 
 /// One benchmark model: what celkit renders and the file the peer (and a
@@ -215,7 +221,10 @@ pub fn run(args: RenderArgs) -> Result<()> {
     // `celkit render` frames on the global pool: the same threads as the peer.
     std::env::set_var("RAYON_NUM_THREADS", args.threads.to_string());
     let profile = cel_profile::Profile::ggxrd();
-    let benches = benches(&args, out, &profile)?;
+    let mut benches = benches(&args, out, &profile)?;
+    if !args.only.is_empty() {
+        benches.retain(|b| args.only.iter().any(|o| o == b.name));
+    }
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads)
         .build()?;
@@ -290,7 +299,7 @@ pub fn run(args: RenderArgs) -> Result<()> {
     // Whole `celkit render` processes of the hull rows.
     for row in rows
         .iter_mut()
-        .filter(|r| r.method == "celkit" && r.outline == "hull")
+        .filter(|r| r.method == "celkit" && r.outline == "hull" && !args.no_process)
     {
         let file = &benches[row.x].file;
         let runs: Vec<(f64, f64)> = (0..3)
@@ -317,8 +326,10 @@ pub fn run(args: RenderArgs) -> Result<()> {
             );
         }
     }
-    memory_rows(&args, out)?;
-    if !args.no_peer {
+    if !args.no_process {
+        memory_rows(&args, out)?;
+    }
+    if !args.no_peer && benches.first().is_some_and(|b| b.name == "sphere") {
         agreement(&args, &benches[0].file, out)?;
     }
     println!("machine: {}", stats::machine());
