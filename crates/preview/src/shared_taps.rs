@@ -77,3 +77,22 @@ impl SharedTaps {
         bound.texture.filter(&taps)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::render_model::Model;
+
+    #[test]
+    fn the_sample_maps_share_one_layout_and_a_mip_mapped_map_shares_nothing() {
+        let scene = cel_scene::Scene::load(std::path::Path::new("../../samples/character.gltf"))
+            .unwrap_or_else(|e| panic!("{e}"));
+        let mut model = Model::from_scene(&scene, &cel_profile::Profile::ggxrd()).unwrap();
+        let m = &mut model.materials[0];
+        assert_eq!(plan([&m.ilm, &m.base, &m.sss]), [false, true, true]);
+        let base = m.base.as_mut().expect("a base colour map");
+        base.mips = Some(std::sync::Arc::new(cel_sampling::MipChain::new(&base.texture)));
+        assert_eq!(plan([&m.ilm, &m.base, &m.sss]), [false, false, true]);
+        assert_eq!(plan([&None, &m.base, &m.sss]), [false, false, false]);
+    }
+}

@@ -5,6 +5,8 @@
 
 use std::sync::Arc;
 
+use glam::Vec4;
+
 use crate::texels::{unorm16_srgb, unorm8_linear, unorm8_srgb, Texels};
 use crate::Wrap;
 
@@ -260,14 +262,13 @@ impl Texture {
     pub fn filter(&self, taps: &Taps) -> [f32; 4] {
         assert_eq!(taps.size, (self.width, self.height), "taps of another size");
         let texels = self.fetch(taps.at);
-        // Summed tap by tap in this order: the same bits as a scalar loop.
-        let mut out = [0.0f32; 4];
+        // Four channels at once, summed tap by tap in this order: the same
+        // bits as a scalar loop over the channels.
+        let mut out = Vec4::ZERO;
         for (t, w) in texels.iter().zip(taps.weights) {
-            for c in 0..4 {
-                out[c] += w * t[c];
-            }
+            out += Vec4::from_array(*t) * w;
         }
-        out
+        out.to_array()
     }
 }
 
