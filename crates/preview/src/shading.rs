@@ -370,20 +370,27 @@ impl<'a> Shading<'a> {
             } else {
                 tex(&material.sss, sss_shares, DEFAULT_SSS)
             },
-            line_mask: line_mask(
-                profile,
-                material,
-                &uvs,
-                ilm,
-                options.line_filter,
-                &if area {
-                    derivatives.map(|[a, b, c, d]| Footprint::from_derivatives(a, b, c, d))
-                } else {
-                    [Footprint::default(); 2]
-                },
-            ),
+            line_mask: self.line_mask_at(material, &uvs, ilm, &derivatives),
         };
         toon_colour(profile, &self.light, lit, &sample, options.line_colour)
+    }
+
+    /// The line mask at a sample with UV sets `uvs` and their screen
+    /// `derivatives` (the area filter's footprint), `ilm` already sampled.
+    fn line_mask_at(
+        &self,
+        material: &ShadingMaterial,
+        uvs: &[[f32; 2]; 2],
+        ilm: [f32; 4],
+        derivatives: &[[f32; 4]; 2],
+    ) -> f32 {
+        let filter = self.frame.options.line_filter;
+        let footprints = if filter == LineFilter::Area {
+            derivatives.map(|[a, b, c, d]| Footprint::from_derivatives(a, b, c, d))
+        } else {
+            [Footprint::default(); 2]
+        };
+        line_mask(self.frame.profile, material, uvs, ilm, filter, &footprints)
     }
 
     /// Linear RGB of a covered sample.
@@ -415,7 +422,21 @@ impl<'a> Shading<'a> {
         } else {
             [[0.0; 4]; 2]
         };
-        let ilm = tex(&material.ilm, &uvs, &derivatives, DEFAULT_ILM);
+        // Views of vertex data and normals read no texture.
+        let reads_ilm = !matches!(
+            options.debug,
+            Some(
+                DebugView::VertexColor(_)
+                    | DebugView::Normals
+                    | DebugView::OutlineNormals
+                    | DebugView::OutlineWidth
+            )
+        );
+        let ilm = if reads_ilm {
+            tex(&material.ilm, &uvs, &derivatives, DEFAULT_ILM)
+        } else {
+            DEFAULT_ILM
+        };
         if let Some(view) = options.debug {
             return self.debug_colour(view, &s, &uvs, ilm);
         }
@@ -438,18 +459,7 @@ impl<'a> Shading<'a> {
             ilm,
             sss: tex(&material.sss, &uvs, &derivatives, DEFAULT_SSS),
             line_mask: if textured {
-                line_mask(
-                    profile,
-                    material,
-                    &uvs,
-                    ilm,
-                    options.line_filter,
-                    &if area {
-                        derivatives.map(|[a, b, c, d]| Footprint::from_derivatives(a, b, c, d))
-                    } else {
-                        [Footprint::default(); 2]
-                    },
-                )
+                self.line_mask_at(material, &uvs, ilm, &derivatives)
             } else {
                 1.0
             },
@@ -595,7 +605,10 @@ mod tests {
                 ..RenderOptions::default()
             };
             let decided = fast_equals_general(&model, &profile, &options);
-            assert!(decided > 1000, "{name}: {decided} samples decided per triangle");
+            assert!(
+                decided > 1000,
+                "{name}: {decided} samples decided per triangle"
+            );
             // Mip-mapped textures and the area line filter: derivatives on
             // the fast path too.
             for material in &mut model.materials {

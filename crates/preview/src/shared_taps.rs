@@ -69,7 +69,9 @@ impl SharedTaps {
         let taps = match self.last {
             Some(taps) if shares => taps,
             _ => {
-                let taps = bound.texture.taps(bound.uv(uvs), bound.wrap_s, bound.wrap_t);
+                let taps = bound
+                    .texture
+                    .taps(bound.uv(uvs), bound.wrap_s, bound.wrap_t);
                 self.last = Some(taps);
                 taps
             }
@@ -91,7 +93,9 @@ mod tests {
         let m = &mut model.materials[0];
         assert_eq!(plan([&m.ilm, &m.base, &m.sss]), [false, true, true]);
         let base = m.base.as_mut().expect("a base colour map");
-        base.mips = Some(std::sync::Arc::new(cel_sampling::MipChain::new(&base.texture)));
+        base.mips = Some(std::sync::Arc::new(cel_sampling::MipChain::new(
+            &base.texture,
+        )));
         assert_eq!(plan([&m.ilm, &m.base, &m.sss]), [false, false, true]);
         assert_eq!(plan([&None, &m.base, &m.sss]), [false, false, false]);
     }

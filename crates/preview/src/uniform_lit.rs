@@ -93,7 +93,9 @@ mod tests {
     fn ramp(wrap: Wrap) -> BoundTexture {
         // G is x / 15 across 16 columns.
         BoundTexture {
-            texture: Arc::new(Texture::from_fn(16, 4, |x, _| [0.0, x as f32 / 15.0, 0.0, 1.0])),
+            texture: Arc::new(Texture::from_fn(16, 4, |x, _| {
+                [0.0, x as f32 / 15.0, 0.0, 1.0]
+            })),
             texcoord: 0,
             wrap_s: wrap,
             wrap_t: wrap,

@@ -37,27 +37,33 @@ fn halve(prev: &Texture) -> Texture {
         }
         sum
     };
-    let texels = (0..h).flat_map(|y| (0..w).map(move |x| (x, y)));
     let srgb = prev.is_srgb();
-    let coded = |c: usize| srgb && c < 3;
+    // Every texel's mean, each channel coded by `encode` (the sRGB curve on
+    // the colour channels of a colour texture).
+    fn codes<T>(
+        w: u32,
+        h: u32,
+        mean: impl Fn(u32, u32) -> [f32; 4],
+        srgb: bool,
+        encode: fn(f32, bool) -> T,
+    ) -> Vec<T> {
+        (0..h)
+            .flat_map(|y| (0..w).map(move |x| (x, y)))
+            .flat_map(|(x, y)| {
+                let m = mean(x, y);
+                (0..4).map(move |c| encode(m[c], srgb && c < 3))
+            })
+            .collect()
+    }
     let storage = match prev.storage() {
-        Texels::Float(_) => Texels::Float(texels.map(|(x, y)| mean(x, y)).collect()),
-        Texels::Unorm8(_) => Texels::Unorm8(
-            texels
-                .flat_map(|(x, y)| {
-                    let m = mean(x, y);
-                    (0..4).map(move |c| encode8(m[c], coded(c)))
-                })
+        Texels::Float(_) => Texels::Float(
+            (0..h)
+                .flat_map(|y| (0..w).map(move |x| (x, y)))
+                .map(|(x, y)| mean(x, y))
                 .collect(),
         ),
-        Texels::Unorm16(_) => Texels::Unorm16(
-            texels
-                .flat_map(|(x, y)| {
-                    let m = mean(x, y);
-                    (0..4).map(move |c| encode16(m[c], coded(c)))
-                })
-                .collect(),
-        ),
+        Texels::Unorm8(_) => Texels::Unorm8(codes(w, h, mean, srgb, encode8)),
+        Texels::Unorm16(_) => Texels::Unorm16(codes(w, h, mean, srgb, encode16)),
     };
     Texture::from_storage(w, h, storage, srgb)
 }
@@ -157,7 +163,12 @@ mod tests {
         chain.sample([0.5, 0.5], tiny, Wrap::Repeat, Wrap::Repeat);
         assert_eq!(chain.built(), 0);
         // A footprint of 2.5 texels reads levels 1 and 2, and builds no more.
-        chain.sample([0.5, 0.5], [2.5 / 8.0, 0.0, 0.0, 0.0], Wrap::Repeat, Wrap::Repeat);
+        chain.sample(
+            [0.5, 0.5],
+            [2.5 / 8.0, 0.0, 0.0, 0.0],
+            Wrap::Repeat,
+            Wrap::Repeat,
+        );
         assert_eq!(chain.built(), 2);
         assert_eq!(chain.level(2).storage_bytes(), 2 * 2 * 4);
     }

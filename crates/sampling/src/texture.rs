@@ -121,12 +121,7 @@ impl Texture {
     /// assert_eq!(t.texel(0, 0)[0], 1.0);
     /// assert!((t.texel(0, 0)[3] - 0.5).abs() < 1e-4);
     /// ```
-    pub fn from_rgba16_vec(
-        width: u32,
-        height: u32,
-        rgba: Vec<u16>,
-        srgb: bool,
-    ) -> Option<Texture> {
+    pub fn from_rgba16_vec(width: u32, height: u32, rgba: Vec<u16>, srgb: bool) -> Option<Texture> {
         Texture::sized(width, height, Texels::Unorm16(rgba), srgb)
     }
 
@@ -246,7 +241,12 @@ impl Texture {
         ];
         Taps {
             size: (self.width, self.height),
-            at: [rows[0] + xs[0], rows[0] + xs[1], rows[1] + xs[0], rows[1] + xs[1]],
+            at: [
+                rows[0] + xs[0],
+                rows[0] + xs[1],
+                rows[1] + xs[0],
+                rows[1] + xs[1],
+            ],
             weights: [
                 (1.0 - ty) * (1.0 - tx),
                 (1.0 - ty) * tx,

@@ -235,8 +235,8 @@ pub fn run(args: RenderArgs) -> Result<()> {
     ];
     type Times = Vec<(&'static str, usize, &'static str, Vec<f64>, Vec<f64>)>;
     let mut times: Times = Vec::new();
-    let mut record = |method: &'static str, x: usize, outline: &'static str, ms: f64, peak: f64| {
-        match times
+    let mut record =
+        |method: &'static str, x: usize, outline: &'static str, ms: f64, peak: f64| match times
             .iter_mut()
             .find(|(m, b, o, _, _)| *m == method && *b == x && *o == outline)
         {
@@ -245,8 +245,7 @@ pub fn run(args: RenderArgs) -> Result<()> {
                 entry.4.push(peak);
             }
             None => times.push((method, x, outline, vec![ms], vec![peak])),
-        }
-    };
+        };
     for round in 0..args.runs.max(1) {
         for (x, bench) in benches.iter().enumerate() {
             let mut options = RenderOptions {
@@ -257,7 +256,11 @@ pub fn run(args: RenderArgs) -> Result<()> {
             };
             frame_like_the_peer(&bench.model, &mut options)?;
             // The textured characters: the hull, as users render them.
-            let outlines = if bench.textured { &modes[..1] } else { &modes[..] };
+            let outlines = if bench.textured {
+                &modes[..1]
+            } else {
+                &modes[..]
+            };
             for &(outline, name) in outlines {
                 let o = RenderOptions {
                     outline,

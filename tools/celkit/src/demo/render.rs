@@ -1,6 +1,7 @@
-//! The `render` stage: the clean sample shaded and as an 8-view sheet, and
-//! every debug view of the mistakes sample with the lint's findings (from
-//! the report the lint stage wrote, else from linting it here).
+//! The `render` stage: the clean sample shaded and as an 8-view sheet (4
+//! samples a pixel), and every debug view of the mistakes sample with the
+//! lint's findings (from the report the lint stage wrote, else from linting
+//! it here), at one sample a pixel.
 
 use std::path::PathBuf;
 
@@ -75,11 +76,17 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
         }
     };
     let views: Vec<_> = DebugView::ALL.into_iter().map(Some).collect();
+    // The thirteen debug views are data pictures: one sample a pixel keeps
+    // the demo under a second (they are three quarters of its samples).
+    let debug = RenderOptions {
+        ssaa: 1,
+        ..options.clone()
+    };
     written.extend(render_one(
         &paths.loader.load(&paths.mistakes_sample())?,
         &paths.output("render_mistakes.png"),
         &profile,
-        &options,
+        &debug,
         &views,
         None,
         findings,
