@@ -95,7 +95,7 @@ pub(crate) struct Run {
     /// Wall time, ms.
     pub(crate) wall_ms: f64,
     /// User + system CPU time, ms.
-    cpu_ms: f64,
+    pub(crate) cpu_ms: f64,
     /// Peak resident set, KiB.
     pub(crate) peak_kib: u64,
     /// What it printed on stdout.

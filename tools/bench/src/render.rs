@@ -8,7 +8,10 @@
 //! textured) and the sample subdivided to about 100k triangles, both with
 //! the hull and against the peer's `--textured` mode. Both frame the
 //! bounding sphere at `R / sin(fov/2)`, fov 30°. Each round times every
-//! method once, celkit and the peer alternating.
+//! method once, celkit and the peer alternating; besides wall time, each
+//! side's CPU time per frame (all threads: celkit's from its threads'
+//! schedstat around the frames, the peer's from two runs that differ by 10
+//! frames), which a loaded machine disturbs far less.
 //!
 //! Then whole processes under `/usr/bin/time` (wall time and peak resident
 //! memory): `celkit render` of each model at the same settings (load +
@@ -85,6 +88,8 @@ struct Row {
     outline: &'static str,
     triangles: usize,
     ms: f64,
+    /// CPU time per frame, all threads.
+    cpu_ms: f64,
     process_ms: Option<f64>,
     peak_mb: Option<f64>,
     x: usize,
@@ -116,11 +121,25 @@ pub fn frame_like_the_peer(model: &Model, options: &mut RenderOptions) -> Result
     Ok(())
 }
 
-/// The peer's median frame time on `bench` and the peak memory of its
-/// process, MiB.
-fn peer_ms(args: &RenderArgs, bench: &Bench, outline: &str) -> Result<(f64, f64)> {
+/// The peer's median frame time on `bench`, its CPU time per frame (the
+/// CPU time of a run with 10 more frames, less that of this run, over 10)
+/// and the peak memory of its process, MiB.
+fn peer_ms(args: &RenderArgs, bench: &Bench, outline: &str) -> Result<(f64, f64, f64)> {
+    let (ms, cpu, peak) = peer_run(args, bench, outline, 3)?;
+    let (_, more_cpu, _) = peer_run(args, bench, outline, 13)?;
+    Ok((ms, (more_cpu - cpu) / 10.0, peak))
+}
+
+/// One peer run of `frames` timed frames: median ms, the process's CPU ms,
+/// peak MiB.
+fn peer_run(
+    args: &RenderArgs,
+    bench: &Bench,
+    outline: &str,
+    frames: usize,
+) -> Result<(f64, f64, f64)> {
     let script = args.peers.join("llvmpipe_render.py");
-    let (size, frames) = (args.size.to_string(), args.runs.max(3).to_string());
+    let (size, frames) = (args.size.to_string(), frames.to_string());
     let mut argv = vec![
         script.to_str().context("peer path")?,
         bench.file.to_str().context("model path")?,
@@ -144,7 +163,7 @@ fn peer_ms(args: &RenderArgs, bench: &Bench, outline: &str) -> Result<(f64, f64)
         .find_map(|f| f.strip_prefix("ms_per_frame_median="))
         .and_then(|v| v.parse().ok());
     match ms {
-        Some(ms) => Ok((ms, run.peak_kib as f64 / 1024.0)),
+        Some(ms) => Ok((ms, run.cpu_ms, run.peak_kib as f64 / 1024.0)),
         None => bail!("llvmpipe peer gave no timing: {line}"),
     }
 }
@@ -233,19 +252,24 @@ pub fn run(args: RenderArgs) -> Result<()> {
         (OutlineMode::Post, "post"),
         (OutlineMode::None, "none"),
     ];
-    type Times = Vec<(&'static str, usize, &'static str, Vec<f64>, Vec<f64>)>;
+    // Per method, model and outline: wall ms, CPU ms and peak MiB per round.
+    type Times = Vec<(&'static str, usize, &'static str, [Vec<f64>; 3])>;
     let mut times: Times = Vec::new();
-    let mut record =
-        |method: &'static str, x: usize, outline: &'static str, ms: f64, peak: f64| match times
-            .iter_mut()
-            .find(|(m, b, o, _, _)| *m == method && *b == x && *o == outline)
+    let mut record = |method: &'static str, x: usize, outline: &'static str, figures: [f64; 3]| {
+        let at = match times
+            .iter()
+            .position(|(m, b, o, _)| *m == method && *b == x && *o == outline)
         {
-            Some(entry) => {
-                entry.3.push(ms);
-                entry.4.push(peak);
+            Some(at) => at,
+            None => {
+                times.push((method, x, outline, Default::default()));
+                times.len() - 1
             }
-            None => times.push((method, x, outline, vec![ms], vec![peak])),
         };
+        for (list, v) in times[at].3.iter_mut().zip(figures) {
+            list.push(v);
+        }
+    };
     for round in 0..args.runs.max(1) {
         for (x, bench) in benches.iter().enumerate() {
             let mut options = RenderOptions {
@@ -267,10 +291,10 @@ pub fn run(args: RenderArgs) -> Result<()> {
                     ..options.clone()
                 };
                 pool.install(|| render(&bench.model, &profile, &o))?; // warm-up
-                let ms = stats::time_ms(3, || {
+                let (ms, cpu) = stats::time_and_cpu_ms(3, || {
                     pool.install(|| render(&bench.model, &profile, &o).expect("renders"));
                 });
-                record("celkit", x, name, ms, f64::NAN);
+                record("celkit", x, name, [ms, cpu, f64::NAN]);
             }
             if !args.no_peer {
                 let outlines: &[&'static str] = if bench.textured {
@@ -279,8 +303,8 @@ pub fn run(args: RenderArgs) -> Result<()> {
                     &["hull", "none"]
                 };
                 for &name in outlines {
-                    let (ms, peak) = peer_ms(&args, bench, name)?;
-                    record("llvmpipe", x, name, ms, peak);
+                    let (ms, cpu, peak) = peer_ms(&args, bench, name)?;
+                    record("llvmpipe", x, name, [ms, cpu, peak]);
                 }
             }
         }
@@ -288,12 +312,13 @@ pub fn run(args: RenderArgs) -> Result<()> {
     }
     let mut rows: Vec<Row> = times
         .into_iter()
-        .map(|(method, x, outline, ms, peak)| Row {
+        .map(|(method, x, outline, [ms, cpu, peak])| Row {
             method,
             model: benches[x].name,
             outline,
             triangles: benches[x].triangles,
             ms: stats::median(&ms),
+            cpu_ms: stats::median(&cpu),
             process_ms: None,
             peak_mb: (method == "llvmpipe").then(|| stats::median(&peak)),
             x,
@@ -319,13 +344,14 @@ pub fn run(args: RenderArgs) -> Result<()> {
         let hull = |m: &str| {
             rows.iter()
                 .find(|r| r.method == m && r.outline == "hull" && r.model == bench.name)
-                .map(|r| r.ms)
+                .map(|r| (r.ms, r.cpu_ms))
         };
         if let (Some(c), Some(l)) = (hull("celkit"), hull("llvmpipe")) {
             println!(
-                "ratio celkit/llvmpipe ({}, hull, 4x) = {:.3}",
+                "ratio celkit/llvmpipe ({}, hull, 4x): wall {:.3}, CPU {:.3}",
                 bench.name,
-                c / l
+                c.0 / l.0,
+                c.1 / l.1
             );
         }
     }
@@ -352,12 +378,12 @@ pub fn run(args: RenderArgs) -> Result<()> {
 fn frame_csv(args: &RenderArgs, rows: &[Row]) -> String {
     let samples = (args.size as f64).powi(2) * 4.0;
     let mut csv = String::from(
-        "method,model,outline,series,threads,size,samples_per_pixel,triangles,ms,triangles_per_s,samples_per_s,process_ms,peak_mb,x\n",
+        "method,model,outline,series,threads,size,samples_per_pixel,triangles,ms,cpu_ms,triangles_per_s,samples_per_s,process_ms,peak_mb,x\n",
     );
     let some = |v: Option<f64>| v.map(|v| format!("{v:.1}")).unwrap_or_default();
     for r in rows {
         csv += &format!(
-            "{},{},{},{} {},{},{},4,{},{:.2},{:.0},{:.0},{},{},{}\n",
+            "{},{},{},{} {},{},{},4,{},{:.2},{:.2},{:.0},{:.0},{},{},{}\n",
             r.method,
             r.model,
             r.outline,
@@ -367,6 +393,7 @@ fn frame_csv(args: &RenderArgs, rows: &[Row]) -> String {
             args.size,
             r.triangles,
             r.ms,
+            r.cpu_ms,
             r.triangles as f64 / (r.ms / 1e3),
             samples / (r.ms / 1e3),
             some(r.process_ms),

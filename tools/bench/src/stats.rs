@@ -30,6 +30,34 @@ pub fn time_ms(runs: usize, mut f: impl FnMut()) -> f64 {
     median(&times)
 }
 
+/// CPU time this process's threads have used so far, in milliseconds
+/// (the sum of `/proc/self/task/*/schedstat`, nanosecond resolution).
+/// On a loaded machine it follows the work done where wall time follows
+/// the scheduler.
+pub fn cpu_ms() -> f64 {
+    let Ok(tasks) = std::fs::read_dir("/proc/self/task") else {
+        return f64::NAN;
+    };
+    let ns: u64 = tasks
+        .filter_map(|t| t.ok())
+        .filter_map(|t| std::fs::read_to_string(t.path().join("schedstat")).ok())
+        .filter_map(|s| s.split_whitespace().next()?.parse::<u64>().ok())
+        .sum();
+    ns as f64 / 1e6
+}
+
+/// The median wall and CPU milliseconds of `runs` calls of `f`.
+pub fn time_and_cpu_ms(runs: usize, mut f: impl FnMut()) -> (f64, f64) {
+    let (wall, cpu): (Vec<f64>, Vec<f64>) = (0..runs.max(1))
+        .map(|_| {
+            let (start, cpu) = (Instant::now(), cpu_ms());
+            f();
+            (start.elapsed().as_secs_f64() * 1e3, cpu_ms() - cpu)
+        })
+        .unzip();
+    (median(&wall), median(&cpu))
+}
+
 /// A one-line description of this machine for reports: CPU model and core count.
 pub fn machine() -> String {
     let cpu = std::fs::read_to_string("/proc/cpuinfo")
