@@ -133,11 +133,20 @@ fn bind_ref(
     let sampler = scene.textures.get(r.texture);
     let key = ImageKey::Image(sampler.and_then(|s| s.source).unwrap_or(usize::MAX));
     let texture = cache
-        .view(&key, srgb, || scene.decode_texture(r.texture))
+        .view(&scene.memory, &key, srgb, || {
+            scene.decode_texture(r.texture)
+        })
         .map_err(|e| texture_error(&scene.path, &r.pointer, e))?;
     let mipmaps = sampler.is_none_or(|s| s.mipmaps);
     Ok(BoundTexture {
-        mips: mipmaps.then(|| cache.mips(&key, srgb, &texture)),
+        mips: match mipmaps {
+            true => Some(
+                cache
+                    .mips(&scene.memory, &key, srgb, &texture)
+                    .map_err(|e| texture_error(&scene.path, &r.pointer, e))?,
+            ),
+            false => None,
+        },
         texture,
         texcoord: r.texcoord,
         wrap_s: sampler.map(|s| s.wrap_s).unwrap_or_default(),
@@ -159,10 +168,13 @@ fn bind_cel(
         CelTexture::Sidecar(path) => {
             let key = sidecar_key(path);
             let texture = cache
-                .view(&key, srgb, || scene.decode_sidecar(path))
+                .view(&scene.memory, &key, srgb, || scene.decode_sidecar(path))
+                .map_err(|e| texture_error(&scene.path, pointer, e))?;
+            let mips = cache
+                .mips(&scene.memory, &key, srgb, &texture)
                 .map_err(|e| texture_error(&scene.path, pointer, e))?;
             Ok(BoundTexture {
-                mips: Some(cache.mips(&key, srgb, &texture)),
+                mips: Some(mips),
                 texture,
                 texcoord,
                 wrap_s: Wrap::Repeat,

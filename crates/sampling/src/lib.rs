@@ -21,7 +21,7 @@ mod srgb;
 mod texels;
 mod texture;
 
-pub use mip::MipChain;
+pub use mip::{level_of_detail, mip_levels, MipChain};
 pub use png_file::{
     encode_png, png_chunk_types, Compression, PngColor, PngDepth, PngError, PngImage,
 };

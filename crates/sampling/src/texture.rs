@@ -39,7 +39,9 @@ pub struct Taps {
 #[inline]
 fn floor_split(v: f32) -> (i64, f32) {
     if v.abs() >= 8_388_608.0 {
-        return (v as i64, v - v);
+        // `v − ⌊v⌋` is 0 there, and NaN for an infinity, as the library gives.
+        let fraction = if v.is_finite() { 0.0 } else { f32::NAN };
+        return (v as i64, fraction);
     }
     let t = v as i64;
     let t = if (t as f32) > v { t - 1 } else { t };

@@ -121,6 +121,9 @@ pub fn frame_like_the_peer(model: &Model, options: &mut RenderOptions) -> Result
     Ok(())
 }
 
+/// Longest a whole render process may take before it counts as failed.
+const PROCESS_TIMEOUT_S: u64 = 1800;
+
 /// The peer's median frame time on `bench`, its CPU time per frame (the
 /// CPU time of a run with 10 more frames, less that of this run, over 10)
 /// and the peak memory of its process, MiB.
@@ -155,8 +158,11 @@ fn peer_run(
     if bench.textured {
         argv.push("--textured");
     }
-    let run = timed(Path::new("python3"), &argv)
+    let run = timed(Path::new("python3"), &argv, PROCESS_TIMEOUT_S)
         .context("cannot run python3 for the llvmpipe peer (see its README for the install)")?;
+    if let Some(why) = &run.failure {
+        bail!("llvmpipe peer failed: {why}");
+    }
     let line = run.stdout.lines().last().unwrap_or("");
     let ms = line
         .split_whitespace()
@@ -187,12 +193,15 @@ fn celkit_process(args: &RenderArgs, file: &Path, size: u32, ssaa: u32) -> Resul
         "--outline",
         "hull",
     ];
-    let run = timed(&args.celkit, &argv).with_context(|| {
+    let run = timed(&args.celkit, &argv, PROCESS_TIMEOUT_S).with_context(|| {
         format!(
             "cannot run {} (cargo build --release first)",
             args.celkit.display()
         )
     })?;
+    if let Some(why) = &run.failure {
+        bail!("{} render failed: {why}", args.celkit.display());
+    }
     Ok((run.wall_ms, run.peak_kib as f64 / 1024.0))
 }
 

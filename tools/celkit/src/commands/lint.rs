@@ -23,7 +23,7 @@ pub struct Args {
     /// glTF / GLB files, or folders to search for .gltf and .glb files.
     #[arg(required_unless_present = "explain")]
     paths: Vec<PathBuf>,
-    /// Profile: a built-in name (ggxrd, ggxrd-multiplicative) or a JSON file.
+    /// Profile: a built-in name (ggxrd, ggxrd-scaled, ggxrd-multiplicative) or a JSON file.
     #[arg(long, default_value = "ggxrd", value_name = "NAME|FILE")]
     profile: String,
     #[command(flatten)]
@@ -40,8 +40,8 @@ pub fn lint_file(
     filter: &FilterOptions,
 ) -> Result<Report> {
     let mut scene = loader.load(path)?;
-    // The lint reads only the decoded attributes: free the raw buffers early.
-    scene.buffers = Vec::new();
+    // The lint reads the decoded attributes and image headers: free the rest early.
+    scene.release_attribute_buffers();
     let mut report = cel_lint::lint_scene(&scene, profile, &path.display().to_string());
     filter.apply(&mut report);
     Ok(report)
@@ -56,7 +56,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
     let profile = Profile::resolve(&args.profile).map_err(|e| anyhow!("--profile: {e}"))?;
     guard::reading_if_file(&args.profile);
     let filter = report.filter(cel_lint::RULES)?;
-    let loader = models::ModelLoader::new(&args.root, &args.paths)?;
+    let loader = models::ModelLoader::new(&args.root, &args.paths)?.with_memory(report.memory);
     let files = common::collect_inputs(&args.paths, &["gltf", "glb"])?;
     report.refuse_output_over(&files.iter().map(PathBuf::as_path).collect::<Vec<_>>())?;
     report.run_batch(
