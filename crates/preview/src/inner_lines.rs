@@ -65,44 +65,41 @@ pub fn sample_texture(
     }
 }
 
-/// Channel `channel` of a line mask: [`sample`], or for [`LineFilter::Area`],
-/// [`LineFilter::Mip`] and [`LineFilter::Distance`] the filter over the sample's extent from
+/// Channel `channel` of a line mask in UV set `set`: nearest or bilinear,
+/// or for [`LineFilter::Area`], [`LineFilter::Mip`] and
+/// [`LineFilter::Distance`] the filter over the sample's extent from
 /// `derivatives[set]` (each UV set's screen derivatives per sample).
 fn sample_lines(
     bound: &BoundTexture,
+    set: u32,
     uvs: &[[f32; 2]; 2],
     channel: usize,
     filter: LineFilter,
     derivatives: &[[f32; 4]; 2],
 ) -> f32 {
-    let set = (bound.texcoord as usize).min(1);
+    let set = set.min(1);
+    let uv = bound.uv_in_set(uvs, set);
+    let d = derivatives[set as usize];
+    let texture = &bound.texture;
+    let (wrap_s, wrap_t) = (bound.wrap_s, bound.wrap_t);
     match filter {
         LineFilter::Area => {
-            let [a, b, c, d] = derivatives[set];
-            line_sample(
-                &bound.texture,
-                bound.uv(uvs),
-                transformed(Footprint::from_derivatives(a, b, c, d), bound),
-                bound.wrap_s,
-                bound.wrap_t,
-            )[channel]
+            let [a, b, c, e] = d;
+            let footprint = transformed(Footprint::from_derivatives(a, b, c, e), bound);
+            line_sample(texture, uv, footprint, wrap_s, wrap_t)[channel]
         }
         LineFilter::Mip => match &bound.mips {
-            Some(mips) => mips.sample(
-                bound.uv(uvs),
-                bound.derivatives(derivatives[set]),
-                bound.wrap_s,
-                bound.wrap_t,
-            )[channel],
-            None => sample(bound, uvs, LineFilter::Bilinear)[channel],
+            Some(mips) => mips.sample(uv, bound.derivatives(d), wrap_s, wrap_t)[channel],
+            None => texture.bilinear(uv, wrap_s, wrap_t)[channel],
         },
-        LineFilter::Distance => bound.line_fields.get(&bound.texture, channel).mask(
-            bound.uv(uvs),
-            bound.derivatives(derivatives[set]),
-            bound.wrap_s,
-            bound.wrap_t,
-        ),
-        _ => sample(bound, uvs, filter)[channel],
+        LineFilter::Distance => {
+            bound
+                .line_fields
+                .get(texture, channel)
+                .mask(uv, bound.derivatives(d), wrap_s, wrap_t)
+        }
+        LineFilter::Nearest => texture.nearest(uv, wrap_s, wrap_t)[channel],
+        LineFilter::Bilinear => texture.bilinear(uv, wrap_s, wrap_t)[channel],
     }
 }
 
@@ -139,13 +136,12 @@ pub fn line_mask(
     match profile.lines.texture {
         LineTexture::Ilm => match &material.ilm {
             Some(bound) => {
-                let mut b = bound.clone();
-                b.texcoord = profile.lines.texcoord;
+                let set = profile.lines.texcoord;
                 let plain_lookup = !bound.nearest && bound.mips.is_none();
-                if b.texcoord == bound.texcoord && filter == LineFilter::Bilinear && plain_lookup {
+                if set == bound.texcoord && filter == LineFilter::Bilinear && plain_lookup {
                     ilm[channel]
                 } else {
-                    sample_lines(&b, uvs, channel, filter, derivatives)
+                    sample_lines(bound, set, uvs, channel, filter, derivatives)
                 }
             }
             None => 1.0,
@@ -153,7 +149,7 @@ pub fn line_mask(
         LineTexture::Separate => material
             .line
             .as_ref()
-            .map(|b| sample_lines(b, uvs, channel, filter, derivatives))
+            .map(|b| sample_lines(b, b.texcoord, uvs, channel, filter, derivatives))
             .unwrap_or(1.0),
     }
 }

@@ -36,8 +36,11 @@ mod render_model;
 mod resolve;
 mod shading;
 pub mod shapes;
+mod shared_taps;
 mod surface;
+mod texture_cache;
 pub mod toon;
+mod uniform_lit;
 
 pub use camera::{Camera, CameraOptions, View};
 pub use debug_views::DebugView;

@@ -84,34 +84,6 @@ pub(crate) fn charge_geometry(
         })
 }
 
-/// Bytes a texture of `width × height` takes as the renderer samples it:
-/// linear `f32` RGBA, and with mipmaps its mip chain too (a copy of the
-/// base level and a third more for the smaller levels).
-pub(crate) fn texture_bytes(width: u32, height: u32, mipmaps: bool) -> u64 {
-    let texels = u64::from(width) * u64::from(height);
-    let base = texels * size_of::<[f32; 4]>() as u64;
-    if mipmaps {
-        // Each level rounds up: at most one texel row and column more.
-        let rounding = (u64::from(width) + u64::from(height) + 64) * size_of::<[f32; 4]>() as u64;
-        2 * base + base / 3 + rounding
-    } else {
-        base
-    }
-}
-
-/// Charges a texture about to be converted from a decoded image.
-pub(crate) fn charge_texture(
-    scene: &Scene,
-    width: u32,
-    height: u32,
-    mipmaps: bool,
-    what: impl FnOnce() -> String,
-) -> Result<(), cel_scene::OverBudget> {
-    scene
-        .memory
-        .charge(texture_bytes(width, height, mipmaps), what)
-}
-
 impl Geometry {
     /// Reserves room for `vertices` and `triangles` more, exactly.
     pub(crate) fn reserve_exact(&mut self, vertices: u64, triangles: u64) {

@@ -53,36 +53,60 @@ impl Profile {
     /// The lit test's one answer over a box of inputs, if it has one:
     /// `Some(lit)` when every shadow offset in `r_vc = [lo, hi]` and every
     /// `N·L` in `n_dot_l = [lo, hi]` gives `lit`, `None` when the box holds
-    /// both answers. Every shade term is bilinear in R and N·L, so its
-    /// extremes over a box lie at the box's corners; the box is first
-    /// widened by a margin far above float rounding, so that a sample
-    /// evaluated on its own inside the box cannot come out the other way.
-    ///
-    /// The additive formula's R ≤ 0 rule splits a box that reaches R = 0:
-    /// its part at R ≤ 0 is shadow, so the box has one answer only when the
-    /// term stays under 0.5 over the rest, `R` in `[0, hi]` (corners again),
-    /// or when R is exactly 0 throughout (a mix of zeros is exactly zero).
+    /// both answers. See [`Profile::lit_over_range`].
     pub fn lit_over(&self, r_vc: [f32; 2], n_dot_l: [f32; 2], ilm_g: f32) -> Option<bool> {
+        self.lit_over_range(r_vc, n_dot_l, [ilm_g, ilm_g])
+    }
+
+    /// [`Profile::lit_over`] with ilm.G too in a range `[lo, hi]` (a
+    /// triangle of a textured material: the texels its UVs reach). Every
+    /// shade term is multilinear in R, N·L and ilm.G, so its extremes over
+    /// the box lie at the corners; where the formula's rule (additive
+    /// R ≤ 0, multiplicative ilm.G < 0.25) covers part of the box, that part
+    /// is shadow and the rest is judged by its corners. The box is first widened
+    /// by a margin far above float rounding, so that a sample evaluated on
+    /// its own inside the box cannot come out the other way.
+    pub fn lit_over_range(
+        &self,
+        r_vc: [f32; 2],
+        n_dot_l: [f32; 2],
+        ilm_g: [f32; 2],
+    ) -> Option<bool> {
         const MARGIN: f32 = 1e-4;
+        const STEP: f32 = 0.25;
         let r = [r_vc[0] - MARGIN, r_vc[1] + MARGIN];
         let nl = [n_dot_l[0] - MARGIN, n_dot_l[1] + MARGIN];
-        let corners = |r: [f32; 2]| {
-            [(r[0], nl[0]), (r[0], nl[1]), (r[1], nl[0]), (r[1], nl[1])]
-                .map(|(r, nl)| self.shade_term(r, nl, ilm_g) >= 0.5)
-        };
-        if self.shade.formula == ShadeFormula::Additive && r[0] <= 0.0 {
-            // R exactly 0 at every corner stays exactly 0 in any mix of them.
-            if r[1] <= 0.0 || r_vc == [0.0, 0.0] {
-                return Some(false);
+        let g = [ilm_g[0] - MARGIN, ilm_g[1] + MARGIN];
+        // Whether the term reaches 0.5 at each corner of a box.
+        let corners = |r: [f32; 2], g: [f32; 2]| {
+            let mut lit = [false; 8];
+            for (k, l) in lit.iter_mut().enumerate() {
+                let term = self.shade_term(r[k & 1], nl[(k >> 1) & 1], g[k >> 2]);
+                *l = term >= 0.5;
             }
-            // Shadow at R ≤ 0; shadow elsewhere only where the term stays under 0.5.
-            return (!corners([0.0, r[1]]).contains(&true)).then_some(false);
+            lit
+        };
+        // The formula's rule (additive: R ≤ 0; multiplicative: ilm.G below
+        // the step) makes part of the box shadow whatever the term says: the
+        // box has one answer, shadow, only when the term stays under 0.5
+        // over the rest of it (its corners again).
+        match self.shade.formula {
+            ShadeFormula::Additive if r[0] <= 0.0 => {
+                // R exactly 0 at every corner stays exactly 0 in any mix of them.
+                if r[1] <= 0.0 || r_vc == [0.0, 0.0] {
+                    return Some(false);
+                }
+                return (!corners([0.0, r[1]], g).contains(&true)).then_some(false);
+            }
+            ShadeFormula::Multiplicative if g[0] < STEP => {
+                if g[1] < STEP {
+                    return Some(false);
+                }
+                return (!corners(r, [STEP, g[1]]).contains(&true)).then_some(false);
+            }
+            _ => {}
         }
-        if self.always_shadow_by_rule(r[0], ilm_g) {
-            // The multiplicative rule depends on ilm.G alone: the whole box.
-            return Some(false);
-        }
-        let lit = corners(r);
+        let lit = corners(r, g);
         lit.iter().all(|&l| l == lit[0]).then_some(lit[0])
     }
 
@@ -352,17 +376,24 @@ mod tests {
                 // A quarter of the boxes start at R = 0, where the additive
                 // formula's R ≤ 0 rule meets the term.
                 let r0 = if next() < 0.25 { 0.0 } else { next() };
-                let (nl0, g) = (next() * 2.0 - 1.0, next());
-                let (dr, dnl) = (next() * 0.3, next() * 0.6);
+                let (nl0, g0) = (next() * 2.0 - 1.0, next());
+                let (dr, dnl, dg) = (next() * 0.3, next() * 0.6, next() * 0.2);
                 let box_r = [r0, (r0 + dr).min(1.0)];
                 let box_nl = [nl0, (nl0 + dnl).min(1.0)];
-                let Some(lit) = profile.lit_over(box_r, box_nl, g) else {
+                // Half the boxes hold one ilm.G, half a range of them.
+                let box_g = [g0, if next() < 0.5 { g0 } else { (g0 + dg).min(1.0) }];
+                let answer = profile.lit_over_range(box_r, box_nl, box_g);
+                if box_g[0] == box_g[1] {
+                    assert_eq!(answer, profile.lit_over(box_r, box_nl, g0));
+                }
+                let Some(lit) = answer else {
                     continue;
                 };
                 decided[lit as usize] += 1;
                 for _ in 0..16 {
                     let r = box_r[0] + (box_r[1] - box_r[0]) * next();
                     let nl = box_nl[0] + (box_nl[1] - box_nl[0]) * next();
+                    let g = box_g[0] + (box_g[1] - box_g[0]) * next();
                     assert_eq!(profile.is_lit(r, nl, g), lit, "R {r} N·L {nl} G {g}");
                 }
             }
@@ -380,6 +411,20 @@ mod tests {
         assert_eq!(p.lit_over([1.0, 1.0], [-0.1, 0.1], 0.5), None);
         assert_eq!(p.lit_over([1.0, 1.0], [0.2, 0.9], 0.5), Some(true));
         assert_eq!(p.lit_over([1.0, 1.0], [-0.9, -0.2], 0.5), Some(false));
+        // ilm.G from neutral to "always lit" on a lit face stays lit; a range
+        // that reaches permanent shadow does not.
+        assert_eq!(
+            p.lit_over_range([1.0, 1.0], [0.2, 0.9], [0.5, 0.8]),
+            Some(true)
+        );
+        assert_eq!(p.lit_over_range([1.0, 1.0], [0.2, 0.9], [0.1, 0.5]), None);
+        // The multiplicative step inside the range: no single answer on a lit face.
+        let m = Profile::builtin("ggxrd-multiplicative").unwrap();
+        assert_eq!(m.lit_over_range([1.0, 1.0], [0.9, 1.0], [0.2, 0.9]), None);
+        assert_eq!(
+            m.lit_over_range([1.0, 1.0], [0.9, 1.0], [0.3, 0.9]),
+            Some(true)
+        );
     }
 
     #[test]

@@ -157,7 +157,10 @@ impl LineField {
 
     /// The field of channel `channel` (0–3) of `texture`.
     pub fn from_channel(texture: &Texture, channel: usize) -> LineField {
-        let values: Vec<f32> = texture.texels().iter().map(|t| t[channel]).collect();
+        let (width, height) = (texture.width(), texture.height());
+        let values: Vec<f32> = (0..height)
+            .flat_map(|y| (0..width).map(move |x| texture.texel(x, y)[channel]))
+            .collect();
         LineField::from_mask(&values, texture.width(), texture.height())
     }
 

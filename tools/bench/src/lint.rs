@@ -107,22 +107,22 @@ fn asset(vertices: usize) -> NewAsset {
 }
 
 /// One timed process run.
-struct Run {
+pub(crate) struct Run {
     /// Wall time, ms.
-    wall_ms: f64,
+    pub(crate) wall_ms: f64,
     /// User + system CPU time, ms.
-    cpu_ms: f64,
+    pub(crate) cpu_ms: f64,
     /// Peak resident set, KiB.
-    peak_kib: u64,
+    pub(crate) peak_kib: u64,
     /// What it printed on stdout.
-    stdout: String,
+    pub(crate) stdout: String,
     /// Why it failed (exit status and its last words), if it did.
-    failure: Option<String>,
+    pub(crate) failure: Option<String>,
 }
 
 /// Runs `program args` under `/usr/bin/time`, stopped after `timeout_s`
 /// seconds. Exit codes 0 and 1 (findings) are success.
-fn timed(program: &Path, args: &[&str], timeout_s: u64) -> Result<Run> {
+pub(crate) fn timed(program: &Path, args: &[&str], timeout_s: u64) -> Result<Run> {
     let start = Instant::now();
     let out = Command::new("/usr/bin/time")
         .arg("-f")
