@@ -73,12 +73,19 @@ impl Level {
     }
 }
 
+/// Texel coordinates beyond this are not whole numbers apart: UVs that far
+/// out (or not finite) are taken as tiling the texture.
+const MAX_EXACT: f64 = (1u64 << 52) as f64;
+
 /// The index range of texels whose centre may lie within `r` of `lo..hi`,
 /// or `None` when that spans more than the whole level (a triangle that
-/// tiles the texture).
+/// tiles the texture, or one at UVs too far out to place).
 fn candidates(lo: f64, hi: f64, r: f64, size: u32) -> Option<std::ops::RangeInclusive<i64>> {
-    let (first, last) = ((lo - r - 0.5).floor() as i64, (hi + r - 0.5).ceil() as i64);
-    (last - first <= size as i64 + 2).then_some(first..=last)
+    let (first, last) = ((lo - r - 0.5).floor(), (hi + r - 0.5).ceil());
+    if !(first.abs() <= MAX_EXACT && last.abs() <= MAX_EXACT) {
+        return None;
+    }
+    (last - first <= f64::from(size) + 2.0).then_some(first as i64..=last as i64)
 }
 
 /// The x-extent of triangle `t` within the rows `lo..=hi` (one row when
@@ -124,7 +131,10 @@ fn texels_within(
         (lo, hi)
     };
     let ((x0, x1), (y0, y1)) = (bound(0), bound(1));
-    let (Some(_), Some(ys)) = (
+    // A corner that is not a number has no place: taken as tiling too.
+    let placed = t.iter().flatten().all(|v| !v.is_nan());
+    let (true, Some(_), Some(ys)) = (
+        placed,
         candidates(x0, x1, r, level.width),
         candidates(y0, y1, r, level.height),
     ) else {
@@ -182,6 +192,19 @@ pub fn inside(texel: &[[f64; 2]; 3], level: &Level, wrap: [Wrap; 2], mut found: 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn uvs_not_finite_or_far_out_read_the_whole_texture_without_overflow() {
+        // Found by fuzzing: a GLB whose UVs reach ±infinity made the span
+        // of candidate texels overflow.
+        let level = Level::base((8, 4));
+        for far in [f64::INFINITY, f64::NAN, 1e300, -1e300] {
+            let t = [[far, 0.0], [1.0, 1.0], [0.0, 2.0]];
+            let mut count = 0;
+            reach(&t, &level, [Wrap::Repeat; 2], 1.0, |_, _| count += 1);
+            assert_eq!(count, level.texels(), "{far}");
+        }
+    }
 
     /// The open square of half-size `r` around `c` meets triangle `t`, by
     /// separating axes (x, y and the edge normals): the definition the row
