@@ -41,6 +41,12 @@ pub struct Bvh {
 
 const LEAF_SIZE: usize = 4;
 
+/// Most triangles one ray tests. A ray through a real model tests a few
+/// dozen; thousands of triangles on one ray's path are folded or corrupt
+/// geometry (a fuzzed file took a second for 10k vertices), and the ray is
+/// given up rather than let the cost grow with the square of the mesh.
+pub const MAX_TESTS_PER_RAY: usize = 4096;
+
 impl Bvh {
     /// Builds the hierarchy over `triangles`.
     pub fn build(mut triangles: Vec<Occluder>) -> Bvh {
@@ -91,13 +97,15 @@ impl Bvh {
     }
 
     /// The distance along the unit `direction` from `origin` to the first
-    /// surface the engine draws, if any lies closer than `max`.
+    /// surface the engine draws, if any lies closer than `max`; `None` too
+    /// for a ray given up after [`MAX_TESTS_PER_RAY`] triangle tests.
     pub fn first_hit(&self, origin: Vec3, direction: Vec3, max: f32) -> Option<f32> {
         if self.nodes.is_empty() {
             return None;
         }
         let inverse = direction.recip();
         let mut best = max;
+        let mut tests = 0usize;
         let mut stack = vec![0usize];
         while let Some(i) = stack.pop() {
             let node = self.nodes[i];
@@ -106,6 +114,10 @@ impl Bvh {
             }
             if node.count > 0 {
                 let first = node.first as usize;
+                tests += node.count as usize;
+                if tests > MAX_TESTS_PER_RAY {
+                    return None;
+                }
                 for t in &self.triangles[first..first + node.count as usize] {
                     if let Some(d) = intersect(t, origin, direction) {
                         best = best.min(d);
@@ -200,6 +212,21 @@ mod tests {
                 double_sided,
             },
         ]
+    }
+
+    #[test]
+    fn a_ray_through_thousands_of_stacked_triangles_is_given_up() {
+        // Quads facing away from the ray, stacked along it, then one it sees.
+        let stack = |n: usize| {
+            let mut all: Vec<Occluder> =
+                (0..n).flat_map(|i| quad(i as f32 * 1e-3, false)).collect();
+            all.extend(quad(n as f32 * 1e-3, true));
+            Bvh::build(all)
+        };
+        let (origin, up) = (Vec3::new(0.1, 0.2, -1.0), Vec3::Z);
+        let few = stack(100).first_hit(origin, up, 10.0).expect("seen");
+        assert!((few - 1.1).abs() < 1e-4, "{few}");
+        assert_eq!(stack(MAX_TESTS_PER_RAY).first_hit(origin, up, 10.0), None);
     }
 
     #[test]
