@@ -57,7 +57,7 @@ fn lint_says_where_in_words_and_values_in_tables() {
     );
     assert!(range.contains("R (shadow offset)"), "{range}");
     assert!(range.contains("       vertex "), "{range}");
-    assert!(range.contains(" of 1155 vertices"), "{range}");
+    assert!(range.contains(" of 1153 vertices"), "{range}");
 }
 
 #[test]

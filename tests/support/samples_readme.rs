@@ -26,11 +26,11 @@ fn table(section: &str, first: &str) -> Vec<Vec<String>> {
         .collect()
 }
 
-/// The `| code | pointer | what |` table under "## Seeded mistakes": (code, pointer).
+/// The `| code | command | pointer | what |` table under "## Seeded mistakes": (code, pointer).
 pub fn seeded_mistakes() -> Vec<(String, String)> {
     let rows: Vec<(String, String)> = table("## Seeded mistakes", "code")
         .into_iter()
-        .map(|cells| (cells[0].clone(), cells[1].clone()))
+        .map(|cells| (cells[0].clone(), cells[2].clone()))
         .collect();
     assert!(rows.len() >= 5, "the seeded-mistakes table: {rows:?}");
     rows

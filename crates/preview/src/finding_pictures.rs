@@ -315,9 +315,15 @@ impl Photographer<'_> {
                 .map(|&v| self.model.geometry.normals[v as usize])
                 .sum::<Vec3>()
                 .normalize_or(Vec3::Z);
+            // The frame turns the named views with the model's facing; a
+            // direction in the model's own space turns back.
+            let facing = match self.model.facing {
+                cel_scene::Facing::MinusZ => 180.0,
+                _ => 0.0,
+            };
             return Shot::CloseUp {
                 view: "close-up along the surface".into(),
-                yaw_deg: normal.x.atan2(normal.z).to_degrees(),
+                yaw_deg: normal.x.atan2(normal.z).to_degrees() - facing,
                 pitch_deg: normal.y.clamp(-0.9, 0.9).asin().to_degrees(),
                 focus: self.focus_on(&region.vertices),
             };

@@ -193,13 +193,38 @@ impl FindingPlaces {
         finding: &cel_report::Finding,
     ) -> Option<FindingPlaces> {
         let pointer = finding.pointer.as_str();
-        let (kind, indices): (LocationKind, Vec<u64>) = match &finding.location {
+        let (kind, mut indices): (LocationKind, Vec<u64>) = match &finding.location {
             Some(location) => (
                 location.kind,
                 location.first.iter().filter_map(|s| s.index).collect(),
             ),
             None => (LocationKind::Vertex, Vec::new()),
         };
+        let values = finding.values.as_ref();
+        let listed = |key: &str| {
+            values
+                .and_then(|v| v.get(key))
+                .and_then(|v| v.as_array())
+                .cloned()
+                .unwrap_or_default()
+        };
+        // Every edge a finding lists (an open border), not only the sampled ones.
+        if kind != LocationKind::Triangle {
+            for edge in listed("edges") {
+                indices.extend(
+                    edge.as_array()
+                        .into_iter()
+                        .flatten()
+                        .filter_map(|v| v.as_u64()),
+                );
+            }
+        }
+        // The primitives sharing the finding's accessor.
+        let shared: Vec<String> = listed("sharedBy")
+            .iter()
+            .filter_map(|p| p.as_str().map(str::to_string))
+            .collect();
+        let sources: std::collections::HashSet<u64> = indices.iter().copied().collect();
         let mut places = FindingPlaces::default();
         for (i, item) in geometry.items.iter().enumerate() {
             let mesh_pointer = item
@@ -212,7 +237,10 @@ impl FindingPlaces {
                 .copied()
                 .flatten()
                 .is_some_and(|m| under(pointer, &format!("/materials/{m}")));
-            let hit = under(pointer, &item.pointer) || pointer == mesh_pointer || material_hit;
+            let hit = under(pointer, &item.pointer)
+                || pointer == mesh_pointer
+                || material_hit
+                || shared.contains(&item.pointer);
             if !hit {
                 continue;
             }
@@ -233,9 +261,10 @@ impl FindingPlaces {
                     }
                 }
                 LocationKind::Texel => {}
+                // One pass over the item, however many vertices the finding lists.
                 LocationKind::Vertex | LocationKind::Edge => {
                     for v in range {
-                        if indices.contains(&u64::from(geometry.source_vertex[v])) {
+                        if sources.contains(&u64::from(geometry.source_vertex[v])) {
                             places.vertices.push(v as u32);
                         }
                     }
@@ -283,6 +312,26 @@ mod tests {
         assert_eq!(marks.vertex, vec![0, 0, 3]);
         assert_eq!(marks.item, vec![3]);
         assert_eq!((marks.messages, marks.unplaced), (2, 1));
+    }
+
+    #[test]
+    fn border_edges_and_primitives_sharing_an_accessor_are_marked() {
+        let mut p = Primitive::from_positions(vec![[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]);
+        p.normals = Some(vec![[0.0, 0.0, 1.0]; 3]);
+        let mut q = p.clone();
+        q.pointer = "/meshes/0/primitives/1".into();
+        let g = Geometry::from_primitives(&[p, q], &Profile::ggxrd());
+        let report = json!({"issues": {"messages": [
+            {"code": "OUTLINE_OPEN_BORDER", "severity": 1,
+             "pointer": "/meshes/0/primitives/0/attributes/COLOR_0",
+             "location": {"kind": "edge", "count": 2, "total": 3, "first": [{"index": 0}]},
+             "values": {"edges": [[0, 1], [1, 2]],
+                        "sharedBy": ["/meshes/0/primitives/0", "/meshes/0/primitives/1"]}}
+        ]}});
+        let reports = reports_from_value(&report).unwrap();
+        let marks = FindingMarks::from_reports(&reports, &g, &[None, None]);
+        assert_eq!(marks.vertex, vec![3; 6]);
+        assert_eq!(marks.item, vec![3, 3]);
     }
 
     #[test]

@@ -18,6 +18,7 @@
 //! resolves. Both give the same bytes (tested).
 
 use cel_profile::Profile;
+use cel_scene::Facing;
 use glam::{Vec3, Vec4};
 use rayon::prelude::*;
 
@@ -47,19 +48,26 @@ pub fn bounding_sphere(model: &Model) -> Option<(Vec3, f32)> {
 }
 
 /// The camera a frame of `model` uses: framing the model's bounding sphere,
-/// or the options' focus sphere.
+/// or the options' focus sphere. The named views turn with the model's
+/// facing, so `front` looks at a VRM 0.x character's face (−Z) as at a
+/// glTF one's (+Z); the projection is moved by the options' `pixel_shift`.
 pub fn frame_camera(model: &Model, options: &RenderOptions) -> Option<Camera> {
     let (centre, radius) = match options.camera.focus {
         Some(_) if model.geometry.positions.is_empty() => return None,
         Some(focus) => (focus.centre, focus.radius),
         None => bounding_sphere(model)?,
     };
-    Some(Camera::frame(
+    let mut camera = options.camera;
+    if model.facing == Facing::MinusZ {
+        camera.yaw_deg += 180.0;
+    }
+    let camera = Camera::frame(
         centre,
         radius,
-        &options.camera,
+        &camera,
         options.width as f32 / options.height as f32,
-    ))
+    );
+    Some(camera.shifted(options.pixel_shift, options.width, options.height))
 }
 
 /// A frame with its camera placed and its triangles set up on the sample
@@ -143,7 +151,7 @@ impl<'a> Frame<'a> {
             .map(|p| camera.view_projection * p.extend(1.0))
             .collect();
         let hull = (options.outline == OutlineMode::Hull)
-            .then(|| hull_clip_positions(profile, &camera, geometry));
+            .then(|| hull_clip_positions(profile, &camera, options.height as f32, geometry));
         let model_triangles = geometry.triangles.len() as u32;
         let passes = if hull.is_some() { 2 } else { 1 };
         let total = model_triangles as usize * passes;

@@ -1,8 +1,11 @@
 //! Motomura inner lines (CONVENTIONS.md §6): the line mask sampled from the
 //! texture and channel the profile names (ilm.A on UV0 by default, or a
 //! separate line texture on another UV set), with nearest or bilinear
-//! filtering, or the minification-safe area filter of
-//! `cel_sampling::line_filter` over the pixel's UV footprint. The mask multiplies the shaded colour through
+//! filtering, the minification-safe area filter of
+//! `cel_sampling::line_filter`, or the distance-field line of
+//! `cel_sampling::distance_line`; the last two over the sample's UV
+//! footprint (one sample's extent, so supersampling does not filter the
+//! lines twice). The mask multiplies the shaded colour through
 //! `Profile::line_factor`.
 
 use cel_profile::{LineTexture, Profile};
@@ -18,9 +21,16 @@ pub enum LineFilter {
     /// Bilinear: soft edges that work as anti-aliasing while a texel covers at least a pixel.
     #[default]
     Bilinear,
-    /// The box (area) filter over the pixel's footprint: bilinear when
+    /// The box (area) filter over the sample's footprint: bilinear when
     /// magnified, the true mean of the covered texels when minified.
     Area,
+    /// Trilinear over the texture's box mipmaps where it has them (as an
+    /// engine samples a mip-mapped line texture), bilinear otherwise.
+    Mip,
+    /// The distance-field line of §6: lines as bands derived from the
+    /// mask's runs, covered by the 1-D distance to their edges over the
+    /// sample's footprint; sharp when magnified, steady when minified.
+    Distance,
 }
 
 /// Samples a bound texture at the interpolated UV sets.
@@ -28,7 +38,7 @@ pub fn sample(bound: &BoundTexture, uvs: &[[f32; 2]; 2], filter: LineFilter) -> 
     let uv = bound.uv(uvs);
     match filter {
         LineFilter::Nearest => bound.texture.nearest(uv, bound.wrap_s, bound.wrap_t),
-        LineFilter::Bilinear | LineFilter::Area => {
+        LineFilter::Bilinear | LineFilter::Area | LineFilter::Mip | LineFilter::Distance => {
             bound.texture.bilinear(uv, bound.wrap_s, bound.wrap_t)
         }
     }
@@ -55,28 +65,45 @@ pub fn sample_texture(
     }
 }
 
-/// Samples a line mask: [`sample`], or for [`LineFilter::Area`] the area
-/// filter over `footprints[set]`, the pixel's extent in each UV set.
+/// Channel `channel` of a line mask in UV set `set`: nearest or bilinear,
+/// or for [`LineFilter::Area`], [`LineFilter::Mip`] and
+/// [`LineFilter::Distance`] the filter over the sample's extent from
+/// `derivatives[set]` (each UV set's screen derivatives per sample).
 fn sample_lines(
     bound: &BoundTexture,
+    set: u32,
     uvs: &[[f32; 2]; 2],
+    channel: usize,
     filter: LineFilter,
-    footprints: &[Footprint; 2],
-) -> [f32; 4] {
-    let set = (bound.texcoord as usize).min(1);
+    derivatives: &[[f32; 4]; 2],
+) -> f32 {
+    let set = set.min(1);
+    let uv = bound.uv_in_set(uvs, set);
+    let d = derivatives[set as usize];
+    let texture = &bound.texture;
+    let (wrap_s, wrap_t) = (bound.wrap_s, bound.wrap_t);
     match filter {
-        LineFilter::Area => line_sample(
-            &bound.texture,
-            bound.uv(uvs),
-            transformed(footprints[set], bound),
-            bound.wrap_s,
-            bound.wrap_t,
-        ),
-        _ => sample(bound, uvs, filter),
+        LineFilter::Area => {
+            let [a, b, c, e] = d;
+            let footprint = transformed(Footprint::from_derivatives(a, b, c, e), bound);
+            line_sample(texture, uv, footprint, wrap_s, wrap_t)[channel]
+        }
+        LineFilter::Mip => match &bound.mips {
+            Some(mips) => mips.sample(uv, bound.derivatives(d), wrap_s, wrap_t)[channel],
+            None => texture.bilinear(uv, wrap_s, wrap_t)[channel],
+        },
+        LineFilter::Distance => {
+            bound
+                .line_fields
+                .get(texture, channel)
+                .mask(uv, bound.derivatives(d), wrap_s, wrap_t)
+        }
+        LineFilter::Nearest => texture.nearest(uv, wrap_s, wrap_t)[channel],
+        LineFilter::Bilinear => texture.bilinear(uv, wrap_s, wrap_t)[channel],
     }
 }
 
-/// A pixel's footprint in the texture's own coordinates: through the linear
+/// A sample's footprint in the texture's own coordinates: through the linear
 /// part of its `KHR_texture_transform`, the bounding box of the transformed
 /// box (exact for scale, a little wide under rotation).
 fn transformed(footprint: Footprint, bound: &BoundTexture) -> Footprint {
@@ -94,26 +121,27 @@ fn transformed(footprint: Footprint, bound: &BoundTexture) -> Footprint {
 
 /// The line mask (1 paper, 0 ink) at a sample; `ilm` is the ilm texel
 /// already sampled for shading, reused for the ilm-hosted mask where that
-/// lookup was the plain bilinear one the filter asks for.
+/// lookup was the plain bilinear one the filter asks for. `derivatives`
+/// are each UV set's screen derivatives per sample (read by the area and
+/// distance filters only).
 pub fn line_mask(
     profile: &Profile,
     material: &ShadingMaterial,
     uvs: &[[f32; 2]; 2],
     ilm: [f32; 4],
     filter: LineFilter,
-    footprints: &[Footprint; 2],
+    derivatives: &[[f32; 4]; 2],
 ) -> f32 {
     let channel = profile.lines.channel.index();
     match profile.lines.texture {
         LineTexture::Ilm => match &material.ilm {
             Some(bound) => {
-                let mut b = bound.clone();
-                b.texcoord = profile.lines.texcoord;
+                let set = profile.lines.texcoord;
                 let plain_lookup = !bound.nearest && bound.mips.is_none();
-                if b.texcoord == bound.texcoord && filter == LineFilter::Bilinear && plain_lookup {
+                if set == bound.texcoord && filter == LineFilter::Bilinear && plain_lookup {
                     ilm[channel]
                 } else {
-                    sample_lines(&b, uvs, filter, footprints)[channel]
+                    sample_lines(bound, set, uvs, channel, filter, derivatives)
                 }
             }
             None => 1.0,
@@ -121,7 +149,7 @@ pub fn line_mask(
         LineTexture::Separate => material
             .line
             .as_ref()
-            .map(|b| sample_lines(b, uvs, filter, footprints)[channel])
+            .map(|b| sample_lines(b, b.texcoord, uvs, channel, filter, derivatives))
             .unwrap_or(1.0),
     }
 }
@@ -132,21 +160,17 @@ mod tests {
     use cel_sampling::{Texture, Wrap};
     use std::sync::Arc;
 
-    const NONE: [Footprint; 2] = [Footprint { du: 0.0, dv: 0.0 }; 2];
+    const NONE: [[f32; 4]; 2] = [[0.0; 4]; 2];
 
     /// A one-row ilm of `width` texels whose A is ink at column `ink`, clamped, no mipmaps.
     fn one_ink_column(width: u32, ink: u32) -> BoundTexture {
-        BoundTexture {
-            texture: Arc::new(Texture::from_fn(width, 1, |x, _| {
+        BoundTexture::new(
+            Texture::from_fn(width, 1, |x, _| {
                 [0.0, 0.5, 0.0, if x == ink { 0.0 } else { 1.0 }]
-            })),
-            texcoord: 0,
-            wrap_s: Wrap::Clamp,
-            wrap_t: Wrap::Clamp,
-            nearest: false,
-            transform: None,
-            mips: None,
-        }
+            }),
+            Wrap::Clamp,
+            Wrap::Clamp,
+        )
     }
 
     fn stripes() -> BoundTexture {
@@ -190,10 +214,7 @@ mod tests {
             ilm: Some(lines),
             ..ShadingMaterial::default()
         };
-        let wide = [Footprint {
-            du: 16.0 / 64.0,
-            dv: 0.0,
-        }; 2];
+        let wide = [[16.0 / 64.0, 0.0, 0.0, 0.0]; 2];
         for centre in [20.5, 22.0, 26.0] {
             let uvs = [[centre / 64.0, 0.5], [0.0, 0.0]];
             let area = line_mask(&p, &material, &uvs, [0.0; 4], LineFilter::Area, &wide);
@@ -206,6 +227,34 @@ mod tests {
             line_mask(&p, &material, &uvs, ilm, LineFilter::Bilinear, &wide),
             1.0
         );
+    }
+
+    #[test]
+    fn the_mip_filter_sees_a_minified_line_through_the_mipmaps() {
+        let p = Profile::ggxrd();
+        let mut lines = one_ink_column(64, 20);
+        lines.mips = Some(Arc::new(cel_sampling::MipChain::new(&lines.texture)));
+        let material = ShadingMaterial {
+            ilm: Some(lines),
+            ..ShadingMaterial::default()
+        };
+        let uvs = [[23.5 / 64.0, 0.5], [0.0, 0.0]];
+        let at = |filter, du: f32| {
+            line_mask(
+                &p,
+                &material,
+                &uvs,
+                [0.0; 4],
+                filter,
+                &[[du, 0.0, 0.0, 0.0]; 2],
+            )
+        };
+        // Sixteen texels per sample: level 4, where column 20 is a sixteenth of a texel.
+        let mip = at(LineFilter::Mip, 16.0 / 64.0);
+        assert!((0.9..0.97).contains(&mip), "{mip}");
+        assert_eq!(at(LineFilter::Bilinear, 16.0 / 64.0), 1.0);
+        // Magnified it is bilinear.
+        assert_eq!(at(LineFilter::Mip, 0.1 / 64.0), 1.0);
     }
 
     #[test]

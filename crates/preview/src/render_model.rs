@@ -1,16 +1,18 @@
 //! A model ready to render: the flattened geometry, one shading material
 //! per glTF material (plus glTF's default material), and optional finding
-//! marks. Building it is the only step that reads texture files.
+//! marks. Building it is the only step that reads texture files, and it
+//! decodes each image once.
 
 use std::path::Path;
 
 use cel_profile::Profile;
 use cel_report::Report;
-use cel_scene::Scene;
+use cel_scene::{Facing, Scene};
 
 use crate::findings::FindingMarks;
 use crate::geometry::Geometry;
 use crate::materials::ShadingMaterial;
+use crate::texture_cache::TextureCache;
 use crate::PreviewError;
 
 /// Geometry, materials and marks.
@@ -24,20 +26,24 @@ pub struct Model {
     pub default_material: ShadingMaterial,
     /// Findings to paint in the `findings` debug view.
     pub marks: Option<FindingMarks>,
+    /// Where the model's face looks: the camera's `front` view faces it.
+    pub facing: Facing,
 }
 
 impl Model {
     /// Flattens `scene` and decodes its textures.
     pub fn from_scene(scene: &Scene, profile: &Profile) -> Result<Model, PreviewError> {
         let geometry = Geometry::from_scene(scene, profile)?;
+        let mut cache = TextureCache::default();
         let materials = scene
             .materials
             .iter()
-            .map(|m| ShadingMaterial::from_scene(scene, m, profile.lines.texcoord))
+            .map(|m| ShadingMaterial::from_scene(scene, &mut cache, m, profile.lines.texcoord))
             .collect::<Result<_, _>>()?;
         Ok(Model {
             geometry,
             materials,
+            facing: scene.facing(),
             ..Model::default()
         })
     }

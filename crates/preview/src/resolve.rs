@@ -1,5 +1,6 @@
 //! The resolve: every pixel as the box-filtered mean of its samples in
-//! linear light (background samples weighted by the background's alpha),
+//! linear light, each clamped to [0, 1] first (background samples weighted
+//! by the background's alpha),
 //! encoded to 8-bit sRGB through a table. A frame is resolved whole after
 //! rasterizing it whole, or band by band, each band rasterized and resolved
 //! while its buffers are in cache; both give the same bytes.
@@ -61,10 +62,17 @@ fn resolve_row(
                 if slot.as_ref().map(|p| p.id) != Some(id) {
                     *slot = Some(shading.prepare(id));
                 }
-                let c = shading.shade_prepared(slot.as_ref().expect("prepared"), x, y, edge);
-                acc[0] += c[0];
-                acc[1] += c[1];
-                acc[2] += c[2];
+                let p = slot.as_ref().expect("prepared");
+                let c = match p.fixed {
+                    Some(c) if !edge => c,
+                    _ => shading.shade_prepared(p, x, y, edge),
+                };
+                // Each sample is clamped to what the target holds before the
+                // mean, as an engine's 8-bit multisampled target stores it,
+                // so a highlight above 1 does not brighten its neighbours.
+                acc[0] += c[0].clamp(0.0, 1.0);
+                acc[1] += c[1].clamp(0.0, 1.0);
+                acc[2] += c[2].clamp(0.0, 1.0);
                 acc[3] += 1.0;
             }
         }
@@ -72,7 +80,10 @@ fn resolve_row(
         let o = px as usize * 4;
         for c in 0..3 {
             let premultiplied = acc[c] * inv;
-            row[o + c] = encode(if alpha > 0.0 {
+            row[o + c] = encode(if alpha == 1.0 {
+                // A pixel wholly covered (the most of them): x / 1 is x.
+                premultiplied
+            } else if alpha > 0.0 {
                 premultiplied / alpha
             } else {
                 0.0

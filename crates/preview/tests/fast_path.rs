@@ -2,8 +2,6 @@
 //! sphere rendered with no textures, and with 1×1 textures holding the
 //! defaults (which forces the general, textured path), gives the same bytes.
 
-use std::sync::Arc;
-
 use cel_preview::geometry::Geometry;
 use cel_preview::materials::{BoundTexture, DEFAULT_ILM, DEFAULT_SSS};
 use cel_preview::shapes::bumpy_sphere;
@@ -20,15 +18,7 @@ fn same_both_ways(profile: &Profile, shadow_offset: impl Fn(usize) -> f32) -> us
     }
     let mut plain = Model::from_geometry(Geometry::from_primitives(&[sphere], profile));
     plain.default_material.base_factor = [0.9, 0.6, 0.3, 1.0];
-    let bound = |v: [f32; 4]| BoundTexture {
-        texture: Arc::new(Texture::constant(v)),
-        texcoord: 0,
-        wrap_s: Wrap::Repeat,
-        wrap_t: Wrap::Repeat,
-        nearest: false,
-        transform: None,
-        mips: None,
-    };
+    let bound = |v: [f32; 4]| BoundTexture::new(Texture::constant(v), Wrap::Repeat, Wrap::Repeat);
     let mut textured = plain.clone();
     textured.default_material.ilm = Some(bound(DEFAULT_ILM));
     textured.default_material.sss = Some(bound(DEFAULT_SSS));
@@ -58,9 +48,21 @@ fn untextured_fast_path_equals_the_textured_path_with_default_texels() {
         // take the one-answer path; the terminator still needs samples.
         let constant = same_both_ways(&profile, |_| 1.0);
         let partial = same_both_ways(&profile, |_| 0.8);
+        // R below 0.5 (lit in part under the full-range formula, never under
+        // the scaled one), R = 0 (shadow by rule under the additive one) and
+        // zeros next to painted values, where a triangle's box of R reaches 0.
+        let low = same_both_ways(&profile, |_| 0.3);
+        same_both_ways(&profile, |_| 0.0);
+        same_both_ways(&profile, |i| if i % 3 == 0 { 0.0 } else { 0.6 });
         // Each picture has lit and shadowed samples, and edges between them.
         for (what, n) in [("varied", varied), ("1.0", constant), ("0.8", partial)] {
             assert!(n > 4, "{name}, R {what}: only {n} colours");
+        }
+        if name == "ggxrd" {
+            assert!(
+                low > 4,
+                "R 0.3 is lit in part under the full-range formula: {low}"
+            );
         }
     }
 }

@@ -4,6 +4,7 @@
 //!
 //! `cargo run --release -p cel-bench -- <area>`; `--help` lists the areas.
 
+mod accuracy;
 mod chart;
 mod lines;
 mod lint;
@@ -11,6 +12,7 @@ mod load;
 mod pack;
 mod render;
 mod render_agreement;
+mod render_models;
 mod stats;
 
 use clap::{Parser, Subcommand};
@@ -24,22 +26,25 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Area {
+    /// Error against cost for outlines, supersampling and Motomura line methods (CSV, SVG and PNG charts).
+    Accuracy(accuracy::AccuracyArgs),
     /// Draw a chart from an existing CSV (see `chart --help`).
     Chart(chart::ChartArgs),
     /// Motomura strips against painted line textures: staircase, width, flicker, minification remedies.
     Lines(lines::LinesArgs),
-    /// `celkit lint` against the Khronos glTF-Validator on generated assets up to 1M vertices.
+    /// `celkit lint` against the Khronos glTF-Validator on generated assets of 250k to 16M vertices.
     Lint(lint::LintArgs),
     /// glTF load + decode throughput and peak memory against the gltf crate.
     Load(load::LoadArgs),
     /// Channel packing against ImageMagick: four greyscale PNGs into one RGBA PNG.
     Pack(pack::PackArgs),
-    /// Time a preview frame against the llvmpipe peer.
+    /// Time a preview frame against the llvmpipe peer (sphere and textured characters), and the memory of whole renders.
     Render(render::RenderArgs),
 }
 
 fn main() -> anyhow::Result<()> {
     match Cli::parse().area {
+        Area::Accuracy(args) => accuracy::run(args),
         Area::Chart(args) => chart::run(args),
         Area::Lines(args) => lines::run(args),
         Area::Lint(args) => lint::run(args),

@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use crate::{EncodedImage, Material, Mesh, Node, Primitive, Skin, TextureSource};
+use crate::{EncodedImage, Material, Mesh, Node, Primitive, Skin, StoredLight, TextureSource};
 
 /// A whole glTF asset.
 #[derive(Debug, Clone)]
@@ -39,6 +39,9 @@ pub struct Scene {
     pub skins: Vec<Skin>,
     /// Number of animations.
     pub animations: usize,
+    /// The light the model stores for itself (`extras.celkit.light` on the
+    /// default scene or a root node), if any.
+    pub light: Option<StoredLight>,
     /// `extensionsUsed`.
     pub extensions_used: Vec<String>,
     /// `extensionsRequired`.
@@ -46,6 +49,11 @@ pub struct Scene {
     /// Things the loader tolerated (unknown attribute formats, sidecar
     /// textures found, zero-filled accessors), for `info` and the lint.
     pub notes: Vec<String>,
+    /// The memory tally of this asset ([`crate::LoadOptions::memory`]):
+    /// what the load decoded is charged to it, and so is every image
+    /// decoded through the scene later and what callers derive from the
+    /// scene per vertex or per texel.
+    pub memory: std::sync::Arc<cel_limits::Meter>,
 }
 
 impl Scene {

@@ -1,6 +1,7 @@
 //! `celkit info`: what an asset holds — meshes, primitives, vertex and
 //! triangle counts, attributes with their stored formats, materials with
-//! their base/ilm/SSS textures, extensions — as text or JSON.
+//! their base/ilm/SSS textures, the model's own light, extensions — as text
+//! or JSON.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -10,6 +11,7 @@ use cel_scene::{CelTexture, ImageSource, Scene, TextureRef};
 use serde_json::{json, Value};
 
 use crate::common::{collect_inputs, emit, run_parallel, summarise, FileStatus};
+use crate::limits::MemoryArg;
 use crate::models::{ModelLoader, RootArg};
 
 /// Output format of `celkit info`.
@@ -38,6 +40,8 @@ pub struct Args {
     jobs: usize,
     #[command(flatten)]
     root: RootArg,
+    #[command(flatten)]
+    memory: MemoryArg,
 }
 
 fn image_label(scene: &Scene, image: usize) -> String {
@@ -147,10 +151,16 @@ pub fn describe(scene: &Scene) -> Value {
         "animations": scene.animations,
         "textures": scene.textures.len(),
         "images": scene.images.len(),
+        "facing": scene.facing().describe(),
         "extensionsUsed": scene.extensions_used,
         "extensionsRequired": scene.extensions_required,
         "meshes": meshes,
         "materials": materials,
+        "light": scene.light.as_ref().map(|l| {
+            // The shortest decimals that read back as the stored f32s: 0.9, not 0.8999999761581421.
+            let short = |v: [f32; 3]| v.map(|c| c.to_string().parse::<f64>().unwrap_or(f64::NAN));
+            json!({ "direction": short(l.direction), "color": short(l.color), "pointer": l.pointer })
+        }),
         "notes": scene.notes,
     })
 }
@@ -207,6 +217,13 @@ pub fn human(d: &Value) -> String {
         format!(
             "{} meshes, {} primitives, {} vertices, {} triangles",
             d["meshCount"], d["primitiveCount"], d["vertices"], d["triangles"]
+        ),
+    );
+    line(
+        2,
+        format!(
+            "facing {} (what `render --view front` looks at)",
+            text_of(&d["facing"])
         ),
     );
     for m in d["meshes"].as_array().into_iter().flatten() {
@@ -276,6 +293,17 @@ pub fn human(d: &Value) -> String {
             d["nodes"], d["mirroredNodes"], d["skins"], d["animations"], d["textures"], d["images"]
         ),
     );
+    if let Some(light) = d["light"].as_object() {
+        line(
+            2,
+            format!(
+                "light: direction {}, colour {} ({}; render uses it without --light)",
+                light["direction"],
+                light["color"],
+                text_of(&light["pointer"])
+            ),
+        );
+    }
     let list = |v: &Value| {
         let items: Vec<String> = v.as_array().into_iter().flatten().map(text_of).collect();
         if items.is_empty() {
@@ -300,7 +328,7 @@ pub fn human(d: &Value) -> String {
 
 /// Runs the command.
 pub fn run(args: Args) -> Result<ExitCode> {
-    let loader = ModelLoader::new(&args.root, &args.paths)?;
+    let loader = ModelLoader::new(&args.root, &args.paths)?.with_memory(args.memory);
     let files = collect_inputs(&args.paths, &["gltf", "glb"])?;
     let results = run_parallel(&files, args.jobs, |path: &PathBuf| {
         loader

@@ -1,6 +1,7 @@
-//! The `render` stage: the clean sample shaded and as an 8-view sheet, and
-//! every debug view of the mistakes sample with the lint's findings (from
-//! the report the lint stage wrote, else from linting it here).
+//! The `render` stage: the clean sample shaded and as an 8-view sheet (4
+//! samples a pixel), and every debug view of the mistakes sample with the
+//! lint's findings (from the report the lint stage wrote, else from linting
+//! it here), at one sample a pixel.
 
 use std::path::PathBuf;
 
@@ -9,7 +10,7 @@ use cel_preview::{DebugView, RenderOptions};
 use cel_profile::Profile;
 
 use super::DemoPaths;
-use crate::commands::render::{render_one, Findings};
+use crate::commands::render::{render_one, Findings, Frames};
 
 /// The lint's JSON report for the mistakes sample, if the lint stage wrote one.
 fn lint_report(paths: &DemoPaths) -> Option<PathBuf> {
@@ -37,13 +38,17 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
         height: 512,
         ..RenderOptions::default()
     };
+    let frames = |options, views, sheet| Frames {
+        options,
+        views,
+        sheet,
+        light_given: false,
+    };
     let mut written = render_one(
         &paths.loader.load(&paths.clean_sample())?,
         &paths.output("render_character.png"),
         &profile,
-        &options,
-        &[None],
-        None,
+        &frames(&options, &[None], None),
         Findings::None,
     )?;
     let small = RenderOptions {
@@ -55,9 +60,7 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
         &paths.loader.load(&paths.clean_sample())?,
         &paths.output("render_character_sheet.png"),
         &profile,
-        &small,
-        &[None],
-        Some(8),
+        &frames(&small, &[None], Some(8)),
         Findings::None,
     )?);
     let report = lint_report(paths);
@@ -75,13 +78,17 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
         }
     };
     let views: Vec<_> = DebugView::ALL.into_iter().map(Some).collect();
+    // The thirteen debug views are data pictures: one sample a pixel keeps
+    // the demo under a second (they are three quarters of its samples).
+    let debug = RenderOptions {
+        ssaa: 1,
+        ..options.clone()
+    };
     written.extend(render_one(
         &paths.loader.load(&paths.mistakes_sample())?,
         &paths.output("render_mistakes.png"),
         &profile,
-        &options,
-        &views,
-        None,
+        &frames(&debug, &views, None),
         findings,
     )?);
     Ok(written)
