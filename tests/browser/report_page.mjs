@@ -24,16 +24,19 @@ function check(ok, what) {
   }
 }
 
-// The `| code | pointer | what |` rows under "## Seeded mistakes".
+// The rows under "## Seeded mistakes": each one's code and pointer, by the
+// table's own column names.
 function seeded(readme) {
   const section = readme.split("## Seeded mistakes")[1] ?? "";
   const lines = section.split("\n");
   const start = lines.findIndex((l) => l.startsWith("| code"));
+  const header = lines[start].split("|").map((c) => c.trim());
+  const [code, pointer] = ["code", "pointer"].map((name) => header.indexOf(name));
   const rows = [];
   for (const line of lines.slice(start + 2)) {
     if (!line.startsWith("|")) break;
     const cells = line.split("|").map((c) => c.trim());
-    rows.push({ code: cells[1], pointer: cells[2] });
+    rows.push({ code: cells[code], pointer: cells[pointer] });
   }
   return rows;
 }
