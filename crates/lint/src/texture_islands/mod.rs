@@ -76,6 +76,44 @@ type Layout<'u, 's> = (
     TriangleSet<'u, 's>,
 );
 
+/// The texel places a layout's triangles may cover, at most, before the
+/// analysis refuses it: this many times the texture's texels...
+const PLACES_PER_TEXEL: f64 = 64.0;
+/// ...plus this many per triangle. A real atlas covers its texture about
+/// once; UVs that tile it thousands of times (or corrupt ones) would make
+/// the texel scans cost the texture's size times the triangle count.
+const PLACES_PER_TRIANGLE: f64 = 1024.0;
+
+/// The texel places the triangles of `set` cover (each triangle's texel
+/// bounding box, at most the texture a side; the whole texture for UVs not
+/// finite), when that passes the bound; `None` within it.
+fn beyond_bound(set: &triangles::TriangleSet, size: (u32, u32)) -> Option<f64> {
+    let (w, h) = (f64::from(size.0), f64::from(size.1));
+    let places: f64 = set
+        .triangles
+        .iter()
+        .map(|t| {
+            let extent = |k: usize, side: f64| {
+                let lo = t.texel.iter().map(|p| p[k]).fold(f64::INFINITY, f64::min);
+                let hi = t
+                    .texel
+                    .iter()
+                    .map(|p| p[k])
+                    .fold(f64::NEG_INFINITY, f64::max);
+                let span = hi - lo + 2.0;
+                if span.is_finite() {
+                    span.min(side + 2.0)
+                } else {
+                    side + 2.0
+                }
+            };
+            extent(0, w) * extent(1, h)
+        })
+        .sum();
+    let bound = PLACES_PER_TEXEL * w * h + PLACES_PER_TRIANGLE * set.triangles.len() as f64;
+    (places > bound).then_some(places)
+}
+
 /// Finds the bleeding triangles of every textured primitive of `scene`.
 pub fn analyse(scene: &Scene, profile: &Profile) -> Analysis {
     let mut analysis = Analysis::default();
@@ -102,6 +140,15 @@ pub fn analyse(scene: &Scene, profile: &Profile) -> Analysis {
             Some(k) => &layouts[k],
             None => {
                 let set = triangles::TriangleSet::new(scene, profile, image_uses, size);
+                if let Some(places) = beyond_bound(&set, size) {
+                    analysis.not_checked.push(format!(
+                        "TEXTURE_BLEED: {}: the UV triangles cover {places:.0} texel places, more than {}× the texture's texels plus {} a triangle (UVs that repeat the texture far beyond an atlas)",
+                        key.name(),
+                        PLACES_PER_TEXEL,
+                        PLACES_PER_TRIANGLE
+                    ));
+                    continue;
+                }
                 let groups = islands::groups(&set, profile);
                 let bleeds = claims::bleeds(&set, &groups);
                 layouts.push((size, image_uses, bleeds, set));

@@ -222,3 +222,29 @@ fn an_unreadable_image_is_named_and_not_checked() {
         analysis.not_checked
     );
 }
+
+#[test]
+fn uvs_repeating_the_texture_thousands_of_times_are_not_scanned() {
+    // Found by fuzzing: a 490 KB GLB whose UVs tiled its texture took 18 s.
+    // Two quads each spanning 200 × 200 copies of a 32² texture (a texture
+    // period a side is all the scan looks at, so a triangle counts 34² places).
+    let wide = |p: usize, x: f32| quad(p, [x, 0.0, x + 1.0, 1.0], [0.0, 0.0, 6400.0, 6400.0]);
+    let (_d, scene) = atlas(&[wide(0, 0.0), wide(1, 2.0)], 32);
+    let analysis = analyse(&scene, &Profile::ggxrd());
+    assert!(
+        analysis.not_checked.is_empty(),
+        "{:?}",
+        analysis.not_checked
+    );
+    // Within the bound: 4 triangles of 34² places. Far more of them are not.
+    let many: Vec<Quad> = (0..2000).map(|i| wide(0, 2.0 * i as f32)).collect();
+    let (_d, scene) = atlas(&many, 32);
+    let analysis = analyse(&scene, &Profile::ggxrd());
+    assert!(analysis.bleeds.is_empty());
+    assert_eq!(analysis.not_checked.len(), 1, "{:?}", analysis.not_checked);
+    assert!(
+        analysis.not_checked[0].contains("texel places"),
+        "{:?}",
+        analysis.not_checked
+    );
+}
