@@ -542,3 +542,30 @@ fn real_texture_from_the_shared_assets_round_trips() {
         assert_eq!((p[1], p[2]), (o[1], o[2]));
     }
 }
+
+#[test]
+fn a_job_never_writes_over_the_preset_file_it_reads() {
+    let run = Run::new();
+    write_maps(&run, &["a.png"], false);
+    let preset = include_str!("../crates/texpack/presets/orm.json");
+    std::fs::write(run.path("mine.json"), preset).unwrap();
+    // The second pack's output is the first pack's preset file.
+    let job = r#"{"packs":[
+        {"preset":"mine.json","output":"one.png","r":"a.png","g":"a.png","b":"a.png"},
+        {"preset":"orm","output":"mine.json","r":"a.png","g":"a.png","b":"a.png"}]}"#;
+    std::fs::write(run.path("jobs.json"), job).unwrap();
+    let out = run.cmd("pack --job jobs.json");
+    assert_eq!(code(&out), 2, "{}", stderr(&out));
+    assert!(stderr(&out).contains("mine.json"), "{}", stderr(&out));
+    assert_eq!(
+        std::fs::read_to_string(run.path("mine.json")).unwrap(),
+        preset
+    );
+    // With the preset as a flag too.
+    let out = run.cmd("pack --preset mine.json --r a.png --g a.png --b a.png -o mine.json");
+    assert_eq!(code(&out), 2, "{}", stderr(&out));
+    assert_eq!(
+        std::fs::read_to_string(run.path("mine.json")).unwrap(),
+        preset
+    );
+}

@@ -22,6 +22,9 @@ use crate::{Depth, PackOptions, Preset, ResizeFilter, SlotInput, Source, TexErro
 pub struct PackJob {
     /// The schema.
     pub preset: Preset,
+    /// The preset's file, when the job names one rather than a built-in
+    /// (an input the run reads, which no output may replace).
+    pub preset_file: Option<PathBuf>,
     /// The inputs, by output channel.
     pub inputs: [Option<SlotInput>; 4],
     /// Options.
@@ -141,8 +144,12 @@ pub fn parse_job_file(text: &str, origin: &str, base: &Path) -> Result<Vec<PackJ
                 )
             })?),
         };
+        let preset_file = Path::new(&entry.preset)
+            .is_file()
+            .then(|| PathBuf::from(&entry.preset));
         jobs.push(PackJob {
             preset,
+            preset_file,
             inputs,
             options: PackOptions {
                 resize,

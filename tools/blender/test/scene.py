@@ -7,8 +7,9 @@ separate UV islands), controls painted with two seeded mistakes.
 - seam: at one corner of the split edge (z = 0, where A is 0.75) the right island's copy
   has A = 0.5 (`CONTROL_SEAM` on A).
 
-A tapers from 0.75 in the middle to 0.625 at the ends (z = ±1), so the mesh is painted,
-not one RGBA everywhere.
+A tapers from 0.75 in the middle to 0.625 towards the ends, so the mesh is painted, not one
+RGBA everywhere, and is 0 on the outer rim: an inverted hull draws no line along an open
+border, so the technique paints none there (`OUTLINE_OPEN_BORDER` otherwise).
 """
 
 import bpy
@@ -56,8 +57,11 @@ def build():
     mesh.color_attributes.active_color = controls
     mesh.color_attributes.render_color_index = mesh.color_attributes.find("Controls")
     for vertex, value in zip(mesh.vertices, controls.data, strict=True):
+        x, z = vertex.co.x, vertex.co.z
+        rim = abs(abs(x) - 1.0) < 1e-6 or abs(abs(z) - 1.0) < 1e-6
+        a = 0.0 if rim else A_AT_SEAM - 0.125 * abs(z)
         # Typed into the colour picker: RGB go through the sRGB decode, A does not.
-        value.color_srgb = (1.0, 0.5, 0.0, A_AT_SEAM - 0.125 * abs(vertex.co.z))
+        value.color_srgb = (1.0, 0.5, 0.0, a)
     n = QUADS + 1
     left_corner = left + SEAM_ROW * n + QUADS  # x = 0 on the left island
     right_corner = right + SEAM_ROW * n  # x = 0 on the right island

@@ -87,6 +87,9 @@ pub fn pack(args: PackArgs) -> Result<ExitCode> {
     };
     for job in &mut jobs {
         job.options.limits.memory = args.memory.max_memory;
+        if let Some(preset) = &job.preset_file {
+            guard::reading(preset);
+        }
     }
     // Every input of every pack is noted before any pack writes, and no two
     // packs may share an output.
@@ -172,6 +175,7 @@ fn job_from_flags(args: &PackArgs) -> Result<PackJob> {
     }
     Ok(PackJob {
         preset,
+        preset_file: Path::new(name).is_file().then(|| PathBuf::from(name)),
         inputs,
         options: PackOptions {
             resize: args.resize,
