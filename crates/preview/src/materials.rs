@@ -133,6 +133,17 @@ impl Default for ShadingMaterial {
     }
 }
 
+/// A scene error about the model's own image, without the model's path
+/// (the texture error that carries it names it once).
+fn within_model(model: &Path, error: cel_scene::SceneError) -> String {
+    let text = error.to_string();
+    let prefix = format!("{}: ", model.display());
+    match text.strip_prefix(&prefix) {
+        Some(rest) => rest.to_string(),
+        None => text,
+    }
+}
+
 fn texture_error(path: &Path, pointer: &str, reason: impl ToString) -> PreviewError {
     PreviewError::Texture {
         path: path.to_path_buf(),
@@ -151,7 +162,9 @@ fn bind_ref(
     let key = ImageKey::Image(sampler.and_then(|s| s.source).unwrap_or(usize::MAX));
     let texture = cache
         .view(&scene.memory, &key, srgb, || {
-            scene.decode_texture(r.texture)
+            scene
+                .decode_texture(r.texture)
+                .map_err(|e| within_model(&scene.path, e))
         })
         .map_err(|e| texture_error(&scene.path, &r.pointer, e))?;
     let mipmaps = sampler.is_none_or(|s| s.mipmaps);
