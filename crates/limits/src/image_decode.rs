@@ -19,6 +19,26 @@ pub struct ImageLimits {
     pub max_texels: u64,
 }
 
+impl ImageLimits {
+    /// Refuses a `width × height` header with a side of 0 or over the limits.
+    pub fn check(self, width: u32, height: u32) -> Result<(), ImageLimitError> {
+        if width == 0 || height == 0 {
+            return Err(ImageLimitError::Empty { width, height });
+        }
+        if width > self.max_side
+            || height > self.max_side
+            || u64::from(width) * u64::from(height) > self.max_texels
+        {
+            return Err(ImageLimitError::TooLarge {
+                width,
+                height,
+                limits: self,
+            });
+        }
+        Ok(())
+    }
+}
+
 impl Default for ImageLimits {
     /// 16384 per side, any count within that.
     fn default() -> Self {
@@ -110,19 +130,7 @@ pub fn decode_image(
     reader.limits(header_limits.clone());
     let mut decoder = reader.into_decoder().map_err(ImageLimitError::Header)?;
     let (width, height) = decoder.dimensions();
-    if width == 0 || height == 0 {
-        return Err(ImageLimitError::Empty { width, height });
-    }
-    if width > limits.max_side
-        || height > limits.max_side
-        || u64::from(width) * u64::from(height) > limits.max_texels
-    {
-        return Err(ImageLimitError::TooLarge {
-            width,
-            height,
-            limits,
-        });
-    }
+    limits.check(width, height)?;
     let total = decoder.total_bytes();
     let color = decoder.color_type();
     // The output and, while it decodes, as much again for the decoder's own

@@ -245,20 +245,7 @@ fn header_size(reader: impl BufRead + Seek) -> Result<(u32, u32), ImageLimitErro
         return Err(ImageLimitError::UnknownFormat);
     }
     let (width, height) = reader.into_dimensions().map_err(ImageLimitError::Header)?;
-    let limits = image_limits();
-    if width == 0 || height == 0 {
-        return Err(ImageLimitError::Empty { width, height });
-    }
-    if width > limits.max_side
-        || height > limits.max_side
-        || u64::from(width) * u64::from(height) > limits.max_texels
-    {
-        return Err(ImageLimitError::TooLarge {
-            width,
-            height,
-            limits,
-        });
-    }
+    image_limits().check(width, height)?;
     Ok((width, height))
 }
 
