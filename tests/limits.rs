@@ -167,7 +167,7 @@ fn regression_lines_check_seam_uvs_of_3e38_and_1e7_neither_panic_nor_abort() {
         assert!(!err.contains("panicked"), "UVs {big}: {err}");
         let report: Value = serde_json::from_slice(&out.stdout).expect("a JSON report");
         assert!(
-            report.to_string().contains("\"primitives_checked\":1"),
+            report.to_string().contains("\"primitivesChecked\":1"),
             "UVs {big}: the check ran: {report}"
         );
         assert!(

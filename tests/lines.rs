@@ -3,9 +3,12 @@
 
 use std::path::{Path, PathBuf};
 
+use crate::support::lines::{
+    asset_with_ilm, line_texels, strip_mesh, texture, write_ilm, write_model,
+};
 use crate::support::report::{json_reports, only_report, only_report_in, uris};
-use crate::support::{celkit, s as path, standard_color, stderr};
-use cel_scene::{NewAsset, NewColor, NewMaterial, NewMesh, NewTexture, Scene};
+use crate::support::{celkit, s as path, stderr};
+use cel_scene::{NewMaterial, Scene};
 use serde_json::Value;
 
 const SPEC: &str = r#"{ "size": [256, 256], "paper": 1.0, "ink": 0.0,
@@ -195,8 +198,7 @@ fn segment_count_falls_as_the_tolerance_grows() {
         let n = s["meshes"][0]["segments"].as_u64().unwrap();
         assert!(n < last, "{px} px: {n} segments, not fewer than {last}");
         assert!(
-            s["meshes"][0]["chord_error"].as_f64().unwrap()
-                <= s["tolerance_world"].as_f64().unwrap()
+            s["meshes"][0]["chordError"].as_f64().unwrap() <= s["toleranceWorld"].as_f64().unwrap()
         );
         last = n;
     }
@@ -241,87 +243,6 @@ fn strips_carrying_their_texture_check_without_errors() {
     assert!(image::open(&overlay).is_ok());
     // The stray vertical segment of the spec is on no mesh, and the texture has no diagonal.
     assert!(!codes.contains(&"LINE_DIAGONAL"));
-}
-
-/// Writes a 64² RGBA ilm whose A carries `ink` texels to `path`.
-fn write_ilm(path: &Path, ink: &[(u32, u32)]) {
-    let mut ilm = image::RgbaImage::from_pixel(64, 64, image::Rgba([128, 128, 128, 255]));
-    for &(x, y) in ink {
-        ilm.get_pixel_mut(x, y).0[3] = 0;
-    }
-    ilm.save(path).unwrap();
-}
-
-/// A texture reference to `uri` on `TEXCOORD_0`.
-fn texture(uri: &str) -> NewTexture {
-    NewTexture {
-        uri: uri.into(),
-        texcoord: 0,
-        nearest: false,
-    }
-}
-
-/// Writes `dir/model.gltf`: `mesh` with `material`.
-fn write_model(dir: &Path, mesh: NewMesh, material: NewMaterial) -> PathBuf {
-    let asset = NewAsset {
-        generator: "test".into(),
-        meshes: vec![NewMesh {
-            material: Some(0),
-            ..mesh
-        }],
-        materials: vec![NewMaterial {
-            name: "skin".into(),
-            base_color_factor: [1.0; 4],
-            ..material
-        }],
-    };
-    let file = dir.join("model.gltf");
-    cel_scene::write_new_asset(&asset, &file).unwrap();
-    file
-}
-
-/// A one-mesh asset with an RGBA ilm whose A carries `ink` texels, written into `dir`.
-fn asset_with_ilm(dir: &Path, mesh: NewMesh, ink: &[(u32, u32)]) -> PathBuf {
-    write_ilm(&dir.join("ilm.png"), ink);
-    let material = NewMaterial {
-        ilm: Some(texture("ilm.png")),
-        ..Default::default()
-    };
-    write_model(dir, mesh, material)
-}
-
-/// A strip of quads over texel rows 29..33, columns 4..60, of a 64² texture.
-fn strip_mesh(fold: bool) -> NewMesh {
-    let mut positions = Vec::new();
-    let mut uvs = Vec::new();
-    for i in 0..=8 {
-        let f = i as f32 / 8.0;
-        let mut u = (4.0 + 56.0 * f) / 64.0;
-        if fold && i == 4 {
-            u -= 10.0 / 64.0;
-        }
-        positions.push([f, 0.02, 0.0]);
-        positions.push([f, -0.02, 0.0]);
-        uvs.push([u, 29.0 / 64.0]);
-        uvs.push([u, 33.0 / 64.0]);
-    }
-    let mut indices = Vec::new();
-    for i in 0..8u32 {
-        let (l0, r0, l1, r1) = (2 * i, 2 * i + 1, 2 * i + 2, 2 * i + 3);
-        indices.extend([r0, r1, l0, l0, r1, l1]);
-    }
-    NewMesh {
-        name: "strip".into(),
-        color: Some(NewColor::F32(vec![standard_color(0.5); positions.len()])),
-        positions,
-        texcoords: vec![uvs],
-        indices,
-        ..Default::default()
-    }
-}
-
-fn line_texels() -> Vec<(u32, u32)> {
-    (8..56).flat_map(|x| [(x, 30), (x, 31)]).collect()
 }
 
 #[test]
@@ -480,8 +401,8 @@ fn a_sidecar_ilm_next_to_the_base_colour_is_checked_and_named_on_stderr() {
         stderr(&o)
     );
     let report = only_report(&o);
-    assert_eq!(report["info"]["primitives_checked"], 1);
-    let textures = report["info"]["line_textures"].as_array().unwrap();
+    assert_eq!(report["info"]["primitivesChecked"], 1);
+    let textures = report["info"]["lineTextures"].as_array().unwrap();
     assert_eq!(textures.len(), 1);
     assert!(textures[0]["texture"]
         .as_str()
@@ -579,7 +500,7 @@ fn demo_stage_on_the_bundled_samples_matches_the_committed_texture_and_checks_cl
     assert!(stderr(&o).contains("matches"), "{}", stderr(&o));
     let report = only_report_in(&out.path().join("character.lines.json"));
     assert_eq!(report["issues"]["numErrors"], 0, "{report}");
-    assert!(report["info"]["primitives_checked"].as_u64().unwrap() > 0);
+    assert!(report["info"]["primitivesChecked"].as_u64().unwrap() > 0);
     assert!(out.path().join("character.lines-overlay.png").exists());
     // The bundled curves build, and the strips reload as glTF.
     let strips = Scene::load(&out.path().join("strips.gltf")).expect("demo strips load");

@@ -5,6 +5,19 @@
 
 use crate::support::lint::{celkit, codes};
 use crate::support::report::only_report_in;
+use crate::support::schema::assert_conforms;
+
+/// The schema of a JSON file the demo writes, by its name.
+fn demo_schema(name: &str) -> &'static str {
+    match name {
+        "info.json" => "info.schema.json",
+        "sss.derive.json" => "sss-derive.schema.json",
+        n if n.ends_with(".lint.json") => "lint.schema.json",
+        n if n.ends_with(".lines.json") => "lines-check.schema.json",
+        n if n.ends_with(".texcheck.json") => "texcheck.schema.json",
+        n => panic!("the demo wrote {n}: give it a schema"),
+    }
+}
 
 #[test]
 fn demo_writes_lint_reports_and_the_bakes_remove_their_findings() {
@@ -64,6 +77,19 @@ fn demo_writes_lint_reports_and_the_bakes_remove_their_findings() {
     for file in &listed {
         let len = std::fs::metadata(file).map(|m| m.len()).unwrap_or(0);
         assert!(len > 0, "{file} listed but missing or empty");
+    }
+    // Every JSON document it writes conforms to its schema.
+    let json: Vec<&&str> = listed.iter().filter(|f| f.ends_with(".json")).collect();
+    assert!(json.len() >= 6, "{json:?}");
+    for file in json {
+        let name = std::path::Path::new(file)
+            .file_name()
+            .unwrap()
+            .to_str()
+            .unwrap();
+        let doc: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(file).unwrap()).unwrap();
+        assert_conforms(demo_schema(name), &doc, file);
     }
     for name in [
         "info.json",

@@ -1,6 +1,7 @@
 //! `docs/RULES.md` is generated from the rule tables of every checker
 //! (`cel_report::RulesDoc` over `cel_lint::RULES`, `cel_texpack::RULES`,
-//! `cel_lines::RULES` and `cel_texpack::SSS_RULES`). This test fails when the
+//! `cel_lines::RULES` and `cel_texpack::SSS_RULES`, with the keys of each
+//! rule's `values` and each checker's `info`). This test fails when the
 //! committed file is stale; `CELKIT_BLESS=1` rewrites it. `--explain` prints
 //! the same entries, for every code of every checker.
 
@@ -13,8 +14,11 @@ use crate::support::{celkit, code, stderr, stdout};
 const PREAMBLE: &str = "# celkit rules\n\n\
     Every finding code of celkit's checkers, with its default severity, what it finds, \
     why it matters and how to fix it. `--explain CODE` on a checker prints one entry, \
-    `--explain` all of them. Generated from the checkers' rule tables; do not edit by \
-    hand (`CELKIT_BLESS=1 cargo test --test tests rules_doc` regenerates it).\n\n\
+    `--explain` all of them, each with the keys of its findings' `values` in the JSON \
+    report (validated by `schemas/<checker>.schema.json`, see the README's \
+    [Machine output](../README.md#machine-output)). Generated from the checkers' rule \
+    tables; do not edit by hand (`CELKIT_BLESS=1 cargo test --test tests rules_doc` \
+    regenerates it).\n\n\
     Renamed codes (one code per fault in every checker):\n\n\
     | was | is | checker |\n|---|---|---|\n\
     | `LINE_TEXEL_DIAGONAL` | `LINE_DIAGONAL` | `celkit lines check` (`celkit texcheck` gives the same code) |\n";
@@ -26,24 +30,28 @@ fn rules_md() -> String {
             "Vertex-colour conventions and outline geometry of glTF assets. \
              Rule table: `crates/lint/src/table.rs`.",
             cel_lint::RULES,
+            cel_lint::INFO,
         )
         .checker(
             "celkit texcheck",
             "Channel-packed textures against their preset, and the Motomura lines of a \
              line channel. Rule table: `crates/texpack/src/check/rules.rs`.",
             cel_texpack::RULES,
+            cel_texpack::INFO,
         )
         .checker(
             "celkit lines check",
             "UV layouts against their line texture, and the line texture itself. \
              Rule table: `crates/lines/src/check/rules.rs`.",
             cel_lines::RULES,
+            cel_lines::INFO,
         )
         .checker(
             "celkit sss derive",
             "The SSS texture derived from a colour designer's shadow colours (no \
              `--explain`). Rule table: `crates/texpack/src/sss.rs`.",
             cel_texpack::SSS_RULES,
+            cel_texpack::SSS_INFO,
         )
         .finish()
 }

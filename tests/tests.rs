@@ -22,6 +22,7 @@ mod lint_real;
 mod lint_samples;
 mod mutation;
 mod output_safety;
+mod output_schemas;
 mod render_cli;
 mod render_golden;
 mod render_seams;

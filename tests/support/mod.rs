@@ -3,7 +3,9 @@
 //! Area-specific helpers live in the submodules.
 
 pub mod files;
+pub mod lines;
 pub mod lint;
+pub mod mistakes;
 pub mod report;
 pub mod samples_readme;
 pub mod schema;

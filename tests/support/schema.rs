@@ -18,7 +18,12 @@ pub fn schema(name: &str) -> Value {
 /// Every way `instance` breaks the schema `schemas/<name>`, one
 /// `pointer: reason` line each; empty when it conforms.
 pub fn schema_errors(name: &str, instance: &Value) -> Vec<String> {
-    let schema = schema(name);
+    errors_against(&schema(name), name, instance)
+}
+
+/// Every way `instance` breaks `schema` (named `name` in messages), one
+/// `pointer: reason` line each; empty when it conforms.
+pub fn errors_against(schema: &Value, name: &str, instance: &Value) -> Vec<String> {
     let mut options = jsonschema::options().should_validate_formats(true);
     // Draft 4 defines no `uri-reference` format, yet the SARIF 2.1.0 schema
     // (a draft-04 schema) uses it for every artifact URI. Draft 7 reads
@@ -36,10 +41,21 @@ pub fn schema_errors(name: &str, instance: &Value) -> Vec<String> {
         options = options.with_draft(Draft::Draft7);
     }
     let validator = options
-        .build(&schema)
+        .build(schema)
         .unwrap_or_else(|e| panic!("schemas/{name} does not compile: {e}"));
     validator
         .iter_errors(instance)
         .map(|e| format!("{}: {e}", e.instance_path()))
         .collect()
+}
+
+/// Fails the test, naming `what` and every error, unless `instance`
+/// conforms to `schemas/<name>`.
+pub fn assert_conforms(name: &str, instance: &Value, what: &str) {
+    let errors = schema_errors(name, instance);
+    assert!(
+        errors.is_empty(),
+        "{what} does not conform to schemas/{name}:\n{}",
+        errors.join("\n")
+    );
 }

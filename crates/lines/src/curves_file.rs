@@ -175,6 +175,7 @@ fn two() -> u32 {
 
 /// What was built for one curve or patch.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[serde(rename_all = "camelCase")]
 pub struct BuiltSummary {
     /// Mesh name.
     pub name: String,

@@ -32,7 +32,7 @@ pub mod patch;
 mod spec;
 pub mod strip;
 
-pub use check::{check_scene, MaskOptions, SceneCheck, RULES};
+pub use check::{check_scene, MaskOptions, SceneCheck, INFO, RULES};
 pub use error::LinesError;
 pub use generate::generate;
 pub use mask::{encode_png, LineMask};

@@ -36,6 +36,7 @@ pub mod topology;
 pub mod units;
 mod view;
 
+pub use stats::INFO;
 pub use table::{rule, Check, PrimitiveCheck, SceneCheck, SceneOutcome, RULES};
 pub use view::PrimitiveView;
 

@@ -4,10 +4,126 @@
 //! triangles and coincident corners.
 
 use cel_profile::{Channel, Profile};
+use cel_report::{Field, Shape};
 use serde_json::{json, Map, Value};
 
 use crate::scan::VertexTally;
 use crate::PrimitiveView;
+
+/// The primitive modes, as `info.primitives[].mode` names them.
+pub const MODES: &[&str] = &[
+    "Points",
+    "Lines",
+    "LineLoop",
+    "LineStrip",
+    "Triangles",
+    "TriangleStrip",
+    "TriangleFan",
+];
+
+/// The keys of one `COLOR_0` channel's statistics.
+const CHANNEL: &[Field] = &[
+    Field::new(
+        "control",
+        Shape::Text,
+        "the control the profile keeps in the channel (`outline_thickness`, …)",
+    ),
+    Field::new(
+        "min",
+        Shape::OrNull(&Shape::Number),
+        "the smallest finite value (null: none is finite)",
+    ),
+    Field::new(
+        "max",
+        Shape::OrNull(&Shape::Number),
+        "the largest finite value (null: none is finite)",
+    ),
+    Field::new("mean", Shape::Number, "the mean of the finite values"),
+    Field::new(
+        "histogram",
+        Shape::Tuple(BINS, &Shape::Count),
+        "vertices per tenth of [0, 1] (values outside in the end bins)",
+    ),
+    Field::new(
+        "standard",
+        Shape::Number,
+        "the profile's standard value of the control",
+    ),
+    Field::new(
+        "atStandard",
+        Shape::Share,
+        "the share of vertices at the standard value",
+    ),
+];
+
+/// The keys of one `info.primitives[]` entry.
+const PRIMITIVE: &[Field] = &[
+    Field::new("pointer", Shape::Text, "the primitive's JSON pointer"),
+    Field::new("mode", Shape::OneOf(MODES), "the primitive's mode"),
+    Field::new(
+        "vertices",
+        Shape::Count,
+        "vertices the primitive's indices use",
+    ),
+    Field::new("triangles", Shape::Count, "triangles"),
+    Field::new(
+        "coincidentCorners",
+        Shape::Object(&[
+            Field::new(
+                "groups",
+                Shape::Count,
+                "places where split corners coincide",
+            ),
+            Field::new("vertices", Shape::Count, "vertices in those groups"),
+        ]),
+        "split corners: vertices at one place",
+    ),
+    Field::new(
+        "outlineNormals",
+        Shape::Bool,
+        "the primitive has `_OUTLINE_NORMAL`",
+    ),
+    Field::new(
+        "color",
+        Shape::Object(&[
+            Field::new(
+                "pointer",
+                Shape::Text,
+                "the `COLOR_0` attribute's JSON pointer",
+            ),
+            Field::new("format", Shape::Text, "its stored format"),
+            Field::new(
+                "channels",
+                Shape::Channels(&Shape::Object(CHANNEL)),
+                "each channel's statistics",
+            ),
+        ]),
+        "`COLOR_0` statistics (left out without `COLOR_0`)",
+    )
+    .optional(),
+];
+
+/// The keys of a lint report's `info`.
+pub const INFO: &[Field] = &[
+    Field::new(
+        "notChecked",
+        Shape::List(&Shape::Text),
+        "what a scene rule could not look at, and why",
+    )
+    .optional(),
+    Field::new("profile", Shape::Text, "the profile's name"),
+    Field::new(
+        "primitives",
+        Shape::List(&Shape::Object(PRIMITIVE)),
+        "one entry per primitive, in document order",
+    ),
+    Field::new(
+        "loaderNotes",
+        Shape::List(&Shape::Text),
+        "what the loader tolerated",
+    )
+    .optional(),
+];
 
 /// Histogram bins over [0, 1].
 pub const BINS: usize = 10;

@@ -54,6 +54,7 @@ pub const RULES: &[Rule<Check>] = &[
             outline everywhere). The preview renders the same white, so it shows what the \
             engine will. Paint `COLOR_0` with the standard values of the profile (ggxrd: \
             R 1, G 0.5, B 0, A 0.5) and export it.",
+        values: color_missing::VALUES,
         check: Check::Primitive(color_missing::check),
     },
     Rule {
@@ -64,6 +65,7 @@ pub const RULES: &[Rule<Check>] = &[
             UNSIGNED_BYTE / UNSIGNED_SHORT. Anything else (VEC2, non-normalized integers, \
             signed types) is invalid and engines read it differently. Re-export as VEC4 \
             FLOAT or VEC4 normalized UNSIGNED_BYTE.",
+        values: color_format::VALUES,
         check: Check::Primitive(color_format::check),
     },
     Rule {
@@ -73,6 +75,7 @@ pub const RULES: &[Rule<Check>] = &[
         explanation: "Readers fill a missing alpha with 1.0, and A is the outline thickness \
             (0.5 standard, 1 thickest, 0 none). Exporters often drop alpha unless asked \
             (Blender: export the colour attribute with alpha). Re-export `COLOR_0` as VEC4.",
+        values: color_no_alpha::VALUES,
         check: Check::Primitive(color_no_alpha::check),
     },
     Rule {
@@ -83,6 +86,7 @@ pub const RULES: &[Rule<Check>] = &[
             or wrapped differently by every engine, and NaN poisons the vertex shader. \
             Clamp the painted values to [0, 1] in the DCC tool, or look for a broken \
             conversion in the export.",
+        values: color_range::VALUES,
         check: Check::Primitive(color_range::check),
     },
     // ── Does the data look painted, and painted as data? ────────────────────
@@ -94,6 +98,7 @@ pub const RULES: &[Rule<Check>] = &[
             or the exporter wrote its default (white: thickest outline, no controls). \
             Paint the controls (at least the standard values and the taper of A), or \
             ignore this rule for props that really use one value.",
+        values: color_unpainted::VALUES,
         check: Check::Primitive(color_unpainted::check),
     },
     Rule {
@@ -106,6 +111,7 @@ pub const RULES: &[Rule<Check>] = &[
             0.522: outlines get thinner, the shadow threshold moves. The finding names the \
             channels. Fix the export setting, or repair the file with \
             `celkit bake fix-srgb IN -o OUT --channels …`.",
+        values: color_srgb_suspect::VALUES,
         check: Check::Primitive(color_srgb_suspect::check),
     },
     // ── Seams and edges ──────────────────────────────────────────────────────
@@ -120,6 +126,7 @@ pub const RULES: &[Rule<Check>] = &[
             colours across the seam in the DCC tool. Position tolerance: \
             `tolerances.seam_position` × the mesh's bounding-box diagonal; value \
             tolerance: `tolerances.seam_value`.",
+        values: control_seam::VALUES,
         check: Check::Primitive(control_seam::check),
     },
     Rule {
@@ -133,6 +140,7 @@ pub const RULES: &[Rule<Check>] = &[
             seen square-on) or `world_unit`. Judged per length, the same painted gradient \
             gives the same verdict on a coarse and on a dense mesh. Spread the change of A \
             over a longer stretch of the line.",
+        values: thickness_jump::VALUES,
         check: Check::Primitive(thickness_jump::check),
     },
     // ── Outline geometry, by the profile's formulas ──────────────────────────
@@ -157,6 +165,7 @@ pub const RULES: &[Rule<Check>] = &[
             nothing for a model without B. Where the line should show, lower B (the \
             finding gives the B that keeps it); where the overlap line is meant to \
             vanish, this is B at work.",
+        values: outline_buried::VALUES,
         check: Check::Primitive(outline_buried::check),
     },
     Rule {
@@ -175,6 +184,7 @@ pub const RULES: &[Rule<Check>] = &[
             non-falling A links to an A = 0 vertex (a uniformly low A, a dip). The message \
             says which; the finding gives the camera distance where it starts. Raise A or \
             G there, or let the line taper to A = 0.",
+        values: outline_subpixel::VALUES,
         check: Check::Primitive(outline_subpixel::check),
     },
     Rule {
@@ -189,6 +199,7 @@ pub const RULES: &[Rule<Check>] = &[
             and total length of those edges and lists them (`values.edges`, vertex pairs), \
             which the preview's `findings` view paints. Close the border (a back face, a \
             rim) or set A = 0 along it.",
+        values: outline_open_border::VALUES,
         check: Check::Primitive(outline_open_border::check),
     },
     Rule {
@@ -200,6 +211,7 @@ pub const RULES: &[Rule<Check>] = &[
             copies move apart and the hull cracks open. Bake an averaged outline normal \
             with `celkit bake outline-normals IN -o OUT` (the shading normals stay \
             untouched). Angle: `tolerances.hull_crack_angle_deg`.",
+        values: hull_crack::VALUES,
         check: Check::Primitive(hull_crack::check),
     },
     Rule {
@@ -210,6 +222,7 @@ pub const RULES: &[Rule<Check>] = &[
         explanation: "The hull expands along the normal (or `_OUTLINE_NORMAL`), and the \
             toon shading thresholds N·L. Export normals; never let the exporter write \
             zero or NaN normals for degenerate faces.",
+        values: normal_invalid::VALUES,
         check: Check::Primitive(normal_invalid::check),
     },
     // ── Textures, over every primitive that samples them ────────────────────
@@ -231,6 +244,7 @@ pub const RULES: &[Rule<Check>] = &[
             (stacked or mirrored UVs) are one island. Leave a gutter between islands (at \
             least 2 texels at level 0, 2^(L+1) where mip level L is used) and pad each \
             island's colours into it; keep islands off the texture's edge under REPEAT.",
+        values: texture_bleed::VALUES,
         check: Check::Scene(texture_bleed::check),
     },
     Rule {
@@ -242,6 +256,7 @@ pub const RULES: &[Rule<Check>] = &[
             must share one direction. A baked outline normal that differs across a split \
             corner cracks the hull just like split shading normals. Re-bake with \
             `celkit bake outline-normals`.",
+        values: outline_normal_split::VALUES,
         check: Check::Primitive(outline_normal_split::check),
     },
     // ── Where the controls switch things off ─────────────────────────────────
@@ -254,6 +269,7 @@ pub const RULES: &[Rule<Check>] = &[
             (0 always) keeps a vertex in shadow whatever the light. This is how \
             self-occlusion is hand-painted; the finding says how much and where, so an \
             accident stands out.",
+        values: crate::rules::SHARE_VALUES,
         check: Check::Primitive(always_shadow::check),
     },
     Rule {
@@ -262,6 +278,7 @@ pub const RULES: &[Rule<Check>] = &[
         summary: "Share of the surface with A = 0 (no outline).",
         explanation: "A = 0 erases the outline (under the nose, in hair). The finding says \
             how much and where, so an accidental erase stands out.",
+        values: crate::rules::SHARE_VALUES,
         check: Check::Primitive(no_outline::check),
     },
 ];

@@ -60,6 +60,12 @@ impl Profile {
         BUILTINS.iter().map(|(n, _)| *n).collect()
     }
 
+    /// The built-in profiles as `(name, JSON text)`, the text exactly as
+    /// compiled in (`celkit --version --format json` hashes it).
+    pub fn builtin_sources() -> &'static [(&'static str, &'static str)] {
+        BUILTINS
+    }
+
     /// A built-in profile by name.
     pub fn builtin(name: &str) -> Option<Profile> {
         let (_, text) = BUILTINS.iter().find(|(n, _)| *n == name)?;

@@ -116,6 +116,7 @@ mod tests {
             default_severity: Severity::Error,
             summary: "",
             explanation: "",
+            values: &[],
             check: (),
         },
         Rule {
@@ -123,6 +124,7 @@ mod tests {
             default_severity: Severity::Warning,
             summary: "",
             explanation: "",
+            values: &[],
             check: (),
         },
     ];

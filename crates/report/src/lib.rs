@@ -23,6 +23,8 @@ mod names;
 mod read;
 pub mod render;
 mod rules;
+mod schema;
+mod shape;
 mod table;
 mod values;
 
@@ -32,5 +34,7 @@ pub use finding::{Counts, Finding, Location, LocationKind, Report, Sample, Sever
 pub use names::Names;
 pub use read::{reports_from_json, reports_from_value, ReadError};
 pub use rules::{finding, rule, Rule, RulesDoc, REPOSITORY, RULES_DOC};
+pub use schema::{report_schema, schema_id, SCHEMA_VERSION};
+pub use shape::{field_rows, fields_markdown, fields_schema, Field, Shape};
 pub use table::Table;
 pub use values::{blocks_text, key_words, value_blocks, ValueBlock};

@@ -1,9 +1,11 @@
 //! Reading reports back from the JSON that [`crate::render::json`] writes:
 //! one validator-shaped report object, or an array of them. The Khronos
 //! glTF-Validator's own reports read too (their messages carry `code`,
-//! `message`, `severity` and `pointer`). Each message becomes a [`Finding`]
-//! through serde; an error names the JSON pointer of the report or message
-//! that is not one.
+//! `message`, `severity` and `pointer`; they have no `schemaVersion`). A
+//! report of a newer `schemaVersion` than [`crate::SCHEMA_VERSION`] is
+//! refused: its keys may mean something else. Each message becomes a
+//! [`Finding`] through serde; an error names the JSON pointer of the report
+//! or message that is not one.
 
 use serde::{Deserialize, Deserializer};
 use serde_json::{Map, Value};
@@ -113,6 +115,20 @@ fn shape(pointer: String, reason: impl Into<String>) -> ReadError {
 
 /// One report object; `at` is its pointer.
 fn report(value: &Value, at: &str) -> Result<Report, ReadError> {
+    if let Some(version) = value.get("schemaVersion") {
+        match version.as_u64() {
+            Some(v) if v <= u64::from(crate::SCHEMA_VERSION) => {}
+            _ => {
+                return Err(shape(
+                    format!("{at}/schemaVersion"),
+                    format!(
+                        "{version} is not a schema version this celkit reads (1 to {})",
+                        crate::SCHEMA_VERSION
+                    ),
+                ))
+            }
+        }
+    }
     let messages = value
         .pointer("/issues/messages")
         .and_then(Value::as_array)
@@ -214,6 +230,14 @@ mod tests {
         let err = reports_from_value(&j!({"issues": {"messages": [{"code": "X", "severity": 7}]}}))
             .unwrap_err();
         assert_eq!(err.pointer(), "/issues/messages/0/severity");
+        let err = reports_from_value(&j!([{"schemaVersion": 1, "issues": {"messages": []}},
+            {"schemaVersion": 99, "issues": {"messages": []}}]))
+        .unwrap_err();
+        assert_eq!(err.pointer(), "/1/schemaVersion");
+        assert!(
+            err.reason().starts_with("99 is not a schema version"),
+            "{err}"
+        );
         let err = reports_from_json("{ not json").unwrap_err();
         assert!(err.to_string().starts_with("line 1, column 3"), "{err}");
     }

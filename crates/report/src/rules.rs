@@ -5,7 +5,7 @@
 //! code, severity and text live in one place. Each entry of the document
 //! has an address ([`Rule::help_uri`]) that SARIF gives as the rule's help.
 
-use crate::{Finding, Severity};
+use crate::{fields_markdown, Field, Finding, Severity};
 
 /// Where celkit's sources and documentation live (the workspace's `repository`).
 pub const REPOSITORY: &str = env!("CARGO_PKG_REPOSITORY");
@@ -22,16 +22,21 @@ pub const RULES_DOC: &str = "docs/RULES.md";
 /// no check of its own) uses the default `()`.
 ///
 /// ```
-/// use cel_report::{rule, Rule, Severity};
+/// use cel_report::{rule, Field, Rule, Severity, Shape};
 /// type Check = fn(&[f32]) -> Option<cel_report::Finding>;
 /// const RULES: &[Rule<Check>] = &[Rule {
 ///     code: "NEGATIVE",
 ///     default_severity: Severity::Error,
 ///     summary: "a value below zero",
 ///     explanation: "Values are shares; none is below zero.",
+///     values: &[Field::new("count", Shape::Count, "values below zero")],
 ///     check: |values| {
 ///         let rule = rule(RULES, "NEGATIVE")?;
-///         values.iter().any(|v| *v < 0.0).then(|| rule.finding("a value is below zero"))
+///         let count = values.iter().filter(|v| **v < 0.0).count();
+///         (count > 0).then(|| {
+///             rule.finding("a value is below zero")
+///                 .with_values(serde_json::json!({ "count": count }))
+///         })
 ///     },
 /// }];
 /// let findings: Vec<_> = RULES.iter().filter_map(|r| (r.check)(&[1.0, -2.0])).collect();
@@ -47,6 +52,9 @@ pub struct Rule<C = ()> {
     pub summary: &'static str,
     /// A paragraph: why it matters and how to fix it.
     pub explanation: &'static str,
+    /// Every key of its findings' `values` object (empty: its findings
+    /// carry no `values`), for `docs/RULES.md` and the output's schema.
+    pub values: &'static [Field],
     /// What looks for it.
     pub check: C,
 }
@@ -65,14 +73,21 @@ impl<C> Rule<C> {
             default_severity: self.default_severity,
             summary: self.summary,
             explanation: self.explanation,
+            values: self.values,
             check: (),
         }
     }
 
-    /// The rule's entry as Markdown, for `--explain` and generated rule tables.
+    /// The rule's entry as Markdown, for `--explain` and generated rule
+    /// tables: heading, summary, explanation and the keys of its `values`.
     pub fn to_markdown(&self) -> String {
+        let values = if self.values.is_empty() {
+            "Its findings carry no `values`.\n".to_string()
+        } else {
+            format!("`values`:\n\n{}", fields_markdown(self.values))
+        };
         format!(
-            "### {}\n\n{}\n\n{}\n",
+            "### {}\n\n{}\n\n{}\n\n{values}",
             self.heading(),
             self.summary,
             self.explanation
@@ -127,8 +142,8 @@ pub fn finding<C>(rules: &[Rule<C>], code: &str, message: impl Into<String>) -> 
 ///
 /// ```
 /// use cel_report::{Rule, RulesDoc, Severity};
-/// let rules = [Rule { code: "A", default_severity: Severity::Info, summary: "s", explanation: "e", check: () }];
-/// let doc = RulesDoc::new("# Rules\n").checker("tool check", "What it checks.", &rules).finish();
+/// let rules = [Rule { code: "A", default_severity: Severity::Info, summary: "s", explanation: "e", values: &[], check: () }];
+/// let doc = RulesDoc::new("# Rules\n").checker("tool check", "What it checks.", &rules, &[]).finish();
 /// assert!(doc.contains("## `tool check`") && doc.contains("| `A` | info | s |") && doc.contains("### `A` (info)"));
 /// ```
 #[derive(Debug, Clone, Default)]
@@ -144,8 +159,16 @@ impl RulesDoc {
         }
     }
 
-    /// Adds the section of the checker run as `command`; `about` opens it.
-    pub fn checker<C>(mut self, command: &str, about: &str, rules: &[Rule<C>]) -> Self {
+    /// Adds the section of the checker run as `command`; `about` opens it,
+    /// then the summary table, the keys of its reports' `info` and every
+    /// rule's entry.
+    pub fn checker<C>(
+        mut self,
+        command: &str,
+        about: &str,
+        rules: &[Rule<C>],
+        info: &[Field],
+    ) -> Self {
         self.text.push_str(&format!(
             "\n## `{command}`\n\n{about}\n\n| code | default severity | what it finds |\n|---|---|---|\n"
         ));
@@ -155,6 +178,12 @@ impl RulesDoc {
                 r.code,
                 r.default_severity.name(),
                 r.summary
+            ));
+        }
+        if !info.is_empty() {
+            self.text.push_str(&format!(
+                "\nEach report's `info` (an unreadable input's is empty):\n\n{}",
+                fields_markdown(info)
             ));
         }
         for r in rules {
@@ -179,6 +208,7 @@ mod tests {
         default_severity: Severity::Warning,
         summary: "s",
         explanation: "e",
+        values: &[Field::new("edges", crate::Shape::Count, "edges found")],
         check: (),
     }];
 
@@ -194,6 +224,9 @@ mod tests {
     fn the_anchor_is_the_slug_of_the_entry_heading() {
         let rule = &RULES[0];
         assert!(rule.to_markdown().starts_with("### `A_RULE` (warning)\n"));
+        assert!(rule
+            .to_markdown()
+            .ends_with("| `edges` | integer ≥ 0 |  | edges found |\n"));
         assert_eq!(rule.anchor(), "a_rule-warning");
         assert!(rule.help_uri().starts_with("https://"));
         assert!(rule
@@ -204,12 +237,13 @@ mod tests {
     #[test]
     fn the_doc_lists_each_checker_with_its_table_and_entries() {
         let doc = RulesDoc::new("# R\n")
-            .checker("x", "About x.", RULES)
-            .checker("y", "About y.", RULES)
+            .checker("x", "About x.", RULES, &[])
+            .checker("y", "About y.", RULES, RULES[0].values)
             .finish();
         assert_eq!(doc.matches("### `A_RULE` (warning)").count(), 2);
         let x = doc.find("## `x`").unwrap();
         let y = doc.find("## `y`").unwrap();
         assert!(x < y && doc[x..y].contains("About x.\n\n| code |"));
+        assert!(!doc[x..y].contains("`info`") && doc[y..].contains("`info`"));
     }
 }

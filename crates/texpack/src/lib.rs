@@ -30,7 +30,7 @@ mod sss;
 mod unpack;
 mod write;
 
-pub use check::{check_texture, CheckInput, Marks, RULES};
+pub use check::{check_texture, CheckInput, Marks, INFO, RULES};
 pub use error::TexError;
 pub use job::{parse_job_file, parse_slot_file, read_job_file, PackJob};
 pub use pack::{pack_files, pack_rasters, PackOptions, SlotInput, SlotValue};
@@ -39,6 +39,6 @@ pub use preset::{Preset, Role, Slot, Slots, Source, CHANNELS};
 pub use read::{decode_image, read_image, ColorTags, Decoded, ReadLimits};
 pub use resize::{resize_plane, ResizeFilter};
 pub use srgb::{linear_to_srgb, parse_hex_colour, srgb_to_linear};
-pub use sss::{derive_sss, SssResult, SSS_RULES};
+pub use sss::{derive_sss, SssResult, SSS_INFO, SSS_RULES};
 pub use unpack::{unpack, UnpackedMap};
 pub use write::{encode_png, png_chunk_types, Compression};

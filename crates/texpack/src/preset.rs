@@ -138,6 +138,12 @@ impl Preset {
         BUILTINS.iter().map(|(n, _)| *n).collect()
     }
 
+    /// The built-in presets as `(name, JSON text)`, the text exactly as
+    /// compiled in (`celkit --version --format json` hashes it).
+    pub fn builtin_sources() -> &'static [(&'static str, &'static str)] {
+        BUILTINS
+    }
+
     /// A built-in preset by name.
     pub fn builtin(name: &str) -> Option<Preset> {
         let (_, text) = BUILTINS.iter().find(|(n, _)| *n == name)?;

@@ -6,7 +6,7 @@
 //! an sRGB `#rrggbb` colour. Where the design needs a value above 1 (a shadow
 //! brighter than base × ambient), the texel is clamped to 1 and reported.
 
-use cel_report::{Report, Rule, Severity};
+use cel_report::{Field, Report, Rule, Severity, Shape};
 
 use crate::check::{first_texel, texel_location, Marks};
 use crate::preset::Source;
@@ -25,8 +25,27 @@ pub const SSS_RULES: &[Rule] = &[Rule {
     explanation: "Where a designed shadow colour is brighter than base × ambient in some \
                   channel, no SSS texel reproduces it: the texel is clamped to 1. Darken the \
                   design there, brighten the ambient, or accept the clamp.",
+    values: &[
+        Field::new(
+            "largestNeeded",
+            Shape::Either(&[Shape::Number, Shape::OneOf(&["infinite (black base)"])]),
+            "the largest SSS value the design needs, in linear light",
+        ),
+        Field::new(
+            "ambientLinear",
+            Shape::Tuple(3, &Shape::Number),
+            "the ambient colour in linear light (RGB)",
+        ),
+    ],
     check: (),
 }];
+
+/// The keys of the `info` of a `celkit sss derive` report.
+pub const SSS_INFO: &[Field] = &[
+    Field::new("width", Shape::Count, "the texture's width").unit("texels"),
+    Field::new("height", Shape::Count, "the texture's height").unit("texels"),
+    Field::new("clampedTexels", Shape::Count, "texels clamped to 1"),
+];
 
 /// The derived texture and its findings.
 #[derive(Debug, Clone)]
@@ -140,7 +159,7 @@ pub fn derive_sss(
                     first_texel(&location)
                 ),
             )
-            .with_values(serde_json::json!({ "largest_needed": largest, "ambient_linear": ambient }))
+            .with_values(serde_json::json!({ "largestNeeded": largest, "ambientLinear": ambient }))
             .with_hint("darken the designed shadow there, or use a brighter ambient")
             .with_location(location),
         );

@@ -58,11 +58,8 @@ pub struct Row {
     pub label: String,
 }
 
-const HEADER: &str =
-    "scene,setting,method,metric,value,value_lo,value_hi,ms,ms_lo,ms_hi,bytes,label";
-
 fn write_csv(path: &Path, rows: &[Row]) -> Result<()> {
-    let mut text = format!("{HEADER}\n");
+    let mut text = crate::csv::ACCURACY.header();
     for r in rows {
         writeln!(
             text,
@@ -82,7 +79,7 @@ fn write_csv(path: &Path, rows: &[Row]) -> Result<()> {
         )
         .expect("writing to a String");
     }
-    std::fs::write(path, text).with_context(|| format!("{}: cannot write", path.display()))
+    crate::csv::write(path, &crate::csv::ACCURACY, &text)
 }
 
 /// A model to measure and how it is viewed.

@@ -282,8 +282,6 @@ fn average(rows: &[Row]) -> Row {
     out
 }
 
-const HEADER: &str = "experiment,method,texture_size,texture_kib,px_per_texel,staircase_px,width_error_px,width_variation_px,flicker_px,render_ms";
-
 fn csv_row(out: &mut String, experiment: &str, method: Method, n: u32, px_per_texel: f64, r: &Row) {
     let kib = (n as f64 * n as f64) / 1024.0;
     writeln!(
@@ -391,8 +389,7 @@ fn sweep_minification(args: &LinesArgs, curves: &[TestCurve], csv: &mut String) 
 
 /// Writes `rows` of `experiment` from the full CSV into their own CSV.
 fn split_csv(full: &str, experiment: &str, path: &Path) -> Result<()> {
-    let mut text = String::from(HEADER);
-    text.push('\n');
+    let mut text = crate::csv::LINES.header();
     for line in full
         .lines()
         .skip(1)
@@ -401,7 +398,7 @@ fn split_csv(full: &str, experiment: &str, path: &Path) -> Result<()> {
         text.push_str(line);
         text.push('\n');
     }
-    std::fs::write(path, text).with_context(|| format!("{}: cannot write", path.display()))
+    crate::csv::write(path, &crate::csv::LINES, &text)
 }
 
 /// `cel-bench lines`.
@@ -412,11 +409,10 @@ pub fn run(args: LinesArgs) -> Result<()> {
     if args.quick {
         all.retain(|c| ["circle", "s-curve", "line-30"].contains(&c.name));
     }
-    let mut csv = String::from(HEADER);
-    csv.push('\n');
+    let mut csv = crate::csv::LINES.header();
     sweep_sizes(&args, &all, &mut csv)?;
     sweep_minification(&args, &all, &mut csv)?;
-    std::fs::write(args.out.join("lines.csv"), &csv)?;
+    crate::csv::write(&args.out.join("lines.csv"), &crate::csv::LINES, &csv)?;
     let sizes = args.out.join("sizes.csv");
     let minification = args.out.join("minification.csv");
     split_csv(&csv, "sizes", &sizes)?;

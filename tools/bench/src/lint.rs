@@ -249,7 +249,7 @@ pub fn run(args: LintArgs) -> Result<()> {
     );
     let script = script.to_str().context("path")?;
 
-    let mut csv = String::from("vertices,method,wall_ms,cpu_ms,peak_mib,file_mib,note\n");
+    let mut csv = crate::csv::LINT.header();
     let mut summary = Vec::new();
     for &vertices in &args.sizes {
         let file = out_dir.join(format!("grid_{vertices}.glb"));
@@ -305,7 +305,7 @@ pub fn run(args: LintArgs) -> Result<()> {
         ));
     }
     let csv_path = out_dir.join("lint.csv");
-    std::fs::write(&csv_path, &csv)?;
+    crate::csv::write(&csv_path, &crate::csv::LINT, &csv)?;
     for (y, title, name) in [
         (
             "wall_ms",

@@ -131,7 +131,7 @@ pub fn run(args: LoadArgs) -> Result<()> {
         return child(&c[0], &c[1]);
     }
     std::fs::create_dir_all(&args.out)?;
-    let mut csv = String::from("vertices,method,buffer_mb,median_ms,mb_per_s,peak_mb,peak_added_mb,peak_added_over_buffer\n");
+    let mut csv = crate::csv::LOAD.header();
     println!("machine: {}", machine());
     for &vertices in &args.sizes {
         let path = args.out.join(format!("grid_{vertices}.glb"));
@@ -157,7 +157,7 @@ pub fn run(args: LoadArgs) -> Result<()> {
         }
     }
     let csv_path = args.out.join("load.csv");
-    std::fs::write(&csv_path, csv)?;
+    crate::csv::write(&csv_path, &crate::csv::LOAD, &csv)?;
     let chart_path = args.out.join("load_throughput.svg");
     chart::draw(
         &csv_path,

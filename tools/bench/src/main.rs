@@ -6,6 +6,7 @@
 
 mod accuracy;
 mod chart;
+mod csv;
 mod lines;
 mod lint;
 mod load;

@@ -125,7 +125,7 @@ pub fn run(args: PackArgs) -> Result<()> {
     let dir = PathBuf::from("target/bench/pack");
     std::fs::create_dir_all(&dir)?;
     let preset = Preset::builtin("ggxrd-ilm").expect("built in");
-    let mut speed = String::from("method,size,ms,ratio_vs_imagemagick\n");
+    let mut speed = crate::csv::PACK_SPEED.header();
     let mut summary = Vec::new();
     for &size in &args.sizes {
         let names: Vec<PathBuf> = ["r", "g", "b", "a"]
@@ -208,7 +208,7 @@ pub fn run(args: PackArgs) -> Result<()> {
         }
     }
     let csv = dir.join("pack_speed.csv");
-    std::fs::write(&csv, &speed)?;
+    crate::csv::write(&csv, &crate::csv::PACK_SPEED, &speed)?;
     chart::draw(
         &csv,
         &Chart {
@@ -245,7 +245,7 @@ fn compression_table(
     imagemagick_bytes: u64,
 ) -> Result<()> {
     let px = pack_files(preset, inputs, &PackOptions::default())?;
-    let mut csv = String::from("level,size,encode_ms,bytes\n");
+    let mut csv = crate::csv::PACK_COMPRESSION.header();
     csv.push_str(&format!("imagemagick,{size},,{imagemagick_bytes}\n"));
     for level in Compression::ALL {
         let bytes = encode_png(&px, level)?.len();
@@ -258,6 +258,10 @@ fn compression_table(
             level.name()
         );
     }
-    std::fs::write(dir.join("pack_compression.csv"), csv)?;
+    crate::csv::write(
+        &dir.join("pack_compression.csv"),
+        &crate::csv::PACK_COMPRESSION,
+        &csv,
+    )?;
     Ok(())
 }

@@ -354,7 +354,7 @@ pub fn run(args: RenderArgs) -> Result<()> {
     }
     let csv_path = out.join("render.csv");
     let csv = frame_csv(&args, &rows);
-    std::fs::write(&csv_path, &csv)?;
+    crate::csv::write(&csv_path, &crate::csv::RENDER, &csv)?;
     print!("{csv}");
     for bench in &benches {
         let hull = |m: &str| {
@@ -399,9 +399,7 @@ pub fn run(args: RenderArgs) -> Result<()> {
 /// The frame rows as CSV.
 fn frame_csv(args: &RenderArgs, rows: &[Row]) -> String {
     let samples = (args.size as f64).powi(2) * 4.0;
-    let mut csv = String::from(
-        "method,model,outline,series,threads,size,samples_per_pixel,triangles,ms,ms_min,ms_max,cpu_ms,triangles_per_s,samples_per_s,process_ms,peak_mb,x\n",
-    );
+    let mut csv = crate::csv::RENDER.header();
     let some = |v: Option<f64>| v.map(|v| format!("{v:.1}")).unwrap_or_default();
     for r in rows {
         csv += &format!(
@@ -450,7 +448,7 @@ fn memory_rows(args: &RenderArgs, out: &Path) -> Result<()> {
     } else {
         eprintln!("{} not found: no avatar row", args.avatar.display());
     }
-    let mut csv = String::from("model,size,samples_per_pixel,process_ms,peak_mb\n");
+    let mut csv = crate::csv::RENDER_MEMORY.header();
     for (name, file) in models {
         let runs: Vec<(f64, f64)> = (0..3)
             .map(|_| celkit_process(args, &file, 256, 1))
@@ -459,7 +457,11 @@ fn memory_rows(args: &RenderArgs, out: &Path) -> Result<()> {
         let peak = stats::median(&runs.iter().map(|r| r.1).collect::<Vec<_>>());
         csv += &format!("{name},256,1,{ms:.1},{peak:.1}\n");
     }
-    std::fs::write(out.join("render_memory.csv"), &csv)?;
+    crate::csv::write(
+        &out.join("render_memory.csv"),
+        &crate::csv::RENDER_MEMORY,
+        &csv,
+    )?;
     print!("{csv}");
     Ok(())
 }
@@ -481,10 +483,15 @@ fn agreement(args: &RenderArgs, glb: &Path, out: &Path) -> Result<()> {
     }
     let a = crate::render_agreement::compare(glb, &png, args.size)?;
     let csv = format!(
-        "pixels,silhouette_iou,lit_agreement,disagreeing_pixels\n{},{:.5},{:.5},{}\n",
-        a.pixels, a.silhouette_iou, a.lit_agreement, a.disagreeing
+        "{}{},{:.5},{:.5},{}\n",
+        crate::csv::RENDER_AGREEMENT.header(),
+        a.pixels,
+        a.silhouette_iou,
+        a.lit_agreement,
+        a.disagreeing
     );
-    std::fs::write(out.join("render_agreement.csv"), &csv)?;
+    let kind = &crate::csv::RENDER_AGREEMENT;
+    crate::csv::write(&out.join("render_agreement.csv"), kind, &csv)?;
     println!(
         "agreement with llvmpipe (no outline, 4x): silhouette IoU {:.4}, lit/shadow {:.4} of shared model pixels ({} differ)",
         a.silhouette_iou, a.lit_agreement, a.disagreeing

@@ -3,6 +3,9 @@
 The JSON has the glTF-Validator report shape: one object per input
 (`uri`, `issues.messages[]`), printed either as that object alone or as an
 array of such objects (one per input, in input order). Both are accepted.
+Each celkit report carries `schemaVersion`; one newer than
+`SCHEMA_VERSION` may mean something else by its keys and is refused (a
+report without it, such as the glTF-Validator's own, is read).
 This module has no Blender dependency, so it can be used and tested outside
 Blender.
 """
@@ -11,6 +14,9 @@ import json
 import re
 from dataclasses import dataclass, field
 from typing import List, Optional, Tuple
+
+#: The newest `schemaVersion` of celkit's JSON this module reads.
+SCHEMA_VERSION = 1
 
 #: The validator's numeric severities, most serious first.
 SEVERITY_NAMES = ("error", "warning", "info", "hint")
@@ -81,6 +87,12 @@ def parse_reports(text: str) -> List[dict]:
     for report in reports:
         if not isinstance(report, dict) or not isinstance(report.get("issues"), dict):
             raise ReportError("a report without `issues`: not a celkit lint report")
+        version = report.get("schemaVersion", SCHEMA_VERSION)
+        if not isinstance(version, int) or isinstance(version, bool) or version > SCHEMA_VERSION:
+            raise ReportError(
+                f"a report of schemaVersion {version!r}: this add-on reads up to "
+                f"{SCHEMA_VERSION}; update the add-on"
+            )
     return reports
 
 

@@ -321,6 +321,17 @@ def both_shapes():
         pass
     else:
         raise AssertionError("a JSON document without issues was accepted")
+    expect(
+        all(r["schemaVersion"] == report.SCHEMA_VERSION for r in json.loads(both)),
+        "celkit's reports carry the schemaVersion the add-on reads",
+    )
+    newer = [dict(r, schemaVersion=report.SCHEMA_VERSION + 1) for r in json.loads(both)]
+    try:
+        report.findings(json.dumps(newer))
+    except report.ReportError as error:
+        expect("schemaVersion" in str(error), str(error))
+    else:
+        raise AssertionError("a report of a newer schemaVersion was accepted")
 
 
 @check(

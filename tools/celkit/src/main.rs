@@ -25,17 +25,27 @@ mod guard;
 mod limits;
 mod models;
 mod progress;
+mod version;
 
 use std::process::ExitCode;
 
-use clap::{Parser, Subcommand};
+use clap::{ArgAction, CommandFactory, Parser, Subcommand};
 
 /// Tools for cel-shaded (anime-style, Guilty Gear Xrd) 3D game assets.
+// The version flag is declared here rather than by clap, so that
+// `--version --format json` can describe the build.
 #[derive(Parser)]
-#[command(name = "celkit", version, about, long_about = None)]
+#[command(name = "celkit", version, about, long_about = None, disable_version_flag = true)]
 struct Cli {
+    /// Print the version (`--format json`: version, git commit, build
+    /// profile and the hash of every built-in profile and preset).
+    #[arg(short = 'V', long, action = ArgAction::SetTrue)]
+    version: bool,
+    /// The format of `--version`.
+    #[arg(long, value_enum, requires = "version", default_value = "human")]
+    format: version::VersionFormat,
     #[command(subcommand)]
-    command: Command,
+    command: Option<Command>,
 }
 
 #[derive(Subcommand)]
@@ -79,7 +89,17 @@ enum LinesCommand {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let result = match cli.command {
+    let command = match cli.command {
+        _ if cli.version => return finish(version::run(cli.format)),
+        Some(command) => command,
+        None => Cli::command()
+            .error(
+                clap::error::ErrorKind::MissingSubcommand,
+                "a command is required (see `celkit --help`)",
+            )
+            .exit(),
+    };
+    let result = match command {
         Command::Demo(args) => demo::run(args),
         Command::Info(args) => commands::info::run(args),
         Command::Lint(args) => commands::lint::run(args),
@@ -93,6 +113,11 @@ fn main() -> ExitCode {
         Command::Render(args) => commands::render::run(*args),
         Command::Report(args) => commands::report::run(*args),
     };
+    finish(result)
+}
+
+/// The exit code of a run: its own, or 2 with the error on stderr.
+fn finish(result: anyhow::Result<ExitCode>) -> ExitCode {
     match result {
         Ok(code) => code,
         Err(error) => {

@@ -2,7 +2,7 @@
 //! UV (under [`MIN_UV_AREA`] square texels) or on the model (under
 //! [`MIN_WORLD_AREA`] of the squared bounding-box diagonal).
 
-use cel_report::Finding;
+use cel_report::{Field, Finding, Shape};
 
 use super::{rules, UvLayout};
 
@@ -10,6 +10,21 @@ use super::{rules, UvLayout};
 pub const MIN_UV_AREA: f64 = 1e-4;
 /// Smallest model area that counts, as a fraction of the squared bounding-box diagonal.
 pub const MIN_WORLD_AREA: f64 = 1e-12;
+
+/// The keys of the rule's `values`.
+pub(crate) const VALUES: &[Field] = &[
+    Field::new(
+        "triangles",
+        Shape::Count,
+        "zero-area UV or world triangles under a line",
+    ),
+    Field::new(
+        "minUvAreaTexels",
+        Shape::Number,
+        "the smallest UV area that counts",
+    )
+    .unit("texels²"),
+];
 
 /// Runs the rule.
 pub fn check(layout: &UvLayout) -> Option<Finding> {
@@ -32,7 +47,7 @@ pub fn check(layout: &UvLayout) -> Option<Finding> {
         )
         .at_pointer(&layout.pointer)
         .with_location(layout.location(bad.iter().map(|t| (*t, t.near[0]))))
-        .with_values(serde_json::json!({ "triangles": bad.len(), "min_uv_area_texels": MIN_UV_AREA }))
+        .with_values(serde_json::json!({ "triangles": bad.len(), "minUvAreaTexels": MIN_UV_AREA }))
         .with_hint("remove the collapsed faces or give them UV area along the line"),
     )
 }

@@ -4,9 +4,24 @@
 //! way). They show as square steps when magnified (CONVENTIONS.md §6).
 
 use cel_ink::{off_axis_texels, Runs, MIN_RUN};
-use cel_report::{Finding, Location, LocationKind};
+use cel_report::{Field, Finding, Location, LocationKind, Shape};
 
 use super::rules;
+
+/// The keys of the rule's `values`.
+pub(crate) const VALUES: &[Field] = &[
+    Field::new(
+        "texels",
+        Shape::Count,
+        "ink texels off any horizontal or vertical run",
+    ),
+    Field::new(
+        "minRun",
+        Shape::Count,
+        "the shortest run that counts as a line",
+    )
+    .unit("texels"),
+];
 
 /// The finding for a mask, if any texel is off-axis. `pointer` names the
 /// texture in the glTF (empty for a plain image file).
@@ -28,7 +43,7 @@ pub fn check(runs: &Runs, pointer: &str) -> Option<Finding> {
         )
         .at_pointer(pointer)
         .with_location(location)
-        .with_values(serde_json::json!({ "texels": texels.len(), "min_run": MIN_RUN }))
+        .with_values(serde_json::json!({ "texels": texels.len(), "minRun": MIN_RUN }))
         .with_hint(
             "draw only horizontal and vertical texel lines; make curves and diagonals by \
              mapping a straight texel row onto them in the UV layout (`celkit lines strip`)",

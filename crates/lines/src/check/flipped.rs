@@ -4,7 +4,7 @@
 //! wind against their island's majority are folded (mirrored islands, as
 //! on symmetric characters, are their own islands and are not flagged).
 
-use cel_report::Finding;
+use cel_report::{Field, Finding, Shape};
 
 use super::{rules, UvLayout};
 
@@ -21,6 +21,13 @@ fn find(parent: &mut [usize], i: usize) -> usize {
     }
     r
 }
+
+/// The keys of the rule's `values`.
+pub(crate) const VALUES: &[Field] = &[Field::new(
+    "triangles",
+    Shape::Count,
+    "UV triangles under a line wound against their island",
+)];
 
 /// Runs the rule.
 pub fn check(layout: &UvLayout) -> Option<Finding> {

@@ -7,10 +7,32 @@
 //! nearer than the farthest target distance are reported, with the nearest `d*`.
 
 use cel_profile::formulas::world_to_pixels;
-use cel_report::Finding;
+use cel_report::{Field, Finding, Shape};
 
 use super::footprint::TriangleInk;
 use super::{rules, UvLayout};
+
+/// The keys of the rule's `values`.
+pub(crate) const VALUES: &[Field] = &[
+    Field::new(
+        "triangles",
+        Shape::Count,
+        "triangles under a line whose texels fall under a pixel",
+    ),
+    Field::new("underLines", Shape::Count, "triangles under a line"),
+    Field::new(
+        "flickerFromDistance",
+        Shape::Number,
+        "the camera distance from which the first of them flickers",
+    )
+    .unit("m"),
+    Field::new(
+        "targetDistances",
+        Shape::List(&Shape::Number),
+        "the profile's target distances",
+    )
+    .unit("m"),
+];
 
 /// Runs the rule.
 pub fn check(layout: &UvLayout) -> Option<Finding> {
@@ -46,9 +68,9 @@ pub fn check(layout: &UvLayout) -> Option<Finding> {
         .with_location(layout.location(bad.iter().map(|(t, _)| (*t, t.inside[0]))))
         .with_values(serde_json::json!({
             "triangles": bad.len(),
-            "under_lines": under,
-            "flicker_from_distance": nearest,
-            "target_distances": target.distances,
+            "underLines": under,
+            "flickerFromDistance": nearest,
+            "targetDistances": target.distances,
         }))
         .with_hint("give the line more surface per texel (a wider UV allocation), or render it with mip-aware or analytic line sampling"),
     )
@@ -70,7 +92,7 @@ mod tests {
         // 0.1 mm per texel: under a pixel beyond about 0.2.
         let f = run(&testmesh::strip(8, 0.01, 0.0001));
         assert_eq!(f.len(), 1);
-        let d = f[0].values.as_ref().unwrap()["flicker_from_distance"]
+        let d = f[0].values.as_ref().unwrap()["flickerFromDistance"]
             .as_f64()
             .unwrap();
         let expected = 0.0001 * 1080.0 / (2.0 * 15f64.to_radians().tan());

@@ -27,7 +27,7 @@ use cel_scene::Primitive;
 use footprint::{LayoutTooLarge, TriangleInk};
 
 pub use rules::{LinesCheck, RULES};
-pub use scene::{check_scene, MaskOptions, SceneCheck};
+pub use scene::{check_scene, MaskOptions, SceneCheck, INFO};
 
 /// What every layout rule reads: a primitive's UV layout over the line mask.
 pub struct UvLayout<'a> {

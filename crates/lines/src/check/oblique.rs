@@ -5,7 +5,7 @@
 //! column for vertical ones. A line crossing a triangle with no such edge
 //! runs across unrelated topology.
 
-use cel_report::Finding;
+use cel_report::{Field, Finding, Shape};
 
 use super::footprint::TriangleInk;
 use super::{rules, UvLayout};
@@ -35,6 +35,22 @@ fn follows(t: &TriangleInk, layout: &UvLayout) -> bool {
     })
 }
 
+/// The keys of the rule's `values`.
+pub(crate) const VALUES: &[Field] = &[
+    Field::new(
+        "triangles",
+        Shape::Count,
+        "triangles under a line with no edge along it",
+    ),
+    Field::new("underLines", Shape::Count, "triangles under a line"),
+    Field::new(
+        "angleToleranceDeg",
+        Shape::Number,
+        "how far an edge may turn from the line and still run along it",
+    )
+    .unit("°"),
+];
+
 /// Runs the rule.
 pub fn check(layout: &UvLayout) -> Option<Finding> {
     let bad: Vec<&TriangleInk> = layout
@@ -60,7 +76,7 @@ pub fn check(layout: &UvLayout) -> Option<Finding> {
         )
         .at_pointer(&layout.pointer)
         .with_location(layout.location(bad.iter().map(|t| (*t, t.inside[0]))))
-        .with_values(serde_json::json!({ "triangles": bad.len(), "under_lines": under, "angle_tolerance_deg": ANGLE_TOLERANCE_DEG }))
+        .with_values(serde_json::json!({ "triangles": bad.len(), "underLines": under, "angleToleranceDeg": ANGLE_TOLERANCE_DEG }))
         .with_hint("lay the faces along the line: a row of quads whose edges follow the drawn line, mapped onto the straight texel row"),
     )
 }

@@ -62,6 +62,7 @@ pub const RULES: &[Rule<LinesCheck>] = &[
         explanation: "A single texel, or texels touching only at corners, shows its square shape \
                       when magnified. Draw only horizontal and vertical texel lines; curves and \
                       diagonals come from the UV layout.",
+        values: diagonal::VALUES,
         check: LinesCheck::Texture(diagonal::check),
     },
     Rule {
@@ -71,6 +72,7 @@ pub const RULES: &[Rule<LinesCheck>] = &[
         explanation: "On Motomura's method the topology follows the drawn lines: every triangle \
                       under a line has an edge along it in UV space (within 15°). Unrelated \
                       topology is the mark of a plain line texture; the line will not bend with the mesh.",
+        values: oblique::VALUES,
         check: LinesCheck::Layout(oblique::check),
     },
     Rule {
@@ -79,6 +81,7 @@ pub const RULES: &[Rule<LinesCheck>] = &[
         summary: "each line's width on the model: min, max and variation, in world units and pixels",
         explanation: "Line weight comes from the UV layout: a line is thicker where its texels \
                       cover more surface. Check that the weights match the drawing.",
+        values: width::VALUES,
         check: LinesCheck::LayoutPerLine(width::check),
     },
     Rule {
@@ -90,6 +93,7 @@ pub const RULES: &[Rule<LinesCheck>] = &[
                       the line breaks or jumps. Sides over the same ink (a seam moved along the \
                       line's own row) are fine. Move the seam off the line or make the line \
                       continue across it in the texture.",
+        values: seam::VALUES,
         check: LinesCheck::Layout(seam::check),
     },
     Rule {
@@ -103,6 +107,7 @@ pub const RULES: &[Rule<LinesCheck>] = &[
                       since the filter reads half paper. Draw the line on across the seam, past \
                       the island's edge into the gutter on both sides, so both sides of the seam \
                       read the same ink.",
+        values: stops_at_seam::VALUES,
         check: LinesCheck::Layout(stops_at_seam::check),
     },
     Rule {
@@ -112,6 +117,7 @@ pub const RULES: &[Rule<LinesCheck>] = &[
         explanation: "Bilinear anti-aliasing of texel lines holds while one texel covers at least \
                       about one pixel; below that the line flickers under sub-pixel motion. Give \
                       the line more surface per texel, or use mip-aware or analytic line sampling.",
+        values: minification::VALUES,
         check: LinesCheck::Layout(minification::check),
     },
     Rule {
@@ -120,6 +126,7 @@ pub const RULES: &[Rule<LinesCheck>] = &[
         summary: "UV triangles under a line wound against the rest of their UV island (folded)",
         explanation: "A folded UV triangle maps the line mirrored and overlapping its neighbours: \
                       the line doubles or vanishes there.",
+        values: flipped::VALUES,
         check: LinesCheck::Layout(flipped::check),
     },
     Rule {
@@ -128,6 +135,7 @@ pub const RULES: &[Rule<LinesCheck>] = &[
         summary: "triangles under a line with zero area in UV or on the model",
         explanation: "A zero-area UV triangle smears one texel over a face; a zero-area face \
                       hides the line. Both break the line's weight.",
+        values: degenerate::VALUES,
         check: LinesCheck::Layout(degenerate::check),
     },
     Rule {
@@ -137,6 +145,7 @@ pub const RULES: &[Rule<LinesCheck>] = &[
         explanation: "The line mask is sampled with TEXCOORD_n (the profile's `lines.texcoord`, or \
                       --texcoord). Without it the lines cannot appear; add the UV set or point the \
                       check at the one that carries the lines.",
+        values: &[],
         check: LinesCheck::Primitive(no_texcoord::check),
     },
 ];

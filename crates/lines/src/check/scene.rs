@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 
 use cel_ink::Runs;
 use cel_profile::{Channel, LineTexture, Profile};
-use cel_report::Report;
+use cel_report::{Field, Report, Shape};
 use cel_scene::{CelTexture, Primitive, Scene, UvTransform};
 
 use super::{check_layout, check_preconditions, check_texture, UvLayout};
@@ -34,11 +34,38 @@ pub struct MaskOptions {
     pub texcoord: Option<u32>,
 }
 
+/// The keys of a `celkit lines check` report's `info`.
+pub const INFO: &[Field] = &[
+    Field::new(
+        "primitivesChecked",
+        Shape::Count,
+        "primitives whose UV layout was checked",
+    ),
+    Field::new(
+        "lineTextures",
+        Shape::List(&Shape::Object(&[
+            Field::new(
+                "texture",
+                Shape::Text,
+                "the line texture (`/textures/N`, or the image file)",
+            ),
+            Field::new(
+                "size",
+                Shape::Tuple(2, &Shape::Count),
+                "its width and height",
+            )
+            .unit("texels"),
+            Field::new("lines", Shape::Count, "the lines its ink analysis finds"),
+        ])),
+        "every line texture checked",
+    ),
+];
+
 /// What checking a scene gives.
 #[derive(Debug, Clone)]
 pub struct SceneCheck {
-    /// The findings, sorted, with `info.primitives_checked` and
-    /// `info.line_textures` (each texture's key, size and line count).
+    /// The findings, sorted, with `info.primitivesChecked` and
+    /// `info.lineTextures` (each texture's key, size and line count).
     pub report: Report,
     /// The first line texture the check used and the UV layout of every
     /// primitive checked against it, for an overlay picture.
@@ -220,9 +247,9 @@ pub fn check_scene(
     }
     report
         .info
-        .insert("primitives_checked".into(), checked.into());
+        .insert("primitivesChecked".into(), checked.into());
     report.info.insert(
-        "line_textures".into(),
+        "lineTextures".into(),
         masks
             .iter()
             .map(|(k, m)| serde_json::json!({ "texture": k, "size": [m.mask.width, m.mask.height], "lines": m.runs.lines }))

@@ -5,7 +5,7 @@
 //! line breaks or jumps. Two sides over the same ink (a seam moved along
 //! the line's own row) carry the line across unbroken.
 
-use cel_report::{Finding, Location, LocationKind, Sample};
+use cel_report::{Field, Finding, Location, LocationKind, Sample, Shape};
 
 use super::seam_edges::seam_edges;
 use super::{rules, UvLayout};
@@ -42,6 +42,13 @@ fn steps_along(layout: &UvLayout, a: &[[f64; 2]; 2], b: &[[f64; 2]; 2]) -> usize
     let longer = length(a[0], a[1]).max(length(b[0], b[1]));
     (longer * 4.0).ceil().clamp(1.0, most) as usize
 }
+
+/// The keys of the rule's `values`.
+pub(crate) const VALUES: &[Field] = &[Field::new(
+    "edges",
+    Shape::Count,
+    "UV seam edges through a line",
+)];
 
 /// Runs the rule.
 pub fn check(layout: &UvLayout) -> Option<Finding> {

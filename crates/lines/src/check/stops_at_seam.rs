@@ -12,7 +12,7 @@
 use std::collections::BTreeSet;
 
 use cel_ink::Orientation;
-use cel_report::{Finding, Location, LocationKind, Sample};
+use cel_report::{Field, Finding, Location, LocationKind, Sample, Shape};
 
 use super::seam_edges::{seam_edges, SeamSide};
 use super::{rules, UvLayout};
@@ -107,6 +107,21 @@ fn line_ends(layout: &UvLayout) -> Vec<End> {
     }
     ends
 }
+
+/// The keys of the rule's `values`.
+pub(crate) const VALUES: &[Field] = &[
+    Field::new(
+        "lineEnds",
+        Shape::Count,
+        "line ends that stop short of a UV seam",
+    ),
+    Field::new(
+        "reachTexels",
+        Shape::Count,
+        "how near the seam an end must come",
+    )
+    .unit("texels"),
+];
 
 /// Runs the rule.
 pub fn check(layout: &UvLayout) -> Option<Finding> {

@@ -11,7 +11,7 @@
 use std::collections::BTreeMap;
 
 use cel_profile::formulas::world_to_pixels;
-use cel_report::Finding;
+use cel_report::{Field, Finding, Shape};
 
 use super::footprint::TriangleInk;
 use super::{rules, UvLayout};
@@ -45,6 +45,37 @@ fn width_in(t: &TriangleInk, layout: &UvLayout, line: u32) -> Option<([u32; 2], 
     let median = *thick.get(thick.len() / 2)?;
     Some((texel?, median as f64 * step))
 }
+
+/// The keys of the rule's `values`.
+pub(crate) const VALUES: &[Field] = &[
+    Field::new(
+        "line",
+        Shape::Count,
+        "the line's index in the texture's ink analysis",
+    ),
+    Field::new(
+        "texel",
+        Shape::Tuple(2, &Shape::Count),
+        "its first texel `[x, y]`",
+    ),
+    Field::new(
+        "worldMin",
+        Shape::Number,
+        "its narrowest width on the model",
+    )
+    .unit("m"),
+    Field::new("worldMax", Shape::Number, "its widest width on the model").unit("m"),
+    Field::new("variation", Shape::Number, "(max − min) / max"),
+    Field::new(
+        "pixels",
+        Shape::List(&Shape::Object(&[
+            Field::new("distance", Shape::Number, "the camera distance").unit("m"),
+            Field::new("min", Shape::Number, "the narrowest width on screen there").unit("px"),
+            Field::new("max", Shape::Number, "the widest width on screen there").unit("px"),
+        ])),
+        "its width at the target view from the nearest and the farthest target distance",
+    ),
+];
 
 /// Runs the rule: one finding per line that lies on the primitive.
 pub fn check(layout: &UvLayout) -> Vec<Finding> {
@@ -105,8 +136,8 @@ pub fn check(layout: &UvLayout) -> Vec<Finding> {
             .with_values(serde_json::json!({
                 "line": line,
                 "texel": [x, y],
-                "world_min": min,
-                "world_max": max,
+                "worldMin": min,
+                "worldMax": max,
                 "variation": variation,
                 "pixels": [
                     { "distance": near, "min": px(min, near), "max": px(max, near) },
@@ -133,10 +164,7 @@ mod tests {
         let f = widths(&testmesh::strip(8, 1.0, 0.01));
         assert_eq!(f.len(), 1);
         let v = f[0].values.as_ref().unwrap();
-        assert!(
-            (v["world_min"].as_f64().unwrap() - 0.02).abs() < 1e-6,
-            "{v}"
-        );
+        assert!((v["worldMin"].as_f64().unwrap() - 0.02).abs() < 1e-6, "{v}");
         assert!(v["variation"].as_f64().unwrap() < 1e-3);
         // Widen the far half of the strip: the variation shows it.
         let mut tapered = testmesh::strip(8, 1.0, 0.01);
@@ -145,10 +173,7 @@ mod tests {
         }
         let f = widths(&tapered);
         let v = f[0].values.as_ref().unwrap();
-        assert!(
-            (v["world_max"].as_f64().unwrap() - 0.04).abs() < 1e-6,
-            "{v}"
-        );
+        assert!((v["worldMax"].as_f64().unwrap() - 0.04).abs() < 1e-6, "{v}");
         assert!(v["variation"].as_f64().unwrap() > 0.4);
         // No line on the mesh, no finding.
         let mut off = testmesh::strip(8, 1.0, 0.01);
@@ -201,8 +226,8 @@ mod tests {
         assert_eq!(f.len(), 1);
         let v = f[0].values.as_ref().unwrap();
         let (min, max) = (
-            v["world_min"].as_f64().unwrap(),
-            v["world_max"].as_f64().unwrap(),
+            v["worldMin"].as_f64().unwrap(),
+            v["worldMax"].as_f64().unwrap(),
         );
         assert!(
             (min - 0.01).abs() < 5e-4 && (max - 0.01).abs() < 5e-4,

@@ -3,10 +3,21 @@
 //! UNSIGNED_BYTE / UNSIGNED_SHORT).
 
 use cel_profile::Profile;
-use cel_report::Finding;
+use cel_report::{Field, Finding, Shape};
 
-use super::finding;
+use super::{finding, SHARED_BY};
 use crate::PrimitiveView;
+
+/// The keys of the rule's `values`.
+pub(crate) const VALUES: &[Field] = &[
+    Field::new(
+        "format",
+        Shape::Text,
+        "the stored format of `COLOR_0` (`VEC2 FLOAT`, …)",
+    ),
+    Field::new("accessor", Shape::Count, "index of the `COLOR_0` accessor"),
+    SHARED_BY,
+];
 
 /// The rule.
 pub fn check(view: &PrimitiveView, _profile: &Profile) -> Option<Finding> {

@@ -2,10 +2,20 @@
 //! reads glTF's default white for every control.
 
 use cel_profile::Profile;
-use cel_report::Finding;
+use cel_report::{Field, Finding, Shape};
 
-use super::finding;
+use super::{finding, SHARED_BY};
 use crate::PrimitiveView;
+
+/// The keys of the rule's `values`.
+pub(crate) const VALUES: &[Field] = &[
+    Field::new(
+        "vertices",
+        Shape::Count,
+        "vertices of the primitive, all reading white",
+    ),
+    SHARED_BY,
+];
 
 /// The rule.
 pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {

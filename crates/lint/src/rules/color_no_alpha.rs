@@ -2,11 +2,26 @@
 //! the thickest outline everywhere (glTF 2.0 §3.7.2.1; CONVENTIONS.md §1).
 
 use cel_profile::Profile;
-use cel_report::Finding;
+use cel_report::{Field, Finding, Shape};
 use cel_scene::Dimensions;
 
-use super::finding;
+use super::{finding, SHARED_BY};
 use crate::PrimitiveView;
+
+/// The keys of the rule's `values`.
+pub(crate) const VALUES: &[Field] = &[
+    Field::new(
+        "format",
+        Shape::Text,
+        "the stored format of `COLOR_0` (`VEC3 FLOAT`, …)",
+    ),
+    Field::new(
+        "readAs",
+        Shape::Number,
+        "what readers give the missing alpha",
+    ),
+    SHARED_BY,
+];
 
 /// The rule.
 pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {

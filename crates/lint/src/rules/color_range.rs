@@ -3,9 +3,9 @@
 //! cannot leave it, so in practice this finds float accessors.
 
 use cel_profile::{Channel, Profile};
-use cel_report::Finding;
+use cel_report::{Field, Finding, Shape};
 
-use super::{f, finding};
+use super::{f, finding, SHARED_BY};
 use crate::scan::{Flagged, VertexTally};
 use crate::PrimitiveView;
 
@@ -64,6 +64,32 @@ impl VertexTally for Tally {
         self.bad.merge(later.bad);
     }
 }
+
+/// The keys of the rule's `values`.
+pub(crate) const VALUES: &[Field] = &[
+    Field::new(
+        "channels",
+        Shape::Channels(&Shape::Object(&[
+            Field::new(
+                "min",
+                Shape::Number,
+                "the smallest finite value of the channel",
+            ),
+            Field::new(
+                "max",
+                Shape::Number,
+                "the largest finite value of the channel",
+            ),
+        ])),
+        "each channel with a finite value outside [0, 1]",
+    ),
+    Field::new(
+        "nonFinite",
+        Shape::Count,
+        "NaN or infinite values, over every channel",
+    ),
+    SHARED_BY,
+];
 
 /// The rule.
 pub fn check(view: &PrimitiveView, _profile: &Profile) -> Option<Finding> {

@@ -7,9 +7,9 @@
 //! twice as many as sit on the plain fractions.
 
 use cel_profile::{Channel, Profile};
-use cel_report::Finding;
+use cel_report::{Field, Finding, Shape};
 
-use super::finding;
+use super::{finding, SHARED_BY};
 use crate::scan::VertexTally;
 use crate::PrimitiveView;
 use cel_sampling::srgb_to_linear;
@@ -151,6 +151,27 @@ fn tally(values: &[[f32; 4]]) -> Tally {
 pub fn suspect_channels(values: &[[f32; 4]], has_alpha: bool) -> Vec<(Channel, Cluster)> {
     tally(values).suspects(has_alpha)
 }
+
+/// The keys of the rule's `values`.
+pub(crate) const VALUES: &[Field] = &[
+    Field::new(
+        "channels",
+        Shape::Channels(&Shape::Object(&[
+            Field::new(
+                "nearDecoded",
+                Shape::Count,
+                "values near the sRGB decode of a conventional value (0.5 → 0.214)",
+            ),
+            Field::new(
+                "nearConventional",
+                Shape::Count,
+                "values near a conventional value (a multiple of 1/8)",
+            ),
+        ])),
+        "each suspect channel",
+    ),
+    SHARED_BY,
+];
 
 /// The rule.
 pub fn check(view: &PrimitiveView, _profile: &Profile) -> Option<Finding> {

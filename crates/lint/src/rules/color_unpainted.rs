@@ -2,9 +2,9 @@
 //! the mark of a mesh that was never painted (or an exporter's default white).
 
 use cel_profile::Profile;
-use cel_report::Finding;
+use cel_report::{Field, Finding, Shape};
 
-use super::{f, finding, num};
+use super::{f, finding, num, SHARED_BY};
 use crate::scan::VertexTally;
 use crate::PrimitiveView;
 
@@ -34,6 +34,16 @@ impl VertexTally for Tally {
         }
     }
 }
+
+/// The keys of the rule's `values`.
+pub(crate) const VALUES: &[Field] = &[
+    Field::new(
+        "rgba",
+        Shape::Tuple(4, &Shape::Number),
+        "the one RGBA every vertex carries",
+    ),
+    SHARED_BY,
+];
 
 /// The rule.
 pub fn check(view: &PrimitiveView, _profile: &Profile) -> Option<Finding> {

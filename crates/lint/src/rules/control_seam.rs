@@ -5,10 +5,36 @@
 //! tear (the outline opens), a warning when only R does (the shadow jumps).
 
 use cel_profile::{Channel, Profile};
-use cel_report::{Finding, Severity};
+use cel_report::{Field, Finding, Severity, Shape};
 
-use super::{f, finding, num};
+use super::{f, finding, num, SHARED_BY};
 use crate::PrimitiveView;
+
+/// The keys of the rule's `values`.
+pub(crate) const VALUES: &[Field] = &[
+    Field::new(
+        "channels",
+        Shape::Channels(&Shape::Object(&[
+            Field::new(
+                "corners",
+                Shape::Count,
+                "split corners whose copies disagree on the channel",
+            ),
+            Field::new(
+                "maxDifference",
+                Shape::Number,
+                "the largest difference between two copies of a corner",
+            ),
+        ])),
+        "each control the copies disagree on",
+    ),
+    Field::new(
+        "tolerance",
+        Shape::Number,
+        "the difference allowed (profile `tolerances.seam_value`)",
+    ),
+    SHARED_BY,
+];
 
 /// The rule.
 pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {

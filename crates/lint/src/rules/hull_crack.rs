@@ -4,10 +4,32 @@
 //! the split normals and cracks open at that hard edge (CONVENTIONS.md §4).
 
 use cel_profile::Profile;
-use cel_report::Finding;
+use cel_report::{Field, Finding, Shape};
 
-use super::{f, finding, num, split_corners};
+use super::{f, finding, num, split_corners, SHARED_BY};
 use crate::PrimitiveView;
+
+/// The keys of the rule's `values`.
+pub(crate) const VALUES: &[Field] = &[
+    Field::new(
+        "corners",
+        Shape::Count,
+        "split corners whose shading normals differ by more than the limit",
+    ),
+    Field::new(
+        "maxAngleDeg",
+        Shape::Number,
+        "the widest angle between the normals of one corner",
+    )
+    .unit("°"),
+    Field::new(
+        "limitDeg",
+        Shape::Number,
+        "the limit (profile `tolerances.hull_crack_angle_deg`)",
+    )
+    .unit("°"),
+    SHARED_BY,
+];
 
 /// The rule.
 pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {

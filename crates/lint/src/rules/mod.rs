@@ -1,7 +1,7 @@
 //! The rules, one per file, each a function from a prepared primitive to at
 //! most one finding (one finding per accessor per rule).
 
-use cel_report::Finding;
+use cel_report::{Field, Finding, Shape};
 
 use crate::scan::Flagged;
 use crate::PrimitiveView;
@@ -23,6 +23,25 @@ pub(crate) mod outline_open_border;
 pub(crate) mod outline_subpixel;
 pub(crate) mod texture_bleed;
 pub(crate) mod thickness_jump;
+
+/// The key every lint finding gains when its accessor is shared by several
+/// primitives (linted once, together).
+pub(crate) const SHARED_BY: Field = Field::new(
+    "sharedBy",
+    Shape::List(&Shape::Text),
+    "every primitive sharing the accessor, when more than one does",
+)
+.optional();
+
+/// The keys of the `values` of the surface-share rules (`ALWAYS_SHADOW`, `NO_OUTLINE`).
+pub(crate) const SHARE_VALUES: &[Field] = &[
+    Field::new(
+        "surfaceShare",
+        Shape::Share,
+        "the share of the primitive's surface (area-weighted) concerned",
+    ),
+    SHARED_BY,
+];
 
 /// A finding of `code` at its default severity.
 fn finding(code: &str, message: impl Into<String>) -> Finding {

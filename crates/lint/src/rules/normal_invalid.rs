@@ -4,11 +4,29 @@
 //! and the toon threshold N·L is undefined.
 
 use cel_profile::Profile;
-use cel_report::Finding;
+use cel_report::{Field, Finding, Shape};
 
-use super::finding;
+use super::{finding, SHARED_BY};
 use crate::view::usable_normal as usable;
 use crate::PrimitiveView;
+
+/// The keys of the rule's `values`.
+pub(crate) const VALUES: &[Field] = &[
+    Field::new(
+        "missing",
+        Shape::Bool,
+        "the primitive has no `NORMAL` (then the other keys are left out)",
+    )
+    .optional(),
+    Field::new(
+        "nonFinite",
+        Shape::Count,
+        "normals with a NaN or infinite component",
+    )
+    .optional(),
+    Field::new("zeroLength", Shape::Count, "normals of zero length").optional(),
+    SHARED_BY,
+];
 
 /// The rule.
 pub fn check(view: &PrimitiveView, _profile: &Profile) -> Option<Finding> {

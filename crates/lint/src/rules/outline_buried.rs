@@ -7,11 +7,33 @@
 //! is [`crate::burial`]'s.
 
 use cel_profile::Profile;
-use cel_report::Finding;
+use cel_report::{Field, Finding, Shape};
 
-use super::{f, finding, num};
+use super::{f, finding, num, SHARED_BY};
 use crate::burial::buried_vertices;
 use crate::PrimitiveView;
+
+/// The keys of the rule's `values`.
+pub(crate) const VALUES: &[Field] = &[
+    Field::new(
+        "maxZOffsetValue",
+        Shape::Number,
+        "the largest z-offset (B) on a buried vertex",
+    ),
+    Field::new(
+        "keepsLineBelow",
+        Shape::Number,
+        "a z-offset below this keeps the line in every target view",
+    ),
+    Field::new(
+        "zMax",
+        Shape::Number,
+        "the push of B = 1 (profile `outline.z_max`)",
+    )
+    .unit("m"),
+    Field::new("views", Shape::Count, "target views looked from"),
+    SHARED_BY,
+];
 
 /// The rule.
 pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {

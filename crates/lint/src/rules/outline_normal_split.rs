@@ -3,14 +3,35 @@
 //! coincident corner, else the hull still cracks where it was meant to close.
 
 use cel_profile::Profile;
-use cel_report::Finding;
+use cel_report::{Field, Finding, Shape};
 
-use super::{f, finding, num, split_corners};
+use super::{f, finding, num, split_corners, SHARED_BY};
 use crate::view::usable_normal as usable;
 use crate::PrimitiveView;
 
 /// Coincident outline normals may differ by this much (degrees), for float noise.
 const SAME_DIRECTION_DEG: f32 = 0.5;
+
+/// The keys of the rule's `values`.
+pub(crate) const VALUES: &[Field] = &[
+    Field::new(
+        "unusable",
+        Shape::Count,
+        "zero or non-finite `_OUTLINE_NORMAL` vectors",
+    ),
+    Field::new(
+        "splitCorners",
+        Shape::Count,
+        "coincident corners whose outline normals differ",
+    ),
+    Field::new(
+        "maxAngleDeg",
+        Shape::Number,
+        "the widest angle between the outline normals of one corner",
+    )
+    .unit("°"),
+    SHARED_BY,
+];
 
 /// The rule.
 pub fn check(view: &PrimitiveView, _profile: &Profile) -> Option<Finding> {

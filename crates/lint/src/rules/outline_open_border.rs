@@ -7,13 +7,30 @@
 //! accessor), which the preview's `findings` view paints.
 
 use cel_profile::Profile;
-use cel_report::{Finding, Location, LocationKind};
+use cel_report::{Field, Finding, Location, LocationKind, Shape};
 
-use super::{distance, f, finding, num};
+use super::{distance, f, finding, num, SHARED_BY};
 use crate::PrimitiveView;
 
 /// At most this many border edges are listed in the finding's values.
 pub const MAX_LISTED_EDGES: usize = 65_536;
+
+/// The keys of the rule's `values`.
+pub(crate) const VALUES: &[Field] = &[
+    Field::new(
+        "borderEdges",
+        Shape::Count,
+        "open border edges that carry an outline",
+    ),
+    Field::new("borderLength", Shape::Number, "their length in all").unit("m"),
+    Field::new(
+        "edges",
+        Shape::List(&Shape::Tuple(2, &Shape::Count)),
+        "the first of them, each as its two vertex indices",
+    ),
+    Field::new("edgesListed", Shape::Count, "how many `edges` lists"),
+    SHARED_BY,
+];
 
 /// The rule.
 pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {

@@ -16,9 +16,9 @@
 //! [`Profile::outline_subpixel_distance`] over them.
 
 use cel_profile::Profile;
-use cel_report::Finding;
+use cel_report::{Field, Finding, Shape};
 
-use super::{f, finding, num, Memo};
+use super::{f, finding, num, Memo, SHARED_BY};
 use crate::PrimitiveView;
 
 /// Thin vertices of `view` (indices of the primitive), split by kind.
@@ -95,6 +95,46 @@ fn thin_vertices(view: &PrimitiveView, width_px: &[f32], min_px: f32) -> Thin {
     }
     out
 }
+
+/// The keys of the rule's `values`.
+pub(crate) const VALUES: &[Field] = &[
+    Field::new(
+        "startsAtDistance",
+        Shape::OrNull(&Shape::Number),
+        "the camera distance from which the line is under `minPixels` (null: at every distance)",
+    )
+    .unit("m"),
+    Field::new(
+        "thinnestPixels",
+        Shape::Number,
+        "the thinnest outline at `farthestDistance`",
+    )
+    .unit("px"),
+    Field::new(
+        "farthestDistance",
+        Shape::Number,
+        "the farthest target distance",
+    )
+    .unit("m"),
+    Field::new(
+        "minPixels",
+        Shape::Number,
+        "the width asked for (profile `target.min_outline_pixels`)",
+    )
+    .unit("px"),
+    Field::new(
+        "wholeRuns",
+        Shape::Count,
+        "line runs that stay under `minPixels` along their whole length",
+    ),
+    Field::new("wholeRunVertices", Shape::Count, "vertices of those runs"),
+    Field::new(
+        "lowVertices",
+        Shape::Count,
+        "vertices of wider lines that hold a low thickness without tapering to 0",
+    ),
+    SHARED_BY,
+];
 
 /// The rule.
 pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {

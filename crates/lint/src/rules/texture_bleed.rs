@@ -5,7 +5,7 @@
 //! happens and the gutter the highest level read needs.
 
 use cel_profile::Profile;
-use cel_report::{Location, LocationKind, Sample};
+use cel_report::{Field, Location, LocationKind, Sample, Shape};
 use cel_scene::Scene;
 
 use super::finding;
@@ -71,6 +71,36 @@ fn report(b: &PrimitiveBleed) -> Option<cel_report::Finding> {
         .with_hint(hint),
     )
 }
+
+/// The keys of the rule's `values`.
+pub(crate) const VALUES: &[Field] = &[
+    Field::new(
+        "textures",
+        Shape::List(&Shape::Text),
+        "the textures it bleeds in (`/textures/N`, or a sidecar file), sorted",
+    ),
+    Field::new(
+        "meets",
+        Shape::List(&Shape::Text),
+        "the primitives whose islands it meets, sorted (its own pointer for two islands of itself)",
+    ),
+    Field::new(
+        "mipLevel",
+        Shape::Count,
+        "the lowest mip level where it bleeds",
+    ),
+    Field::new(
+        "gutterTexels",
+        Shape::Count,
+        "the gutter the highest level read needs",
+    )
+    .unit("texels"),
+    Field::new(
+        "acrossEdge",
+        Shape::Bool,
+        "some bleed wraps across the texture's edge (REPEAT)",
+    ),
+];
 
 /// Runs the rule over `scene`.
 pub(crate) fn check(scene: &Scene, profile: &Profile) -> SceneOutcome {

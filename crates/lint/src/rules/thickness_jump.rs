@@ -9,10 +9,40 @@
 //! coincident-corner distance are split corners, which `CONTROL_SEAM` judges.
 
 use cel_profile::{LengthUnit, Profile};
-use cel_report::{Finding, Location, LocationKind};
+use cel_report::{Field, Finding, Location, LocationKind, Shape};
 
-use super::{distance, f, finding, num};
+use super::{distance, f, finding, num, SHARED_BY};
 use crate::PrimitiveView;
+
+/// The keys of the rule's `values`.
+pub(crate) const VALUES: &[Field] = &[
+    Field::new(
+        "maxChangePerLength",
+        Shape::Number,
+        "the largest change of the thickness per unit of `per` along an edge",
+    ),
+    Field::new(
+        "maxStep",
+        Shape::Number,
+        "the largest change of the thickness across one edge",
+    ),
+    Field::new(
+        "tolerance",
+        Shape::Number,
+        "the change per unit allowed (profile `tolerances.thickness_jump`)",
+    ),
+    Field::new(
+        "per",
+        Shape::OneOf(&["target_pixel", "world_unit"]),
+        "the unit of length (profile `tolerances.thickness_jump_per`)",
+    ),
+    Field::new(
+        "firstEdges",
+        Shape::List(&Shape::Tuple(2, &Shape::Count)),
+        "the first edges over the tolerance, each as its two vertex indices",
+    ),
+    SHARED_BY,
+];
 
 /// The rule.
 pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {

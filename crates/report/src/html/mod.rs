@@ -12,7 +12,7 @@
 //! use cel_report::html::{page, Checked, ModelPage};
 //! use cel_report::{Finding, Report, Rule, Severity};
 //! let rules = [Rule { code: "COLOR_MISSING", default_severity: Severity::Error,
-//!     summary: "no COLOR_0", explanation: "The shader reads white.", check: () }];
+//!     summary: "no COLOR_0", explanation: "The shader reads white.", values: &[], check: () }];
 //! let mut report = Report::new("m.gltf");
 //! report.push(Finding::new("COLOR_MISSING", Severity::Error, "no COLOR_0")
 //!     .at_pointer("/meshes/0/primitives/0/attributes/COLOR_0"));
@@ -360,6 +360,7 @@ mod tests {
             default_severity: Severity::Error,
             summary: "split corners disagree",
             explanation: "Weld the `COLOR_0` values.",
+            values: &[],
             check: (),
         },
         Rule {
@@ -367,6 +368,7 @@ mod tests {
             default_severity: Severity::Warning,
             summary: "too thin",
             explanation: "Raise A.",
+            values: &[],
             check: (),
         },
     ];

@@ -1,6 +1,7 @@
 //! JSON in the shape of the Khronos glTF-Validator report
 //! (`uri`, `issues{numErrors, numWarnings, numInfos, numHints, messages, truncated}`, `info`),
-//! each message carrying celkit's `location`, `values` and `hint` as added fields.
+//! each message carrying celkit's `location`, `values` and `hint` as added fields,
+//! and each report celkit's [`crate::SCHEMA_VERSION`] as `schemaVersion`.
 //! A run prints an array of these, one per input in input order, whatever
 //! the number of inputs, so a pipeline parses one shape.
 
@@ -36,6 +37,7 @@ pub fn report_json(report: &Report, tool: &str) -> Value {
         })
         .collect();
     j!({
+        "schemaVersion": crate::SCHEMA_VERSION,
         "uri": report.uri,
         "validatorVersion": format!("{tool} {}", env!("CARGO_PKG_VERSION")),
         "issues": {
@@ -70,6 +72,11 @@ mod tests {
                 .with_hint("h"),
         );
         let v = report_json(&r, "celkit");
+        assert_eq!(v["schemaVersion"], crate::SCHEMA_VERSION);
+        assert_eq!(
+            v.as_object().unwrap().keys().next().unwrap(),
+            "schemaVersion"
+        );
         assert_eq!(v["uri"], "a.gltf");
         assert_eq!(v["issues"]["numWarnings"], 1);
         assert_eq!(v["issues"]["numErrors"], 0);

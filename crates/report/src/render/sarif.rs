@@ -123,6 +123,7 @@ mod tests {
         default_severity: Severity::Error,
         summary: "s",
         explanation: "e",
+        values: &[],
         check: (),
     }];
 

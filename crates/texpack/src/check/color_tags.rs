@@ -2,10 +2,25 @@
 //! chunk that makes an importer treat its channels as sRGB colour: `sRGB`,
 //! `iCCP`, or `gAMA` with a gamma other than 1 (PNG spec §11.3.3).
 
-use cel_report::Finding;
+use cel_report::{Field, Finding, Shape};
 
 use super::{codes, rules, CheckInput};
 use crate::ColorTags;
+
+/// The keys of the rule's `values`.
+pub(crate) const VALUES: &[Field] = &[
+    Field::new("srgb", Shape::Bool, "the file has an `sRGB` chunk"),
+    Field::new(
+        "iccp",
+        Shape::Bool,
+        "the file has an `iCCP` chunk (an embedded ICC profile)",
+    ),
+    Field::new(
+        "gamma",
+        Shape::OrNull(&Shape::Number),
+        "the gamma of its `gAMA` chunk (null: none)",
+    ),
+];
 
 /// The finding, if the file carries any such chunk.
 pub fn check(input: &CheckInput) -> Option<Finding> {

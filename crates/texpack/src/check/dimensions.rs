@@ -1,9 +1,15 @@
 //! Rule `TEX_NOT_POWER_OF_TWO`: width and height should be powers of two,
 //! for full mipmap chains and block compression without an import rescale.
 
-use cel_report::Finding;
+use cel_report::{Field, Finding, Shape};
 
 use super::{codes, rules, CheckInput};
+
+/// The keys of the rule's `values`.
+pub(crate) const VALUES: &[Field] = &[
+    Field::new("width", Shape::Count, "the texture's width").unit("texels"),
+    Field::new("height", Shape::Count, "the texture's height").unit("texels"),
+];
 
 /// The finding, if either side of the texture is not a power of two.
 pub fn check(input: &CheckInput) -> Option<Finding> {

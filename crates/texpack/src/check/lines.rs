@@ -3,9 +3,29 @@
 //! its values.
 
 use cel_ink::{FULL_INK_UP_TO, INK_BELOW, PAPER_FROM};
-use cel_report::{Finding, Location};
+use cel_report::{Field, Finding, Location, Shape};
 
 use super::{first_texel, rules};
+
+/// The keys of the `values` of every line rule.
+pub(crate) const VALUES: &[Field] = &[
+    Field::new(
+        "channel",
+        Shape::OneOf(&["r", "g", "b", "a"]),
+        "the channel of the texture",
+    ),
+    Field::new(
+        "inkBelow",
+        Shape::Number,
+        "a texel below this is ink (1 is paper, 0 full ink)",
+    ),
+    Field::new("paperFrom", Shape::Number, "a texel from this up is paper"),
+    Field::new(
+        "fullInkUpTo",
+        Shape::Number,
+        "a texel up to this is full ink",
+    ),
+];
 
 /// A line finding for channel `ch`: `what` says what the places are.
 pub fn finding(code: &str, ch: char, what: &str, location: Location, hint: &str) -> Finding {
@@ -21,7 +41,7 @@ pub fn finding(code: &str, ch: char, what: &str, location: Location, hint: &str)
     )
     .with_values(serde_json::json!({
         "channel": ch.to_string(),
-        "ink_below": INK_BELOW, "paper_from": PAPER_FROM, "full_ink_up_to": FULL_INK_UP_TO,
+        "inkBelow": INK_BELOW, "paperFrom": PAPER_FROM, "fullInkUpTo": FULL_INK_UP_TO,
     }))
     .with_hint(hint)
     .with_location(location)

@@ -1,9 +1,24 @@
 //! Rule `TEX_MISSING_CHANNEL`: the preset reads a channel the file does not
 //! have, and gives no constant for it.
 
-use cel_report::Finding;
+use cel_report::{Field, Finding, Shape};
 
 use super::{codes, rules, ChannelView, Marks};
+
+/// The keys of the rule's `values`.
+pub(crate) const VALUES: &[Field] = &[
+    Field::new(
+        "channel",
+        Shape::OneOf(&["r", "g", "b", "a"]),
+        "the channel of the texture",
+    ),
+    Field::new(
+        "slot",
+        Shape::Text,
+        "the preset's name for what the channel holds",
+    ),
+    Field::new("channels", Shape::Count, "the channels the file has"),
+];
 
 /// The finding, if the channel is missing and the slot has no constant.
 pub fn check(view: &ChannelView, _marks: &mut Marks) -> Option<Finding> {

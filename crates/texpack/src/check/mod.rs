@@ -19,7 +19,7 @@ mod testing;
 
 use cel_ink::InkMap;
 use cel_profile::Profile;
-use cel_report::{Location, LocationKind, Report};
+use cel_report::{Field, Location, LocationKind, Report, Shape};
 
 use crate::preset::{Preset, Role, Slot, Source};
 use crate::{Decoded, Plane};
@@ -167,6 +167,21 @@ impl<'a> ChannelView<'a> {
         }
     }
 }
+
+/// The keys of a texture check report's `info`.
+pub const INFO: &[Field] = &[
+    Field::new("width", Shape::Count, "the texture's width").unit("texels"),
+    Field::new("height", Shape::Count, "the texture's height").unit("texels"),
+    Field::new("preset", Shape::Text, "the preset's name"),
+    Field::new("bitDepth", Shape::Count, "bits per sample, 8 or 16"),
+    Field::new("channels", Shape::Count, "channels in the file"),
+    Field::new(
+        "shadowThreshold",
+        Shape::Object(shadow_share::SHARES),
+        "the shares of the preset's shadow-threshold channel (left out without one)",
+    )
+    .optional(),
+];
 
 /// Runs every texture rule of [`RULES`]: the texture rules, then channel by
 /// channel the channel rules. The report holds the findings in that order,

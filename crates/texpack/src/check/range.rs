@@ -2,9 +2,38 @@
 //! declared range, with half a sample step of slack for quantisation. One
 //! finding per channel, listing the texels.
 
-use cel_report::Finding;
+use cel_report::{Field, Finding, Shape};
 
 use super::{codes, first_texel, rules, texel_location, ChannelView, Marks};
+
+/// The keys of the rule's `values`.
+pub(crate) const VALUES: &[Field] = &[
+    Field::new(
+        "channel",
+        Shape::OneOf(&["r", "g", "b", "a"]),
+        "the channel of the texture",
+    ),
+    Field::new(
+        "slot",
+        Shape::Text,
+        "the preset's name for what the channel holds",
+    ),
+    Field::new(
+        "range",
+        Shape::Tuple(2, &Shape::Number),
+        "the range the preset declares for the slot",
+    ),
+    Field::new(
+        "minSeen",
+        Shape::Number,
+        "the smallest value outside the range",
+    ),
+    Field::new(
+        "maxSeen",
+        Shape::Number,
+        "the largest value outside the range",
+    ),
+];
 
 /// The finding for the channel, if any value is out of its slot's range.
 pub fn check(view: &ChannelView, marks: &mut Marks) -> Option<Finding> {
@@ -40,7 +69,7 @@ pub fn check(view: &ChannelView, marks: &mut Marks) -> Option<Finding> {
         )
         .with_values(serde_json::json!({
             "channel": ch.to_string(), "slot": slot.name, "range": [lo, hi],
-            "min_seen": min, "max_seen": max,
+            "minSeen": min, "maxSeen": max,
         }))
         .with_hint(
             "check that the right map is in this channel and that it was not colour-converted",

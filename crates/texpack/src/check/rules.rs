@@ -4,7 +4,7 @@
 use cel_report::{Finding, Rule, Severity};
 
 use super::{
-    color_tags, dimensions, line_diagonal, line_isolated, line_thin, missing_channel, range,
+    color_tags, dimensions, line_diagonal, line_isolated, line_thin, lines, missing_channel, range,
     shadow_share, ChannelView, CheckInput, Marks,
 };
 
@@ -52,6 +52,8 @@ pub const RULES: &[Rule<TexCheck>] = &[
         summary: "width or height is not a power of two",
         explanation: "Mipmap chains and block compression want power-of-two sizes; some engines \
                       rescale other sizes on import, which blurs data and moves line texels.",
+        values: dimensions::VALUES,
+
         check: TexCheck::Texture(dimensions::check),
     },
     Rule {
@@ -61,6 +63,8 @@ pub const RULES: &[Rule<TexCheck>] = &[
         explanation: "Image tools and some engine importers read sRGB, iCCP and gAMA chunks and \
                       then treat the channels as sRGB colour, turning the standard 0.5 into \
                       about 0.214. Re-save without the chunk (celkit pack writes none).",
+        values: color_tags::VALUES,
+
         check: TexCheck::Texture(color_tags::check),
     },
     Rule {
@@ -69,6 +73,8 @@ pub const RULES: &[Rule<TexCheck>] = &[
         summary: "a channel the preset needs is not in the file",
         explanation: "An RGB file read as RGBA gives A = 1 everywhere: for the ilm that means no \
                       inner lines at all. Save the texture as RGBA.",
+        values: missing_channel::VALUES,
+
         check: TexCheck::Channel(missing_channel::check),
     },
     Rule {
@@ -78,6 +84,8 @@ pub const RULES: &[Rule<TexCheck>] = &[
         explanation: "Each preset slot declares the range its values live in (an opaque alpha \
                       is exactly 1). Values outside it are usually the wrong map in the slot \
                       or a channel that was colour-converted.",
+        values: range::VALUES,
+
         check: TexCheck::Channel(range::check),
     },
     Rule {
@@ -88,6 +96,8 @@ pub const RULES: &[Rule<TexCheck>] = &[
                       texel in shadow for every light direction and a high one lights it for \
                       every direction. Both are legitimate paint, but large shares are worth \
                       knowing; the overlay shows where.",
+        values: shadow_share::SHARES,
+
         check: TexCheck::Channel(shadow_share::check),
     },
     Rule {
@@ -97,6 +107,8 @@ pub const RULES: &[Rule<TexCheck>] = &[
         explanation: "Motomura lines are horizontal and vertical texel runs; a diagonal staircase \
                       shows its square texels when magnified (CONVENTIONS §6). Draw the line \
                       straight in the texture and bend it with the UV layout instead.",
+        values: lines::VALUES,
+
         check: TexCheck::Channel(line_diagonal::check),
     },
     Rule {
@@ -106,6 +118,8 @@ pub const RULES: &[Rule<TexCheck>] = &[
         explanation: "A line under one texel wide is stored as pale, anti-aliased texels. \
                       Bilinear filtering then fades and breaks it; a Motomura line is at least \
                       one full-ink texel wide and gets its weight from the UV layout.",
+        values: lines::VALUES,
+
         check: TexCheck::Channel(line_thin::check),
     },
     Rule {
@@ -114,6 +128,8 @@ pub const RULES: &[Rule<TexCheck>] = &[
         summary: "an ink texel with no ink among its eight neighbours",
         explanation: "A single texel shows its square shape when magnified and is usually a \
                       stray brush mark. Remove it, or extend it into a straight run.",
+        values: lines::VALUES,
+
         check: TexCheck::Channel(line_isolated::check),
     },
 ];

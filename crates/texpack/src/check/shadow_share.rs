@@ -5,10 +5,40 @@
 //! the shares also go into the report's `info.shadowThreshold`.
 
 use cel_profile::Profile;
-use cel_report::Finding;
+use cel_report::{Field, Finding, Shape};
 use serde_json::{json, Value};
 
 use super::{codes, first_texel, rules, texel_location, ChannelView, Marks};
+
+/// The keys of the shares (the rule's `values`, and the report's
+/// `info.shadowThreshold`).
+pub const SHARES: &[Field] = &[
+    Field::new(
+        "channel",
+        Shape::OneOf(&["r", "g", "b", "a"]),
+        "the channel of the texture",
+    ),
+    Field::new(
+        "permanentShadowTexels",
+        Shape::Count,
+        "texels in shadow for every light direction",
+    ),
+    Field::new(
+        "alwaysLitTexels",
+        Shape::Count,
+        "texels lit for every light direction",
+    ),
+    Field::new(
+        "permanentShadowShare",
+        Shape::Share,
+        "their share of the texture, to four decimals",
+    ),
+    Field::new(
+        "alwaysLitShare",
+        Shape::Share,
+        "their share of the texture, to four decimals",
+    ),
+];
 
 /// Which texels of a shadow-threshold channel are in shadow for every
 /// light, and which are lit for every light.

@@ -7,6 +7,7 @@ use std::process::ExitCode;
 use anyhow::{anyhow, bail, Result};
 use cel_profile::{Channel, Profile};
 use cel_scene::{AttributeEdit, Scene};
+use serde_json::{json, Value};
 
 use crate::limits::MemoryArg;
 use crate::{common, guard, models};
@@ -22,6 +23,9 @@ pub struct InOut {
     /// Allow writing over the input (also the default output when -o is left out).
     #[arg(long)]
     overwrite: bool,
+    /// Summary format: human (lines on stderr) or json (a document on stdout).
+    #[arg(long, default_value = "human", value_parser = ["human", "json"])]
+    format: String,
     #[command(flatten)]
     root: models::RootArg,
     #[command(flatten)]
@@ -40,6 +44,16 @@ impl InOut {
         Ok(out)
     }
 
+    /// Under `--format json`, prints the summary of bake `kind` on stdout.
+    fn summarise(&self, kind: &str, baked: &Baked) -> Result<()> {
+        if self.format != "json" {
+            return Ok(());
+        }
+        let mut text = serde_json::to_string_pretty(&baked.json(kind, &self.input))?;
+        text.push('\n');
+        common::emit(None, &text)
+    }
+
     fn loader(&self) -> Result<models::ModelLoader> {
         Ok(
             models::ModelLoader::new(&self.root, std::slice::from_ref(&self.input))?
@@ -54,7 +68,7 @@ pub enum Command {
     /// Write `_OUTLINE_NORMAL`: for each position, the angle-weighted average of the normals
     /// of its coincident corners, so the inverted hull stays closed at hard edges.
     #[command(
-        after_help = "Example:\n  celkit bake outline-normals character.gltf -o character_outline.gltf"
+        after_help = "Examples:\n  celkit bake outline-normals character.gltf -o character_outline.gltf\n  celkit bake outline-normals character.gltf -o character_outline.gltf --format json"
     )]
     OutlineNormals {
         /// Input and output.
@@ -83,46 +97,107 @@ fn parse_channel(text: &str) -> Result<Channel, String> {
     Channel::parse(text).ok_or_else(|| format!("`{text}` is not a channel (use R, G, B or A)"))
 }
 
-/// Bakes outline normals from `input` into `out`; returns how many primitives got one.
+/// One attribute a bake wrote.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Edited {
+    /// The primitive's JSON pointer.
+    pub primitive: String,
+    /// The attribute written (`_OUTLINE_NORMAL`, `COLOR_0`).
+    pub attribute: String,
+    /// The channels converted (fix-srgb); empty for a whole new attribute.
+    pub channels: Vec<Channel>,
+}
+
+/// What a bake did: the files it wrote and the attributes it changed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Baked {
+    /// The files written, in the order they were written (the document last).
+    pub written: Vec<PathBuf>,
+    /// One entry per changed primitive, in document order.
+    pub edited: Vec<Edited>,
+}
+
+impl Baked {
+    /// One line per changed primitive, for people.
+    pub fn lines(&self) -> Vec<String> {
+        self.edited
+            .iter()
+            .map(|e| {
+                let letters: String = e.channels.iter().map(|c| c.letter()).collect();
+                if letters.is_empty() {
+                    format!("{}: {}", e.primitive, e.attribute)
+                } else {
+                    format!("{}: {} channels {letters}", e.primitive, e.attribute)
+                }
+            })
+            .collect()
+    }
+
+    /// The `--format json` summary of bake `kind` of `input`.
+    pub fn json(&self, kind: &str, input: &Path) -> Value {
+        let path = |p: &Path| p.display().to_string();
+        json!({
+            "schemaVersion": cel_report::SCHEMA_VERSION,
+            "bake": kind,
+            "input": path(input),
+            "output": self.written.last().map(|p| path(p)),
+            "written": self.written.iter().map(|p| path(p)).collect::<Vec<_>>(),
+            "edited": self.edited.iter().map(|e| {
+                let mut entry = json!({ "primitive": e.primitive, "attribute": e.attribute });
+                if !e.channels.is_empty() {
+                    entry["channels"] = json!(e.channels.iter().map(|c| c.letter().to_string()).collect::<Vec<_>>());
+                }
+                entry
+            }).collect::<Vec<_>>(),
+        })
+    }
+}
+
+/// Bakes outline normals from `input` into `out`.
 pub fn outline_normals(
     loader: &models::ModelLoader,
     input: &Path,
     out: &Path,
     profile: &Profile,
-) -> Result<usize> {
+) -> Result<Baked> {
     let scene = loader.load(input)?;
     let edits = cel_lint::fix::bake_outline_normals(&scene, profile);
-    save(&scene, &edits, out)?;
-    Ok(edits.len())
+    let edited = edits.iter().map(|e| edited(e, Vec::new())).collect();
+    save(&scene, &edits, out, edited)
 }
 
-/// Repairs sRGB-mangled channels from `input` into `out`; returns one line
-/// per changed primitive.
+/// Repairs sRGB-mangled channels from `input` into `out`.
 pub fn fix_srgb(
     loader: &models::ModelLoader,
     input: &Path,
     out: &Path,
     channels: Option<&[Channel]>,
-) -> Result<Vec<String>> {
+) -> Result<Baked> {
     let scene = loader.load(input)?;
     let repairs = cel_lint::fix::fix_srgb(&scene, channels);
     let edits: Vec<AttributeEdit> = repairs.iter().map(|r| r.edit.clone()).collect();
-    save(&scene, &edits, out)?;
-    Ok(repairs
+    let edited = repairs
         .iter()
-        .map(|r| {
-            let letters: String = r.channels.iter().map(|c| c.letter()).collect();
-            format!(
-                "/meshes/{}/primitives/{}: {} channels {letters}",
-                r.edit.mesh, r.edit.primitive, r.edit.name
-            )
-        })
-        .collect())
+        .map(|r| edited(&r.edit, r.channels.clone()))
+        .collect();
+    save(&scene, &edits, out, edited)
 }
 
-fn save(scene: &Scene, edits: &[AttributeEdit], out: &Path) -> Result<()> {
+fn edited(edit: &AttributeEdit, channels: Vec<Channel>) -> Edited {
+    Edited {
+        primitive: format!("/meshes/{}/primitives/{}", edit.mesh, edit.primitive),
+        attribute: edit.name.clone(),
+        channels,
+    }
+}
+
+fn save(scene: &Scene, edits: &[AttributeEdit], out: &Path, edited: Vec<Edited>) -> Result<Baked> {
     let plan = scene.save_plan(edits, out).map_err(|e| anyhow!(e))?;
-    common::write_plan(&plan)
+    common::write_plan(&plan)?;
+    Ok(Baked {
+        written: plan.paths().map(Path::to_path_buf).collect(),
+        edited,
+    })
 }
 
 /// Runs the command.
@@ -132,24 +207,27 @@ pub fn run(cmd: Command) -> Result<ExitCode> {
             let profile = Profile::resolve(&name).map_err(|e| anyhow!("--profile: {e}"))?;
             guard::reading_if_file(&name);
             let out = io.output()?;
-            let n = outline_normals(&io.loader()?, &io.input, &out, &profile)?;
+            let baked = outline_normals(&io.loader()?, &io.input, &out, &profile)?;
             log!(
-                "celkit: wrote _OUTLINE_NORMAL on {n} primitive(s) to {}",
+                "celkit: wrote _OUTLINE_NORMAL on {} primitive(s) to {}",
+                baked.edited.len(),
                 out.display()
             );
+            io.summarise("outline-normals", &baked)?;
         }
         Command::FixSrgb { io, channels } => {
             let out = io.output()?;
-            let changed = fix_srgb(&io.loader()?, &io.input, &out, channels.as_deref())?;
-            if changed.is_empty() {
+            let baked = fix_srgb(&io.loader()?, &io.input, &out, channels.as_deref())?;
+            if baked.edited.is_empty() {
                 log!(
                     "celkit: nothing to convert; wrote {} unchanged",
                     out.display()
                 );
             }
-            for line in changed {
+            for line in baked.lines() {
                 log!("celkit: converted {line}");
             }
+            io.summarise("fix-srgb", &baked)?;
         }
     }
     Ok(ExitCode::SUCCESS)

@@ -19,7 +19,7 @@ use crate::models::{ModelLoader, RootArg};
 pub enum InfoFormat {
     /// Indented text for people.
     Human,
-    /// One JSON document: `{"assets": [...]}`, in input order.
+    /// One JSON document: `{"schemaVersion": 1, "assets": [...]}`, in input order.
     Json,
 }
 
@@ -196,6 +196,12 @@ fn texture_text(v: &Value) -> String {
     s
 }
 
+/// The JSON document of `celkit info --format json`: the schema version and
+/// the descriptions (or read errors) of the assets, in input order.
+pub fn document(assets: Vec<Value>) -> Value {
+    json!({ "schemaVersion": cel_report::SCHEMA_VERSION, "assets": assets })
+}
+
 /// The human text for one description.
 pub fn human(d: &Value) -> String {
     let mut out = String::new();
@@ -357,7 +363,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
         }
     }
     if args.format == InfoFormat::Json {
-        text = serde_json::to_string_pretty(&json!({ "assets": entries }))?;
+        text = serde_json::to_string_pretty(&document(entries))?;
         text.push('\n');
     }
     emit(None, &text)?;

@@ -182,8 +182,9 @@ fn strip(args: StripArgs) -> Result<ExitCode> {
     let built = build_strips(&args.curves, &args.output, &profile, &root)?;
     let text = if args.format == "json" {
         let mut t = serde_json::to_string_pretty(&serde_json::json!({
+            "schemaVersion": cel_report::SCHEMA_VERSION,
             "output": args.output.display().to_string(),
-            "tolerance_world": built.tolerance,
+            "toleranceWorld": built.tolerance,
             "meshes": built.summary,
         }))?;
         t.push('\n');

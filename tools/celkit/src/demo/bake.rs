@@ -21,7 +21,7 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
     let outlined = paths.output("character_mistakes_outline.gltf");
     outline_normals(&paths.loader, &input, &outlined, &profile)?;
     let baked = paths.output("character_mistakes_baked.gltf");
-    for line in fix_srgb(&paths.loader, &outlined, &baked, None)? {
+    for line in fix_srgb(&paths.loader, &outlined, &baked, None)?.lines() {
         log!("bake fix-srgb: converted {line}");
     }
     let (after, mut written) = lint_and_write(paths, &baked)?;
