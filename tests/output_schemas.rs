@@ -3,8 +3,8 @@
 //! four checkers' reports, `lines strip`, both bakes and `--version`, run on
 //! the bundled samples, on inputs made to fire every rule the samples do not
 //! (so each rule's `values` is validated against its declared keys), on an
-//! unreadable input, and on the shared third-party assets. The checkers'
-//! schemas are generated from their rule tables; a test fails when the
+//! unreadable input, and on the shared third-party assets; and the
+//! committed benchmark CSVs, row by row. The checkers' schemas are generated from their rule tables; a test fails when the
 //! committed files are stale (`CELKIT_BLESS=1` rewrites them), and the
 //! schemas are closed: an undocumented key or code fails validation.
 
@@ -557,6 +557,16 @@ fn outputs_on_the_shared_assets_conform() {
     // Most of these models have no line texture: those reports are their error.
     let lines = run(&["lines", "check"], &[0, 1, 2], "lines-check.schema.json");
     assert_eq!(lines.as_array().unwrap().len(), files.len());
+    // Their textures, read as ilm and as ORM textures.
+    for preset in ["ggxrd-ilm", "orm"] {
+        let textures = conforming(
+            &models,
+            &["texcheck", ".", "--preset", preset, "--format", "json"],
+            &[0, 1, 2],
+            "texcheck.schema.json",
+        );
+        assert!(textures.as_array().unwrap().len() >= 10, "{preset}");
+    }
 }
 
 /// Every `*.csv` below `dir`, sorted.

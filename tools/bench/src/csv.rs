@@ -129,8 +129,9 @@ pub const PACK_COMPRESSION: Kind = Kind {
     columns: &["level", "size", "encode_ms", "bytes"],
 };
 
-/// Every kind.
-pub const ALL: &[Kind] = &[
+/// Every kind (the writers name theirs; the test checks them all).
+#[cfg(test)]
+const ALL: &[Kind] = &[
     ACCURACY,
     LINES,
     LOAD,

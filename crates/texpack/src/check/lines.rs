@@ -9,11 +9,7 @@ use super::{first_texel, rules};
 
 /// The keys of the `values` of every line rule.
 pub(crate) const VALUES: &[Field] = &[
-    Field::new(
-        "channel",
-        Shape::OneOf(&["r", "g", "b", "a"]),
-        "the channel of the texture",
-    ),
+    super::CHANNEL_KEY,
     Field::new(
         "inkBelow",
         Shape::Number,

@@ -7,16 +7,8 @@ use super::{codes, rules, ChannelView, Marks};
 
 /// The keys of the rule's `values`.
 pub(crate) const VALUES: &[Field] = &[
-    Field::new(
-        "channel",
-        Shape::OneOf(&["r", "g", "b", "a"]),
-        "the channel of the texture",
-    ),
-    Field::new(
-        "slot",
-        Shape::Text,
-        "the preset's name for what the channel holds",
-    ),
+    super::CHANNEL_KEY,
+    super::SLOT_KEY,
     Field::new("channels", Shape::Count, "the channels the file has"),
 ];
 

@@ -168,6 +168,20 @@ impl<'a> ChannelView<'a> {
     }
 }
 
+/// The `channel` key of a channel rule's `values`.
+pub(crate) const CHANNEL_KEY: Field = Field::new(
+    "channel",
+    Shape::OneOf(&["r", "g", "b", "a"]),
+    "the channel of the texture",
+);
+
+/// The `slot` key of a channel rule's `values`.
+pub(crate) const SLOT_KEY: Field = Field::new(
+    "slot",
+    Shape::Text,
+    "the preset's name for what the channel holds",
+);
+
 /// The keys of a texture check report's `info`.
 pub const INFO: &[Field] = &[
     Field::new("width", Shape::Count, "the texture's width").unit("texels"),

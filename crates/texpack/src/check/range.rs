@@ -8,16 +8,8 @@ use super::{codes, first_texel, rules, texel_location, ChannelView, Marks};
 
 /// The keys of the rule's `values`.
 pub(crate) const VALUES: &[Field] = &[
-    Field::new(
-        "channel",
-        Shape::OneOf(&["r", "g", "b", "a"]),
-        "the channel of the texture",
-    ),
-    Field::new(
-        "slot",
-        Shape::Text,
-        "the preset's name for what the channel holds",
-    ),
+    super::CHANNEL_KEY,
+    super::SLOT_KEY,
     Field::new(
         "range",
         Shape::Tuple(2, &Shape::Number),

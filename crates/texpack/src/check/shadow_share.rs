@@ -13,11 +13,7 @@ use super::{codes, first_texel, rules, texel_location, ChannelView, Marks};
 /// The keys of the shares (the rule's `values`, and the report's
 /// `info.shadowThreshold`).
 pub const SHARES: &[Field] = &[
-    Field::new(
-        "channel",
-        Shape::OneOf(&["r", "g", "b", "a"]),
-        "the channel of the texture",
-    ),
+    super::CHANNEL_KEY,
     Field::new(
         "permanentShadowTexels",
         Shape::Count,
