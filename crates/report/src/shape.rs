@@ -80,8 +80,8 @@ impl Field {
     }
 }
 
-/// The channel letters a [`Shape::Channels`] object may use.
-const CHANNELS: [&str; 4] = ["R", "G", "B", "A"];
+/// The keys a [`Shape::Channels`] object may use: the channel letters.
+const CHANNEL_KEYS: &str = "^[RGBA]$";
 
 impl Shape {
     /// The JSON Schema (draft 2020-12) of a value of this shape; every
@@ -99,18 +99,12 @@ impl Shape {
                 "type": "array", "items": item.schema(), "minItems": n, "maxItems": n
             }),
             Shape::Object(fields) => fields_schema(fields),
-            Shape::Channels(item) => {
-                let properties: Map<String, Value> = CHANNELS
-                    .iter()
-                    .map(|c| (c.to_string(), item.schema()))
-                    .collect();
-                json!({
-                    "type": "object",
-                    "properties": properties,
-                    "additionalProperties": false,
-                    "minProperties": 1
-                })
-            }
+            Shape::Channels(item) => json!({
+                "type": "object",
+                "patternProperties": { CHANNEL_KEYS: item.schema() },
+                "additionalProperties": false,
+                "minProperties": 1
+            }),
             Shape::Either(shapes) => {
                 json!({"anyOf": shapes.iter().map(Shape::schema).collect::<Vec<_>>()})
             }
@@ -272,7 +266,7 @@ mod tests {
         let schema = fields_schema(VALUES);
         assert_eq!(schema["additionalProperties"], false);
         assert_eq!(schema["required"], json!(["channels", "texel", "largest"]));
-        let range = &schema["properties"]["channels"]["properties"]["A"];
+        let range = &schema["properties"]["channels"]["patternProperties"]["^[RGBA]$"];
         assert_eq!(range["required"], json!(["min"]));
         assert_eq!(range["additionalProperties"], false);
         assert_eq!(schema["properties"]["texel"]["maxItems"], 2);
