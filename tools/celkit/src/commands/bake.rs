@@ -7,10 +7,13 @@ use std::process::ExitCode;
 use anyhow::{anyhow, bail, Result};
 use cel_profile::{Channel, Profile};
 use cel_scene::{AttributeEdit, Scene};
-use serde_json::{json, Value};
 
 use crate::limits::MemoryArg;
 use crate::{common, guard, models};
+
+mod summary;
+
+pub use summary::{Baked, Edited};
 
 /// Input, output, overwrite and root flags every bake shares.
 #[derive(clap::Args)]
@@ -95,62 +98,6 @@ pub enum Command {
 
 fn parse_channel(text: &str) -> Result<Channel, String> {
     Channel::parse(text).ok_or_else(|| format!("`{text}` is not a channel (use R, G, B or A)"))
-}
-
-/// One attribute a bake wrote.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Edited {
-    /// The primitive's JSON pointer.
-    pub primitive: String,
-    /// The attribute written (`_OUTLINE_NORMAL`, `COLOR_0`).
-    pub attribute: String,
-    /// The channels converted (fix-srgb); empty for a whole new attribute.
-    pub channels: Vec<Channel>,
-}
-
-/// What a bake did: the files it wrote and the attributes it changed.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Baked {
-    /// The files written, in the order they were written (the document last).
-    pub written: Vec<PathBuf>,
-    /// One entry per changed primitive, in document order.
-    pub edited: Vec<Edited>,
-}
-
-impl Baked {
-    /// One line per changed primitive, for people.
-    pub fn lines(&self) -> Vec<String> {
-        self.edited
-            .iter()
-            .map(|e| {
-                let letters: String = e.channels.iter().map(|c| c.letter()).collect();
-                if letters.is_empty() {
-                    format!("{}: {}", e.primitive, e.attribute)
-                } else {
-                    format!("{}: {} channels {letters}", e.primitive, e.attribute)
-                }
-            })
-            .collect()
-    }
-
-    /// The `--format json` summary of bake `kind` of `input`.
-    pub fn json(&self, kind: &str, input: &Path) -> Value {
-        let path = |p: &Path| p.display().to_string();
-        json!({
-            "schemaVersion": cel_report::SCHEMA_VERSION,
-            "bake": kind,
-            "input": path(input),
-            "output": self.written.last().map(|p| path(p)),
-            "written": self.written.iter().map(|p| path(p)).collect::<Vec<_>>(),
-            "edited": self.edited.iter().map(|e| {
-                let mut entry = json!({ "primitive": e.primitive, "attribute": e.attribute });
-                if !e.channels.is_empty() {
-                    entry["channels"] = json!(e.channels.iter().map(|c| c.letter().to_string()).collect::<Vec<_>>());
-                }
-                entry
-            }).collect::<Vec<_>>(),
-        })
-    }
 }
 
 /// Bakes outline normals from `input` into `out`.
