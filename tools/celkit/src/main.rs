@@ -35,7 +35,14 @@ use clap::{ArgAction, CommandFactory, Parser, Subcommand};
 // The version flag is declared here rather than by clap, so that
 // `--version --format json` can describe the build.
 #[derive(Parser)]
-#[command(name = "celkit", version, about, long_about = None, disable_version_flag = true)]
+#[command(
+    name = "celkit",
+    version,
+    about,
+    long_about = None,
+    disable_version_flag = true,
+    arg_required_else_help = true
+)]
 struct Cli {
     /// Print the version (`--format json`: version, git commit, build
     /// profile and the hash of every built-in profile and preset).
