@@ -107,10 +107,25 @@ pub fn render(
     profile: &Profile,
     options: &RenderOptions,
 ) -> Result<Image, PreviewError> {
+    render_observed(model, profile, options, &|_| {})
+}
+
+/// What a render calls, from its worker threads, each time `n` more rows
+/// of the output are finished: for a progress display.
+pub type RowsDone<'a> = &'a (dyn Fn(u32) + Sync);
+
+/// [`render`], calling `rows_done` as rows of the output are finished (the
+/// frame's `height` rows in all). The picture is the same.
+pub fn render_observed(
+    model: &Model,
+    profile: &Profile,
+    options: &RenderOptions,
+    rows_done: RowsDone,
+) -> Result<Image, PreviewError> {
     let frame = Frame::new(model, profile, options)?;
     let shading = Shading::new(&frame);
     if options.outline != OutlineMode::Post {
-        return Ok(render_in_bands(&frame, &shading));
+        return Ok(render_in_bands(&frame, &shading, rows_done));
     }
     let visibility = rasterize(frame.grid, &frame.triangles, frame.late);
     let (depth, normals) = shading.view_depth_and_normal(&visibility);
@@ -121,7 +136,7 @@ pub fn render(
         &options.post,
         options.samples_per_side(),
     );
-    Ok(resolve(&frame, &shading, &visibility, Some(&edges)))
+    Ok(resolve(&frame, &shading, &visibility, Some(&edges), rows_done))
 }
 
 impl<'a> Frame<'a> {
@@ -219,6 +234,18 @@ pub fn render_sheet(
     options: &RenderOptions,
     views: u32,
 ) -> Result<Image, PreviewError> {
+    render_sheet_observed(model, profile, options, views, &|_| {})
+}
+
+/// [`render_sheet`], calling `rows_done` as rows of each view are finished
+/// (`views × height` rows in all).
+pub fn render_sheet_observed(
+    model: &Model,
+    profile: &Profile,
+    options: &RenderOptions,
+    views: u32,
+    rows_done: RowsDone,
+) -> Result<Image, PreviewError> {
     if views == 0 || views > 64 {
         return Err(PreviewError::Option {
             field: "sheet",
@@ -229,7 +256,7 @@ pub fn render_sheet(
     for k in 0..views {
         let mut o = options.clone();
         o.camera.yaw_deg += 360.0 * k as f32 / views as f32;
-        frames.push(render(model, profile, &o)?);
+        frames.push(render_observed(model, profile, &o, rows_done)?);
     }
     let columns = (views as f32).sqrt().ceil() as u32;
     Ok(Image::sheet(&frames, columns, [0, 0, 0, 0]))

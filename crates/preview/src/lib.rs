@@ -48,7 +48,10 @@ mod uniform_lit;
 pub use camera::{Camera, CameraOptions, Focus, View};
 pub use debug_views::DebugView;
 pub use error::PreviewError;
-pub use frame::{bounding_sphere, frame_camera, render, render_sheet};
+pub use frame::{
+    bounding_sphere, frame_camera, render, render_observed, render_sheet, render_sheet_observed,
+    RowsDone,
+};
 pub use image_out::Image;
 pub use inner_lines::LineFilter;
 pub use options::{OutlineMode, RenderOptions, MAX_SAMPLES, MAX_SIZE};

@@ -8,7 +8,7 @@
 use cel_sampling::linear_to_srgb;
 use rayon::prelude::*;
 
-use crate::frame::Frame;
+use crate::frame::{Frame, RowsDone};
 use crate::image_out::Image;
 use crate::raster::{bin_by_band, draw_band, Visibility, BAND_ROWS, EMPTY};
 use crate::shading::{Prepared, Shading};
@@ -108,6 +108,7 @@ pub(crate) fn resolve(
     shading: &Shading,
     visibility: &Visibility,
     edges: Option<&[bool]>,
+    rows_done: RowsDone,
 ) -> Image {
     let lut = srgb_lut();
     let options = frame.options;
@@ -124,6 +125,7 @@ pub(crate) fn resolve(
                 edges,
                 &lut,
             );
+            rows_done(1);
         });
     image(frame, rgba)
 }
@@ -132,7 +134,7 @@ pub(crate) fn resolve(
 /// shaded while it is still in cache, and the frame never holds a
 /// whole-frame depth or id buffer. Same bytes as [`resolve`] after
 /// [`crate::raster::rasterize`].
-pub(crate) fn render_in_bands(frame: &Frame, shading: &Shading) -> Image {
+pub(crate) fn render_in_bands(frame: &Frame, shading: &Shading, rows_done: RowsDone) -> Image {
     let lut = srgb_lut();
     let options = frame.options;
     let f = options.samples_per_side() as usize;
@@ -155,6 +157,7 @@ pub(crate) fn render_in_bands(frame: &Frame, shading: &Shading) -> Image {
                     let py = row0 / f as u32 + k as u32;
                     resolve_row(frame, shading, py, row, (ids, row0), None, &lut);
                 }
+                rows_done((pixels.len() / row_bytes) as u32);
             },
         );
     image(frame, rgba)
@@ -193,8 +196,8 @@ mod tests {
             let frame = Frame::new(&model, &profile, &options).unwrap();
             let shading = Shading::new(&frame);
             let whole = rasterize(frame.grid, &frame.triangles, frame.late);
-            let expected = resolve(&frame, &shading, &whole, None);
-            let banded = render_in_bands(&frame, &shading);
+            let expected = resolve(&frame, &shading, &whole, None, &|_| {});
+            let banded = render_in_bands(&frame, &shading, &|_| {});
             assert!(banded == expected, "ssaa {ssaa}, {outline:?}");
             assert!(whole.ids.contains(&EMPTY));
             assert!(

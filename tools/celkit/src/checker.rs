@@ -7,13 +7,14 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use anyhow::{anyhow, bail, Result};
+use anyhow::{bail, Result};
 use cel_report::render::{render, Format};
 use cel_report::{FilterOptions, Report, Rule};
 
 use crate::common::{self, FileStatus};
 use crate::limits::MemoryArg;
 use crate::progress::Progress;
+use crate::project::RuleFlags;
 
 /// The flags every checker takes.
 #[derive(clap::Args)]
@@ -53,15 +54,19 @@ impl ReportArgs {
         Some(explain(code, rules))
     }
 
-    /// The user's `--ignore`/`--only`/`--severity`, checked against `rules`.
-    pub fn filter<C>(&self, rules: &[Rule<C>]) -> Result<FilterOptions> {
-        FilterOptions::parse(&self.ignore, &self.only, &self.severity, rules)
-            .map_err(|e| anyhow!(e))
+    /// The user's `--ignore`/`--only`/`--severity`/`--deny`, as given.
+    pub fn rule_flags(&self) -> RuleFlags<'_> {
+        RuleFlags {
+            ignore: &self.ignore,
+            only: &self.only,
+            severity: &self.severity,
+            deny: self.deny.is_some(),
+        }
     }
 
-    /// True under `--deny warnings`.
-    pub fn deny_warnings(&self) -> bool {
-        self.deny.is_some()
+    /// Checks the rule flags' codes against `rules` (unknown codes are errors).
+    pub fn check_rule_flags<C>(&self, rules: &[Rule<C>]) -> Result<()> {
+        self.rule_flags().check(rules).map(drop)
     }
 
     /// Notes `inputs` as read, and refuses `-o FILE` when it names a folder
@@ -72,32 +77,41 @@ impl ReportArgs {
         common::refuse_outputs_over(inputs, &outputs, false)
     }
 
-    /// Checks `files` in parallel with `check`, then hands each result to
-    /// `finish` in input order (to write per-file extras such as overlays)
-    /// for its report; prints one report per file (a file that failed gives
-    /// [`Report::unreadable`] with its error) and the summary, and returns
+    /// Checks `files` in parallel with `check` (given each file's filter:
+    /// the rule flags over the config's rules for it), then hands each
+    /// result to `finish` in input order (to write per-file extras such as
+    /// overlays) for its report; prints one report per file (a file that
+    /// failed gives [`Report::unreadable`] with its error, and so does a
+    /// folder that could not be walked) and the summary, and returns
     /// 0 clean, 1 failing findings, 2 any file unreadable.
     pub fn run_batch<T: Send, C>(
         &self,
         label: &'static str,
         files: &[PathBuf],
         rules: &[Rule<C>],
-        check: impl Fn(&Path) -> Result<T> + Sync + Send,
+        check: impl Fn(&Path, &FilterOptions) -> Result<T> + Sync + Send,
         mut finish: impl FnMut(&Path, T) -> Result<Report>,
     ) -> Result<ExitCode> {
+        let flags = self.rule_flags();
+        flags.check(rules)?;
+        let per_file: Vec<(&PathBuf, (FilterOptions, bool))> = files
+            .iter()
+            .map(|f| Ok((f, flags.for_file(f)?)))
+            .collect::<Result<_>>()?;
         let progress = Progress::new(label, files.len());
-        let results = common::run_parallel(files, self.jobs, |path| {
-            let result = check(path);
+        let results = common::run_parallel(&per_file, self.jobs, |(path, (filter, _))| {
+            let result = check(path, filter);
             progress.tick();
             result
         });
         progress.finish();
         let mut reports = Vec::new();
         let mut statuses = Vec::new();
-        for (path, result) in files.iter().zip(results) {
+        for ((path, (_, deny)), result) in per_file.iter().zip(results) {
+            let path: &PathBuf = path;
             match result.and_then(|checked| finish(path, checked)) {
                 Ok(report) => {
-                    let status = if report.fails(self.deny_warnings()) {
+                    let status = if report.fails(*deny) {
                         FileStatus::Failed
                     } else {
                         FileStatus::Ok
@@ -112,6 +126,9 @@ impl ReportArgs {
                     reports.push(Report::unreadable(path.display().to_string(), message));
                 }
             }
+        }
+        for (folder, message) in crate::walk::failures() {
+            reports.push(Report::unreadable(folder.display().to_string(), message));
         }
         let any_checked = reports.iter().any(|r| r.read_error().is_none());
         if any_checked || self.format != Format::Human {

@@ -1,12 +1,12 @@
-//! What every command shares: exit codes, input expansion, parallel runs
-//! with `--jobs`, colour detection, checked atomic output files, and the
-//! batch summary.
+//! What every command shares: exit codes, input expansion (`crate::walk`),
+//! parallel runs with `--jobs`, colour detection (`crate::global`), checked
+//! atomic output files, and the batch summary.
 
-use std::io::{IsTerminal, Write};
+use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use anyhow::{anyhow, bail, Context, Result};
+use anyhow::{anyhow, Context, Result};
 use cel_scene::SavePlan;
 
 use crate::guard;
@@ -18,59 +18,8 @@ pub const EXIT_FINDINGS: u8 = 1;
 /// Exit code: an input could not be read, or the command could not run.
 pub const EXIT_CANNOT_RUN: u8 = 2;
 
-/// Colour on stdout only for a terminal and when `NO_COLOR` is unset.
-pub fn use_color_stdout() -> bool {
-    std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty()) && std::io::stdout().is_terminal()
-}
-
-/// Expands files and directories into the list of files to process, in
-/// input order: the paths in the order given, each directory walked
-/// recursively in sorted order for files whose extension is in
-/// `extensions` (lower-case, without the dot); named files are taken as
-/// they are. A file met again (the same file by identity, however it is
-/// spelled) is dropped after its first appearance.
-pub fn collect_inputs(paths: &[PathBuf], extensions: &[&str]) -> Result<Vec<PathBuf>> {
-    let mut found = Vec::new();
-    for path in paths {
-        if path.is_dir() {
-            walk(path, extensions, &mut found)
-                .with_context(|| format!("{}: cannot list the directory", path.display()))?;
-        } else {
-            found.push(path.clone());
-        }
-    }
-    // A path that does not resolve (it will be reported unreadable) is known by its text.
-    let mut seen = std::collections::HashSet::new();
-    let files: Vec<PathBuf> = found
-        .into_iter()
-        .filter(|p| seen.insert(std::fs::canonicalize(p).unwrap_or_else(|_| p.clone())))
-        .collect();
-    if files.is_empty() {
-        bail!(
-            "no input files (looked for .{} files)",
-            extensions.join(", .")
-        );
-    }
-    Ok(files)
-}
-
-fn walk(dir: &Path, extensions: &[&str], out: &mut Vec<PathBuf>) -> std::io::Result<()> {
-    let mut entries: Vec<_> = std::fs::read_dir(dir)?.collect::<std::io::Result<_>>()?;
-    entries.sort_by_key(|e| e.path());
-    for entry in entries {
-        let path = entry.path();
-        if entry.file_type()?.is_dir() {
-            walk(&path, extensions, out)?;
-        } else if path
-            .extension()
-            .and_then(|e| e.to_str())
-            .is_some_and(|e| extensions.contains(&e.to_ascii_lowercase().as_str()))
-        {
-            out.push(path);
-        }
-    }
-    Ok(())
-}
+pub use crate::global::use_color_stdout;
+pub use crate::walk::collect_inputs;
 
 /// Runs `job` over `items` on `jobs` threads (0 = one per core), keeping the
 /// input order in the result so output never depends on scheduling.
@@ -166,8 +115,13 @@ pub enum FileStatus {
 }
 
 /// Prints the one summary line of a batch on stderr, failing files sorted,
-/// and returns the exit code: 2 if any file was unreadable, 1 if any failed, else 0.
+/// and returns the exit code: 2 if any file (or a folder walked for files,
+/// [`crate::walk::failures`]) was unreadable, 1 if any failed, else 0.
 pub fn summarise(results: &[(PathBuf, FileStatus)]) -> ExitCode {
+    let mut results = results.to_vec();
+    for (folder, _) in crate::walk::failures() {
+        results.push((folder, FileStatus::Unreadable));
+    }
     let failed: Vec<_> = results
         .iter()
         .filter(|(_, s)| *s == FileStatus::Failed)
@@ -179,7 +133,7 @@ pub fn summarise(results: &[(PathBuf, FileStatus)]) -> ExitCode {
         .map(|(p, _)| p)
         .collect();
     if results.len() > 1 {
-        log!(
+        info!(
             "celkit: {} file(s): {} clean, {} failed, {} unreadable",
             results.len(),
             results.len() - failed.len() - unreadable.len(),
@@ -189,7 +143,7 @@ pub fn summarise(results: &[(PathBuf, FileStatus)]) -> ExitCode {
         let mut sorted: Vec<_> = failed.iter().chain(unreadable.iter()).collect();
         sorted.sort();
         for path in sorted {
-            log!("  failed: {}", path.display());
+            info!("  failed: {}", path.display());
         }
     }
     ExitCode::from(if !unreadable.is_empty() {

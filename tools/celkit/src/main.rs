@@ -8,12 +8,31 @@
 #![warn(clippy::print_stdout, clippy::print_stderr)]
 
 /// A line on stderr, like `eprintln!`, but dropped without a panic when
-/// stderr is closed.
+/// stderr is closed, and printed above a progress bar. For errors and
+/// warnings: shown even under `-q`.
 macro_rules! log {
-    ($($arg:tt)*) => {{
-        use std::io::Write as _;
-        let _ = writeln!(std::io::stderr(), $($arg)*);
-    }};
+    ($($arg:tt)*) => {
+        $crate::progress::line(format_args!($($arg)*))
+    };
+}
+
+/// A line of information on stderr ("wrote …", notes, the summary):
+/// silent under `-q`.
+macro_rules! info {
+    ($($arg:tt)*) => {
+        if !$crate::global::quiet() {
+            $crate::progress::line(format_args!($($arg)*))
+        }
+    };
+}
+
+/// A detail on stderr shown only under `-v`.
+macro_rules! verbose {
+    ($($arg:tt)*) => {
+        if $crate::global::verbose() {
+            $crate::progress::line(format_args!($($arg)*))
+        }
+    };
 }
 
 mod batch_outputs;
@@ -21,10 +40,13 @@ mod checker;
 mod commands;
 mod common;
 mod demo;
+mod global;
 mod guard;
 mod limits;
 mod models;
 mod progress;
+mod project;
+mod walk;
 
 use std::process::ExitCode;
 
@@ -33,9 +55,11 @@ use clap::{Parser, Subcommand};
 /// Tools for cel-shaded (anime-style, Guilty Gear Xrd) 3D game assets.
 #[derive(Parser)]
 #[command(name = "celkit", version, about, long_about = None)]
-struct Cli {
+pub struct Cli {
     #[command(subcommand)]
     command: Command,
+    #[command(flatten)]
+    global: global::GlobalArgs,
 }
 
 #[derive(Subcommand)]
@@ -65,6 +89,12 @@ enum Command {
     Render(Box<commands::render::Args>),
     /// One self-contained HTML page of every check's findings, with pictures of where.
     Report(Box<commands::report::Args>),
+    /// Print the effective settings (celkit.toml, flags, defaults) and where each came from.
+    Config(commands::config::Args),
+    /// Print a shell completion script: bash, zsh, fish, powershell or elvish.
+    Completions(commands::shell::CompletionsArgs),
+    /// Print the man page (roff), or write one page per command with --out-dir.
+    Man(commands::shell::ManArgs),
 }
 
 /// `celkit lines`: the line commands, and the demo's `lines` stage alone.
@@ -78,7 +108,12 @@ enum LinesCommand {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let mut cli = Cli::parse();
+    // The demo shows the bundled samples as they are, whatever project it runs in.
+    if matches!(cli.command, Command::Demo(_) | Command::Lines(LinesCommand::DemoStage(_))) {
+        cli.global.no_config = true;
+    }
+    global::init(cli.global);
     let result = match cli.command {
         Command::Demo(args) => demo::run(args),
         Command::Info(args) => commands::info::run(args),
@@ -92,6 +127,9 @@ fn main() -> ExitCode {
         Command::Lines(LinesCommand::DemoStage(args)) => demo::run_lines_stage(args),
         Command::Render(args) => commands::render::run(*args),
         Command::Report(args) => commands::report::run(*args),
+        Command::Config(args) => commands::config::run(args),
+        Command::Completions(args) => commands::shell::completions::<Cli>(args),
+        Command::Man(args) => commands::shell::man::<Cli>(args),
     };
     match result {
         Ok(code) => code,

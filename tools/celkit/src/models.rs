@@ -14,9 +14,10 @@ use crate::limits::MemoryArg;
 #[derive(clap::Args, Clone, Debug, Default)]
 pub struct RootArg {
     /// The asset root: every file a model refers to (buffers, images,
-    /// sidecar textures) must lie inside it. Default: the working directory
-    /// when the model lies inside it, else the folder named on the command
-    /// line that holds it, else the model's own folder.
+    /// sidecar textures) must lie inside it. Default: celkit.toml's `root`,
+    /// else the working directory when the model lies inside it, else the
+    /// folder named on the command line that holds it, else the model's own
+    /// folder.
     #[arg(long, value_name = "DIR")]
     pub root: Option<PathBuf>,
 }
@@ -30,13 +31,14 @@ pub struct ModelLoader {
 }
 
 impl ModelLoader {
-    /// For inputs named by `paths` (files or folders), under `--root`.
+    /// For inputs named by `paths` (files or folders), under `--root`, else
+    /// the config's `root`.
     pub fn new(root: &RootArg, paths: &[PathBuf]) -> Result<ModelLoader> {
-        let explicit = match &root.root {
-            Some(dir) => Some(
-                AssetRoot::new(dir)
-                    .with_context(|| format!("--root {}: not a folder", dir.display()))?,
-            ),
+        let setting = crate::project::settings()?.root.or_flag(root.root.clone().map(Some));
+        let explicit = match &setting.value {
+            Some(dir) => Some(AssetRoot::new(dir).with_context(|| {
+                format!("{} {}: not a folder", setting.blame("--root", "root"), dir.display())
+            })?),
             None => None,
         };
         Ok(ModelLoader {

@@ -1,56 +1,88 @@
-//! A one-line progress count on stderr for batches (`texcheck 12/40`),
-//! shown only on a terminal and only once the batch has run for a second.
+//! Progress on stderr (`indicatif`): a bar with the count, the rate and
+//! the time left, for every batch and every long single job, drawn only on
+//! a terminal and never under `-q`. While a bar is drawn, every message
+//! line goes above it ([`line`]), so the two never mix.
 
 use std::io::{IsTerminal, Write};
-use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
-use std::time::{Duration, Instant};
 
-/// Counts finished items of a batch and redraws the count.
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+
+/// The bar on screen, if any, for [`line`] to print above.
+static SHOWN: Mutex<Option<ProgressBar>> = Mutex::new(None);
+
+/// A progress bar over a known amount of work.
 pub struct Progress {
-    label: &'static str,
-    total: usize,
-    done: AtomicUsize,
-    start: Instant,
-    shown: Mutex<bool>,
-    enabled: bool,
+    bar: ProgressBar,
 }
 
 impl Progress {
-    /// A counter over `total` items; silent off a terminal or for one item.
+    /// A bar over `total` files of a batch (`lint 12/40 files`); nothing
+    /// for one file.
     pub fn new(label: &'static str, total: usize) -> Progress {
-        Progress {
-            label,
-            total,
-            done: AtomicUsize::new(0),
-            start: Instant::now(),
-            shown: Mutex::new(false),
-            enabled: total > 1 && std::io::stderr().is_terminal(),
-        }
+        Progress::of(label, total as u64, "files", total > 1)
     }
 
-    /// One more item done.
+    /// A bar over `total` units of one job or a batch (`render 512/4096 rows`),
+    /// drawn when `worth_showing`.
+    pub fn of(label: &str, total: u64, unit: &str, worth_showing: bool) -> Progress {
+        let shown = worth_showing && !crate::global::quiet() && std::io::stderr().is_terminal();
+        if !shown {
+            return Progress {
+                bar: ProgressBar::hidden(),
+            };
+        }
+        let bar = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr());
+        let template =
+            format!("{{prefix}} [{{bar:30}}] {{pos}}/{{len}} {unit}, {{per_sec}}, ETA {{eta}}");
+        if let Ok(style) = ProgressStyle::with_template(&template) {
+            bar.set_style(style.progress_chars("=> "));
+        }
+        bar.set_prefix(label.to_string());
+        bar.tick();
+        *shown_bar() = Some(bar.clone());
+        Progress { bar }
+    }
+
+    /// One more unit done.
     pub fn tick(&self) {
-        let done = self.done.fetch_add(1, Ordering::Relaxed) + 1;
-        if !self.enabled || self.start.elapsed() < Duration::from_secs(1) {
-            return;
-        }
-        if let Ok(mut shown) = self.shown.lock() {
-            *shown = true;
-            let mut stderr = std::io::stderr();
-            let _ = write!(stderr, "\r{} {done}/{}", self.label, self.total);
-            let _ = stderr.flush();
-        }
+        self.bar.inc(1);
     }
 
-    /// Clears the line, if anything was drawn.
+    /// `n` more units done.
+    pub fn add(&self, n: u64) {
+        self.bar.inc(n);
+    }
+
+    /// Clears the bar.
     pub fn finish(&self) {
-        if self.shown.lock().map(|s| *s).unwrap_or(false) {
-            let _ = write!(
-                std::io::stderr(),
-                "\r{}\r",
-                " ".repeat(self.label.len() + 24)
-            );
+        self.bar.finish_and_clear();
+        let mut shown = shown_bar();
+        if shown.as_ref().is_some_and(|b| b.is_finished()) {
+            *shown = None;
         }
+    }
+}
+
+impl Drop for Progress {
+    fn drop(&mut self) {
+        self.finish();
+    }
+}
+
+fn shown_bar() -> std::sync::MutexGuard<'static, Option<ProgressBar>> {
+    SHOWN.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// Writes one message line on stderr, above the bar when one is drawn; a
+/// closed stderr drops it.
+pub fn line(text: std::fmt::Arguments) {
+    let write = || {
+        let _ = writeln!(std::io::stderr(), "{text}");
+    };
+    let bar = shown_bar().clone();
+    match bar {
+        Some(bar) => bar.suspend(write),
+        None => write(),
     }
 }

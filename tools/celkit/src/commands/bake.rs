@@ -133,7 +133,7 @@ pub fn run(cmd: Command) -> Result<ExitCode> {
             guard::reading_if_file(&name);
             let out = io.output()?;
             let n = outline_normals(&io.loader()?, &io.input, &out, &profile)?;
-            log!(
+            info!(
                 "celkit: wrote _OUTLINE_NORMAL on {n} primitive(s) to {}",
                 out.display()
             );
@@ -142,13 +142,13 @@ pub fn run(cmd: Command) -> Result<ExitCode> {
             let out = io.output()?;
             let changed = fix_srgb(&io.loader()?, &io.input, &out, channels.as_deref())?;
             if changed.is_empty() {
-                log!(
+                info!(
                     "celkit: nothing to convert; wrote {} unchanged",
                     out.display()
                 );
             }
             for line in changed {
-                log!("celkit: converted {line}");
+                info!("celkit: converted {line}");
             }
         }
     }

@@ -13,6 +13,7 @@ use cel_profile::{Channel, Profile};
 use cel_report::FilterOptions;
 use cel_scene::AssetRoot;
 
+use crate::project::Profiles;
 use crate::{common, guard, models};
 
 /// `celkit lines` subcommands.
@@ -69,9 +70,10 @@ pub struct StripArgs {
     /// Output `.gltf` (with `<stem>.bin`) or `.glb`.
     #[arg(short = 'o', long = "output", value_name = "FILE")]
     output: PathBuf,
-    /// Profile: a built-in name or a JSON file (target view for pixel tolerances, standard COLOR_0).
-    #[arg(long, default_value = "ggxrd", value_name = "NAME|FILE")]
-    profile: String,
+    /// Profile: a built-in name or a JSON file (target view for pixel tolerances, standard
+    /// COLOR_0; default: celkit.toml's `profile`, else ggxrd).
+    #[arg(long, value_name = "NAME|FILE")]
+    profile: Option<String>,
     /// Summary format on stdout: human or json.
     #[arg(long, default_value = "human", value_parser = ["human", "json"])]
     format: String,
@@ -99,9 +101,10 @@ pub struct CheckArgs {
     /// UV set that samples the line texture (default from the profile).
     #[arg(long, value_name = "N")]
     texcoord: Option<u32>,
-    /// Profile: a built-in name (ggxrd, ggxrd-scaled, ggxrd-multiplicative) or a JSON file.
-    #[arg(long, default_value = "ggxrd", value_name = "NAME|FILE")]
-    profile: String,
+    /// Profile: a built-in name (ggxrd, ggxrd-scaled, ggxrd-multiplicative) or a JSON file
+    /// (default: celkit.toml's `profile`, else ggxrd).
+    #[arg(long, value_name = "NAME|FILE")]
+    profile: Option<String>,
     /// Paint the findings on the line texture into this PNG (one input file only).
     #[arg(long, value_name = "FILE")]
     overlay: Option<PathBuf>,
@@ -143,7 +146,7 @@ fn texture(args: TextureArgs) -> Result<ExitCode> {
         );
     }
     common::write_atomic(&args.output, &mask.png_bytes())?;
-    log!(
+    info!(
         "wrote {} ({}×{})",
         args.output.display(),
         mask.width,
@@ -176,8 +179,7 @@ pub(crate) fn build_strips(
 
 fn strip(args: StripArgs) -> Result<ExitCode> {
     common::refuse_outputs_over(&[&args.curves], &[&args.output], args.overwrite)?;
-    let profile = Profile::resolve(&args.profile).map_err(|e| anyhow!("--profile: {e}"))?;
-    guard::reading_if_file(&args.profile);
+    let profile = Profiles::new(args.profile.as_deref())?.for_file(&args.curves)?;
     let root = models::ModelLoader::new(&args.root, &[])?.root_for(&args.curves);
     let built = build_strips(&args.curves, &args.output, &profile, &root)?;
     let text = if args.format == "json" {
@@ -223,7 +225,7 @@ pub(crate) fn check_file(
         },
     )?;
     for sidecar in &checked.sidecars {
-        log!(
+        info!(
             "celkit: {}: using the sidecar line texture {}",
             path.display(),
             sidecar.display()
@@ -249,9 +251,8 @@ fn check(args: CheckArgs) -> Result<ExitCode> {
     if let Some(done) = report.explain(RULES) {
         return done;
     }
-    let profile = Profile::resolve(&args.profile).map_err(|e| anyhow!("--profile: {e}"))?;
-    guard::reading_if_file(&args.profile);
-    let filter = report.filter(RULES)?;
+    let profiles = Profiles::new(args.profile.as_deref())?;
+    report.check_rule_flags(RULES)?;
     let loader = models::ModelLoader::new(&args.root, &args.paths)?.with_memory(report.memory);
     let options = MaskOptions {
         texture: args.texture.clone(),
@@ -278,11 +279,11 @@ fn check(args: CheckArgs) -> Result<ExitCode> {
         "lines check",
         &files,
         RULES,
-        |path| check_file(&loader, path, &profile, &options, &filter),
+        |path, filter| check_file(&loader, path, &*profiles.for_file(path)?, &options, filter),
         |_, checked| {
             if let Some(out) = &args.overlay {
                 if write_overlay(out, &checked)? {
-                    log!("wrote {}", out.display());
+                    info!("wrote {}", out.display());
                 }
             }
             Ok(checked.report)

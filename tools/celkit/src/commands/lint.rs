@@ -4,11 +4,12 @@ use crate::checker::ReportArgs;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use anyhow::{anyhow, Result};
+use anyhow::Result;
 use cel_profile::Profile;
 use cel_report::{FilterOptions, Report};
 
-use crate::{common, guard, models};
+use crate::project::Profiles;
+use crate::{common, models};
 
 /// `celkit lint` arguments.
 #[derive(clap::Args)]
@@ -23,9 +24,10 @@ pub struct Args {
     /// glTF / GLB files, or folders to search for .gltf and .glb files.
     #[arg(required_unless_present = "explain")]
     paths: Vec<PathBuf>,
-    /// Profile: a built-in name (ggxrd, ggxrd-scaled, ggxrd-multiplicative) or a JSON file.
-    #[arg(long, default_value = "ggxrd", value_name = "NAME|FILE")]
-    profile: String,
+    /// Profile: a built-in name (ggxrd, ggxrd-scaled, ggxrd-multiplicative) or a JSON file
+    /// (default: celkit.toml's `profile`, else ggxrd).
+    #[arg(long, value_name = "NAME|FILE")]
+    profile: Option<String>,
     #[command(flatten)]
     report: ReportArgs,
     #[command(flatten)]
@@ -53,9 +55,8 @@ pub fn run(args: Args) -> Result<ExitCode> {
     if let Some(done) = report.explain(cel_lint::RULES) {
         return done;
     }
-    let profile = Profile::resolve(&args.profile).map_err(|e| anyhow!("--profile: {e}"))?;
-    guard::reading_if_file(&args.profile);
-    let filter = report.filter(cel_lint::RULES)?;
+    let profiles = Profiles::new(args.profile.as_deref())?;
+    report.check_rule_flags(cel_lint::RULES)?;
     let loader = models::ModelLoader::new(&args.root, &args.paths)?.with_memory(report.memory);
     let files = common::collect_inputs(&args.paths, &["gltf", "glb"])?;
     report.refuse_output_over(&files.iter().map(PathBuf::as_path).collect::<Vec<_>>())?;
@@ -63,7 +64,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
         "lint",
         &files,
         cel_lint::RULES,
-        |path| lint_file(&loader, path, &profile, &filter),
+        |path, filter| lint_file(&loader, path, &*profiles.for_file(path)?, filter),
         |_, report| Ok(report),
     )
 }

@@ -3,9 +3,11 @@
 //! points that `celkit demo` (crate::demo) calls.
 
 pub mod bake;
+pub mod config;
 pub mod info;
 pub mod lines;
 pub mod lint;
 pub mod render;
 pub mod report;
+pub mod shell;
 pub mod texture;

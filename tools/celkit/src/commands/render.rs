@@ -7,9 +7,10 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::{anyhow, bail, Context, Result};
+use cel_config::{RenderSettings, Source, Sourced};
 use cel_preview::{
-    render, render_sheet, CameraOptions, DebugView, Image, Lighting, Model, PreviewError,
-    RenderOptions,
+    render_observed, render_sheet_observed, CameraOptions, DebugView, Image, Lighting, Model,
+    PreviewError, RenderOptions, RowsDone,
 };
 use cel_profile::Profile;
 use cel_scene::Scene;
@@ -24,6 +25,8 @@ use crate::common::{collect_inputs, refuse_outputs_over, summarise, write_atomic
 use crate::guard;
 use crate::limits::MemoryArg;
 use crate::models::{ModelLoader, RootArg};
+use crate::progress::Progress;
+use crate::project::{self, Profiles};
 
 /// `celkit render` arguments.
 #[derive(clap::Args)]
@@ -41,30 +44,31 @@ pub struct Args {
     /// Output PNG; a folder when several models are given (one <name>.png each).
     #[arg(short, long)]
     output: PathBuf,
-    /// Output size, WIDTHxHEIGHT (per view with --sheet).
-    #[arg(long, default_value = "1024x1024")]
-    size: String,
-    /// Samples per pixel: 1, 4 or 16.
-    #[arg(long, default_value_t = 4)]
-    ssaa: u32,
-    /// Outline method.
-    #[arg(long, value_enum, default_value = "hull")]
-    outline: OutlineFlag,
-    /// Line-mask filter.
-    #[arg(long, value_enum, default_value = "bilinear")]
-    line_filter: LineFilterFlag,
-    /// Camera direction.
-    #[arg(long, value_enum, default_value = "front")]
-    view: ViewFlag,
-    /// Extra yaw about +Y, degrees.
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
-    yaw: f32,
-    /// Elevation, degrees.
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
-    pitch: f32,
-    /// Vertical field of view, degrees.
-    #[arg(long, default_value_t = 30.0, allow_negative_numbers = true)]
-    fov: f32,
+    /// Output size, WIDTHxHEIGHT (per view with --sheet; default: celkit.toml's
+    /// `render.size`, else 1024x1024).
+    #[arg(long)]
+    size: Option<String>,
+    /// Samples per pixel: 1, 4 or 16 (default: `render.ssaa`, else 4).
+    #[arg(long)]
+    ssaa: Option<u32>,
+    /// Outline method (default: `render.outline`, else hull).
+    #[arg(long, value_enum)]
+    outline: Option<OutlineFlag>,
+    /// Line-mask filter (default: `render.line-filter`, else bilinear).
+    #[arg(long, value_enum)]
+    line_filter: Option<LineFilterFlag>,
+    /// Camera direction (default: `render.view`, else front).
+    #[arg(long, value_enum)]
+    view: Option<ViewFlag>,
+    /// Extra yaw about +Y, degrees (default: `render.yaw`, else 0).
+    #[arg(long, allow_negative_numbers = true)]
+    yaw: Option<f32>,
+    /// Elevation, degrees (default: `render.pitch`, else 0).
+    #[arg(long, allow_negative_numbers = true)]
+    pitch: Option<f32>,
+    /// Vertical field of view, degrees (default: `render.fov`, else 30).
+    #[arg(long, allow_negative_numbers = true)]
+    fov: Option<f32>,
     /// Camera distance from the centre of the bounds (default: frame the model).
     #[arg(long, allow_negative_numbers = true)]
     distance: Option<f32>,
@@ -73,12 +77,13 @@ pub struct Args {
     /// is used, else 0.3,0.6,0.7 white.
     #[arg(long, allow_hyphen_values = true)]
     light: Option<String>,
-    /// Ambient colour R,G,B (multiplies the SSS tint in shadow).
-    #[arg(long, default_value = "1,1,1")]
-    ambient: String,
-    /// Background R,G,B,A, linear.
-    #[arg(long, default_value = "0.6,0.6,0.62,1")]
-    background: String,
+    /// Ambient colour R,G,B (multiplies the SSS tint in shadow; default:
+    /// `render.ambient`, else 1,1,1).
+    #[arg(long)]
+    ambient: Option<String>,
+    /// Background R,G,B,A, linear (default: `render.background`, else 0.6,0.6,0.62,1).
+    #[arg(long)]
+    background: Option<String>,
     /// A turntable of N views on one contact sheet.
     #[arg(long)]
     sheet: Option<u32>,
@@ -92,9 +97,9 @@ pub struct Args {
     /// `findings` view, instead of reading a report with --findings.
     #[arg(long)]
     lint: bool,
-    /// Profile: a built-in name or a JSON file.
-    #[arg(long, default_value = "ggxrd")]
-    profile: String,
+    /// Profile: a built-in name or a JSON file (default: celkit.toml's `profile`, else ggxrd).
+    #[arg(long)]
+    profile: Option<String>,
     /// Threads (0 = one per core).
     #[arg(long, default_value_t = 0)]
     jobs: usize,
@@ -107,66 +112,132 @@ pub struct Args {
     memory: MemoryArg,
 }
 
-fn numbers(flag: &str, text: &str, counts: &[usize]) -> Result<Vec<f32>> {
+fn numbers(by: &str, text: &str, counts: &[usize]) -> Result<Vec<f32>> {
     let values: Vec<f32> = text
         .split(',')
         .map(|v| v.trim().parse::<f32>())
         .collect::<Result<_, _>>()
-        .map_err(|_| anyhow!("--{flag} {text}: expected comma-separated numbers"))?;
+        .map_err(|_| anyhow!("{by} {text}: expected comma-separated numbers"))?;
     if !counts.contains(&values.len()) || values.iter().any(|v| !v.is_finite()) {
-        bail!("--{flag} {text}: expected {counts:?} finite numbers");
+        bail!("{by} {text}: expected {counts:?} finite numbers");
     }
     Ok(values)
 }
 
-fn parse_size(text: &str) -> Result<(u32, u32)> {
+fn parse_size(by: &str, text: &str) -> Result<(u32, u32)> {
     let (w, h) = text
         .split_once(['x', 'X'])
-        .ok_or_else(|| anyhow!("--size {text}: expected WIDTHxHEIGHT, e.g. 1024x1024"))?;
+        .ok_or_else(|| anyhow!("{by} {text}: expected WIDTHxHEIGHT, e.g. 1024x1024"))?;
     let parse = |v: &str| {
         v.trim()
             .parse::<u32>()
-            .map_err(|_| anyhow!("--size {text}: expected WIDTHxHEIGHT"))
+            .map_err(|_| anyhow!("{by} {text}: expected WIDTHxHEIGHT"))
     };
     Ok((parse(w)?, parse(h)?))
 }
 
-/// Flags → options (checked again as a whole by `RenderOptions::validate`).
-fn options(args: &Args) -> Result<RenderOptions> {
-    let (width, height) = parse_size(&args.size)?;
-    let ambient = numbers("ambient", &args.ambient, &[3])?;
+/// A named value of celkit.toml's `[render]`, read as its flag reads it.
+fn named<T: clap::ValueEnum>(setting: &Sourced<String>, flag: &str, key: &str) -> Result<T> {
+    T::from_str(&setting.value, true).map_err(|_| {
+        let names: Vec<String> = T::value_variants()
+            .iter()
+            .filter_map(|v| v.to_possible_value().map(|p| p.get_name().to_string()))
+            .collect();
+        anyhow!(
+            "{}: `{}` is not one of {}",
+            setting.blame(flag, key),
+            setting.value,
+            names.join(", ")
+        )
+    })
+}
+
+/// A flag's value as it is spelled on the command line (and in celkit.toml).
+fn spelled<T: clap::ValueEnum>(value: Option<T>) -> Option<String> {
+    let possible = value?.to_possible_value()?;
+    Some(possible.get_name().to_string())
+}
+
+/// `render` with the flags given over it: each flag wins over celkit.toml.
+pub(crate) fn with_flags(args: &Args, mut render: RenderSettings) -> RenderSettings {
+    render.size = render.size.or_flag(args.size.clone());
+    render.ssaa = render.ssaa.or_flag(args.ssaa);
+    render.outline = render.outline.or_flag(spelled(args.outline));
+    render.line_filter = render.line_filter.or_flag(spelled(args.line_filter));
+    render.view = render.view.or_flag(spelled(args.view));
+    render.yaw = render.yaw.or_flag(args.yaw);
+    render.pitch = render.pitch.or_flag(args.pitch);
+    render.fov = render.fov.or_flag(args.fov);
+    render.ambient = render.ambient.or_flag(args.ambient.clone());
+    render.background = render.background.or_flag(args.background.clone());
+    render
+}
+
+/// The options of one model: its effective `[render]` settings (the flags
+/// over celkit.toml's), checked as a whole by `RenderOptions::validate`;
+/// an error names the flag or the config line it came from.
+pub(crate) fn options(
+    render: &RenderSettings,
+    light: Option<&str>,
+    distance: Option<f32>,
+) -> Result<RenderOptions> {
+    let r = render;
+    let (width, height) = parse_size(&r.size.blame("--size", "render.size"), &r.size.value)?;
+    let ambient = numbers(&r.ambient.blame("--ambient", "render.ambient"), &r.ambient.value, &[3])?;
     let mut lighting = Lighting {
         ambient: [ambient[0], ambient[1], ambient[2]],
         ..Lighting::default()
     };
-    if let Some(text) = &args.light {
-        let light = numbers("light", text, &[3, 6])?;
+    if let Some(text) = light {
+        let light = numbers("--light", text, &[3, 6])?;
         lighting.direction = Vec3::new(light[0], light[1], light[2]);
         if light.len() == 6 {
             lighting.colour = [light[3], light[4], light[5]];
         }
     }
-    let background = numbers("background", &args.background, &[4])?;
+    let by = r.background.blame("--background", "render.background");
+    let background = numbers(&by, &r.background.value, &[4])?;
+    let outline: OutlineFlag = named(&r.outline, "--outline", "render.outline")?;
+    let filter: LineFilterFlag = named(&r.line_filter, "--line-filter", "render.line-filter")?;
+    let view: ViewFlag = named(&r.view, "--view", "render.view")?;
     let options = RenderOptions {
         width,
         height,
-        ssaa: args.ssaa,
-        outline: args.outline.into(),
-        line_filter: args.line_filter.into(),
+        ssaa: r.ssaa.value,
+        outline: outline.into(),
+        line_filter: filter.into(),
         camera: CameraOptions {
-            view: args.view.into(),
-            yaw_deg: args.yaw,
-            pitch_deg: args.pitch,
-            fov_deg: args.fov,
-            distance: args.distance,
+            view: view.into(),
+            yaw_deg: r.yaw.value,
+            pitch_deg: r.pitch.value,
+            fov_deg: r.fov.value,
+            distance,
             ..CameraOptions::default()
         },
         lighting,
         background: [background[0], background[1], background[2], background[3]],
         ..RenderOptions::default()
     };
-    options.validate().map_err(flag_error)?;
+    options.validate().map_err(|e| setting_error(e, r))?;
     Ok(options)
+}
+
+/// Names the flag, or the line of celkit.toml, behind an option error.
+fn setting_error(error: PreviewError, r: &RenderSettings) -> anyhow::Error {
+    if let PreviewError::Option { field, reason } = &error {
+        let by = match *field {
+            "width/height" => r.size.blame("--size", "render.size"),
+            "ssaa" => r.ssaa.blame("--ssaa", "render.ssaa"),
+            "camera.fov_deg" => r.fov.blame("--fov", "render.fov"),
+            "camera.yaw_deg/pitch_deg" => match r.yaw.source {
+                Source::File { .. } => r.yaw.blame("--yaw", "render.yaw"),
+                _ => r.pitch.blame("--yaw/--pitch", "render.pitch"),
+            },
+            _ => return flag_error(error),
+        };
+        return anyhow!("{by}: {reason}");
+    }
+    anyhow!(error)
 }
 
 /// Names the flag behind an option error.
@@ -236,6 +307,8 @@ pub(crate) struct Frames<'a> {
     /// The options' light was given (`--light`): a model's own light is
     /// not used.
     pub light_given: bool,
+    /// Told as rows of the output are finished, for progress.
+    pub rows_done: RowsDone<'a>,
 }
 
 /// The options for `scene`: its stored light (`extras.celkit.light`) in
@@ -247,14 +320,14 @@ fn options_for(scene: &Scene, frames: &Frames) -> RenderOptions {
     };
     let path = scene.path.display();
     if frames.light_given {
-        log!(
+        info!(
             "{path}: --light given; the model's light ({}) is not used",
             stored.pointer
         );
         return options;
     }
     options.lighting = options.lighting.with_stored(stored);
-    log!(
+    info!(
         "{path}: light from {}: direction {:?}, colour {:?}",
         stored.pointer,
         stored.direction,
@@ -276,13 +349,13 @@ pub(crate) fn render_one(
     let (views, sheet) = (frames.views, frames.sheet);
     let mut model = Model::from_scene(scene, profile)?;
     for note in scene.notes.iter().chain(&model.geometry.notes) {
-        log!("{}: note: {note}", path.display());
+        info!("{}: note: {note}", path.display());
     }
     match findings {
         Findings::None => {}
         Findings::Report(report) => {
             let marks = model.load_findings(report, path)?;
-            log!(
+            info!(
                 "{}: {} finding(s) read from {}, {} not on a drawn primitive",
                 path.display(),
                 marks.messages,
@@ -293,7 +366,7 @@ pub(crate) fn render_one(
         Findings::Lint => {
             let report = cel_lint::lint_scene(scene, profile, &path.display().to_string());
             let marks = model.mark_findings(std::slice::from_ref(&report));
-            log!(
+            info!(
                 "{}: lint found {} finding(s), {} not on a drawn primitive",
                 path.display(),
                 marks.messages,
@@ -308,8 +381,8 @@ pub(crate) fn render_one(
             ..options.clone()
         };
         let image: Image = match sheet {
-            Some(n) => render_sheet(&model, profile, &o, n),
-            None => render(&model, profile, &o),
+            Some(n) => render_sheet_observed(&model, profile, &o, n, frames.rows_done),
+            None => render_observed(&model, profile, &o, frames.rows_done),
         }
         .map_err(|e| match e {
             PreviewError::Empty { reason, .. } => {
@@ -325,19 +398,23 @@ pub(crate) fn render_one(
 
 /// Runs the command.
 pub fn run(args: Args) -> Result<ExitCode> {
-    let options = options(&args)?;
     let views = debug_views(&args);
-    let profile =
-        Profile::resolve(&args.profile).with_context(|| format!("--profile {}", args.profile))?;
+    let profiles = Profiles::new(args.profile.as_deref())?;
     if let Some(report) = &args.findings {
         if !report.is_file() {
             bail!("--findings {}: no such file", report.display());
         }
         guard::reading(report);
     }
-    guard::reading_if_file(&args.profile);
     let loader = ModelLoader::new(&args.root, &args.paths)?.with_memory(args.memory);
     let inputs = collect_inputs(&args.paths, &["gltf", "glb"])?;
+    // Each model's options and profile: the flags over celkit.toml's for it.
+    let mut per_model = Vec::new();
+    for input in &inputs {
+        let render = with_flags(&args, project::settings_for(input)?.render);
+        let options = options(&render, args.light.as_deref(), args.distance)?;
+        per_model.push((options, profiles.for_file(input)?));
+    }
     let text = args.output.as_os_str().to_string_lossy();
     let to_folder = inputs.len() > 1
         || args.paths.iter().any(|p| p.is_dir())
@@ -370,23 +447,34 @@ pub fn run(args: Args) -> Result<ExitCode> {
             guard::check_output(&target)?;
         }
     }
-    let frames = Frames {
-        options: &options,
-        views: &views,
-        sheet: args.sheet,
-        light_given: args.light.is_some(),
-    };
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.jobs)
         .build()
         .context("cannot start the worker threads")?;
+    // Progress in output rows over every frame of the run; shown for a
+    // batch and for a long single job (a sheet, every debug view, 16×).
+    let frames_of = |o: &RenderOptions| (views.len() as u64) * u64::from(args.sheet.unwrap_or(1)) * u64::from(o.height);
+    let rows: u64 = per_model.iter().map(|(o, _)| frames_of(o)).sum();
+    let long = inputs.len() > 1
+        || views.len() > 1
+        || args.sheet.is_some_and(|n| n > 1)
+        || per_model.iter().any(|(o, _)| o.ssaa >= 16);
+    let progress = Progress::of("render", rows, "rows", long);
+    let rows_done = |n: u32| progress.add(u64::from(n));
     let mut results = Vec::new();
-    for (input, output) in inputs.iter().zip(&outputs) {
+    for ((input, output), (options, profile)) in inputs.iter().zip(&outputs).zip(&per_model) {
+        let frames = Frames {
+            options,
+            views: &views,
+            sheet: args.sheet,
+            light_given: args.light.is_some(),
+            rows_done: &rows_done,
+        };
         let outcome = pool.install(|| {
             render_one(
                 &loader.load(input)?,
                 output,
-                &profile,
+                profile,
                 &frames,
                 match (&args.findings, args.lint) {
                     (Some(report), _) => Findings::Report(report),
@@ -398,7 +486,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
         match outcome {
             Ok(files) => {
                 for f in files {
-                    log!("{}: wrote {}", input.display(), f.display());
+                    info!("{}: wrote {}", input.display(), f.display());
                 }
                 results.push((input.clone(), FileStatus::Ok));
             }
@@ -408,5 +496,6 @@ pub fn run(args: Args) -> Result<ExitCode> {
             }
         }
     }
+    progress.finish();
     Ok(summarise(&results))
 }

@@ -10,13 +10,14 @@ mod pictures;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use anyhow::{anyhow, Result};
+use anyhow::Result;
 use cel_profile::Profile;
 use cel_report::html::{page, ModelPage};
 use cel_report::{FilterOptions, Rule};
 
 use crate::common::{self, FileStatus};
 use crate::progress::Progress;
+use crate::project::{self, Profiles, RuleFlags};
 use crate::{guard, models};
 
 use checks::check_model;
@@ -43,9 +44,10 @@ pub struct Args {
     /// The HTML page to write.
     #[arg(short = 'o', long = "output", value_name = "FILE")]
     output: PathBuf,
-    /// Profile: a built-in name (ggxrd, ggxrd-multiplicative) or a JSON file.
-    #[arg(long, default_value = "ggxrd", value_name = "NAME|FILE")]
-    profile: String,
+    /// Profile: a built-in name (ggxrd, ggxrd-multiplicative) or a JSON file
+    /// (default: celkit.toml's `profile`, else ggxrd).
+    #[arg(long, value_name = "NAME|FILE")]
+    profile: Option<String>,
     /// Rule codes to drop, of any checker (comma-separated).
     #[arg(long, value_name = "CODES")]
     ignore: Vec<String>,
@@ -58,12 +60,14 @@ pub struct Args {
     /// `--deny warnings`: warnings fail the run (exit 1) too.
     #[arg(long, value_name = "warnings", value_parser = ["warnings"])]
     deny: Option<String>,
-    /// Side of the four views (front, back, sides) the finding pictures are cropped from, pixels.
-    #[arg(long, default_value_t = 800, value_name = "PIXELS")]
-    size: u32,
-    /// Samples per pixel of every picture: 1, 4 or 16.
-    #[arg(long, default_value_t = 4)]
-    ssaa: u32,
+    /// Side of the four views (front, back, sides) the finding pictures are cropped from,
+    /// pixels (default: celkit.toml's `report.size`, else 800).
+    #[arg(long, value_name = "PIXELS")]
+    size: Option<u32>,
+    /// Samples per pixel of every picture: 1, 4 or 16 (default: celkit.toml's
+    /// `report.ssaa`, else 4).
+    #[arg(long)]
+    ssaa: Option<u32>,
     /// Models checked at once (0: one per core); the page is the same for any value.
     #[arg(long, short = 'j', default_value_t = 0)]
     jobs: usize,
@@ -126,30 +130,41 @@ pub fn render_page(files: &[PathBuf], pages: Vec<Result<(ModelPage<'static>, boo
 
 /// Runs the command.
 pub fn run(args: Args) -> Result<ExitCode> {
-    let profile = Profile::resolve(&args.profile).map_err(|e| anyhow!("--profile: {e}"))?;
-    guard::reading_if_file(&args.profile);
-    let rules = all_rules();
-    let filter = FilterOptions::parse(&args.ignore, &args.only, &args.severity, &rules)
-        .map_err(|e| anyhow!(e))?;
-    let sizes = PictureSizes::new(args.size, args.ssaa)?;
+    let profiles = Profiles::new(args.profile.as_deref())?;
+    let flags = RuleFlags {
+        ignore: &args.ignore,
+        only: &args.only,
+        severity: &args.severity,
+        deny: args.deny.is_some(),
+    };
+    flags.check(&all_rules())?;
     let loader = models::ModelLoader::new(&args.root, &args.paths)?;
     let files = common::collect_inputs(&args.paths, &["gltf", "glb"])?;
+    // Each model's profile, rules and picture sizes: the flags over celkit.toml's.
+    let mut per_model = Vec::new();
+    for path in &files {
+        let mut report = project::settings_for(path)?.report;
+        report.size = report.size.or_flag(args.size);
+        report.ssaa = report.ssaa.or_flag(args.ssaa);
+        let sizes = PictureSizes::of(&report)?;
+        let (filter, deny) = flags.for_file(path)?;
+        per_model.push((path, profiles.for_file(path)?, filter, deny, sizes));
+    }
     let inputs: Vec<&Path> = files.iter().map(PathBuf::as_path).collect();
     common::refuse_outputs_over(&inputs, &[&args.output], false)?;
     loader.note_files_of(&files);
     guard::check_output(&args.output)?;
     let progress = Progress::new("report", files.len());
-    let results = common::run_parallel(&files, args.jobs, |path| {
-        let result = report_model(&loader, path, &profile, &filter, &sizes);
+    let results = common::run_parallel(&per_model, args.jobs, |(path, profile, filter, _, sizes)| {
+        let result = report_model(&loader, path, profile, filter, sizes);
         progress.tick();
         result
     });
     progress.finish();
-    let deny = args.deny.is_some();
-    let statuses: Vec<(PathBuf, FileStatus)> = files
+    let statuses: Vec<(PathBuf, FileStatus)> = per_model
         .iter()
         .zip(&results)
-        .map(|(path, result)| {
+        .map(|((path, _, _, deny, _), result)| {
             let status = match result {
                 Err(error) => {
                     log!("celkit: error: {error:#}");
@@ -161,17 +176,17 @@ pub fn run(args: Args) -> Result<ExitCode> {
                     }
                     if *incomplete {
                         FileStatus::Unreadable
-                    } else if page.fails(deny) {
+                    } else if page.fails(*deny) {
                         FileStatus::Failed
                     } else {
                         FileStatus::Ok
                     }
                 }
             };
-            (path.clone(), status)
+            (path.to_path_buf(), status)
         })
         .collect();
     common::write_atomic(&args.output, render_page(&files, results).as_bytes())?;
-    log!("wrote {}", args.output.display());
+    info!("wrote {}", args.output.display());
     Ok(common::summarise(&statuses))
 }

@@ -3,6 +3,7 @@
 //! per-file entry points are public for `celkit demo`.
 
 mod pack;
+mod presets;
 mod sss;
 mod texcheck;
 mod unpack;
@@ -15,6 +16,7 @@ use cel_texpack::{encode_png, Compression, Pixels};
 use crate::common;
 
 pub use pack::{pack, PackArgs};
+pub use presets::Presets;
 pub use sss::{design_rgb8, sss, SssCommand};
 pub use texcheck::{check_file, texcheck, TexcheckArgs};
 pub use unpack::{unpack, unpack_file, UnpackArgs};

@@ -22,15 +22,15 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
     outline_normals(&paths.loader, &input, &outlined, &profile)?;
     let baked = paths.output("character_mistakes_baked.gltf");
     for line in fix_srgb(&paths.loader, &outlined, &baked, None)? {
-        log!("bake fix-srgb: converted {line}");
+        info!("bake fix-srgb: converted {line}");
     }
     let (after, mut written) = lint_and_write(paths, &baked)?;
-    log!("before bake: {}", summary_line(&before));
-    log!("after bake:  {}", summary_line(&after));
+    info!("before bake: {}", summary_line(&before));
+    info!("after bake:  {}", summary_line(&after));
     let codes =
         |r: &Report| -> BTreeSet<String> { r.findings.iter().map(|f| f.code.clone()).collect() };
     let gone: Vec<String> = codes(&before).difference(&codes(&after)).cloned().collect();
-    log!("gone after bake: {}", gone.join(", "));
+    info!("gone after bake: {}", gone.join(", "));
     written.insert(0, outlined);
     written.insert(1, baked);
     Ok(written)

@@ -38,13 +38,13 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
     let reference = LineMask::read(&committed, 0, &meter).map_err(|e| anyhow!(e))?;
     let differing = mask.texels_differing_in_8_bits(&reference);
     if differing == 0 {
-        log!(
+        info!(
             "lines texture: {} matches {}",
             spec.display(),
             committed.display()
         );
     } else {
-        log!(
+        info!(
             "lines texture: {differing} texel(s) of {} differ from {}",
             spec.display(),
             committed.display()
@@ -57,7 +57,7 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
     let root = paths.loader.root_for(&curves);
     match build_strips(&curves, &strips, &profile, &root) {
         Ok(built) => {
-            log!(
+            info!(
                 "lines strip: {} mesh(es), {} segment(s) in all",
                 built.summary.len(),
                 built.summary.iter().map(|s| s.segments).sum::<usize>()
@@ -89,7 +89,7 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
         written.push(out);
     }
     let c = checked.report.counts();
-    log!(
+    info!(
         "lines check {}: {} error(s), {} warning(s), {} info(s)",
         sample.display(),
         c.errors,

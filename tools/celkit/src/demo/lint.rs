@@ -66,7 +66,7 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
     let mut written = Vec::new();
     for path in [paths.clean_sample(), paths.mistakes_sample()] {
         let (report, files) = lint_and_write(paths, &path)?;
-        log!("lint {}: {}", path.display(), summary_line(&report));
+        info!("lint {}: {}", path.display(), summary_line(&report));
         written.extend(files);
     }
     Ok(written)

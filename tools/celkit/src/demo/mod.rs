@@ -124,7 +124,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
     let paths = DemoPaths::new(args.samples.unwrap_or_else(default_samples), args.out)?;
     let mut written = Vec::new();
     for (name, stage) in STAGES {
-        log!("== {name}");
+        info!("== {name}");
         let files = stage(&paths).with_context(|| format!("demo stage `{name}`"))?;
         written.extend(files);
     }

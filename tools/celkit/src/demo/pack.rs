@@ -63,7 +63,7 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
     write_png(&ilm, &packed, Compression::default())?;
     written.push(ilm.clone());
     compare(&ilm, &reference)?;
-    log!(
+    info!(
         "pack: {} has the same texels as {}",
         ilm.display(),
         reference.display()
@@ -92,7 +92,7 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
         common::write_atomic(&out, text.as_bytes())?;
         written.push(out);
     }
-    log!("pack: texcheck found {} finding(s)", report.findings.len());
+    info!("pack: texcheck found {} finding(s)", report.findings.len());
 
     // Unpack.
     let dir = paths.output("ilm_unpacked");
@@ -130,7 +130,7 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
             .map(|(a, b)| a.abs_diff(*b))
             .max()
             .unwrap_or(0);
-        log!(
+        info!(
             "pack: derived SSS is within {worst} level(s) of {}",
             bundled.display()
         );

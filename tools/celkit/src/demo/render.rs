@@ -43,6 +43,7 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
         views,
         sheet,
         light_given: false,
+        rows_done: &|_| {},
     };
     let mut written = render_one(
         &paths.loader.load(&paths.clean_sample())?,
@@ -66,11 +67,11 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
     let report = lint_report(paths);
     let findings = match &report {
         Some(r) => {
-            log!("render: painting the findings of {}", r.display());
+            info!("render: painting the findings of {}", r.display());
             Findings::Report(r)
         }
         None => {
-            log!(
+            info!(
                 "render: no lint report in {}; linting the sample here",
                 paths.out.display()
             );

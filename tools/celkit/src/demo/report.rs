@@ -30,6 +30,6 @@ pub fn stage(paths: &DemoPaths) -> Result<Vec<PathBuf>> {
         .collect();
     let out = paths.output("report.html");
     common::write_atomic(&out, render_page(&models, pages).as_bytes())?;
-    log!("report: {} (both samples, with pictures)", out.display());
+    info!("report: {} (both samples, with pictures)", out.display());
     Ok(vec![out])
 }

@@ -4,6 +4,7 @@
 //! with its legend, a turntable of the shaded model and the thumbnail for
 //! a batch's index; encoded as PNG in parallel.
 
+use cel_config::ReportSettings;
 use anyhow::{bail, Result};
 use cel_preview::finding_pictures::{finding_pictures, picture_around, PictureOptions, SIDES};
 use cel_preview::legends::{findings_legend, legend};
@@ -34,11 +35,27 @@ pub struct PictureSizes {
 impl PictureSizes {
     /// The sizes for side views of `sides` pixels.
     pub fn new(sides: u32, ssaa: u32) -> Result<PictureSizes> {
+        PictureSizes::checked(sides, ssaa, "--size", "--ssaa")
+    }
+
+    /// The sizes of effective report settings (flags over celkit.toml's
+    /// `[report]`); an error names the flag or the config line.
+    pub fn of(report: &ReportSettings) -> Result<PictureSizes> {
+        let (size, ssaa) = (&report.size, &report.ssaa);
+        PictureSizes::checked(
+            size.value,
+            ssaa.value,
+            &size.blame("--size", "report.size"),
+            &ssaa.blame("--ssaa", "report.ssaa"),
+        )
+    }
+
+    fn checked(sides: u32, ssaa: u32, size_by: &str, ssaa_by: &str) -> Result<PictureSizes> {
         if !(128..=4096).contains(&sides) {
-            bail!("--size {sides}: use 128 to 4096 pixels");
+            bail!("{size_by} {sides}: use 128 to 4096 pixels");
         }
         if ![1, 4, 16].contains(&ssaa) {
-            bail!("--ssaa {ssaa}: use 1, 4 or 16");
+            bail!("{ssaa_by} {ssaa}: use 1, 4 or 16");
         }
         Ok(PictureSizes {
             sides,

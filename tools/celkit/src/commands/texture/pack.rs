@@ -10,6 +10,7 @@ use cel_texpack::{
     ResizeFilter, SlotInput, CHANNELS,
 };
 
+use super::presets::Presets;
 use crate::common::{self, FileStatus};
 use crate::guard;
 use crate::limits::MemoryArg;
@@ -27,8 +28,9 @@ A slot is FILE or FILE:CHANNEL (r, g, b, a, luma; default: the preset's source c
 Presets: ggxrd-ilm, orm, unity-mask, mra, rma, or a preset JSON file.
 Exit codes: 0 packed, 2 an input could not be read or packed (no output written).")]
 pub struct PackArgs {
-    /// Preset: a built-in name or a preset JSON file.
-    #[arg(long, value_name = "NAME|FILE", required_unless_present = "job")]
+    /// Preset: a built-in name, a preset JSON file, or a preset of celkit.toml's
+    /// `pack.preset-dirs` (default: celkit.toml's `pack.preset`).
+    #[arg(long, value_name = "NAME|FILE")]
     preset: Option<String>,
     /// Source of the output's red channel.
     #[arg(long, value_name = "FILE[:CH]")]
@@ -115,7 +117,7 @@ pub fn pack(args: PackArgs) -> Result<ExitCode> {
     for (job, result) in jobs.iter().zip(results) {
         match result {
             Ok(()) => {
-                log!("celkit: wrote {}", job.output.display());
+                info!("celkit: wrote {}", job.output.display());
                 statuses.push((job.output.clone(), FileStatus::Ok));
             }
             Err(error) => {
@@ -146,12 +148,11 @@ fn run_job(job: &PackJob, compression: Compression) -> Result<()> {
 }
 
 fn job_from_flags(args: &PackArgs) -> Result<PackJob> {
-    let name = args
-        .preset
-        .as_deref()
-        .expect("clap requires --preset without --job");
-    let preset = Preset::resolve(name).map_err(|e| anyhow!("--preset: {e}"))?;
-    guard::reading_if_file(name);
+    let presets = Presets::new(args.preset.as_deref(), None)?;
+    let preset = presets.top_level()?.ok_or_else(|| {
+        anyhow!("no preset: give --preset NAME|FILE, or `preset` under [pack] in celkit.toml")
+    })?;
+    let preset_file = presets.file_of(&preset);
     let mut inputs: [Option<SlotInput>; 4] =
         [&args.r, &args.g, &args.b, &args.a].map(|s| s.as_deref().map(parse_slot_file));
     for pair in &args.constants {
@@ -174,8 +175,8 @@ fn job_from_flags(args: &PackArgs) -> Result<PackJob> {
         inputs[index] = Some(SlotInput::Constant(value));
     }
     Ok(PackJob {
-        preset,
-        preset_file: Path::new(name).is_file().then(|| PathBuf::from(name)),
+        preset: Preset::clone(&preset),
+        preset_file,
         inputs,
         options: PackOptions {
             resize: args.resize,

@@ -80,11 +80,11 @@ fn derive(args: DeriveArgs) -> Result<ExitCode> {
     let result =
         derive_sss(&base.raster, &shadow.raster, ambient, inputs, &uri).map_err(|e| anyhow!(e))?;
     super::write_png(&args.output, &result.pixels, Compression::default())?;
-    log!("celkit: wrote {}", args.output.display());
+    info!("celkit: wrote {}", args.output.display());
     if let Some(overlay) = &args.overlay {
         let pixels = render_overlay(&design_rgb8(&shadow.raster), &result.marks);
         super::write_png(overlay, &pixels, Compression::default())?;
-        log!("celkit: wrote {}", overlay.display());
+        info!("celkit: wrote {}", overlay.display());
     }
     let reports = [result.report];
     let text = render(

@@ -12,7 +12,9 @@ use cel_report::{FilterOptions, Report};
 use cel_texpack::check::texture_overlay;
 use cel_texpack::{check_texture, read_image, CheckInput, Compression, Preset, ReadLimits, RULES};
 
+use super::presets::Presets;
 use super::IMAGE_EXTENSIONS;
+use crate::project::Profiles;
 use crate::{batch_outputs, common, guard};
 
 /// `celkit texcheck` arguments.
@@ -30,12 +32,14 @@ pub struct TexcheckArgs {
     /// Textures, or folders to search for images.
     #[arg(required_unless_present = "explain")]
     paths: Vec<PathBuf>,
-    /// Preset: a built-in name or a preset JSON file.
-    #[arg(long, value_name = "NAME|FILE", default_value = "ggxrd-ilm")]
-    preset: String,
-    /// Profile whose shade formula judges the shadow threshold.
-    #[arg(long, default_value = "ggxrd", value_name = "NAME|FILE")]
-    profile: String,
+    /// Preset: a built-in name, a preset JSON file, or a preset of celkit.toml's
+    /// `pack.preset-dirs` (default: celkit.toml's `pack.preset`, else ggxrd-ilm).
+    #[arg(long, value_name = "NAME|FILE")]
+    preset: Option<String>,
+    /// Profile whose shade formula judges the shadow threshold (default:
+    /// celkit.toml's `profile`, else ggxrd).
+    #[arg(long, value_name = "NAME|FILE")]
+    profile: Option<String>,
     /// Write a PNG marking where the findings are (a folder when checking several files).
     #[arg(long, value_name = "FILE|DIR")]
     overlay: Option<PathBuf>,
@@ -74,11 +78,9 @@ pub fn texcheck(args: TexcheckArgs) -> Result<ExitCode> {
     if let Some(done) = report.explain(RULES) {
         return done;
     }
-    let preset = Preset::resolve(&args.preset).map_err(|e| anyhow!("--preset: {e}"))?;
-    let profile = Profile::resolve(&args.profile).map_err(|e| anyhow!("--profile: {e}"))?;
-    guard::reading_if_file(&args.preset);
-    guard::reading_if_file(&args.profile);
-    let filter = report.filter(RULES)?;
+    let presets = Presets::new(args.preset.as_deref(), Some("ggxrd-ilm"))?;
+    let profiles = Profiles::new(args.profile.as_deref())?;
+    report.check_rule_flags(RULES)?;
     let files = common::collect_inputs(&args.paths, IMAGE_EXTENSIONS)?;
     report.refuse_output_over(&files.iter().map(PathBuf::as_path).collect::<Vec<_>>())?;
     // One overlay file for one texture; for several, a folder mirroring theirs.
@@ -109,9 +111,10 @@ pub fn texcheck(args: TexcheckArgs) -> Result<ExitCode> {
         "texcheck",
         &files,
         RULES,
-        |path| {
+        |path, filter| {
             let limits = report.memory.read_limits();
-            check_file(path, &preset, &profile, &filter, overlay_for(path), limits)
+            let (preset, profile) = (presets.for_file(path)?, profiles.for_file(path)?);
+            check_file(path, &preset, &profile, filter, overlay_for(path), limits)
         },
         |_, report| Ok(report),
     )

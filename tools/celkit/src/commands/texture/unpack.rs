@@ -7,6 +7,7 @@ use std::process::ExitCode;
 use anyhow::{anyhow, Result};
 use cel_texpack::{read_image, unpack as split, Compression, Depth, Preset, ReadLimits};
 
+use super::presets::Presets;
 use super::IMAGE_EXTENSIONS;
 use crate::batch_outputs;
 use crate::common::{self, FileStatus};
@@ -27,9 +28,10 @@ pub struct UnpackArgs {
     /// Packed textures, or folders of them.
     #[arg(required = true)]
     paths: Vec<PathBuf>,
-    /// Preset: a built-in name or a preset JSON file.
+    /// Preset: a built-in name, a preset JSON file, or a preset of celkit.toml's
+    /// `pack.preset-dirs` (default: celkit.toml's `pack.preset`).
     #[arg(long, value_name = "NAME|FILE")]
-    preset: String,
+    preset: Option<String>,
     /// Output folder.
     #[arg(short = 'o', long = "output", value_name = "DIR")]
     output: PathBuf,
@@ -51,8 +53,7 @@ pub struct UnpackArgs {
 
 /// `celkit unpack`.
 pub fn unpack(args: UnpackArgs) -> Result<ExitCode> {
-    let preset = Preset::resolve(&args.preset).map_err(|e| anyhow!("--preset: {e}"))?;
-    guard::reading_if_file(&args.preset);
+    let presets = Presets::new(args.preset.as_deref(), None)?;
     let files = common::collect_inputs(&args.paths, IMAGE_EXTENSIONS)?;
     let inputs: Vec<&Path> = files.iter().map(PathBuf::as_path).collect();
     common::refuse_outputs_over(&inputs, &[], args.overwrite)?;
@@ -69,7 +70,9 @@ pub fn unpack(args: UnpackArgs) -> Result<ExitCode> {
     let progress = crate::progress::Progress::new("unpack", files.len());
     let results = common::run_parallel(&jobs, args.jobs, |(path, dir)| {
         let limits = args.memory.read_limits();
-        let result = unpack_file(path, dir, &preset, args.depth, args.compression, limits);
+        let result = presets.for_file(path).and_then(|preset| {
+            unpack_file(path, dir, &preset, args.depth, args.compression, limits)
+        });
         progress.tick();
         result
     });
@@ -79,7 +82,7 @@ pub fn unpack(args: UnpackArgs) -> Result<ExitCode> {
         match result {
             Ok(written) => {
                 for file in written {
-                    log!("celkit: wrote {}", file.display());
+                    info!("celkit: wrote {}", file.display());
                 }
                 statuses.push((path.clone(), FileStatus::Ok));
             }
