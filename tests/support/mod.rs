@@ -114,3 +114,65 @@ pub fn store_light(path: &Path, at: &str, light: serde_json::Value) {
         serde_json::json!({ "celkit": { "light": light } });
     std::fs::write(path, serde_json::to_vec(&doc).expect("JSON writes")).expect("written");
 }
+
+/// Runs the built `celkit` in `dir` with `args` (relative paths are from
+/// there), colour off and no `CELKIT_CONFIG` from the test's own
+/// environment, plus `env`; for the tests of celkit.toml, walking and the
+/// global flags.
+pub fn celkit_in<S: AsRef<OsStr>>(dir: &Path, args: &[S], env: &[(&str, &str)]) -> Output {
+    let mut command = Command::new(env!("CARGO_BIN_EXE_celkit"));
+    command
+        .current_dir(dir)
+        .args(args)
+        .env("NO_COLOR", "1")
+        .env_remove("CELKIT_CONFIG")
+        .env_remove("CLICOLOR_FORCE")
+        .env_remove("CLICOLOR");
+    for (key, value) in env {
+        match *value {
+            "" => command.env_remove(key),
+            v => command.env(key, v),
+        };
+    }
+    command.output().expect("celkit runs")
+}
+
+/// A project folder for celkit.toml tests: a temporary folder with an
+/// empty `.git/`, so that looking for celkit.toml stops at it whatever
+/// lies above the temporary folder.
+pub fn project() -> tempfile::TempDir {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    std::fs::create_dir(dir.path().join(".git")).expect("a .git folder");
+    dir
+}
+
+/// Copies the bundled mistakes sample, with its buffer and textures, into
+/// `dir` (created), as `character_mistakes.gltf`.
+pub fn copy_mistakes_with_textures(dir: &Path) {
+    std::fs::create_dir_all(dir.join("textures")).expect("a folder");
+    copy_mistakes_sample(dir, "character_mistakes.gltf");
+    for entry in std::fs::read_dir(samples_dir().join("textures")).expect("samples/textures") {
+        let path = entry.expect("an entry").path();
+        std::fs::copy(&path, dir.join("textures").join(path.file_name().unwrap()))
+            .expect("copy a texture");
+    }
+}
+
+/// The distinct finding codes of each report of a JSON array, in order.
+pub fn codes_per_report(json: &str) -> Vec<(String, std::collections::BTreeSet<String>)> {
+    let reports: serde_json::Value = serde_json::from_str(json).expect("a JSON array");
+    reports
+        .as_array()
+        .expect("an array")
+        .iter()
+        .map(|r| {
+            let codes = r["issues"]["messages"]
+                .as_array()
+                .into_iter()
+                .flatten()
+                .map(|m| m["code"].as_str().unwrap_or_default().to_string())
+                .collect();
+            (r["uri"].as_str().unwrap_or_default().to_string(), codes)
+        })
+        .collect()
+}

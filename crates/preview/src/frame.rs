@@ -136,7 +136,13 @@ pub fn render_observed(
         &options.post,
         options.samples_per_side(),
     );
-    Ok(resolve(&frame, &shading, &visibility, Some(&edges), rows_done))
+    Ok(resolve(
+        &frame,
+        &shading,
+        &visibility,
+        Some(&edges),
+        rows_done,
+    ))
 }
 
 impl<'a> Frame<'a> {

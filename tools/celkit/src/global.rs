@@ -30,7 +30,13 @@ pub struct GlobalArgs {
     #[arg(long, global = true, conflicts_with = "config")]
     pub no_config: bool,
     /// Colour the human report: auto, always, never.
-    #[arg(long, global = true, value_enum, value_name = "WHEN", default_value = "auto")]
+    #[arg(
+        long,
+        global = true,
+        value_enum,
+        value_name = "WHEN",
+        default_value = "auto"
+    )]
     pub color: ColorWhen,
     /// Only errors and warnings on stderr: no progress, no "wrote …", no summary.
     #[arg(short, long, global = true, conflicts_with = "verbose")]

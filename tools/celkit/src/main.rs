@@ -110,7 +110,10 @@ enum LinesCommand {
 fn main() -> ExitCode {
     let mut cli = Cli::parse();
     // The demo shows the bundled samples as they are, whatever project it runs in.
-    if matches!(cli.command, Command::Demo(_) | Command::Lines(LinesCommand::DemoStage(_))) {
+    if matches!(
+        cli.command,
+        Command::Demo(_) | Command::Lines(LinesCommand::DemoStage(_))
+    ) {
         cli.global.no_config = true;
     }
     global::init(cli.global);

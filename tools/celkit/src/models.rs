@@ -34,10 +34,16 @@ impl ModelLoader {
     /// For inputs named by `paths` (files or folders), under `--root`, else
     /// the config's `root`.
     pub fn new(root: &RootArg, paths: &[PathBuf]) -> Result<ModelLoader> {
-        let setting = crate::project::settings()?.root.or_flag(root.root.clone().map(Some));
+        let setting = crate::project::settings()?
+            .root
+            .or_flag(root.root.clone().map(Some));
         let explicit = match &setting.value {
             Some(dir) => Some(AssetRoot::new(dir).with_context(|| {
-                format!("{} {}: not a folder", setting.blame("--root", "root"), dir.display())
+                format!(
+                    "{} {}: not a folder",
+                    setting.blame("--root", "root"),
+                    dir.display()
+                )
             })?),
             None => None,
         };

@@ -84,7 +84,9 @@ fn walk(dir: &Path, extensions: &[&str], config: Option<&Config>, out: &mut Vec<
             verbose!(
                 "celkit: {}: left out by the include/exclude of {}",
                 path.display(),
-                config.map(|c| c.path().display().to_string()).unwrap_or_default()
+                config
+                    .map(|c| c.path().display().to_string())
+                    .unwrap_or_default()
             );
             continue;
         }
@@ -104,6 +106,7 @@ fn report(error: &ignore::Error, walked: &Path) {
             ancestor.display()
         ),
         ignore::Error::Io(io) => {
+            let io = system_error(io);
             let folder = path.unwrap_or(walked).to_path_buf();
             let message = format!("{}: cannot list the folder: {io}", folder.display());
             log!("celkit: error: {message}");
@@ -114,6 +117,22 @@ fn report(error: &ignore::Error, walked: &Path) {
         }
         _ => log!("celkit: warning: {error}"),
     }
+}
+
+/// The system's own error under the walker's wrapping (whose wording
+/// repeats the path), or the error as it is.
+fn system_error(io: &std::io::Error) -> std::io::Error {
+    let mut cause: Option<&(dyn std::error::Error + 'static)> = Some(io);
+    while let Some(error) = cause {
+        if let Some(code) = error
+            .downcast_ref::<std::io::Error>()
+            .and_then(|e| e.raw_os_error())
+        {
+            return std::io::Error::from_raw_os_error(code);
+        }
+        cause = error.source();
+    }
+    std::io::Error::new(io.kind(), io.to_string())
 }
 
 /// The innermost error and the path it is about.

@@ -183,7 +183,11 @@ pub(crate) fn options(
 ) -> Result<RenderOptions> {
     let r = render;
     let (width, height) = parse_size(&r.size.blame("--size", "render.size"), &r.size.value)?;
-    let ambient = numbers(&r.ambient.blame("--ambient", "render.ambient"), &r.ambient.value, &[3])?;
+    let ambient = numbers(
+        &r.ambient.blame("--ambient", "render.ambient"),
+        &r.ambient.value,
+        &[3],
+    )?;
     let mut lighting = Lighting {
         ambient: [ambient[0], ambient[1], ambient[2]],
         ..Lighting::default()
@@ -329,9 +333,7 @@ fn options_for(scene: &Scene, frames: &Frames) -> RenderOptions {
     options.lighting = options.lighting.with_stored(stored);
     info!(
         "{path}: light from {}: direction {:?}, colour {:?}",
-        stored.pointer,
-        stored.direction,
-        stored.color
+        stored.pointer, stored.direction, stored.color
     );
     options
 }
@@ -453,7 +455,9 @@ pub fn run(args: Args) -> Result<ExitCode> {
         .context("cannot start the worker threads")?;
     // Progress in output rows over every frame of the run; shown for a
     // batch and for a long single job (a sheet, every debug view, 16×).
-    let frames_of = |o: &RenderOptions| (views.len() as u64) * u64::from(args.sheet.unwrap_or(1)) * u64::from(o.height);
+    let frames_of = |o: &RenderOptions| {
+        (views.len() as u64) * u64::from(args.sheet.unwrap_or(1)) * u64::from(o.height)
+    };
     let rows: u64 = per_model.iter().map(|(o, _)| frames_of(o)).sum();
     let long = inputs.len() > 1
         || views.len() > 1

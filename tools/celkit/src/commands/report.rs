@@ -155,11 +155,15 @@ pub fn run(args: Args) -> Result<ExitCode> {
     loader.note_files_of(&files);
     guard::check_output(&args.output)?;
     let progress = Progress::new("report", files.len());
-    let results = common::run_parallel(&per_model, args.jobs, |(path, profile, filter, _, sizes)| {
-        let result = report_model(&loader, path, profile, filter, sizes);
-        progress.tick();
-        result
-    });
+    let results = common::run_parallel(
+        &per_model,
+        args.jobs,
+        |(path, profile, filter, _, sizes)| {
+            let result = report_model(&loader, path, profile, filter, sizes);
+            progress.tick();
+            result
+        },
+    );
     progress.finish();
     let statuses: Vec<(PathBuf, FileStatus)> = per_model
         .iter()

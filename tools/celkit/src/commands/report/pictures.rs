@@ -4,8 +4,8 @@
 //! with its legend, a turntable of the shaded model and the thumbnail for
 //! a batch's index; encoded as PNG in parallel.
 
-use cel_config::ReportSettings;
 use anyhow::{bail, Result};
+use cel_config::ReportSettings;
 use cel_preview::finding_pictures::{finding_pictures, picture_around, PictureOptions, SIDES};
 use cel_preview::legends::{findings_legend, legend};
 use cel_preview::{render, DebugView, Image, Model, PreviewError, RenderOptions};

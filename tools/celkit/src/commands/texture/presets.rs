@@ -75,7 +75,12 @@ impl Presets {
             setting.as_path()
         } else {
             let file = format!("{name}.json");
-            match self.dirs.iter().map(|d| d.join(&file)).find(|p| p.is_file()) {
+            match self
+                .dirs
+                .iter()
+                .map(|d| d.join(&file))
+                .find(|p| p.is_file())
+            {
                 Some(path) => path,
                 None if self.dirs.is_empty() => setting.as_path(),
                 None => bail!(
