@@ -538,3 +538,56 @@ render.ssaa = 1
     );
     assert!(line("render.view").ends_with("default"), "{text}");
 }
+
+/// The README's section, its example celkit.toml, and the text of a fenced
+/// block that starts with `first_line`.
+fn readme_section() -> String {
+    let readme = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md"))
+        .expect("README.md");
+    let start = readme
+        .find("## Project configuration (celkit.toml)")
+        .expect("the README's section");
+    let end = readme[start + 3..]
+        .find("\n## ")
+        .map_or(readme.len(), |e| start + 3 + e);
+    readme[start..end].to_string()
+}
+
+fn fenced_block(section: &str, opening: &str) -> String {
+    let start = section.find(opening).expect("the block") + opening.len();
+    let end = section[start..].find("```").expect("its end") + start;
+    section[start..end].to_string()
+}
+
+#[test]
+fn the_readme_example_is_what_celkit_reads_and_prints() {
+    let section = readme_section();
+    let example = fenced_block(&section, "```toml\n");
+    let dir = project();
+    let root = dir.path();
+    std::fs::create_dir_all(root.join("assets")).unwrap();
+    std::fs::create_dir_all(root.join("tools/presets")).unwrap();
+    write(&root.join("celkit.toml"), &example);
+    let real = std::fs::canonicalize(root).unwrap().display().to_string();
+    let out = celkit_in(root, &["config", "assets/props/crate.gltf"], &[]);
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    let printed = fenced_block(
+        &section,
+        "For the example above, at `/srv/assets`:\n\n```\n",
+    );
+    assert_eq!(stdout(&out).replace(&real, "/srv/assets"), printed);
+    // The two errors it shows, from the two misspellings it names.
+    let errors = fenced_block(&section, "spelt `NO_OUTLINES`:\n\n```\n");
+    let mut shown = String::new();
+    for (from, to) in [
+        ("line-filter = \"distance\"", "line_filter = \"distance\""),
+        ("ignore = [\"NO_OUTLINE\"]", "ignore = [\"NO_OUTLINES\"]"),
+    ] {
+        assert!(example.contains(from), "{from}");
+        write(&root.join("celkit.toml"), &example.replacen(from, to, 1));
+        let out = celkit_in(root, &["lint", "assets"], &[]);
+        assert_eq!(code(&out), 2);
+        shown.push_str(&stderr(&out).replace(&real, "/srv/assets"));
+    }
+    assert_eq!(shown, errors);
+}

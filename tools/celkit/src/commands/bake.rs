@@ -9,6 +9,7 @@ use cel_profile::{Channel, Profile};
 use cel_scene::{AttributeEdit, Scene};
 
 use crate::limits::MemoryArg;
+use crate::project::Profiles;
 use crate::{common, guard, models};
 
 /// Input, output, overwrite and root flags every bake shares.
@@ -60,9 +61,10 @@ pub enum Command {
         /// Input and output.
         #[command(flatten)]
         io: InOut,
-        /// Profile (its coincident-corner tolerance): a built-in name or a JSON file.
-        #[arg(long, default_value = "ggxrd", value_name = "NAME|FILE")]
-        profile: String,
+        /// Profile (its coincident-corner tolerance): a built-in name or a JSON file
+        /// (default: celkit.toml's `profile` for the input, else ggxrd).
+        #[arg(long, value_name = "NAME|FILE")]
+        profile: Option<String>,
     },
     /// Convert sRGB-mangled COLOR_0 control channels back to linear.
     #[command(
@@ -129,10 +131,9 @@ fn save(scene: &Scene, edits: &[AttributeEdit], out: &Path) -> Result<()> {
 pub fn run(cmd: Command) -> Result<ExitCode> {
     match cmd {
         Command::OutlineNormals { io, profile: name } => {
-            let profile = Profile::resolve(&name).map_err(|e| anyhow!("--profile: {e}"))?;
-            guard::reading_if_file(&name);
+            let profile = Profiles::new(name.as_deref())?.for_file(&io.input)?;
             let out = io.output()?;
-            let n = outline_normals(&io.loader()?, &io.input, &out, &profile)?;
+            let n = outline_normals(&io.loader()?, &io.input, &out, &*profile)?;
             info!(
                 "celkit: wrote _OUTLINE_NORMAL on {n} primitive(s) to {}",
                 out.display()
