@@ -575,7 +575,17 @@ fn the_readme_example_is_what_celkit_reads_and_prints() {
         &section,
         "For the example above, at `/srv/assets`:\n\n```\n",
     );
-    assert_eq!(stdout(&out).replace(&real, "/srv/assets"), printed);
+    // Compared word by word: the columns' widths follow the folder's name.
+    let words = |text: &str| -> Vec<Vec<String>> {
+        let lines = text.lines();
+        lines
+            .map(|l| l.split_whitespace().map(String::from).collect())
+            .collect()
+    };
+    assert_eq!(
+        words(&stdout(&out).replace(&real, "/srv/assets")),
+        words(&printed)
+    );
     // The two errors it shows, from the two misspellings it names.
     let errors = fenced_block(&section, "spelt `NO_OUTLINES`:\n\n```\n");
     let mut shown = String::new();

@@ -2,25 +2,11 @@
 //! holds everything named on the command line, mirrored under the output
 //! folder, so that no two inputs share an output.
 
-use std::path::{Component, Path, PathBuf};
+use std::path::{Path, PathBuf};
+
+use cel_config::lexical_absolute;
 
 use anyhow::{bail, Result};
-
-/// `path` made absolute, with `.` and `..` taken by their text.
-fn lexical_absolute(path: &Path) -> PathBuf {
-    let absolute = std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf());
-    let mut out = PathBuf::new();
-    for part in absolute.components() {
-        match part {
-            Component::ParentDir => {
-                out.pop();
-            }
-            Component::CurDir => {}
-            other => out.push(other.as_os_str()),
-        }
-    }
-    out
-}
 
 /// The output of each input of a batch: the input's path below the folder
 /// that holds everything named on the command line (`named`: folders as

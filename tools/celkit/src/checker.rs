@@ -14,7 +14,7 @@ use cel_report::{FilterOptions, Report, Rule};
 use crate::common::{self, FileStatus};
 use crate::limits::MemoryArg;
 use crate::progress::Progress;
-use crate::project::RuleFlags;
+use crate::project::{RuleArgs, RuleFlags};
 
 /// The flags every checker takes.
 #[derive(clap::Args)]
@@ -22,18 +22,8 @@ pub struct ReportArgs {
     /// Output format.
     #[arg(long, default_value = "human", value_parser = |s: &str| s.parse::<Format>())]
     pub format: Format,
-    /// Rule codes to drop (comma-separated).
-    #[arg(long, value_name = "CODES")]
-    pub ignore: Vec<String>,
-    /// Keep only these rule codes (comma-separated).
-    #[arg(long, value_name = "CODES")]
-    pub only: Vec<String>,
-    /// Change a rule's severity: CODE=error|warning|info|hint (repeatable, comma-separated).
-    #[arg(long, value_name = "CODE=LEVEL")]
-    pub severity: Vec<String>,
-    /// `--deny warnings`: warnings fail the run (exit 1) too.
-    #[arg(long, value_name = "warnings", value_parser = ["warnings"])]
-    pub deny: Option<String>,
+    #[command(flatten)]
+    pub rules: RuleArgs,
     /// Files checked at once (0: one per core).
     #[arg(long, short = 'j', default_value_t = 0)]
     pub jobs: usize,
@@ -56,12 +46,7 @@ impl ReportArgs {
 
     /// The user's `--ignore`/`--only`/`--severity`/`--deny`, as given.
     pub fn rule_flags(&self) -> RuleFlags<'_> {
-        RuleFlags {
-            ignore: &self.ignore,
-            only: &self.only,
-            severity: &self.severity,
-            deny: self.deny.is_some(),
-        }
+        self.rules.flags()
     }
 
     /// Checks the rule flags' codes against `rules` (unknown codes are errors).
@@ -93,7 +78,6 @@ impl ReportArgs {
         mut finish: impl FnMut(&Path, T) -> Result<Report>,
     ) -> Result<ExitCode> {
         let flags = self.rule_flags();
-        flags.check(rules)?;
         let per_file: Vec<(&PathBuf, (FilterOptions, bool))> = files
             .iter()
             .map(|f| Ok((f, flags.for_file(f)?)))
@@ -107,11 +91,10 @@ impl ReportArgs {
         progress.finish();
         let mut reports = Vec::new();
         let mut statuses = Vec::new();
-        for ((path, (_, deny)), result) in per_file.iter().zip(results) {
-            let path: &PathBuf = path;
+        for ((path, (_, deny)), result) in per_file.into_iter().zip(results) {
             match result.and_then(|checked| finish(path, checked)) {
                 Ok(report) => {
-                    let status = if report.fails(*deny) {
+                    let status = if report.fails(deny) {
                         FileStatus::Failed
                     } else {
                         FileStatus::Ok

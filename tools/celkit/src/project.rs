@@ -71,6 +71,36 @@ pub fn settings() -> Result<Settings> {
     Ok(config()?.map_or_else(Settings::default, Config::settings))
 }
 
+/// `--ignore`, `--only`, `--severity` and `--deny`: the rule flags of the
+/// checkers, `celkit report` and `celkit config`.
+#[derive(clap::Args, Debug, Clone, Default)]
+pub struct RuleArgs {
+    /// Rule codes to drop (comma-separated; default: celkit.toml's `rules.ignore`).
+    #[arg(long, value_name = "CODES")]
+    pub ignore: Vec<String>,
+    /// Keep only these rule codes (comma-separated; default: `rules.only`).
+    #[arg(long, value_name = "CODES")]
+    pub only: Vec<String>,
+    /// Change a rule's severity: CODE=error|warning|info|hint (repeatable, comma-separated).
+    #[arg(long, value_name = "CODE=LEVEL")]
+    pub severity: Vec<String>,
+    /// `--deny warnings`: warnings fail the run (exit 1) too.
+    #[arg(long, value_name = "warnings", value_parser = ["warnings"])]
+    pub deny: Option<String>,
+}
+
+impl RuleArgs {
+    /// The flags as given.
+    pub fn flags(&self) -> RuleFlags<'_> {
+        RuleFlags {
+            ignore: &self.ignore,
+            only: &self.only,
+            severity: &self.severity,
+            deny: self.deny.is_some(),
+        }
+    }
+}
+
 /// The rule flags of a checker, as given.
 #[derive(Debug, Clone, Copy)]
 pub struct RuleFlags<'a> {

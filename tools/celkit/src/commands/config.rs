@@ -14,7 +14,7 @@ use crate::commands::render;
 use crate::commands::report::PictureSizes;
 use crate::commands::texture::Presets;
 use crate::common;
-use crate::project::{self, Profiles, RuleFlags};
+use crate::project::{self, Profiles, RuleArgs};
 
 /// `celkit config` arguments.
 #[derive(clap::Args)]
@@ -42,17 +42,8 @@ pub struct Args {
     #[arg(long, value_name = "DIR")]
     root: Option<PathBuf>,
     /// As for the checkers.
-    #[arg(long, value_name = "CODES")]
-    ignore: Vec<String>,
-    /// As for the checkers.
-    #[arg(long, value_name = "CODES")]
-    only: Vec<String>,
-    /// As for the checkers.
-    #[arg(long, value_name = "CODE=LEVEL")]
-    severity: Vec<String>,
-    /// As for the checkers.
-    #[arg(long, value_name = "warnings", value_parser = ["warnings"])]
-    deny: Option<String>,
+    #[command(flatten)]
+    rules: RuleArgs,
     /// As for pack, unpack and texcheck.
     #[arg(long, value_name = "NAME|FILE")]
     preset: Option<String>,
@@ -87,12 +78,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
 }
 
 fn apply_flags(args: &Args, settings: &mut Settings) -> Result<()> {
-    let flags = RuleFlags {
-        ignore: &args.ignore,
-        only: &args.only,
-        severity: &args.severity,
-        deny: args.deny.is_some(),
-    };
+    let flags = args.rules.flags();
     flags.check(&crate::commands::report::all_rules())?;
     flags.apply(&mut settings.rules);
     let profile = settings.profile.clone();

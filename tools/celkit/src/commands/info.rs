@@ -330,12 +330,16 @@ pub fn human(d: &Value) -> String {
 pub fn run(args: Args) -> Result<ExitCode> {
     let loader = ModelLoader::new(&args.root, &args.paths)?.with_memory(args.memory);
     let files = collect_inputs(&args.paths, &["gltf", "glb"])?;
+    let progress = crate::progress::Progress::new("info", files.len());
     let results = run_parallel(&files, args.jobs, |path: &PathBuf| {
-        loader
+        let described = loader
             .load(path)
             .map(|scene| describe(&scene))
-            .map_err(|e| e.to_string())
+            .map_err(|e| e.to_string());
+        progress.tick();
+        described
     });
+    progress.finish();
     let mut statuses = Vec::new();
     let mut entries = Vec::new();
     let mut text = String::new();
@@ -355,6 +359,9 @@ pub fn run(args: Args) -> Result<ExitCode> {
                 statuses.push((path.clone(), FileStatus::Unreadable));
             }
         }
+    }
+    for (folder, message) in crate::walk::failures() {
+        entries.push(json!({ "path": folder.display().to_string(), "error": message }));
     }
     if args.format == InfoFormat::Json {
         text = serde_json::to_string_pretty(&json!({ "assets": entries }))?;

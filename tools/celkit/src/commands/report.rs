@@ -17,7 +17,7 @@ use cel_report::{FilterOptions, Rule};
 
 use crate::common::{self, FileStatus};
 use crate::progress::Progress;
-use crate::project::{self, Profiles, RuleFlags};
+use crate::project::{self, Profiles, RuleArgs};
 use crate::{guard, models};
 
 use checks::check_model;
@@ -48,18 +48,9 @@ pub struct Args {
     /// (default: celkit.toml's `profile`, else ggxrd).
     #[arg(long, value_name = "NAME|FILE")]
     profile: Option<String>,
-    /// Rule codes to drop, of any checker (comma-separated).
-    #[arg(long, value_name = "CODES")]
-    ignore: Vec<String>,
-    /// Keep only these rule codes (comma-separated).
-    #[arg(long, value_name = "CODES")]
-    only: Vec<String>,
-    /// Change a rule's severity: CODE=error|warning|info|hint (repeatable, comma-separated).
-    #[arg(long, value_name = "CODE=LEVEL")]
-    severity: Vec<String>,
-    /// `--deny warnings`: warnings fail the run (exit 1) too.
-    #[arg(long, value_name = "warnings", value_parser = ["warnings"])]
-    deny: Option<String>,
+    /// Rule codes of any of the three checkers.
+    #[command(flatten)]
+    rules: RuleArgs,
     /// Side of the four views (front, back, sides) the finding pictures are cropped from,
     /// pixels (default: celkit.toml's `report.size`, else 800).
     #[arg(long, value_name = "PIXELS")]
@@ -131,12 +122,7 @@ pub fn render_page(files: &[PathBuf], pages: Vec<Result<(ModelPage<'static>, boo
 /// Runs the command.
 pub fn run(args: Args) -> Result<ExitCode> {
     let profiles = Profiles::new(args.profile.as_deref())?;
-    let flags = RuleFlags {
-        ignore: &args.ignore,
-        only: &args.only,
-        severity: &args.severity,
-        deny: args.deny.is_some(),
-    };
+    let flags = args.rules.flags();
     flags.check(&all_rules())?;
     let loader = models::ModelLoader::new(&args.root, &args.paths)?;
     let files = common::collect_inputs(&args.paths, &["gltf", "glb"])?;
