@@ -286,6 +286,9 @@ impl Config {
     fn apply_top_level(&self, s: &mut Settings) {
         let f = &self.file;
         let folder = |v: &String| Some(self.dir.join(v));
+        let texts = |v: &Vec<Spanned<String>>| -> Vec<String> {
+            v.iter().map(|s| s.get_ref().clone()).collect()
+        };
         self.set(&mut s.root, f.root.as_ref(), folder);
         self.set(&mut s.cache, f.cache.as_ref(), folder);
         self.set(&mut s.include, f.include.as_ref(), texts);
@@ -350,10 +353,6 @@ impl Config {
             self.set(&mut s.report.ssaa, report.ssaa.as_ref(), |v| *v);
         }
     }
-}
-
-fn texts(list: &Vec<Spanned<String>>) -> Vec<String> {
-    list.iter().map(|s| s.get_ref().clone()).collect()
 }
 
 /// The settings the top level and an override have in common.

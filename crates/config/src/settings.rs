@@ -161,22 +161,16 @@ fn entry<T>(key: &str, s: &Sourced<T>, value: impl Fn(&T) -> Value) -> Entry {
     }
 }
 
-fn text(v: &String) -> Value {
-    Value::Text(v.clone())
-}
-
 fn path(v: &Option<PathBuf>) -> Value {
     v.as_ref()
         .map_or(Value::Unset, |p| Value::Text(p.display().to_string()))
 }
 
-fn list(v: &Vec<String>) -> Value {
-    Value::List(v.clone())
-}
-
 impl Settings {
     /// Every setting in the file's order of sections, severity per code.
     pub fn entries(&self) -> Vec<Entry> {
+        let text = |v: &String| Value::Text(v.clone());
+        let list = |v: &Vec<String>| Value::List(v.clone());
         let int = |v: &u32| Value::Integer(u64::from(*v));
         let num = |v: &f32| Value::Number(f64::from(*v));
         let r = &self.render;

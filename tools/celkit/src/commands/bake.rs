@@ -10,7 +10,7 @@ use cel_scene::{AttributeEdit, Scene};
 
 use crate::limits::MemoryArg;
 use crate::project::Profiles;
-use crate::{common, guard, models};
+use crate::{common, models};
 
 /// Input, output, overwrite and root flags every bake shares.
 #[derive(clap::Args)]
@@ -133,7 +133,7 @@ pub fn run(cmd: Command) -> Result<ExitCode> {
         Command::OutlineNormals { io, profile: name } => {
             let profile = Profiles::new(name.as_deref())?.for_file(&io.input)?;
             let out = io.output()?;
-            let n = outline_normals(&io.loader()?, &io.input, &out, &*profile)?;
+            let n = outline_normals(&io.loader()?, &io.input, &out, &profile)?;
             info!(
                 "celkit: wrote _OUTLINE_NORMAL on {n} primitive(s) to {}",
                 out.display()
