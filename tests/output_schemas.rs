@@ -94,6 +94,7 @@ fn every_schema_compiles_and_holds_the_current_schema_version() {
     for expected in [
         "bake.schema.json",
         "bench-csv.schema.json",
+        "config.schema.json",
         "info.schema.json",
         "lines-check.schema.json",
         "lines-strip.schema.json",
@@ -633,4 +634,51 @@ fn the_committed_bench_csv_files_conform() {
             );
         }
     }
+}
+
+#[test]
+fn config_conforms_with_and_without_a_celkit_toml() {
+    let dir = crate::support::project();
+    // No celkit.toml: every setting is a default, and `config` is null.
+    let bare = conforming(
+        dir.path(),
+        &["config", "--format", "json"],
+        &[0],
+        "config.schema.json",
+    );
+    assert_eq!(bare["config"], Value::Null);
+    std::fs::write(
+        dir.path().join("celkit.toml"),
+        "profile = \"ggxrd-scaled\"\n[rules]\nignore = [\"NO_OUTLINE\"]\n[render]\nssaa = 16\n",
+    )
+    .expect("celkit.toml written");
+    let doc = conforming(
+        dir.path(),
+        &[
+            "config",
+            "props/crate.gltf",
+            "--format",
+            "json",
+            "--profile",
+            "ggxrd",
+        ],
+        &[0],
+        "config.schema.json",
+    );
+    let source = |key: &str| {
+        doc["settings"]
+            .as_array()
+            .expect("settings")
+            .iter()
+            .find(|e| e["key"] == key)
+            .unwrap_or_else(|| panic!("{key} listed"))
+            .clone()
+    };
+    assert_eq!(source("profile")["source"], "flag");
+    assert_eq!(source("render.ssaa")["source"], "file");
+    assert_eq!(source("render.ssaa")["line"], 5);
+    assert_eq!(
+        source("rules.ignore")["value"],
+        serde_json::json!(["NO_OUTLINE"])
+    );
 }

@@ -8,12 +8,31 @@
 #![warn(clippy::print_stdout, clippy::print_stderr)]
 
 /// A line on stderr, like `eprintln!`, but dropped without a panic when
-/// stderr is closed.
+/// stderr is closed, and printed above a progress bar. For errors and
+/// warnings: shown even under `-q`.
 macro_rules! log {
-    ($($arg:tt)*) => {{
-        use std::io::Write as _;
-        let _ = writeln!(std::io::stderr(), $($arg)*);
-    }};
+    ($($arg:tt)*) => {
+        $crate::progress::line(format_args!($($arg)*))
+    };
+}
+
+/// A line of information on stderr ("wrote …", notes, the summary):
+/// silent under `-q`.
+macro_rules! info {
+    ($($arg:tt)*) => {
+        if !$crate::global::quiet() {
+            $crate::progress::line(format_args!($($arg)*))
+        }
+    };
+}
+
+/// A detail on stderr shown only under `-v`.
+macro_rules! verbose {
+    ($($arg:tt)*) => {
+        if $crate::global::verbose() {
+            $crate::progress::line(format_args!($($arg)*))
+        }
+    };
 }
 
 mod batch_outputs;
@@ -21,11 +40,14 @@ mod checker;
 mod commands;
 mod common;
 mod demo;
+mod global;
 mod guard;
 mod limits;
 mod models;
 mod progress;
+mod project;
 mod version;
+mod walk;
 
 use std::process::ExitCode;
 
@@ -43,7 +65,7 @@ use clap::{ArgAction, CommandFactory, Parser, Subcommand};
     disable_version_flag = true,
     arg_required_else_help = true
 )]
-struct Cli {
+pub struct Cli {
     /// Print the version (`--format json`: version, git commit, build
     /// profile and the hash of every built-in profile and preset).
     #[arg(short = 'V', long, action = ArgAction::SetTrue)]
@@ -53,6 +75,8 @@ struct Cli {
     format: version::VersionFormat,
     #[command(subcommand)]
     command: Option<Command>,
+    #[command(flatten)]
+    global: global::GlobalArgs,
 }
 
 #[derive(Subcommand)]
@@ -82,6 +106,12 @@ enum Command {
     Render(Box<commands::render::Args>),
     /// One self-contained HTML page of every check's findings, with pictures of where.
     Report(Box<commands::report::Args>),
+    /// Print the effective settings (celkit.toml, flags, defaults) and where each came from.
+    Config(commands::config::Args),
+    /// Print a shell completion script: bash, zsh, fish, powershell or elvish.
+    Completions(commands::shell::CompletionsArgs),
+    /// Print the man page (roff), or write one page per command with --out-dir.
+    Man(commands::shell::ManArgs),
 }
 
 /// `celkit lines`: the line commands, and the demo's `lines` stage alone.
@@ -95,7 +125,7 @@ enum LinesCommand {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let mut cli = Cli::parse();
     let command = match cli.command {
         _ if cli.version => return finish(version::run(cli.format)),
         Some(command) => command,
@@ -106,6 +136,14 @@ fn main() -> ExitCode {
             )
             .exit(),
     };
+    // The demo shows the bundled samples as they are, whatever project it runs in.
+    if matches!(
+        command,
+        Command::Demo(_) | Command::Lines(LinesCommand::DemoStage(_))
+    ) {
+        cli.global.no_config = true;
+    }
+    global::init(cli.global);
     let result = match command {
         Command::Demo(args) => demo::run(args),
         Command::Info(args) => commands::info::run(args),
@@ -119,6 +157,9 @@ fn main() -> ExitCode {
         Command::Lines(LinesCommand::DemoStage(args)) => demo::run_lines_stage(args),
         Command::Render(args) => commands::render::run(*args),
         Command::Report(args) => commands::report::run(*args),
+        Command::Config(args) => commands::config::run(args),
+        Command::Completions(args) => commands::shell::completions::<Cli>(args),
+        Command::Man(args) => commands::shell::man::<Cli>(args),
     };
     finish(result)
 }

@@ -9,7 +9,8 @@ use cel_profile::{Channel, Profile};
 use cel_scene::{AttributeEdit, Scene};
 
 use crate::limits::MemoryArg;
-use crate::{common, guard, models};
+use crate::project::Profiles;
+use crate::{common, models};
 
 mod summary;
 
@@ -77,9 +78,10 @@ pub enum Command {
         /// Input and output.
         #[command(flatten)]
         io: InOut,
-        /// Profile (its coincident-corner tolerance): a built-in name or a JSON file.
-        #[arg(long, default_value = "ggxrd", value_name = "NAME|FILE")]
-        profile: String,
+        /// Profile (its coincident-corner tolerance): a built-in name or a JSON file
+        /// (default: celkit.toml's `profile` for the input, else ggxrd).
+        #[arg(long, value_name = "NAME|FILE")]
+        profile: Option<String>,
     },
     /// Convert sRGB-mangled COLOR_0 control channels back to linear.
     #[command(
@@ -151,11 +153,10 @@ fn save(scene: &Scene, edits: &[AttributeEdit], out: &Path, edited: Vec<Edited>)
 pub fn run(cmd: Command) -> Result<ExitCode> {
     match cmd {
         Command::OutlineNormals { io, profile: name } => {
-            let profile = Profile::resolve(&name).map_err(|e| anyhow!("--profile: {e}"))?;
-            guard::reading_if_file(&name);
+            let profile = Profiles::new(name.as_deref())?.for_file(&io.input)?;
             let out = io.output()?;
             let baked = outline_normals(&io.loader()?, &io.input, &out, &profile)?;
-            log!(
+            info!(
                 "celkit: wrote _OUTLINE_NORMAL on {} primitive(s) to {}",
                 baked.edited.len(),
                 out.display()
@@ -166,13 +167,13 @@ pub fn run(cmd: Command) -> Result<ExitCode> {
             let out = io.output()?;
             let baked = fix_srgb(&io.loader()?, &io.input, &out, channels.as_deref())?;
             if baked.edited.is_empty() {
-                log!(
+                info!(
                     "celkit: nothing to convert; wrote {} unchanged",
                     out.display()
                 );
             }
             for line in baked.lines() {
-                log!("celkit: converted {line}");
+                info!("celkit: converted {line}");
             }
             io.summarise("fix-srgb", &baked)?;
         }
