@@ -76,3 +76,53 @@ fn the_clean_samples_line_layout_checks_clean_even_denying_warnings() {
     assert_eq!(code, Some(0), "{report:#}");
     assert_eq!(problems(&report), Vec::<(String, String)>::new());
 }
+
+#[test]
+fn the_open_border_is_the_left_cuffs_end_ring_and_nowhere_else() {
+    let only = ["--only", "OUTLINE_OPEN_BORDER"];
+    let (_, clean) = lint_json(&samples().join("character.gltf"), &only);
+    assert_eq!(problems(&clean), Vec::<(String, String)>::new());
+    let path = samples().join("character_mistakes.gltf");
+    let (_, report) = lint_json(&path, &only);
+    let messages = report["issues"]["messages"].as_array().unwrap();
+    let pointers: Vec<&str> = messages
+        .iter()
+        .map(|m| m["pointer"].as_str().unwrap())
+        .collect();
+    assert_eq!(pointers, ["/meshes/5/primitives/0/attributes/COLOR_0"]);
+    // The listed edges close one ring (each welded vertex on two of them)
+    // in one plane across the arm: the end of the cuff, not a crack elsewhere.
+    let scene = cel_scene::Scene::load(&path).unwrap();
+    assert_eq!(scene.meshes[5].name.as_deref(), Some("arm_left"));
+    let positions = &scene.meshes[5].primitives[0].positions;
+    let edges = messages[0]["values"]["edges"].as_array().unwrap();
+    assert!(edges.len() >= 8, "{edges:?}");
+    let mut ends = std::collections::BTreeMap::new();
+    let mut points = Vec::new();
+    for e in edges {
+        for v in e.as_array().unwrap() {
+            let p = positions[v.as_u64().unwrap() as usize];
+            *ends.entry(p.map(f32::to_bits)).or_insert(0) += 1;
+            points.push(glam::Vec3::from(p));
+        }
+    }
+    assert!(
+        ends.values().all(|&n| n == 2),
+        "not one closed ring: {ends:?}"
+    );
+    let centre = points.iter().sum::<glam::Vec3>() / points.len() as f32;
+    let normal = (points[0] - centre)
+        .cross(points[points.len() / 3] - centre)
+        .normalize();
+    let radius = (points[0] - centre).length();
+    for p in &points {
+        assert!(
+            (*p - centre).dot(normal).abs() < 0.01 * radius,
+            "{p} off the ring's plane"
+        );
+        assert!(
+            ((*p - centre).length() / radius - 1.0).abs() < 0.1,
+            "{p} off the ring"
+        );
+    }
+}

@@ -207,6 +207,7 @@ fn readme_mistake_table_points_at_distinct_existing_places() {
         "THICKNESS_JUMP",
         "OUTLINE_BURIED",
         "HULL_CRACK",
+        "OUTLINE_OPEN_BORDER",
         "COLOR_UNPAINTED",
         "TEXTURE_BLEED",
         "LINE_STOPS_AT_SEAM",

@@ -9,7 +9,7 @@ use cel_profile::{Profile, VertexColor};
 use glam::Vec3;
 
 use crate::atlas;
-use crate::body::{smoothstep, Piece, HEAD_CENTRE};
+use crate::body::{smoothstep, Piece, CUFF_RIMS, HEAD_CENTRE};
 use crate::character::{ColorFormat, PieceData};
 
 /// The command whose rule catches a mistake.
@@ -59,7 +59,7 @@ impl Mistake {
 }
 
 /// Every seeded mistake, in mesh order.
-pub const MISTAKES: [Mistake; 12] = [
+pub const MISTAKES: [Mistake; 13] = [
     Mistake {
         checker: Checker::Lint,
         code: "COLOR_RANGE",
@@ -115,6 +115,13 @@ pub const MISTAKES: [Mistake; 12] = [
         piece: Piece::ArmLeft,
         attribute: "NORMAL",
         what: "Left arm: _OUTLINE_NORMAL dropped; the cuff's hard rims split the shading normals where A > 0.",
+    },
+    Mistake {
+        checker: Checker::Lint,
+        code: "OUTLINE_OPEN_BORDER",
+        piece: Piece::ArmLeft,
+        attribute: "COLOR_0",
+        what: "Left arm: the cap that closes the cuff's end deleted, so the sleeve ends in an open ring of edges where A is 0.5; the hull draws no line around the cuff's end.",
     },
     Mistake {
         checker: Checker::Lint,
@@ -191,6 +198,32 @@ fn widen_neck(uvs: &mut [[f32; 2]]) {
     }
 }
 
+/// `OUTLINE_OPEN_BORDER`: the triangles beyond the cuff's last hard rim
+/// (the cap that closes the sleeve's end) deleted, with the vertices only
+/// they used, so the sleeve ends in an open ring of edges. The rows are
+/// written in order, so what remains is a prefix of every vertex array.
+fn open_cuff(data: &mut PieceData) {
+    let region = atlas::arm_region(1.0);
+    let end = CUFF_RIMS[CUFF_RIMS.len() - 1];
+    let s = &mut data.surface;
+    let beyond = |i: u32| region.island_row(s.t[i as usize]) > end;
+    let kept: Vec<u32> = s
+        .indices
+        .chunks_exact(3)
+        .filter(|tri| !tri.iter().any(|&i| beyond(i)))
+        .flatten()
+        .copied()
+        .collect();
+    let used = kept.iter().max().map_or(0, |&i| i as usize + 1);
+    s.indices = kept;
+    s.positions.truncate(used);
+    s.uvs.truncate(used);
+    s.groups.truncate(used);
+    s.t.truncate(used);
+    data.normals.truncate(used);
+    data.colors.truncate(used);
+}
+
 /// Seeds the mistake of `data`'s piece into it.
 pub fn apply(data: &mut PieceData, profile: &Profile) {
     let layout = &profile.vertex_color;
@@ -246,7 +279,10 @@ pub fn apply(data: &mut PieceData, profile: &Profile) {
             }
             widen_neck(&mut data.surface.uvs);
         }
-        Piece::ArmLeft => data.outline = None,
+        Piece::ArmLeft => {
+            data.outline = None;
+            open_cuff(data);
+        }
         Piece::ArmRight => {
             let arm = atlas::arm_region(-1.0);
             for (c, &t) in data.colors.iter_mut().zip(&s.t) {
@@ -352,10 +388,72 @@ mod tests {
             tuft.max_b_share * crate::paint::BURY_MARGIN < 1.0,
             "tuft buried too"
         );
-        // Nothing else moved: the shapes and normals are the clean ones.
+        // Nothing else moved: the shapes and normals are the clean ones
+        // (the open cuff keeps a prefix of the left arm's).
         for (c, b) in clean.iter().zip(&bad) {
-            assert_eq!(c.surface.positions, b.surface.positions);
-            assert_eq!(c.normals, b.normals);
+            let n = b.surface.positions.len();
+            assert_eq!(c.surface.positions[..n], b.surface.positions[..]);
+            assert_eq!(c.normals[..n], b.normals[..]);
+            if c.piece != Piece::ArmLeft {
+                assert_eq!(n, c.surface.positions.len(), "{}", c.piece.name());
+            }
+        }
+    }
+
+    /// Edges used by one triangle, welded by position.
+    fn open_edges(data: &PieceData) -> Vec<[usize; 2]> {
+        let key = |i: usize| crate::normals::position_key(data.surface.positions[i]);
+        let mut count = std::collections::BTreeMap::new();
+        for [a, b, c] in data.surface.triangles() {
+            for (p, q) in [(a, b), (b, c), (c, a)] {
+                let (kp, kq) = (key(p), key(q));
+                let edge = if kp < kq { (kp, kq) } else { (kq, kp) };
+                count.entry(edge).or_insert((0, [p, q])).0 += 1;
+            }
+        }
+        count
+            .into_values()
+            .filter(|(n, _)| *n == 1)
+            .map(|(_, e)| e)
+            .collect()
+    }
+
+    #[test]
+    fn the_open_cuff_is_one_ring_of_border_edges_with_a_line_asked_for() {
+        let (clean, bad, profile) = seeded();
+        let arm = &bad[Piece::ArmLeft.mesh()];
+        assert!(open_edges(&clean[Piece::ArmLeft.mesh()]).is_empty());
+        let border = open_edges(arm);
+        // One edge per column of the ring, every one on the cuff's last rim.
+        let region = atlas::arm_region(1.0);
+        let ring = crate::grid::columns(region.w, 4.0, &[]).len() - 1;
+        assert_eq!(border.len(), ring);
+        let colors = stored_colors(arm).unwrap();
+        for &[p, q] in &border {
+            for i in [p, q] {
+                assert_eq!(region.island_row(arm.surface.t[i]), CUFF_RIMS[2]);
+                let a = VertexColor::from_rgba(colors[i], &profile.vertex_color);
+                assert!(a.outline_thickness > 0.4, "{a:?}");
+            }
+        }
+        // No vertex is left unused that the clean arm uses (each pole's
+        // seam copy is unused in the clean arm; the first pole's is kept).
+        let unused = |d: &PieceData| -> Vec<usize> {
+            let used: std::collections::BTreeSet<usize> =
+                d.surface.indices.iter().map(|&i| i as usize).collect();
+            (0..d.surface.positions.len())
+                .filter(|i| !used.contains(i))
+                .collect()
+        };
+        let clean_unused = unused(&clean[Piece::ArmLeft.mesh()]);
+        assert!(
+            unused(arm).iter().all(|i| clean_unused.contains(i)),
+            "{:?} against {clean_unused:?}",
+            unused(arm)
+        );
+        // Every other piece stays closed.
+        for d in bad.iter().filter(|d| d.piece != Piece::ArmLeft) {
+            assert!(open_edges(d).is_empty(), "{}", d.piece.name());
         }
     }
 
