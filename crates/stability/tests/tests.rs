@@ -1,0 +1,4 @@
+//! The stability tests: each scene of `cel-stability` rendered small and
+//! its measured values asserted, a module per input family.
+
+mod z_offset;
