@@ -13,6 +13,7 @@
 //! islands, diagonal ink, lines ending at a seam) and [`z_offset`] (the B
 //! sweep). [`measure`] reads a frame as outline ink.
 
+pub mod hard_edges;
 pub mod measure;
 pub mod shapes;
 pub mod z_offset;

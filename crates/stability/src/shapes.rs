@@ -55,13 +55,17 @@ pub fn primitive(
     indices: Vec<u32>,
     controls: Controls,
 ) -> Primitive {
-    let count = positions.len();
     let mut p = Primitive::from_positions(positions);
     p.normals = Some(normals);
     p.indices = Some(indices);
+    painted(p, controls)
+}
+
+/// `p` with every vertex's `COLOR_0` at `controls` (float VEC4).
+pub fn painted(mut p: Primitive, controls: Controls) -> Primitive {
     p.colors = vec![ColorSet {
         set: 0,
-        values: vec![controls.rgba(); count],
+        values: vec![controls.rgba(); p.positions.len()],
         format: AccessorFormat {
             component: ComponentType::F32,
             normalized: false,
@@ -101,23 +105,9 @@ pub fn split_box(min: Vec3, max: Vec3, controls: Controls) -> Primitive {
 /// A square card `[-half, half]²` in the z = 0 plane facing +Z, `n`×`n`
 /// quads, one-sided: an open border all round.
 pub fn card(half: f32, n: u32, controls: Controls) -> Primitive {
-    let side = n as usize + 1;
-    let mut positions = Vec::with_capacity(side * side);
-    for j in 0..side {
-        for i in 0..side {
-            let f = |k: usize| half * (-1.0 + 2.0 * k as f32 / n as f32);
-            positions.push([f(i), f(j), 0.0]);
-        }
-    }
-    let mut indices = Vec::new();
-    for j in 0..n as usize {
-        for i in 0..n as usize {
-            let v = |a: usize, b: usize| ((j + b) * side + i + a) as u32;
-            indices.extend([v(0, 0), v(1, 0), v(1, 1), v(0, 0), v(1, 1), v(0, 1)]);
-        }
-    }
-    let count = positions.len();
-    primitive(positions, vec![[0.0, 0.0, 1.0]; count], indices, controls)
+    let mut p = cel_preview::shapes::tessellated_square(n);
+    p.positions.iter_mut().for_each(|v| *v = v.map(|c| c * half));
+    painted(p, controls)
 }
 
 /// A single-sided strand: a ribbon `width` wide following an arc of
