@@ -15,5 +15,6 @@
 
 pub mod hard_edges;
 pub mod measure;
+pub mod open_borders;
 pub mod shapes;
 pub mod z_offset;

@@ -106,7 +106,9 @@ pub fn split_box(min: Vec3, max: Vec3, controls: Controls) -> Primitive {
 /// quads, one-sided: an open border all round.
 pub fn card(half: f32, n: u32, controls: Controls) -> Primitive {
     let mut p = cel_preview::shapes::tessellated_square(n);
-    p.positions.iter_mut().for_each(|v| *v = v.map(|c| c * half));
+    p.positions
+        .iter_mut()
+        .for_each(|v| *v = v.map(|c| c * half));
     painted(p, controls)
 }
 

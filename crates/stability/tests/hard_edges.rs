@@ -20,14 +20,29 @@ fn split_normals_leave_gaps_in_the_hull_and_the_bake_leaves_none() {
             // Back faces seen askew push out by less than w, and part more.
             Side::ThreeQuarter => (75..105, 1.6..2.1, 2.8..3.2),
         };
-        assert!(gaps.contains(&r.gaps_split), "{name}: {} gap pixels", r.gaps_split);
+        assert!(
+            gaps.contains(&r.gaps_split),
+            "{name}: {} gap pixels",
+            r.gaps_split
+        );
         for (what, width, bounds) in [
             ("split", r.width_split_px, split_width),
             ("baked", r.width_baked_px, baked_width),
         ] {
-            assert!(bounds.contains(&width), "{name}, {what}: {width:.3} px wide");
+            assert!(
+                bounds.contains(&width),
+                "{name}, {what}: {width:.3} px wide"
+            );
         }
-        assert!(r.lint_split.iter().any(|c| c == "HULL_CRACK"), "{:?}", r.lint_split);
-        assert!(!r.lint_baked.iter().any(|c| c == "HULL_CRACK"), "{:?}", r.lint_baked);
+        assert!(
+            r.lint_split.iter().any(|c| c == "HULL_CRACK"),
+            "{:?}",
+            r.lint_split
+        );
+        assert!(
+            !r.lint_baked.iter().any(|c| c == "HULL_CRACK"),
+            "{:?}",
+            r.lint_baked
+        );
     }
 }

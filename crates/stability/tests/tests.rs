@@ -2,4 +2,5 @@
 //! its measured values asserted, a module per input family.
 
 mod hard_edges;
+mod open_borders;
 mod z_offset;

@@ -8,7 +8,11 @@ fn b_removes_the_overlap_line_where_the_geometry_says_and_keeps_the_silhouette()
     let mut silhouettes = Vec::new();
     for b in [0.0, 0.3, 0.4, 0.45, 0.5, 1.0] {
         let r = measure(b, 96);
-        assert!(r.formula_px > 2.5, "wide enough to measure: {}", r.formula_px);
+        assert!(
+            r.formula_px > 2.5,
+            "wide enough to measure: {}",
+            r.formula_px
+        );
         assert!(
             (r.overlap_px - r.predicted_overlap_px).abs() < 0.15,
             "B {b}: the line over the wall is {:.3} px, the geometry says {:.3}",
@@ -32,5 +36,8 @@ fn b_removes_the_overlap_line_where_the_geometry_says_and_keeps_the_silhouette()
     }
     let spread = silhouettes.iter().cloned().fold(f32::MIN, f32::max)
         - silhouettes.iter().cloned().fold(f32::MAX, f32::min);
-    assert!(spread < 0.02, "the silhouette moved by {spread} px over the sweep");
+    assert!(
+        spread < 0.02,
+        "the silhouette moved by {spread} px over the sweep"
+    );
 }
