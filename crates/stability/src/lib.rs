@@ -17,4 +17,5 @@ pub mod hard_edges;
 pub mod measure;
 pub mod open_borders;
 pub mod shapes;
+pub mod thin_parts;
 pub mod z_offset;

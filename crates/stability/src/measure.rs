@@ -205,6 +205,37 @@ impl InkFrame {
     }
 }
 
+/// Eight sub-pixel pans of the picture, spread over the pixel in both
+/// directions (x in eighths, y in a shuffled order of eighths).
+pub fn pans() -> [Vec2; 8] {
+    std::array::from_fn(|k| Vec2::new(k as f32 / 8.0, ((3 * k) % 8) as f32 / 8.0))
+}
+
+/// The mean of `read` over the frames of `model` at the eight [`pans`]
+/// (each given the frame and the pan in pixels), and the frame at the
+/// first pan (none): a line's width measured on one row of pixels moves
+/// in steps of a sample, and the mean over pans is steady to a small
+/// fraction of that.
+pub fn over_pans(
+    model: &Model,
+    profile: &Profile,
+    options: &RenderOptions,
+    read: impl Fn(&InkFrame, Vec2) -> f32,
+) -> (f32, InkFrame) {
+    let mut first = None;
+    let mut sum = 0.0;
+    for pan in pans() {
+        let o = RenderOptions {
+            pixel_shift: pan.to_array(),
+            ..options.clone()
+        };
+        let frame = InkFrame::render(model, None, profile, &o);
+        sum += read(&frame, pan);
+        first.get_or_insert(frame);
+    }
+    (sum / 8.0, first.expect("eight pans"))
+}
+
 /// Where `world` lands on a `width`×`height` frame seen by `camera`, in pixels.
 pub fn project(camera: &Camera, world: Vec3, width: u32, height: u32) -> Vec2 {
     let clip = camera.view_projection * world.extend(1.0);

@@ -3,4 +3,5 @@
 
 mod hard_edges;
 mod open_borders;
+mod thin_parts;
 mod z_offset;
