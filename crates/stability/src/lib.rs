@@ -18,4 +18,5 @@ pub mod measure;
 pub mod open_borders;
 pub mod shapes;
 pub mod thin_parts;
+pub mod uv_layouts;
 pub mod z_offset;

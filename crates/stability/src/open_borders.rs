@@ -78,7 +78,7 @@ impl Case {
         matches!(self, Case::DoubleSidedFront | Case::DoubleSidedBack)
     }
 
-    fn from_behind(self) -> bool {
+    fn seen_from_behind(self) -> bool {
         matches!(self, Case::CardBack | Case::DoubleSidedBack)
     }
 }
@@ -123,7 +123,7 @@ pub fn measure(case: Case, size: u32) -> Reading {
         centre: Vec3::ZERO,
         radius: 0.8,
     });
-    if case.from_behind() {
+    if case.seen_from_behind() {
         options.camera.yaw_deg = 180.0;
     }
     let frame = InkFrame::render(&model, Some(&twin), &profile, &options);

@@ -4,4 +4,5 @@
 mod hard_edges;
 mod open_borders;
 mod thin_parts;
+mod uv_layouts;
 mod z_offset;
