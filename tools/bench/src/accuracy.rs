@@ -1,15 +1,18 @@
 //! `cel-bench accuracy`: error against cost for every method that has a
 //! rival, in one run. Outlines (hull, post, none against a 256-sample
-//! hull), supersampling (1–64 samples against 256) and the Motomura line
+//! hull), supersampling (1–64 samples against 256), the Motomura line
 //! methods (six ways of drawing one line, through the renderer, over texel
-//! densities, row offsets and sub-pixel pans). Each area writes a CSV of
-//! rows (a metric of a method at a setting, with its spread over repeats
-//! and its cost), and every chart is drawn from those CSVs as SVG and PNG
-//! under `target/bench/accuracy/`.
+//! densities, row offsets and sub-pixel pans), and the stability scenes of
+//! `cel-stability` (measured as their tests measure them, with pictures).
+//! Each area writes a CSV of rows (a metric of a method at a setting, with
+//! its spread over repeats and its cost), and every chart is drawn from
+//! those CSVs as SVG and PNG under `target/bench/accuracy/`.
 
 mod frames;
 mod lines;
+mod matched_flicker;
 mod outlines;
+mod stability;
 mod supersampling;
 
 use std::fmt::Write as _;
@@ -36,6 +39,9 @@ pub struct AccuracyArgs {
     /// Fewer sizes, densities, offsets and pans, for a quick look.
     #[arg(long)]
     quick: bool,
+    /// Only the stability scenes (`stability.csv`, `stability_*.png`).
+    #[arg(long)]
+    stability_only: bool,
 }
 
 /// One measured metric of one method at one setting.
@@ -159,7 +165,7 @@ fn outline_charts(out: &Path, scene: &str) -> Result<()> {
     Ok(())
 }
 
-const LINE_METRICS: [(&str, &str); 5] = [
+const LINE_METRICS: [(&str, &str); 6] = [
     ("staircase_px", "staircase: RMS centre offset, px"),
     ("width_error_px", "width error, px"),
     ("rise_10_90_px", "edge rise 10–90 %, px"),
@@ -170,6 +176,10 @@ const LINE_METRICS: [(&str, &str); 5] = [
     (
         "flicker_px",
         "flicker: width spread under sub-pixel pans, px",
+    ),
+    (
+        "flicker_ratio",
+        "flicker over a perfect line's blurred to the same edge rise",
     ),
 ];
 
@@ -233,6 +243,15 @@ pub fn run(args: AccuracyArgs) -> Result<()> {
     let start = Instant::now();
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("{}: cannot create", args.out.display()))?;
+    if args.stability_only {
+        stability::run(&args.out)?;
+        eprintln!(
+            "accuracy: stability scenes written to {} in {:.0} s",
+            args.out.display(),
+            start.elapsed().as_secs_f64()
+        );
+        return Ok(());
+    }
     let profile = Profile::ggxrd();
     let scenes = [
         load_scene("character", Path::new("samples/character.gltf"), &profile)?,
@@ -292,6 +311,11 @@ pub fn run(args: AccuracyArgs) -> Result<()> {
         outline_charts(&args.out, scene.name)?;
     }
     line_charts(&args.out, &sweep.samples)?;
+    stability::run(&args.out)?;
+    eprintln!(
+        "accuracy: stability scenes done ({:.0} s)",
+        start.elapsed().as_secs_f64()
+    );
     let took = start.elapsed().as_secs_f64();
     let about = format!(
         "{}\n{} s for the whole run{}\n",

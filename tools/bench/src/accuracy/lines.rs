@@ -30,6 +30,7 @@ use glam::Vec3;
 use std::sync::Arc;
 
 use super::frames::{frame, frame_ms, Spread};
+use super::matched_flicker::Table;
 use super::Row;
 use crate::lines::curves::{reference, TestCurve};
 use crate::lines::metrics;
@@ -279,20 +280,31 @@ struct Repeats {
     rise: Vec<f64>,
     peak: Vec<f64>,
     flicker: Vec<f64>,
+    flicker_ratio: Vec<f64>,
 }
 
-fn mean(v: &[f64]) -> f64 {
+/// The mean of the finite values of `v` (0 for none).
+pub(super) fn mean(v: &[f64]) -> f64 {
     let finite: Vec<f64> = v.iter().cloned().filter(|x| x.is_finite()).collect();
     finite.iter().sum::<f64>() / finite.len().max(1) as f64
 }
 
-/// The analytic circle's profiles at each pan: stations, profile, edge rise, peak.
+/// The analytic circle at each pan: its image, stations, profile, edge rise, peak.
 struct Reference {
     pan: [f32; 2],
+    image: Vec<f32>,
     stations: Vec<([f64; 2], [f64; 2])>,
     profile: metrics::Profile,
     rise: f64,
     peak: f64,
+}
+
+/// The flicker of the analytic line blurred to each edge rise, read at `refs`.
+fn matched(refs: &[Reference]) -> Table {
+    let images: Vec<&[f32]> = refs.iter().map(|r| r.image.as_slice()).collect();
+    let stations: Vec<&[([f64; 2], [f64; 2])]> =
+        refs.iter().map(|r| r.stations.as_slice()).collect();
+    Table::new(&images, &stations, SCREEN as usize, WIDTH_PX / 2.0 + 3.0)
 }
 
 /// The analytic line's own rise and flicker (what the metrics read on a
@@ -315,6 +327,7 @@ fn analytic_rows(refs: &[Reference], density: f64, samples: &[u32]) -> Vec<Row> 
             ("rise_10_90_px", Spread::of(&rises)),
             ("peak_contrast_error", Spread::of(&[0.0])),
             ("flicker_px", Spread::of(&[flicker])),
+            ("flicker_ratio", Spread::of(&[1.0])),
         ] {
             rows.push(Row {
                 scene: format!("{s}spp"),
@@ -342,6 +355,7 @@ fn references(curve: &TestCurve, pans: &[[f32; 2]]) -> Vec<Reference> {
             let (rises, peaks) = metrics::edges(&image, SCREEN as usize, &stations, reach);
             Reference {
                 pan,
+                image,
                 stations,
                 profile,
                 rise: mean(&rises),
@@ -351,17 +365,19 @@ fn references(curve: &TestCurve, pans: &[[f32; 2]]) -> Vec<Reference> {
         .collect()
 }
 
-/// Measures `drawn` under `filter` at every pan into `repeats`.
+/// Measures `drawn` under `filter` at every pan into `repeats`, its
+/// flicker also against the perfect line blurred to its rise (`matched`).
 fn measure_drawn(
     drawn: &Drawn,
     filter: LineFilter,
     samples: u32,
-    refs: &[Reference],
+    (refs, matched): (&[Reference], &Table),
     profile: &Profile,
     repeats: &mut Repeats,
 ) -> Result<()> {
     let reach = WIDTH_PX / 2.0 + 3.0;
     let mut per_pan = Vec::new();
+    let mut pan_rises = Vec::new();
     for r in refs {
         let options = RenderOptions {
             pixel_shift: r.pan,
@@ -376,8 +392,13 @@ fn measure_drawn(
         repeats.rise.push(mean(&rises));
         repeats.peak.push((mean(&peaks) - r.peak).abs());
         per_pan.push(got);
+        pan_rises.push(mean(&rises));
     }
-    repeats.flicker.push(metrics::flicker(&per_pan));
+    let flicker = metrics::flicker(&per_pan);
+    repeats.flicker.push(flicker);
+    repeats
+        .flicker_ratio
+        .push(flicker / matched.flicker_at(mean(&pan_rises)));
     Ok(())
 }
 
@@ -394,6 +415,7 @@ pub fn measure(sweep: &Sweep, profile: &Profile) -> Result<Vec<Row>> {
         // The analytic reference, per camera (strip and square frame alike).
         let strip_refs = references(&strips[0].curve, &sweep.pans);
         let paint_refs = references(&paint.curve, &sweep.pans);
+        let (strip_matched, paint_matched) = (matched(&strip_refs), matched(&paint_refs));
         rows.extend(analytic_rows(&strip_refs, density, &sweep.samples));
         for &samples in &sweep.samples {
             for method in Method::ALL {
@@ -404,7 +426,7 @@ pub fn measure(sweep: &Sweep, profile: &Profile) -> Result<Vec<Row>> {
                             &paint,
                             LineFilter::Mip,
                             samples,
-                            &paint_refs,
+                            (&paint_refs, &paint_matched),
                             profile,
                             &mut repeats,
                         )?;
@@ -420,7 +442,7 @@ pub fn measure(sweep: &Sweep, profile: &Profile) -> Result<Vec<Row>> {
                                 drawn,
                                 filter,
                                 samples,
-                                &strip_refs,
+                                (&strip_refs, &strip_matched),
                                 profile,
                                 &mut repeats,
                             )?;
@@ -445,6 +467,7 @@ pub fn measure(sweep: &Sweep, profile: &Profile) -> Result<Vec<Row>> {
                     ("rise_10_90_px", &repeats.rise),
                     ("peak_contrast_error", &repeats.peak),
                     ("flicker_px", &repeats.flicker),
+                    ("flicker_ratio", &repeats.flicker_ratio),
                 ] {
                     rows.push(Row {
                         scene: format!("{samples}spp"),
@@ -484,7 +507,7 @@ mod tests {
                 &drawn,
                 LineFilter::Bilinear,
                 16,
-                &refs,
+                (&refs, &matched(&refs)),
                 &profile,
                 &mut repeats,
             )
