@@ -6,7 +6,7 @@
 //! so the same triangle count is timed against the llvmpipe rival.
 
 use cel_profile::{Profile, VertexColor};
-use cel_scene::{AccessorFormat, ColorSet, ComponentType, Dimensions, Primitive};
+use cel_scene::{ColorSet, Primitive};
 
 /// A sphere of `radius` with smooth normals and `COLOR_0` at the ggxrd
 /// standard values (1, 0.5, 0, 0.5).
@@ -105,17 +105,7 @@ pub fn bumpy_sphere(segments: u32, rings: u32, bump: f32) -> Primitive {
     let mut p = Primitive::from_positions(positions);
     p.normals = Some(normals);
     p.indices = Some(indices);
-    p.colors = vec![ColorSet {
-        set: 0,
-        values: colours,
-        format: AccessorFormat {
-            component: ComponentType::F32,
-            normalized: false,
-            dimensions: Dimensions::Vec4,
-        },
-        pointer: p.attribute_pointer("COLOR_0"),
-        accessor: 0,
-    }];
+    p.colors = vec![ColorSet::float_rgba(&p, colours)];
     p
 }
 

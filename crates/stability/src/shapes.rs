@@ -6,7 +6,7 @@
 use std::f32::consts::TAU;
 
 use cel_profile::{Profile, VertexColor};
-use cel_scene::{AccessorFormat, ColorSet, ComponentType, Dimensions, Primitive};
+use cel_scene::{ColorSet, Primitive};
 use glam::Vec3;
 
 /// The four controls of `COLOR_0`: outline thickness A, outline distance G
@@ -63,17 +63,10 @@ pub fn primitive(
 
 /// `p` with every vertex's `COLOR_0` at `controls` (float VEC4).
 pub fn painted(mut p: Primitive, controls: Controls) -> Primitive {
-    p.colors = vec![ColorSet {
-        set: 0,
-        values: vec![controls.rgba(); p.positions.len()],
-        format: AccessorFormat {
-            component: ComponentType::F32,
-            normalized: false,
-            dimensions: Dimensions::Vec4,
-        },
-        pointer: p.attribute_pointer("COLOR_0"),
-        accessor: 0,
-    }];
+    p.colors = vec![ColorSet::float_rgba(
+        &p,
+        vec![controls.rgba(); p.positions.len()],
+    )];
     p
 }
 

@@ -1,7 +1,7 @@
 //! A primitive's attributes as the file declares them, and its `COLOR_n`
 //! sets decoded to linear RGBA beside their source format.
 
-use crate::{AccessorFormat, Dimensions};
+use crate::{AccessorFormat, ComponentType, Dimensions, Primitive};
 
 /// One attribute of a primitive as the file declares it.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
@@ -36,6 +36,21 @@ pub struct ColorSet {
 }
 
 impl ColorSet {
+    /// `COLOR_0` of `primitive` as float VEC4 `values` (for meshes built in code).
+    pub fn float_rgba(primitive: &Primitive, values: Vec<[f32; 4]>) -> ColorSet {
+        ColorSet {
+            set: 0,
+            values,
+            format: AccessorFormat {
+                component: ComponentType::F32,
+                normalized: false,
+                dimensions: Dimensions::Vec4,
+            },
+            pointer: primitive.attribute_pointer("COLOR_0"),
+            accessor: 0,
+        }
+    }
+
     /// True when the source had an alpha channel.
     pub fn has_alpha(&self) -> bool {
         self.format.dimensions == Dimensions::Vec4
