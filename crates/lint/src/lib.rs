@@ -70,6 +70,9 @@ fn lint_unit(
     use rayon::prelude::*;
     let view =
         PrimitiveView::new(&unit.prim, profile).in_context(Some(surroundings), unit.sources());
+    // Before the rules run side by side: the pass is parallel itself, and a
+    // rule waiting for another to build it would hold a thread idle.
+    view.prepare_edges();
     // Rules are independent; collecting keeps the rule-table order.
     let (mut findings, stats) = rayon::join(
         || -> Vec<Finding> {

@@ -1,20 +1,25 @@
 //! The shared traversals of one primitive: every rule and statistic that
 //! reads `COLOR_0` value by value does so in one pass over the values
-//! ([`ColorScan`]), and every rule that reads the triangles in one pass over
-//! them ([`TriangleScan`]). Each rule keeps what it gathers in its own tally,
+//! ([`ColorScan`]), every rule that reads the triangles in one pass over
+//! them ([`TriangleScan`]), and every rule that reads the welded edges in
+//! one pass over them ([`EdgeScan`]). Each rule keeps what it gathers in its own tally,
 //! defined beside the rule; tallies are filled chunk by chunk in parallel and
 //! merged in chunk order, and chunks have a fixed size, so every sum (and so
 //! every figure) is the same for any thread count.
 
 use std::ops::Range;
 
-use cel_profile::{Profile, VertexColor};
+use cel_profile::{Control, Profile, VertexColor};
 use cel_report::Location;
 use cel_scene::ColorSet;
 use rayon::prelude::*;
 
-use crate::rules::{always_shadow, color_range, color_srgb_suspect, color_unpainted, no_outline};
+use crate::rules::{
+    always_shadow, color_range, color_srgb_suspect, color_unpainted, no_outline,
+    outline_open_border, outline_subpixel, thickness_jump,
+};
 use crate::stats::ChannelTally;
+use crate::topology::{Edge, EdgeTally, Topology};
 
 /// Vertices (or triangles) per unit of parallel work.
 const CHUNK: usize = 1 << 16;
@@ -261,4 +266,101 @@ pub(crate) fn triangle_area([a, b, c]: [[f32; 3]; 3]) -> f32 {
         u[0] * v[1] - u[1] * v[0],
     ];
     0.5 * (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt()
+}
+
+/// What the rules reading edges look at, besides the edge.
+pub(crate) struct EdgeInputs<'a> {
+    /// The primitive's positions.
+    pub positions: &'a [[f32; 3]],
+    /// The usable `COLOR_0` values, one per vertex, and whether they have alpha.
+    pub values: &'a [[f32; 4]],
+    pub has_alpha: bool,
+    /// The outline thickness control.
+    pub thickness: Control,
+    /// Outline widths, where some vertex is thin (`OUTLINE_SUBPIXEL`).
+    pub widths: Option<&'a outline_subpixel::Widths>,
+}
+
+impl EdgeInputs<'_> {
+    /// The value of `control` that a shader reads at vertex `i`.
+    #[inline]
+    pub fn control(&self, i: u32, control: Control) -> f32 {
+        control.read(VertexColor::read_rgba(
+            Some(self.values[i as usize]),
+            self.has_alpha,
+        ))
+    }
+
+    /// The position of vertex `i`.
+    #[inline]
+    pub fn position(&self, i: u32) -> [f32; 3] {
+        self.positions[i as usize]
+    }
+
+    /// True when the shader draws an outline at vertex `i`.
+    #[inline]
+    pub fn has_outline(&self, i: u32) -> bool {
+        crate::view::draws_outline(self.control(i, self.thickness))
+    }
+}
+
+/// What the one pass over the edges found ([`crate::topology::Topology::fold_edges`]).
+#[derive(Debug, Default)]
+pub(crate) struct EdgeScan {
+    /// Edges in all.
+    pub count: u64,
+    /// `OUTLINE_OPEN_BORDER`.
+    pub open: outline_open_border::Tally,
+    /// `THICKNESS_JUMP`.
+    pub jump: thickness_jump::Tally,
+    /// `OUTLINE_SUBPIXEL`: the widths, where some vertex is thin, and the
+    /// edges with a thin end.
+    pub widths: Option<outline_subpixel::Widths>,
+    pub thin: outline_subpixel::Tally,
+}
+
+/// One part of the pass: the scan so far and what it reads.
+struct EdgeFold<'i, 'a> {
+    inputs: &'i EdgeInputs<'a>,
+    scan: EdgeScan,
+}
+
+impl EdgeTally for EdgeFold<'_, '_> {
+    #[inline]
+    fn edge(&mut self, edge: &Edge) {
+        self.scan.count += 1;
+        self.scan.open.edge(edge, self.inputs);
+        self.scan.jump.edge(edge, self.inputs);
+        if let Some(widths) = self.inputs.widths {
+            self.scan.thin.edge(edge, widths);
+        }
+    }
+
+    fn merge(&mut self, later: Self) {
+        self.scan.count += later.scan.count;
+        self.scan.open.merge(later.scan.open);
+        self.scan.jump.merge(later.scan.jump);
+        self.scan.thin.merge(later.scan.thin);
+    }
+}
+
+impl EdgeScan {
+    /// One pass over the edges of `triangles` welded by `topology`.
+    pub fn run(
+        topology: &Topology,
+        triangles: &[[u32; 3]],
+        inputs: &EdgeInputs,
+        profile: &Profile,
+    ) -> EdgeScan {
+        let new = || EdgeFold {
+            inputs,
+            scan: EdgeScan {
+                jump: thickness_jump::Tally::new(profile),
+                ..EdgeScan::default()
+            },
+        };
+        topology
+            .fold_edges(triangles, new)
+            .map_or_else(EdgeScan::default, |fold| fold.scan)
+    }
 }

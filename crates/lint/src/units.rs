@@ -44,19 +44,17 @@ impl<'a> Unit<'a> {
                 sources: None,
             };
         }
-        let triangles: Vec<[u32; 3]> = members.iter().flat_map(|p| p.triangles()).collect();
         let n = first.positions.len();
-        let mut used = vec![false; n];
-        for &v in triangles.iter().flatten() {
-            used[v as usize] = true;
-        }
+        let used = used_vertices(n, &members);
         if members.len() == 1 && used.iter().all(|&u| u) {
+            // The common case, without copying the triangles.
             return Unit {
                 members,
                 prim: Cow::Borrowed(first),
                 sources: None,
             };
         }
+        let triangles: Vec<[u32; 3]> = members.iter().flat_map(|p| p.triangles()).collect();
         let sources: Vec<u32> = (0..n as u32).filter(|&v| used[v as usize]).collect();
         let mut renumber = vec![u32::MAX; n];
         for (new, &old) in sources.iter().enumerate() {
@@ -92,6 +90,28 @@ impl<'a> Unit<'a> {
     pub fn is_shared(&self) -> bool {
         self.members.len() > 1
     }
+}
+
+/// Which of `n` vertices the triangles of `members` reference (marked in
+/// parallel: each mark is the same whoever writes it first).
+fn used_vertices(n: usize, members: &[&Primitive]) -> Vec<bool> {
+    use rayon::prelude::*;
+    use std::sync::atomic::{AtomicBool, Ordering};
+    let used: Vec<AtomicBool> = (0..n)
+        .into_par_iter()
+        .map(|_| AtomicBool::new(false))
+        .collect();
+    for m in members {
+        crate::view::triangles_of(m)
+            .par_iter()
+            .with_min_len(1 << 14)
+            .for_each(|t| {
+                for &v in t {
+                    used[v as usize].store(true, Ordering::Relaxed);
+                }
+            });
+    }
+    used.into_par_iter().map(AtomicBool::into_inner).collect()
 }
 
 /// The primitives of `primitives` grouped by the vertex accessors they

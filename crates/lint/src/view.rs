@@ -12,7 +12,10 @@ use cel_scene::{ColorSet, Primitive};
 
 use crate::burial::Surroundings;
 use crate::corners::Corners;
-use crate::scan::{ColorScan, Flagged, PaintedScan, SurfaceArea, TriangleScan};
+use crate::rules::outline_subpixel::Widths;
+use crate::scan::{
+    ColorScan, EdgeInputs, EdgeScan, Flagged, PaintedScan, SurfaceArea, TriangleScan,
+};
 use crate::topology::Topology;
 
 /// One primitive prepared for the rules.
@@ -37,8 +40,10 @@ pub struct PrimitiveView<'a> {
     colors: Option<ColorScan<'a>>,
     /// The pass over the triangles, when the colours are usable.
     triangle_scan: Option<TriangleScan>,
-    /// Welded vertices and edges, computed on first use.
-    topology: std::sync::OnceLock<Topology>,
+    /// Welded vertices and the pass over the edges, computed on first use.
+    welded: std::sync::OnceLock<(Topology, Option<EdgeScan>)>,
+    /// The profile the view was prepared under.
+    profile: &'a Profile,
     /// The drawn model around the primitive (for `OUTLINE_BURIED`).
     pub surroundings: Option<Surroundings<'a>>,
     /// For a primitive reduced to the vertices its indices reference, the
@@ -89,7 +94,8 @@ impl<'a> PrimitiveView<'a> {
             layout: profile.vertex_color,
             colors,
             triangle_scan,
-            topology: std::sync::OnceLock::new(),
+            welded: std::sync::OnceLock::new(),
+            profile,
             surroundings: None,
             sources: None,
         }
@@ -112,9 +118,40 @@ impl<'a> PrimitiveView<'a> {
         self.sources.map_or(i, |s| s[i as usize])
     }
 
-    /// Welded vertices, edges and neighbours ([`Topology`]).
+    /// Welded vertices ([`Topology`]).
     pub fn topology(&self) -> &Topology {
-        self.topology.get_or_init(|| Topology::build(self))
+        &self.welded().0
+    }
+
+    /// The pass over the welded edges, for a painted triangle primitive.
+    pub(crate) fn edge_scan(&self) -> Option<&EdgeScan> {
+        self.welded().1.as_ref()
+    }
+
+    /// Welds the vertices and runs the pass over the edges now (they are
+    /// otherwise computed on first use, by whichever rule asks first).
+    pub fn prepare_edges(&self) {
+        self.welded();
+    }
+
+    fn welded(&self) -> &(Topology, Option<EdgeScan>) {
+        self.welded.get_or_init(|| {
+            let topology = Topology::of(self.len(), &self.corners);
+            let edges = self.painted.filter(|_| self.is_triangles()).map(|values| {
+                let widths = Widths::of(self, &topology, &self.corners, self.profile);
+                let inputs = EdgeInputs {
+                    positions: &self.prim.positions,
+                    values,
+                    has_alpha: self.painted_alpha,
+                    thickness: self.layout.outline_thickness,
+                    widths: widths.as_ref(),
+                };
+                let mut scan = EdgeScan::run(&topology, &self.triangles, &inputs, self.profile);
+                scan.widths = widths;
+                scan
+            });
+            (topology, edges)
+        })
     }
 
     /// True for triangle primitives, the only ones that get outlines.
@@ -283,7 +320,7 @@ fn relative_tolerance(bounds: Option<([f32; 3], [f32; 3])>, profile: &Profile) -
 
 /// The triangles of `prim`: borrowed from an indexed triangle list whose
 /// indices are all in range, else built by [`Primitive::triangles`].
-fn triangles_of(prim: &Primitive) -> Cow<'_, [[u32; 3]]> {
+pub(crate) fn triangles_of(prim: &Primitive) -> Cow<'_, [[u32; 3]]> {
     let n = prim.positions.len() as u32;
     if let (cel_scene::Mode::Triangles, Some(indices)) = (prim.mode, &prim.indices) {
         let (triangles, rest) = indices.as_chunks::<3>();

@@ -10,26 +10,52 @@ use cel_profile::Profile;
 use cel_report::{Finding, Location, LocationKind};
 
 use super::{distance, f, finding, num};
+use crate::scan::EdgeInputs;
+use crate::topology::Edge;
 use crate::PrimitiveView;
 
 /// At most this many border edges are listed in the finding's values.
 pub const MAX_LISTED_EDGES: usize = 65_536;
 
+/// What the rule gathers in the pass over the edges.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub(crate) struct Tally {
+    /// Open edges.
+    open: u64,
+    /// The first sides of the open edges that carry an outline, in edge order.
+    outlined: Vec<[u32; 2]>,
+}
+
+impl Tally {
+    /// Looks at edge `e`.
+    #[inline]
+    pub fn edge(&mut self, e: &Edge, inputs: &EdgeInputs) {
+        if e.uses != 1 {
+            return;
+        }
+        self.open += 1;
+        let [p, q] = e.sides;
+        if inputs.has_outline(p) || inputs.has_outline(q) {
+            self.outlined.push(e.sides);
+        }
+    }
+
+    /// Adds the tally of the edges after this one's.
+    pub fn merge(&mut self, later: Tally) {
+        self.open += later.open;
+        self.outlined.extend(later.outlined);
+    }
+}
+
 /// The rule.
 pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
     view.painted()?;
-    if !view.is_triangles() {
-        return None;
-    }
-    let topo = view.topology();
-    let mut edges: Vec<[u32; 2]> = Vec::new();
-    let mut length = 0f64;
+    let scan = view.edge_scan()?;
     let position = |i: u32| view.prim.positions[i as usize];
-    for e in topo.open_edges() {
-        let [p, q] = e.sides;
-        if !(view.has_outline(p as usize, profile) || view.has_outline(q as usize, profile)) {
-            continue;
-        }
+    let mut edges: Vec<[u32; 2]> = Vec::with_capacity(scan.open.outlined.len());
+    // Summed in edge order.
+    let mut length = 0f64;
+    for &[p, q] in &scan.open.outlined {
         length += distance(position(p), position(q)) as f64;
         let (a, b) = (view.source_vertex(p), view.source_vertex(q));
         edges.push([a.min(b), a.max(b)]);
@@ -38,8 +64,8 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
         return None;
     }
     edges.sort_unstable();
-    let all_open = topo.open_edges().count();
-    let mut location = Location::new(LocationKind::Edge, topo.edges.len() as u64);
+    let all_open = scan.open.open;
+    let mut location = Location::new(LocationKind::Edge, scan.count);
     for e in &edges {
         let first = view
             .prim

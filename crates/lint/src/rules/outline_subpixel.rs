@@ -17,9 +17,122 @@
 
 use cel_profile::Profile;
 use cel_report::Finding;
+use rayon::prelude::*;
 
 use super::{f, finding, num, Memo};
+use crate::corners::Corners;
+use crate::topology::{Edge, Topology};
 use crate::PrimitiveView;
+
+/// Outline widths per welded vertex, for a primitive where some are thin.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Widths {
+    /// Per representative, the widest outline of its copies in target
+    /// pixels (0 where none is drawn); other vertices' entries are unused.
+    px: Vec<f32>,
+    /// `target.min_outline_pixels`.
+    min_px: f32,
+}
+
+impl Widths {
+    /// The widths of `view`'s vertices welded by `topology` and `corners`;
+    /// `None` when no welded vertex is thin (or nothing is judged).
+    pub fn of(
+        view: &PrimitiveView,
+        topology: &Topology,
+        corners: &Corners,
+        profile: &Profile,
+    ) -> Option<Widths> {
+        let far = farthest(profile)?;
+        const CHUNK: usize = 1 << 16;
+        let mut px = vec![0f32; view.len()];
+        px.par_chunks_mut(CHUNK).enumerate().for_each(|(c, out)| {
+            let mut width = Width::new(profile, far);
+            for (i, slot) in (c * CHUNK..).zip(out) {
+                *slot = 0f32.max(width.at(view, i));
+            }
+        });
+        // A representative takes the widest of its copies.
+        for group in corners.groups() {
+            let widest = group.iter().map(|&i| px[i as usize]).fold(0.0, f32::max);
+            px[group[0] as usize] = widest;
+        }
+        let widths = Widths {
+            px,
+            min_px: profile.target.min_outline_pixels,
+        };
+        let any = (0..view.len() as u32)
+            .into_par_iter()
+            .any(|v| topology.is_representative(v) && widths.thin(v));
+        any.then_some(widths)
+    }
+
+    fn lined(&self, v: u32) -> bool {
+        self.px[v as usize] > 0.0
+    }
+
+    fn thin(&self, v: u32) -> bool {
+        self.lined(v) && self.px[v as usize] < self.min_px
+    }
+}
+
+/// The farthest target distance, when the rule judges anything there.
+fn farthest(profile: &Profile) -> Option<f32> {
+    let far = profile.target.distances.iter().copied().fold(0.0, f32::max);
+    (far > 0.0).then_some(far)
+}
+
+/// A vertex's outline width in target pixels from the farthest distance.
+struct Width<'p> {
+    profile: &'p Profile,
+    unit_px: Memo<Box<dyn Fn(f32) -> f32 + 'p>>,
+}
+
+impl<'p> Width<'p> {
+    fn new(profile: &'p Profile, far: f32) -> Self {
+        Width {
+            profile,
+            unit_px: Memo::new(Box::new(move |g| {
+                profile.outline_width_target_pixels_unclamped(1.0, g, far)
+            })),
+        }
+    }
+
+    /// The width at vertex `i` of `view` (0 where no outline is drawn).
+    fn at(&mut self, view: &PrimitiveView, i: usize) -> f32 {
+        let vc = &self.profile.vertex_color;
+        if view.has_outline(i, self.profile) {
+            // The width is linear in A (`W·(2·A)·…`) until the profile's
+            // pixel clamp: one formula call per value of G, then the clamp.
+            let a = view.control(i, vc.outline_thickness);
+            let unit = self.unit_px.get(view.control(i, vc.outline_distance));
+            self.profile.clamp_outline_pixels(a * unit)
+        } else {
+            0.0
+        }
+    }
+}
+
+/// What the rule gathers in the pass over the edges: the edges with a thin end.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub(crate) struct Tally {
+    edges: Vec<[u32; 2]>,
+}
+
+impl Tally {
+    /// Looks at edge `e`.
+    #[inline]
+    pub fn edge(&mut self, e: &Edge, widths: &Widths) {
+        if widths.thin(e.a) || widths.thin(e.b) {
+            self.edges.push([e.a, e.b]);
+        }
+    }
+
+    /// Adds the tally of the edges after this one's.
+    pub fn merge(&mut self, later: Tally) {
+        self.edges.extend(later.edges);
+    }
+}
 
 /// Thin vertices of `view` (indices of the primitive), split by kind.
 #[derive(Debug, Default, PartialEq)]
@@ -32,64 +145,93 @@ struct Thin {
     low_vertices: Vec<u32>,
 }
 
-fn thin_vertices(view: &PrimitiveView, width_px: &[f32], min_px: f32) -> Thin {
-    let topo = view.topology();
-    let n = view.len();
-    // Per welded vertex: the widest of its copies.
-    let mut px = vec![0f32; n];
-    for (&r, &w) in topo.weld.iter().zip(width_px) {
-        px[r as usize] = px[r as usize].max(w);
-    }
-    let reps: Vec<u32> = (0..n as u32)
-        .filter(|&v| topo.is_representative(v))
+/// The thin vertices, from the edges with a thin end. A run (a connected
+/// region of lined vertices) never reaches the minimum exactly when it is a
+/// connected region of thin vertices with no wider neighbour; a thin vertex
+/// tapers when a path of thin vertices whose width never falls leads to it
+/// from a vertex without a line.
+fn thin_vertices(weld: &[u32], widths: &Widths, thin_edges: &[[u32; 2]]) -> Thin {
+    let n = weld.len();
+    let thin_reps: Vec<u32> = (0..n as u32)
+        .filter(|&v| weld[v as usize] == v && widths.thin(v))
         .collect();
-    let lined = |v: u32| px[v as usize] > 0.0;
-    let thin = |v: u32| lined(v) && px[v as usize] < min_px;
-    // Line runs: connected regions of lined vertices.
-    let mut run = vec![u32::MAX; n];
-    let mut widest: Vec<f32> = Vec::new();
-    for &start in &reps {
-        if !lined(start) || run[start as usize] != u32::MAX {
+    let local = |v: u32| thin_reps.binary_search(&v).ok();
+    // Each thin vertex's neighbours, as lists over its local index.
+    let mut pairs: Vec<(u32, u32)> = Vec::with_capacity(2 * thin_edges.len());
+    for &[a, b] in thin_edges {
+        for (from, to) in [(a, b), (b, a)] {
+            if let Some(l) = local(from) {
+                pairs.push((l as u32, to));
+            }
+        }
+    }
+    pairs.sort_unstable();
+    let mut starts = vec![0usize; thin_reps.len() + 1];
+    for &(l, _) in &pairs {
+        starts[l as usize + 1] += 1;
+    }
+    for i in 1..starts.len() {
+        starts[i] += starts[i - 1];
+    }
+    let neighbours = |l: usize| pairs[starts[l]..starts[l + 1]].iter().map(|&(_, w)| w);
+    // Regions of thin vertices, each whole when no neighbour is wider.
+    let mut region = vec![u32::MAX; thin_reps.len()];
+    let mut whole: Vec<bool> = Vec::new();
+    for start in 0..thin_reps.len() {
+        if region[start] != u32::MAX {
             continue;
         }
-        let id = widest.len() as u32;
-        widest.push(0.0);
+        let id = whole.len() as u32;
+        whole.push(true);
+        region[start] = id;
         let mut stack = vec![start];
-        run[start as usize] = id;
-        while let Some(v) = stack.pop() {
-            widest[id as usize] = widest[id as usize].max(px[v as usize]);
-            for &w in topo.neighbours(v) {
-                if lined(w) && run[w as usize] == u32::MAX {
-                    run[w as usize] = id;
-                    stack.push(w);
+        while let Some(l) = stack.pop() {
+            for w in neighbours(l) {
+                match local(w) {
+                    Some(m) if region[m] == u32::MAX => {
+                        region[m] = id;
+                        stack.push(m);
+                    }
+                    Some(_) => {}
+                    None if widths.lined(w) => whole[id as usize] = false,
+                    None => {}
                 }
             }
         }
     }
     // Tapers: thin vertices reached uphill from A = 0.
-    let mut tapers = vec![false; n];
-    let mut queue: std::collections::VecDeque<u32> =
-        reps.iter().copied().filter(|&v| !lined(v)).collect();
-    while let Some(v) = queue.pop_front() {
-        for &w in topo.neighbours(v) {
-            if thin(w) && !tapers[w as usize] && px[w as usize] >= px[v as usize] {
-                tapers[w as usize] = true;
-                queue.push_back(w);
+    let px = |v: u32| widths.px[v as usize];
+    let mut tapers = vec![false; thin_reps.len()];
+    let mut queue = std::collections::VecDeque::new();
+    for (l, taper) in tapers.iter_mut().enumerate() {
+        if neighbours(l).any(|w| !widths.lined(w)) {
+            *taper = true;
+            queue.push_back(l);
+        }
+    }
+    while let Some(l) = queue.pop_front() {
+        for w in neighbours(l) {
+            if let Some(m) = local(w) {
+                if !tapers[m] && px(w) >= px(thin_reps[l]) {
+                    tapers[m] = true;
+                    queue.push_back(m);
+                }
             }
         }
     }
     let mut out = Thin {
-        whole_runs: widest.iter().filter(|&&w| w < min_px).count(),
+        whole_runs: whole.iter().filter(|&&w| w).count(),
         ..Thin::default()
     };
     for i in 0..n as u32 {
-        let r = topo.weld[i as usize];
-        if !thin(r) {
+        let r = weld[i as usize];
+        if !widths.thin(r) {
             continue;
         }
-        if widest[run[r as usize] as usize] < min_px {
+        let l = local(r).expect("a thin representative");
+        if whole[region[l] as usize] {
             out.run_vertices.push(i);
-        } else if !tapers[r as usize] {
+        } else if !tapers[l] {
             out.low_vertices.push(i);
         }
     }
@@ -99,26 +241,12 @@ fn thin_vertices(view: &PrimitiveView, width_px: &[f32], min_px: f32) -> Thin {
 /// The rule.
 pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
     view.painted()?;
-    let far = profile.target.distances.iter().copied().fold(0.0, f32::max);
-    if far <= 0.0 || !view.is_triangles() {
-        return None;
-    }
+    let far = farthest(profile)?;
+    let scan = view.edge_scan()?;
+    let widths = scan.widths.as_ref()?;
     let min_px = profile.target.min_outline_pixels;
     let vc = &profile.vertex_color;
-    let mut unit_px = Memo::new(|g| profile.outline_width_target_pixels_unclamped(1.0, g, far));
-    // The width is linear in A (`W·(2·A)·…`) until the profile's pixel
-    // clamp: one formula call per value of G, then the clamp.
-    let width_px: Vec<f32> = (0..view.len())
-        .map(|i| {
-            if view.has_outline(i, profile) {
-                let a = view.control(i, vc.outline_thickness);
-                profile.clamp_outline_pixels(a * unit_px.get(view.control(i, vc.outline_distance)))
-            } else {
-                0.0
-            }
-        })
-        .collect();
-    let thin = thin_vertices(view, &width_px, min_px);
+    let thin = thin_vertices(&view.topology().weld, widths, &scan.thin.edges);
     let flagged: Vec<u32> = thin
         .run_vertices
         .iter()
@@ -128,11 +256,12 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
     if flagged.is_empty() {
         return None;
     }
+    let mut width = Width::new(profile, far);
     let mut starts = f32::INFINITY;
     let mut thinnest = f32::INFINITY;
     for &i in &flagged {
         let i = i as usize;
-        thinnest = thinnest.min(width_px[i]);
+        thinnest = thinnest.min(width.at(view, i));
         let (a, g) = (
             view.control(i, vc.outline_thickness),
             view.control(i, vc.outline_distance),

@@ -8,47 +8,88 @@
 //! counted once (welded across split corners); edges shorter than the
 //! coincident-corner distance are split corners, which `CONTROL_SEAM` judges.
 
-use cel_profile::{LengthUnit, Profile};
+use cel_profile::{Control, LengthUnit, Profile};
 use cel_report::{Finding, Location, LocationKind};
 
 use super::{distance, f, finding, num};
+use crate::scan::EdgeInputs;
+use crate::topology::Edge;
 use crate::PrimitiveView;
+
+/// What the rule gathers in the pass over the edges.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub(crate) struct Tally {
+    /// The largest change per unit of length over the tolerance.
+    worst: f32,
+    /// The largest step in A across one such edge.
+    worst_step: f32,
+    /// Those edges' vertices (of the first side), lower first.
+    edges: Vec<[u32; 2]>,
+    /// The control read, the tolerance and the unit of length per world unit.
+    thickness: Option<Control>,
+    tolerance: f32,
+    per_world_unit: f32,
+}
+
+impl Tally {
+    /// An empty tally under `profile`.
+    pub fn new(profile: &Profile) -> Self {
+        Tally {
+            thickness: Some(profile.vertex_color.outline_thickness),
+            tolerance: profile.tolerances.thickness_jump,
+            // The unit of length is a fixed multiple of a world unit: one formula call.
+            per_world_unit: profile.thickness_jump_length(1.0),
+            ..Tally::default()
+        }
+    }
+
+    /// Looks at edge `e`: the step in A along its first side, per length.
+    #[inline]
+    pub fn edge(&mut self, e: &Edge, inputs: &EdgeInputs) {
+        let Some(thickness) = self.thickness else {
+            return;
+        };
+        let [p, q] = e.sides;
+        let step = (inputs.control(p, thickness) - inputs.control(q, thickness)).abs();
+        if step <= crate::view::ZERO {
+            return;
+        }
+        let length = self.per_world_unit * distance(inputs.position(p), inputs.position(q));
+        let rate = step / length;
+        if rate > self.tolerance {
+            self.worst = self.worst.max(rate);
+            self.worst_step = self.worst_step.max(step);
+            self.edges.push([p.min(q), p.max(q)]);
+        }
+    }
+
+    /// Adds the tally of the edges after this one's.
+    pub fn merge(&mut self, later: Tally) {
+        self.worst = self.worst.max(later.worst);
+        self.worst_step = self.worst_step.max(later.worst_step);
+        self.edges.extend(later.edges);
+    }
+}
 
 /// The rule.
 pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
     view.painted()?;
+    let scan = view.edge_scan()?;
     let thickness = profile.vertex_color.outline_thickness;
     let tolerance = profile.tolerances.thickness_jump;
-    let a = |i: u32| view.control(i as usize, thickness);
     let position = |i: u32| view.prim.positions[i as usize];
-    // The unit of length is a fixed multiple of a world unit: one formula call.
-    let per_world_unit = profile.thickness_jump_length(1.0);
-    let mut edges = Vec::new();
-    let mut worst = 0f32;
-    let mut worst_step = 0f32;
-    for e in &view.topology().edges {
-        let [p, q] = e.sides;
-        let step = (a(p) - a(q)).abs();
-        if step <= crate::view::ZERO {
-            continue;
-        }
-        let length = per_world_unit * distance(position(p), position(q));
-        let rate = step / length;
-        if rate > tolerance {
-            worst = worst.max(rate);
-            worst_step = worst_step.max(step);
-            edges.push((
-                view.source_vertex(p.min(q)),
-                view.source_vertex(p.max(q)),
-                p.min(q),
-            ));
-        }
-    }
-    if edges.is_empty() {
+    let tally = &scan.jump;
+    let (worst, worst_step) = (tally.worst, tally.worst_step);
+    if tally.edges.is_empty() {
         return None;
     }
+    let mut edges: Vec<(u32, u32, u32)> = tally
+        .edges
+        .iter()
+        .map(|&[p, q]| (view.source_vertex(p), view.source_vertex(q), p))
+        .collect();
     edges.sort_unstable();
-    let total_edges = view.topology().edges.len() as u64;
+    let total_edges = scan.count;
     let mut location = Location::new(LocationKind::Edge, total_edges.max(edges.len() as u64));
     for &(source, _, p) in &edges {
         location.add_vertex(source as usize, position(p));
