@@ -273,6 +273,44 @@ mod tests {
     }
 
     #[test]
+    fn a_large_mesh_gives_the_same_findings_and_statistics_for_any_thread_count() {
+        // 400×400 quads (many buckets and chunks of every pass), split along
+        // two columns, with thin dips, steps in A and an open rim.
+        let size = 400;
+        let mut prim = rules::testing::clean_grid(size);
+        rules::testing::split_column(&mut prim, size, 97);
+        rules::testing::split_column(&mut prim, size, 250);
+        for (i, c) in prim.colors[0].values.iter_mut().enumerate() {
+            match i % 997 {
+                0 => c[3] = 0.03,
+                1 => (c[1], c[3]) = (0.0, 0.1),
+                2 => c[3] = 1.0,
+                _ => {}
+            }
+        }
+        let profile = Profile::ggxrd();
+        let lint = || {
+            let (findings, stats) = lint_primitive(&prim, &profile);
+            serde_json::to_string(&(findings, stats)).unwrap()
+        };
+        let reference = rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build()
+            .unwrap()
+            .install(lint);
+        for code in ["OUTLINE_SUBPIXEL", "THICKNESS_JUMP", "OUTLINE_OPEN_BORDER"] {
+            assert!(reference.contains(code), "{code} fires");
+        }
+        for threads in [2, 3, 4] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            assert!(pool.install(lint) == reference, "{threads} threads");
+        }
+    }
+
+    #[test]
     fn a_primitive_is_judged_on_the_vertices_its_indices_reference() {
         let prims = shared_pair();
         let (findings, stats) = lint_primitive(&prims[1], &Profile::ggxrd());

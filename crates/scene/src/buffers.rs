@@ -221,6 +221,27 @@ pub(crate) fn read_views(
     })
 }
 
+/// Reads `out.len()` bytes at `at` of `file` into `out`: in pieces read side
+/// by side where the system reads at an offset without moving the file's
+/// position (copying from the page cache is most of a large load).
+fn read_exact_at(file: &File, at: u64, out: &mut [u8]) -> std::io::Result<()> {
+    #[cfg(unix)]
+    {
+        use rayon::prelude::*;
+        use std::os::unix::fs::FileExt;
+        const PIECE: usize = 4 << 20;
+        out.par_chunks_mut(PIECE)
+            .enumerate()
+            .try_for_each(|(i, piece)| file.read_exact_at(piece, at + (i * PIECE) as u64))
+    }
+    #[cfg(not(unix))]
+    {
+        let mut file = file;
+        std::io::Seek::seek(&mut file, std::io::SeekFrom::Start(at))?;
+        std::io::Read::read_exact(&mut file, out)
+    }
+}
+
 impl Buffers {
     /// When view `index` is read from a file, reads `out.len()` bytes from
     /// `offset` within it straight into `out` and returns true; returns
@@ -240,10 +261,7 @@ impl Buffers {
             return Ok(false);
         };
         let at = backing.source.offset + view.offset + offset;
-        self.with_file(view.buffer, backing, |mut file| {
-            std::io::Seek::seek(&mut file, std::io::SeekFrom::Start(at))?;
-            std::io::Read::read_exact(&mut file, out)
-        })?;
+        self.with_file(view.buffer, backing, |file| read_exact_at(file, at, out))?;
         Ok(true)
     }
 

@@ -325,7 +325,101 @@ pub fn check(view: &PrimitiveView, profile: &Profile) -> Option<Finding> {
 
 #[cfg(test)]
 mod tests {
-    use crate::rules::testing::{clean_grid, run, run_with};
+    use crate::rules::testing::{clean_grid, run, run_with, split_column};
+
+    /// The definition, as a search over every welded vertex's neighbours:
+    /// line runs by a depth-first search over lined vertices, tapers by a
+    /// breadth-first search uphill from every vertex without a line.
+    fn reference_thin(view: &crate::PrimitiveView, widths: &super::Widths) -> super::Thin {
+        let weld = &view.topology().weld;
+        let n = weld.len();
+        let mut neighbours = vec![Vec::new(); n];
+        for e in view.topology().edges(&view.triangles) {
+            neighbours[e.a as usize].push(e.b);
+            neighbours[e.b as usize].push(e.a);
+        }
+        let px = &widths.px;
+        let reps: Vec<u32> = (0..n as u32).filter(|&v| weld[v as usize] == v).collect();
+        let lined = |v: u32| px[v as usize] > 0.0;
+        let thin = |v: u32| lined(v) && px[v as usize] < widths.min_px;
+        let mut run = vec![u32::MAX; n];
+        let mut widest: Vec<f32> = Vec::new();
+        for &start in &reps {
+            if !lined(start) || run[start as usize] != u32::MAX {
+                continue;
+            }
+            let id = widest.len() as u32;
+            widest.push(0.0);
+            let mut stack = vec![start];
+            run[start as usize] = id;
+            while let Some(v) = stack.pop() {
+                widest[id as usize] = widest[id as usize].max(px[v as usize]);
+                for &w in &neighbours[v as usize] {
+                    if lined(w) && run[w as usize] == u32::MAX {
+                        run[w as usize] = id;
+                        stack.push(w);
+                    }
+                }
+            }
+        }
+        let mut tapers = vec![false; n];
+        let mut queue: std::collections::VecDeque<u32> =
+            reps.iter().copied().filter(|&v| !lined(v)).collect();
+        while let Some(v) = queue.pop_front() {
+            for &w in &neighbours[v as usize] {
+                if thin(w) && !tapers[w as usize] && px[w as usize] >= px[v as usize] {
+                    tapers[w as usize] = true;
+                    queue.push_back(w);
+                }
+            }
+        }
+        let mut out = super::Thin {
+            whole_runs: widest.iter().filter(|&&w| w < widths.min_px).count(),
+            ..super::Thin::default()
+        };
+        for i in 0..n as u32 {
+            let r = weld[i as usize];
+            if !thin(r) {
+                continue;
+            }
+            if widest[run[r as usize] as usize] < widths.min_px {
+                out.run_vertices.push(i);
+            } else if !tapers[r as usize] {
+                out.low_vertices.push(i);
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn the_thin_vertices_match_a_search_over_every_neighbour() {
+        // A seamed grid painted at random: no line, thin and wide widths,
+        // fixed and following G, the seam's copies painted on their own.
+        let size = 60;
+        let mut state = 0x9e37_79b9_u64;
+        let mut pick = |n: usize| {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state % n as u64) as usize
+        };
+        for seed_round in 0..3 {
+            let mut prim = clean_grid(size);
+            split_column(&mut prim, size, 7 + seed_round * 11);
+            split_column(&mut prim, size, 31);
+            for c in &mut prim.colors[0].values {
+                c[3] = [0.0, 0.03, 0.06, 0.1, 0.5, 0.8][pick(6)];
+                c[1] = [0.0, 0.5, 1.0][pick(3)];
+            }
+            let profile = cel_profile::Profile::ggxrd();
+            let view = crate::PrimitiveView::new(&prim, &profile);
+            let scan = view.edge_scan().expect("painted triangles");
+            let widths = scan.widths.as_ref().expect("some vertex is thin");
+            let found = super::thin_vertices(&view.topology().weld, widths, &scan.thin.edges);
+            assert!(found.whole_runs > 0 && !found.low_vertices.is_empty());
+            assert_eq!(found, reference_thin(&view, widths), "round {seed_round}");
+        }
+    }
 
     /// A 10×1 strip of quads with A by column.
     fn strip(a: impl Fn(usize) -> f32) -> cel_scene::Primitive {
