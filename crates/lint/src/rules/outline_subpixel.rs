@@ -403,22 +403,47 @@ mod tests {
             state ^= state << 17;
             (state % n as u64) as usize
         };
-        for seed_round in 0..3 {
+        let mut seen = [0usize; 3];
+        for seed_round in 0..4 {
             let mut prim = clean_grid(size);
             split_column(&mut prim, size, 7 + seed_round * 11);
             split_column(&mut prim, size, 31);
-            for c in &mut prim.colors[0].values {
-                c[3] = [0.0, 0.03, 0.06, 0.1, 0.5, 0.8][pick(6)];
-                c[1] = [0.0, 0.5, 1.0][pick(3)];
+            // Patches of 3×3 vertices share a value, so regions of each kind form.
+            let patch: Vec<(f32, f32)> = (0..(size / 3 + 1).pow(2))
+                .map(|_| {
+                    let a = [0.0, 0.0, 0.03, 0.06, 0.1, 0.1, 0.5, 0.8][pick(8)];
+                    (a, [0.0, 0.5, 1.0][pick(3)])
+                })
+                .collect();
+            let row = size + 1;
+            for (i, c) in prim.colors[0].values.iter_mut().enumerate() {
+                let (x, y) = (i % row, (i / row) % row);
+                let (a, g) = patch[(y / 3) * (size / 3 + 1) + x / 3];
+                // A jitter so neighbouring values differ, uphill and down.
+                c[3] = if a > 0.0 {
+                    a + 0.004 * pick(3) as f32
+                } else {
+                    0.0
+                };
+                c[1] = g;
             }
             let profile = cel_profile::Profile::ggxrd();
             let view = crate::PrimitiveView::new(&prim, &profile);
             let scan = view.edge_scan().expect("painted triangles");
             let widths = scan.widths.as_ref().expect("some vertex is thin");
             let found = super::thin_vertices(&view.topology().weld, widths, &scan.thin.edges);
-            assert!(found.whole_runs > 0 && !found.low_vertices.is_empty());
             assert_eq!(found, reference_thin(&view, widths), "round {seed_round}");
+            let tapered = (0..view.len())
+                .filter(|&i| widths.thin(view.topology().weld[i]))
+                .count()
+                - found.run_vertices.len()
+                - found.low_vertices.len();
+            seen[0] += found.whole_runs;
+            seen[1] += found.low_vertices.len();
+            seen[2] += tapered;
         }
+        // Every kind of thin vertex came up.
+        assert!(seen.iter().all(|&n| n > 0), "{seen:?}");
     }
 
     /// A 10×1 strip of quads with A by column.
