@@ -408,8 +408,15 @@ mod tests {
     #[test]
     fn file_backed_buffers_decode_to_what_was_written() {
         // GLB BIN chunk and external .bin: packed floats and u32 indices are
-        // read straight from the file, u8 colours through the scratch view.
-        let asset = crate::synthetic_grid(100);
+        // read straight from the file, u8 colours through the scratch view;
+        // the larger grid's views are read in several pieces side by side.
+        for vertices in [100, 600_000] {
+            file_backed_grid_round_trips(vertices);
+        }
+    }
+
+    fn file_backed_grid_round_trips(vertices: usize) {
+        let asset = crate::synthetic_grid(vertices);
         let mesh = &asset.meshes[0];
         let dir = tempfile::tempdir().unwrap();
         for name in ["g.glb", "g.gltf"] {
