@@ -71,6 +71,9 @@ fn lint_unit(
     use rayon::prelude::*;
     let view =
         PrimitiveView::new(&unit.prim, profile).in_context(Some(surroundings), unit.sources());
+    // Before the rules run side by side: the pass is parallel itself, and a
+    // rule waiting for another to build it would hold a thread idle.
+    view.prepare_edges();
     // Rules are independent; collecting keeps the rule-table order.
     let (mut findings, stats) = rayon::join(
         || -> Vec<Finding> {
@@ -268,6 +271,44 @@ mod tests {
         // One statistics entry per primitive, over its own three vertices.
         assert_eq!(stats.len(), 2);
         assert_eq!(stats[1]["vertices"], 3);
+    }
+
+    #[test]
+    fn a_large_mesh_gives_the_same_findings_and_statistics_for_any_thread_count() {
+        // 400×400 quads (many buckets and chunks of every pass), split along
+        // two columns, with thin dips, steps in A and an open rim.
+        let size = 400;
+        let mut prim = rules::testing::clean_grid(size);
+        rules::testing::split_column(&mut prim, size, 97);
+        rules::testing::split_column(&mut prim, size, 250);
+        for (i, c) in prim.colors[0].values.iter_mut().enumerate() {
+            match i % 997 {
+                0 => c[3] = 0.03,
+                1 => (c[1], c[3]) = (0.0, 0.1),
+                2 => c[3] = 1.0,
+                _ => {}
+            }
+        }
+        let profile = Profile::ggxrd();
+        let lint = || {
+            let (findings, stats) = lint_primitive(&prim, &profile);
+            serde_json::to_string(&(findings, stats)).unwrap()
+        };
+        let reference = rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build()
+            .unwrap()
+            .install(lint);
+        for code in ["OUTLINE_SUBPIXEL", "THICKNESS_JUMP", "OUTLINE_OPEN_BORDER"] {
+            assert!(reference.contains(code), "{code} fires");
+        }
+        for threads in [2, 3, 4] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            assert!(pool.install(lint) == reference, "{threads} threads");
+        }
     }
 
     #[test]
