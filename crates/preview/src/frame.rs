@@ -27,7 +27,7 @@ use crate::hull::hull_clip_positions;
 use crate::image_out::Image;
 use crate::options::{OutlineMode, RenderOptions};
 use crate::post_outline::detect_edges;
-use crate::raster::{rasterize, setup_triangle, Cull, Grid, ScreenTriangle};
+use crate::raster::{rasterize, setup_triangle, ClipWeights, Cull, Grid, ScreenTriangle};
 use crate::render_model::Model;
 use crate::resolve::{render_in_bands, resolve};
 use crate::shading::Shading;
@@ -80,6 +80,8 @@ pub(crate) struct Frame<'a> {
     /// The sample grid (the output size times the samples per side).
     pub(crate) grid: Grid,
     pub(crate) triangles: Vec<ScreenTriangle>,
+    /// The source weights of the clipped pieces among `triangles`.
+    pub(crate) clipped: ClipWeights,
     /// Index of the first hull triangle in `triangles`.
     pub(crate) late: usize,
     /// How many triangles the model has; a `source` from here on is a hull triangle.
@@ -156,10 +158,10 @@ impl<'a> Frame<'a> {
         let passes = if hull.is_some() { 2 } else { 1 };
         let total = model_triangles as usize * passes;
         const CHUNK: usize = 2048;
-        let triangles: Vec<ScreenTriangle> = (0..total.div_ceil(CHUNK))
+        let chunks: Vec<(Vec<ScreenTriangle>, ClipWeights)> = (0..total.div_ceil(CHUNK))
             .into_par_iter()
-            .flat_map_iter(|chunk| {
-                let mut out = Vec::with_capacity(CHUNK);
+            .map(|chunk| {
+                let mut out = (Vec::with_capacity(CHUNK), Vec::new());
                 for source in chunk * CHUNK..((chunk + 1) * CHUNK).min(total) {
                     let is_hull = source >= model_triangles as usize;
                     let tri = geometry.triangles[source % model_triangles as usize];
@@ -177,11 +179,22 @@ impl<'a> Frame<'a> {
                     } else {
                         Cull::Back
                     };
-                    setup_triangle(grid, corners, cull, source as u32, &mut out);
+                    setup_triangle(grid, corners, cull, source as u32, (&mut out.0, &mut out.1));
                 }
                 out
             })
             .collect();
+        // One allocation of the exact size, the chunks copied in order.
+        let mut triangles = Vec::with_capacity(chunks.iter().map(|c| c.0.len()).sum());
+        let mut clipped = ClipWeights::new();
+        for (list, weights) in chunks {
+            let offset = clipped.len() as u32;
+            triangles.extend(list.into_iter().map(|mut t| {
+                t.move_clip_weights(offset);
+                t
+            }));
+            clipped.extend(weights);
+        }
         let late = triangles.partition_point(|t| t.source < model_triangles);
         Ok(Frame {
             model,
@@ -190,6 +203,7 @@ impl<'a> Frame<'a> {
             camera,
             grid,
             triangles,
+            clipped,
             late,
             model_triangles,
         })

@@ -40,10 +40,11 @@ pub enum Cull {
 
 /// A triangle set up for rasterization, in sample space (x right, y down).
 ///
-/// Laid out by use: the first cache line holds what shading a sample reads
-/// (barycentric planes, source, facing) and what the hull's block test
-/// reads, the second what the rasterizer's loop reads; the clipped weights,
-/// rarely needed, come last.
+/// Laid out by use in two cache lines: the first holds what shading a
+/// sample reads (barycentric planes, source, facing) and what the hull's
+/// block test reads, the second what the rasterizer's loop reads. The
+/// source weights of a clipped piece, rarely needed, are kept aside
+/// ([`ClipWeights`]), so a frame's triangles take 128 bytes each.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[repr(C, align(64))]
 pub struct ScreenTriangle {
@@ -58,8 +59,6 @@ pub struct ScreenTriangle {
     z_min: f32,
     /// The source triangle faces the camera.
     pub front: bool,
-    /// The piece is part of a clipped triangle (weights are not the identity).
-    clipped: bool,
     /// Fill-rule bias per edge (0 inclusive, −1 exclusive).
     bias: [i8; 3],
     /// Fixed-point x of the corners (1/256 sample; the guard band keeps
@@ -71,9 +70,27 @@ pub struct ScreenTriangle {
     bounds: [i32; 4],
     /// Depth plane: `z = z0 + dzdx·(x − x0) + dzdy·(y − y0)` in sample units from corner 0.
     depth: [f32; 3],
-    /// Source-triangle barycentrics of each corner (identity when not clipped).
-    weights: [[f32; 3]; 3],
+    /// For a piece of a clipped triangle, the index of its corners'
+    /// source weights in the frame's [`ClipWeights`]; [`NOT_CLIPPED`] or
+    /// [`SWAPPED`] for a triangle drawn whole.
+    clip: u32,
 }
+
+/// [`ScreenTriangle::clip`] of a triangle drawn whole, corners in order.
+const NOT_CLIPPED: u32 = u32::MAX;
+/// [`ScreenTriangle::clip`] of a triangle drawn whole with corners 1 and 2
+/// swapped (to wind it one way): the weights of corners 1 and 2 trade places.
+const SWAPPED: u32 = u32::MAX - 1;
+/// The source weights of a [`SWAPPED`] triangle's corners.
+const SWAPPED_WEIGHTS: [[f32; 3]; 3] = [[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, 1.0, 0.0]];
+
+/// The source weights of the corners of a triangle drawn whole.
+const IDENTITY: [[f32; 3]; 3] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+
+/// Per clipped piece, the source-triangle barycentrics of its corners.
+pub type ClipWeights = Vec<[[f32; 3]; 3]>;
+
+const _: () = assert!(std::mem::size_of::<ScreenTriangle>() == 128);
 
 /// Orientation of `p` against the edge `a → b` (twice the signed area).
 fn orient(ax: i64, ay: i64, bx: i64, by: i64, px: i64, py: i64) -> i64 {
@@ -96,22 +113,22 @@ impl Grid {
     }
 }
 
-/// Clips, culls and sets up one source triangle; pushes 0 or more pieces.
+/// Clips, culls and sets up one source triangle; pushes 0 or more pieces
+/// to `out`, and the source weights of clipped pieces to `clipped`.
 pub fn setup_triangle(
     grid: Grid,
     corners: [Vec4; 3],
     cull: Cull,
     source: u32,
-    out: &mut Vec<ScreenTriangle>,
+    (out, clipped): (&mut Vec<ScreenTriangle>, &mut ClipWeights),
 ) {
     let guard = grid.guard();
     if inside(&corners, guard) {
-        let identity = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
         let vertices = [0, 1, 2].map(|i| ClipVertex {
             clip: corners[i],
-            weights: identity[i],
+            weights: IDENTITY[i],
         });
-        setup_piece(grid, vertices, cull, source, out);
+        setup_piece(grid, vertices, cull, source, (out, clipped));
         return;
     }
     let polygon = clip_triangle(&corners, guard);
@@ -121,7 +138,7 @@ pub fn setup_triangle(
             [polygon[0], polygon[i], polygon[i + 1]],
             cull,
             source,
-            out,
+            (&mut *out, &mut *clipped),
         );
     }
 }
@@ -141,7 +158,7 @@ fn setup_piece(
     mut v: [ClipVertex; 3],
     cull: Cull,
     source: u32,
-    out: &mut Vec<ScreenTriangle>,
+    (out, clipped): (&mut Vec<ScreenTriangle>, &mut ClipWeights),
 ) {
     let (w, h) = (grid.width as f32, grid.height as f32);
     let snap = |c: Vec4| {
@@ -239,8 +256,14 @@ fn setup_piece(
         bias,
         planes,
         origin: [p0.0, p0.1],
-        weights: [v[0].weights, v[1].weights, v[2].weights],
-        clipped: v[0].weights != [1.0, 0.0, 0.0] || v[1].weights != [0.0, 1.0, 0.0],
+        clip: match [v[0].weights, v[1].weights, v[2].weights] {
+            w if w == IDENTITY => NOT_CLIPPED,
+            w if w == SWAPPED_WEIGHTS => SWAPPED,
+            w => {
+                clipped.push(w);
+                clipped.len() as u32 - 1
+            }
+        },
         source,
         front,
     });
@@ -261,9 +284,19 @@ impl ScreenTriangle {
         ]
     }
 
-    /// Perspective-correct barycentrics of the source triangle at sample `(x, y)`.
+    /// This piece's weights at index `clip` of its frame's [`ClipWeights`]
+    /// (after a list of them was moved to start at `offset`).
+    pub fn move_clip_weights(&mut self, offset: u32) {
+        if self.clip < SWAPPED {
+            self.clip += offset;
+        }
+    }
+
+    /// Perspective-correct barycentrics of the source triangle at sample
+    /// `(x, y)`; `clipped` holds the source weights of the frame's clipped
+    /// pieces.
     #[inline]
-    pub fn barycentrics(&self, x: u32, y: u32) -> [f32; 3] {
+    pub fn barycentrics(&self, x: u32, y: u32, clipped: &[[[f32; 3]; 3]]) -> [f32; 3] {
         let u = x as f32 + 0.5 - self.origin[0];
         let v = y as f32 + 0.5 - self.origin[1];
         let p = &self.planes;
@@ -274,11 +307,21 @@ impl ScreenTriangle {
         ];
         let inv = 1.0 / (b[0] + b[1] + b[2]);
         let b = [b[0] * inv, b[1] * inv, b[2] * inv];
-        if !self.clipped {
-            return b;
-        }
+        let weights = match self.clip {
+            NOT_CLIPPED => return b,
+            SWAPPED => {
+                // The sums below with their zero terms: exactly b + 0 for
+                // finite weights (a −0 becomes +0).
+                let out = [b[0] + 0.0, b[2] + 0.0, b[1] + 0.0];
+                if out.iter().all(|w| w.is_finite()) {
+                    return out;
+                }
+                &SWAPPED_WEIGHTS
+            }
+            at => &clipped[at as usize],
+        };
         let mut out = [0f32; 3];
-        for (bi, weights) in b.iter().zip(&self.weights) {
+        for (bi, weights) in b.iter().zip(weights) {
             for (o, w) in out.iter_mut().zip(weights) {
                 *o += bi * w;
             }
@@ -514,7 +557,13 @@ mod tests {
                     [[a, b, d], [b, c, d]]
                 };
                 for t in pair {
-                    setup_triangle(grid, t, Cull::Back, source, &mut triangles);
+                    setup_triangle(
+                        grid,
+                        t,
+                        Cull::Back,
+                        source,
+                        (&mut triangles, &mut Vec::new()),
+                    );
                     source += 1;
                 }
             }
@@ -573,7 +622,13 @@ mod tests {
             .chain(quad(0.6, 0.9))
             .chain(quad(0.1, 0.2));
         for (source, t) in quads.enumerate() {
-            setup_triangle(grid, t, Cull::Back, source as u32, &mut triangles);
+            setup_triangle(
+                grid,
+                t,
+                Cull::Back,
+                source as u32,
+                (&mut triangles, &mut Vec::new()),
+            );
         }
         let all = rasterize(grid, &triangles, triangles.len());
         let culled = rasterize(grid, &triangles, 2);
@@ -613,12 +668,12 @@ mod tests {
         let ccw = [ndc(-1.0, -1.0), ndc(1.0, -1.0), ndc(-1.0, 1.0)];
         let cw = [ccw[0], ccw[2], ccw[1]];
         let mut out = Vec::new();
-        setup_triangle(grid, ccw, Cull::Back, 0, &mut out);
+        setup_triangle(grid, ccw, Cull::Back, 0, (&mut out, &mut Vec::new()));
         assert_eq!(out.len(), 1);
         assert!(out[0].front);
-        setup_triangle(grid, cw, Cull::Back, 1, &mut out);
+        setup_triangle(grid, cw, Cull::Back, 1, (&mut out, &mut Vec::new()));
         assert_eq!(out.len(), 1);
-        setup_triangle(grid, cw, Cull::Front, 2, &mut out);
+        setup_triangle(grid, cw, Cull::Front, 2, (&mut out, &mut Vec::new()));
         assert_eq!(out.len(), 2);
     }
 
@@ -635,9 +690,9 @@ mod tests {
             Vec4::new(-2.0, 2.0, 0.0, 2.0),
         ];
         let mut out = Vec::new();
-        setup_triangle(grid, tri, Cull::None, 0, &mut out);
+        setup_triangle(grid, tri, Cull::None, 0, (&mut out, &mut Vec::new()));
         // Screen midpoint of the edge corner0 → corner2 is x = -1, y = 0: sample (0, 31.5).
-        let b = out[0].barycentrics(0, 32);
+        let b = out[0].barycentrics(0, 32, &[]);
         let expected_c2 =
             (0.5 - 0.5 / 64.0) / 2.0 / ((0.5 + 0.5 / 64.0) + (0.5 - 0.5 / 64.0) / 2.0);
         assert!((b[2] - expected_c2).abs() < 0.02, "{b:?} vs {expected_c2}");

@@ -11,13 +11,35 @@ use rayon::prelude::*;
 use crate::frame::Frame;
 use crate::image_out::Image;
 use crate::raster::{bin_by_band, draw_band, Visibility, BAND_ROWS, EMPTY};
-use crate::shading::{Prepared, Shading};
+use crate::shading::{Prepared, RunCache, Shading};
 
 /// 14-bit linear → 8-bit sRGB table.
 fn srgb_lut() -> Vec<u8> {
     (0..16384)
         .map(|i| (linear_to_srgb(i as f32 / 16383.0) * 255.0).round() as u8)
         .collect()
+}
+
+/// The RGBA8 bytes of a pixel whose samples sum to `acc` (linear RGB
+/// premultiplied, then coverage), `inv` being one over the sample count.
+#[inline]
+fn encode_pixel(acc: [f32; 4], inv: f32, lut: &[u8]) -> [u8; 4] {
+    let encode = |v: f32| lut[((v.clamp(0.0, 1.0) * 16383.0) + 0.5) as usize];
+    let alpha = acc[3] * inv;
+    let mut out = [0u8; 4];
+    for c in 0..3 {
+        let premultiplied = acc[c] * inv;
+        out[c] = encode(if alpha == 1.0 {
+            // A pixel wholly covered (the most of them): x / 1 is x.
+            premultiplied
+        } else if alpha > 0.0 {
+            premultiplied / alpha
+        } else {
+            0.0
+        });
+    }
+    out[3] = (alpha.clamp(0.0, 1.0) * 255.0).round() as u8;
+    out
 }
 
 /// Shades and resolves output row `py` into `row` (RGBA8). `ids` holds
@@ -34,19 +56,45 @@ fn resolve_row(
 ) {
     let options = frame.options;
     let f = options.samples_per_side();
-    let encode = |v: f32| lut[((v.clamp(0.0, 1.0) * 16383.0) + 0.5) as usize];
     let bg = options.background;
     let inv = 1.0 / (f * f) as f32;
     let w = frame.grid.width;
+    // A pixel of background samples only, summed as the loop below sums it.
+    let background = {
+        let mut acc = [0.0f32; 4];
+        for _ in 0..f * f {
+            for c in 0..3 {
+                acc[c] += bg[c] * bg[3];
+            }
+            acc[3] += bg[3];
+        }
+        encode_pixel(acc, inv, lut)
+    };
+    let lines: [usize; 4] = std::array::from_fn(|sy| {
+        let y = (py * f + (sy as u32).min(f - 1) - ids_row0) * w;
+        y as usize
+    });
     // One prepared triangle per sample row of the pixel row: the samples
     // of one row usually stay on a triangle for several pixels, where the
     // rows of one pixel often do not.
     let mut cache: [Option<Prepared>; 4] = [None, None, None, None];
+    let mut runs: [RunCache; 4] = Default::default();
     for px in 0..options.width {
+        let o = px as usize * 4;
+        let x0 = (px * f) as usize;
+        let empty = (0..f as usize).all(|sy| {
+            ids[lines[sy] + x0..lines[sy] + x0 + f as usize]
+                .iter()
+                .all(|&id| id == EMPTY)
+        });
+        if empty {
+            row[o..o + 4].copy_from_slice(&background);
+            continue;
+        }
         let mut acc = [0.0f32; 4];
         for sy in 0..f {
             let y = py * f + sy;
-            let line = ((y - ids_row0) * w) as usize;
+            let line = lines[sy as usize];
             for sx in 0..f {
                 let x = px * f + sx;
                 let id = ids[line + x as usize];
@@ -58,14 +106,16 @@ fn resolve_row(
                     continue;
                 }
                 let edge = edges.is_some_and(|e| e[(y * w + x) as usize]);
-                let slot = &mut cache[sy as usize];
-                if slot.as_ref().map(|p| p.id) != Some(id) {
-                    *slot = Some(shading.prepare(id));
-                }
-                let p = slot.as_ref().expect("prepared");
-                let c = match p.fixed {
+                let c = match shading.fixed(id) {
                     Some(c) if !edge => c,
-                    _ => shading.shade_prepared(p, x, y, edge),
+                    _ => {
+                        let slot = &mut cache[sy as usize];
+                        if slot.as_ref().map(|p| p.id) != Some(id) {
+                            *slot = Some(shading.prepare(id));
+                        }
+                        let p = slot.as_ref().expect("prepared");
+                        shading.shade_prepared(p, x, y, edge, &mut runs[sy as usize])
+                    }
                 };
                 // Each sample is clamped to what the target holds before the
                 // mean, as an engine's 8-bit multisampled target stores it,
@@ -76,20 +126,7 @@ fn resolve_row(
                 acc[3] += 1.0;
             }
         }
-        let alpha = acc[3] * inv;
-        let o = px as usize * 4;
-        for c in 0..3 {
-            let premultiplied = acc[c] * inv;
-            row[o + c] = encode(if alpha == 1.0 {
-                // A pixel wholly covered (the most of them): x / 1 is x.
-                premultiplied
-            } else if alpha > 0.0 {
-                premultiplied / alpha
-            } else {
-                0.0
-            });
-        }
-        row[o + 3] = (alpha.clamp(0.0, 1.0) * 255.0).round() as u8;
+        row[o..o + 4].copy_from_slice(&encode_pixel(acc, inv, lut));
     }
 }
 

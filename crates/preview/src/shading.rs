@@ -13,6 +13,7 @@
 //! terminator, [`crate::uniform_lit`]), no sample evaluates it at all.
 
 use cel_profile::VertexColor;
+use cel_sampling::TexelCache;
 use glam::{Vec2, Vec3, Vec4};
 use rayon::prelude::*;
 
@@ -46,10 +47,6 @@ enum Path {
 pub(crate) struct Prepared<'a> {
     /// The triangle's index in the frame.
     pub(crate) id: u32,
-    /// The one colour of every sample that is not a post-outline edge,
-    /// where no sample varies it: a hull triangle, or an untextured one
-    /// with one lit answer.
-    pub(crate) fixed: Option<[f32; 3]>,
     triangle: &'a ScreenTriangle,
     /// Set for hull triangles: the outline colour.
     hull: Option<[f32; 3]>,
@@ -71,6 +68,14 @@ pub(crate) struct Prepared<'a> {
     taps_plan: [bool; 3],
 }
 
+/// What one run of samples keeps from sample to sample: per texture role
+/// of the textured path (ilm, base colour, SSS), the texels its last
+/// lookup decoded.
+#[derive(Default)]
+pub(crate) struct RunCache {
+    texels: [TexelCache; 3],
+}
+
 /// A draw item's shading on the untextured fast path: its lit and shadow
 /// colours, which no sample varies (`None` where textures or a debug view
 /// make every sample differ).
@@ -88,6 +93,12 @@ pub(crate) struct Shading<'a> {
     /// Per model triangle of the frame, the lit test's one answer (0 none,
     /// 1 shadow, 2 lit), decided once per frame.
     uniform: Vec<u8>,
+    /// Per triangle of the frame, the one colour of every sample that is
+    /// not a post-outline edge, where no sample varies it: a hull
+    /// triangle, or an untextured one with one lit answer. Decided once
+    /// per frame, so that the resolve prepares only the triangles whose
+    /// samples differ.
+    fixed: Vec<Option<[f32; 3]>>,
 }
 
 fn tex(
@@ -113,6 +124,7 @@ impl<'a> Shading<'a> {
             plain: Vec::new(),
             taps_plans: Vec::new(),
             uniform: Vec::new(),
+            fixed: Vec::new(),
         };
         shading.plain = shading.plain_colours();
         shading.taps_plans = (0..frame.model.geometry.items.len())
@@ -128,7 +140,47 @@ impl<'a> Shading<'a> {
                 Some(lit) => 1 + lit as u8,
             })
             .collect();
+        shading.fixed = (0..frame.triangles.len() as u32)
+            .into_par_iter()
+            .with_min_len(4096)
+            .map(|id| shading.fixed_colour(id))
+            .collect();
         shading
+    }
+
+    /// The one colour of every sample of triangle `id` that is not a
+    /// post-outline edge, where no sample varies it.
+    #[inline]
+    pub(crate) fn fixed(&self, id: u32) -> Option<[f32; 3]> {
+        self.fixed[id as usize]
+    }
+
+    /// The draw item of triangle `triangle`.
+    fn item_of(&self, triangle: &ScreenTriangle) -> usize {
+        let g = &self.frame.model.geometry;
+        g.vertex_item[self.corners(triangle)[0]] as usize
+    }
+
+    /// The lit test's one answer over triangle `id`, where it was decided.
+    fn uniform_of(&self, id: u32) -> Option<bool> {
+        match self.uniform.get(id as usize) {
+            Some(1) => Some(false),
+            Some(2) => Some(true),
+            _ => None,
+        }
+    }
+
+    /// [`Shading::fixed`] of triangle `id`, worked out.
+    fn fixed_colour(&self, id: u32) -> Option<[f32; 3]> {
+        let triangle = &self.frame.triangles[id as usize];
+        let item = self.item_of(triangle);
+        if self.frame.is_hull(triangle) {
+            let c = self.material(item).outline_color;
+            return Some([c[0], c[1], c[2]]);
+        }
+        let colours = self.plain[item]?;
+        self.uniform_of(id)
+            .map(|lit| colours[if lit { 0 } else { 1 }])
     }
 
     /// The corners of the model triangle `triangle` was set up from.
@@ -165,7 +217,7 @@ impl<'a> Shading<'a> {
         Surface {
             geometry,
             corners: [i0 as usize, i1 as usize, i2 as usize],
-            weights: t.barycentrics(x, y),
+            weights: t.barycentrics(x, y, &self.frame.clipped),
             front: t.front,
         }
     }
@@ -247,11 +299,7 @@ impl<'a> Shading<'a> {
             None if self.frame.options.debug.is_none() => Path::Textured,
             None => Path::General,
         };
-        let uniform = match self.uniform.get(id as usize) {
-            Some(1) => Some(false),
-            Some(2) => Some(true),
-            _ => None,
-        };
+        let uniform = self.uniform_of(id);
         let hull = hull.then(|| {
             [
                 material.outline_color[0],
@@ -259,14 +307,8 @@ impl<'a> Shading<'a> {
                 material.outline_color[2],
             ]
         });
-        let fixed = match (hull, path, uniform) {
-            (Some(c), _, _) => Some(c),
-            (None, Path::Plain(colours), Some(lit)) => Some(colours[if lit { 0 } else { 1 }]),
-            _ => None,
-        };
         Prepared {
             id,
-            fixed,
             triangle,
             hull,
             material,
@@ -281,9 +323,17 @@ impl<'a> Shading<'a> {
     }
 
     /// Linear RGB of sample `(x, y)` on a prepared triangle; `edge` marks a
-    /// post-outline edge. Undebugged materials take a fast path (the same
-    /// formulas, fewer lookups).
-    pub(crate) fn shade_prepared(&self, p: &Prepared, x: u32, y: u32, edge: bool) -> [f32; 3] {
+    /// post-outline edge; `run` is what the samples of one row keep.
+    /// Undebugged materials take a fast path (the same formulas, fewer
+    /// lookups).
+    pub(crate) fn shade_prepared(
+        &self,
+        p: &Prepared,
+        x: u32,
+        y: u32,
+        edge: bool,
+        run: &mut RunCache,
+    ) -> [f32; 3] {
         if let Some(c) = p.hull {
             return c;
         }
@@ -293,13 +343,13 @@ impl<'a> Shading<'a> {
         }
         let colours = match p.path {
             Path::General => return self.shade_sample(p.id, x, y, edge),
-            Path::Textured => return self.shade_textured(p, x, y),
+            Path::Textured => return self.shade_textured(p, x, y, run),
             Path::Plain(colours) => colours,
         };
         if let Some(lit) = p.uniform {
             return colours[if lit { 0 } else { 1 }];
         }
-        let weights = p.triangle.barycentrics(x, y);
+        let weights = p.triangle.barycentrics(x, y, &self.frame.clipped);
         let ilm_g = DEFAULT_ILM[self.frame.profile.ilm.shadow_threshold.index()];
         let lit = self.lit_at(p, weights, ilm_g);
         colours[if lit { 0 } else { 1 }]
@@ -321,10 +371,10 @@ impl<'a> Shading<'a> {
     /// A textured sample on the fast path: the general path's formulas (see
     /// [`Shading::shade_sample`]) with the triangle's shared data, each
     /// texture looked up once, and only the lookups the colour reads.
-    fn shade_textured(&self, p: &Prepared, x: u32, y: u32) -> [f32; 3] {
+    fn shade_textured(&self, p: &Prepared, x: u32, y: u32, run: &mut RunCache) -> [f32; 3] {
         let frame = self.frame;
         let (profile, options, material) = (frame.profile, frame.options, p.material);
-        let weights = p.triangle.barycentrics(x, y);
+        let weights = p.triangle.barycentrics(x, y, &self.frame.clipped);
         let [b0, b1, b2] = weights;
         let mix = |k: usize| (p.uvs[k][0] * b0 + p.uvs[k][1] * b1 + p.uvs[k][2] * b2).to_array();
         let uvs = [mix(0), mix(1)];
@@ -338,18 +388,22 @@ impl<'a> Shading<'a> {
             [[0.0; 4]; 2]
         };
         let mut taps = SharedTaps::default();
-        let mut tex = |bound: &Option<BoundTexture>, shares: bool, default: [f32; 4]| match bound {
-            Some(b) => taps.lookup(b, shares, &uvs, &derivatives),
+        let [ilm_cache, base_cache, sss_cache] = &mut run.texels;
+        let mut tex = |bound: &Option<BoundTexture>,
+                       shares: bool,
+                       default: [f32; 4],
+                       texels: &mut TexelCache| match bound {
+            Some(b) => taps.lookup(b, shares, &uvs, &derivatives, texels),
             None => default,
         };
         let [ilm_shares, base_shares, sss_shares] = p.taps_plan;
-        let ilm = tex(&material.ilm, ilm_shares, DEFAULT_ILM);
+        let ilm = tex(&material.ilm, ilm_shares, DEFAULT_ILM, ilm_cache);
         let lit = match p.uniform {
             Some(lit) => lit,
             None => self.lit_at(p, weights, ilm[profile.ilm.shadow_threshold.index()]),
         };
         let base = match &material.base {
-            Some(_) => (Vec4::from_array(tex(&material.base, base_shares, [1.0; 4]))
+            Some(_) => (Vec4::from_array(tex(&material.base, base_shares, [1.0; 4], base_cache))
                 * Vec4::from_array(material.base_factor))
             .to_array(),
             None => material.base_factor,
@@ -375,7 +429,7 @@ impl<'a> Shading<'a> {
             sss: if lit {
                 DEFAULT_SSS
             } else {
-                tex(&material.sss, sss_shares, DEFAULT_SSS)
+                tex(&material.sss, sss_shares, DEFAULT_SSS, sss_cache)
             },
             line_mask: self.line_mask_at(material, &uvs, ilm, &derivatives),
         };
@@ -576,6 +630,9 @@ mod tests {
         let shading = Shading::new(&frame);
         let visibility = rasterize(frame.grid, &frame.triangles, frame.late);
         let mut decided = 0;
+        // One run cache over the whole frame, row by row, as the resolve
+        // keeps one per sample row: decoded texels reused between samples.
+        let mut run = RunCache::default();
         for (i, &id) in visibility.ids.iter().enumerate() {
             if id == EMPTY {
                 continue;
@@ -583,7 +640,7 @@ mod tests {
             let (x, y) = (i as u32 % frame.grid.width, i as u32 / frame.grid.width);
             let prepared = shading.prepare(id);
             decided += (prepared.hull.is_none() && prepared.uniform.is_some()) as usize;
-            let fast = shading.shade_prepared(&prepared, x, y, false);
+            let fast = shading.shade_prepared(&prepared, x, y, false, &mut run);
             let general = shading.shade_sample(id, x, y, false);
             assert_eq!(fast, general, "sample ({x}, {y}) on triangle {id}");
         }

@@ -5,7 +5,7 @@
 //! read once; only the addressing is shared. Lookups that are not plain
 //! bilinear (nearest, mipmaps) go through [`sample_texture`] as before.
 
-use cel_sampling::{Taps, Wrap};
+use cel_sampling::{Taps, TexelCache, Wrap};
 use cel_scene::UvTransform;
 
 use crate::inner_lines::sample_texture;
@@ -54,7 +54,8 @@ pub(crate) struct SharedTaps {
 
 impl SharedTaps {
     /// `bound` at the sample's UV sets, as [`sample_texture`] gives it;
-    /// `shares` (from [`plan`]) reuses the last plain lookup's taps.
+    /// `shares` (from [`plan`]) reuses the last plain lookup's taps, and
+    /// `texels` the texels this texture's last plain lookup decoded.
     #[inline]
     pub(crate) fn lookup(
         &mut self,
@@ -62,6 +63,7 @@ impl SharedTaps {
         shares: bool,
         uvs: &[[f32; 2]; 2],
         derivatives: &[[f32; 4]; 2],
+        texels: &mut TexelCache,
     ) -> [f32; 4] {
         if bound.nearest || bound.mips.is_some() {
             return sample_texture(bound, uvs, derivatives);
@@ -76,7 +78,7 @@ impl SharedTaps {
                 taps
             }
         };
-        bound.texture.filter(&taps)
+        bound.texture.filter_cached(&taps, texels)
     }
 }
 

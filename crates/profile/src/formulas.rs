@@ -135,11 +135,43 @@ impl Profile {
 
     /// Specular weight: ilm.R where `max(N·H, 0)^shininess ≥ 1 − ilm.B`, else 0.
     pub fn specular(&self, ilm_r: f32, ilm_b: f32, n_dot_h: f32) -> f32 {
-        if n_dot_h.max(0.0).powf(self.shade.shininess) >= 1.0 - ilm_b {
+        if self.highlight(ilm_b, n_dot_h) {
             ilm_r
         } else {
             0.0
         }
+    }
+
+    /// `max(N·H, 0)^shininess ≥ 1 − ilm.B`, as `f32::powf` decides it. For
+    /// a whole shininess up to 256 the power is first taken in `f64` by
+    /// multiplication (relative error below 2⁻⁴⁴); `powf` is within one
+    /// `f32` ulp (2⁻²³) of the true power, so wherever the two sides differ
+    /// by more than 2⁻²⁰ of a (normal, positive) threshold the answer is
+    /// `powf`'s, and only the few samples closer than that pay for the call.
+    fn highlight(&self, ilm_b: f32, n_dot_h: f32) -> bool {
+        let x = n_dot_h.max(0.0);
+        let threshold = 1.0 - ilm_b;
+        let s = self.shade.shininess;
+        if s.fract() == 0.0 && (1.0..=256.0).contains(&s) {
+            if threshold <= 0.0 {
+                // A power of a non-negative number is never below 0.
+                return true;
+            }
+            if threshold < 1e-30 {
+                // Near the subnormals: powf decides.
+                return x.powf(s) >= threshold;
+            }
+            let power = (x as f64).powi(s as i32);
+            let t = threshold as f64;
+            let margin = t * (1.0 / (1u32 << 20) as f64);
+            if power >= t + margin {
+                return true;
+            }
+            if power <= t - margin {
+                return false;
+            }
+        }
+        x.powf(s) >= threshold
     }
 
     /// The factor a colour channel is multiplied by for the inner-line mask:
@@ -298,6 +330,40 @@ mod tests {
 
     fn close(a: f32, b: f32) -> bool {
         (a - b).abs() < 1e-4 * b.abs().max(1.0)
+    }
+
+    #[test]
+    fn the_highlight_test_answers_as_powf_does() {
+        let mut p = Profile::ggxrd();
+        let mut near = 0;
+        for shininess in [32.0, 1.0, 7.0, 256.0, 2.5] {
+            p.shade.shininess = shininess;
+            for b in 0..=64 {
+                let ilm_b = b as f32 / 64.0;
+                let threshold = 1.0 - ilm_b;
+                // The N·H whose power is the threshold, and its f32 neighbours.
+                let root = threshold.max(0.0).powf(1.0 / shininess);
+                let mut cases = vec![-0.5, 0.0, 0.3, 0.999, 1.0, 1.0001, f32::NAN];
+                let mut x = root;
+                for _ in 0..40 {
+                    cases.extend([
+                        x,
+                        f32::from_bits(root.to_bits().saturating_sub(x.to_bits() - root.to_bits())),
+                    ]);
+                    x = f32::from_bits(x.to_bits() + 1);
+                }
+                for n_dot_h in cases {
+                    let expected = n_dot_h.max(0.0).powf(shininess) >= threshold;
+                    assert_eq!(
+                        p.highlight(ilm_b, n_dot_h),
+                        expected,
+                        "shininess {shininess}, ilm.B {ilm_b}, N·H {n_dot_h}"
+                    );
+                    near += (n_dot_h.max(0.0).powf(shininess) == threshold) as usize;
+                }
+            }
+        }
+        assert!(near > 0, "no case on the threshold itself");
     }
 
     #[test]

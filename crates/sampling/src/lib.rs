@@ -27,7 +27,7 @@ pub use png_file::{
     encode_png, png_chunk_types, Compression, PngColor, PngDepth, PngError, PngImage,
 };
 pub use srgb::{linear_to_srgb, srgb_to_linear};
-pub use texture::{Taps, Texture};
+pub use texture::{Taps, TexelCache, Texture};
 
 /// How coordinates outside [0, 1] map back into the texture.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]

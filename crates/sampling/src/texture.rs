@@ -33,6 +33,16 @@ pub struct Taps {
     weights: [f32; 4],
 }
 
+/// The linear texels of the last bilinear lookup of one texture. A
+/// magnified texture is read at the same four texels by many neighbouring
+/// samples; [`Texture::filter_cached`] decodes them once for all of those.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct TexelCache {
+    /// The texture (its address) and the texels the cached values are of.
+    key: Option<(usize, [usize; 4])>,
+    texels: [[f32; 4]; 4],
+}
+
 /// `(⌊v⌋ as i64, v − ⌊v⌋)` without the library call that `f32::floor` is on
 /// baseline x86-64, with the same bits: below 2²³ in magnitude the
 /// truncation is exact; above it every `f32` is an integer.
@@ -263,15 +273,34 @@ impl Texture {
     #[inline]
     pub fn filter(&self, taps: &Taps) -> [f32; 4] {
         assert_eq!(taps.size, (self.width, self.height), "taps of another size");
-        let texels = self.fetch(taps.at);
-        // Four channels at once, summed tap by tap in this order: the same
-        // bits as a scalar loop over the channels.
-        let mut out = Vec4::ZERO;
-        for (t, w) in texels.iter().zip(taps.weights) {
-            out += Vec4::from_array(*t) * w;
-        }
-        out.to_array()
+        weigh(&self.fetch(taps.at), taps)
     }
+
+    /// [`Texture::filter`], with the four texels taken from `cache` where
+    /// its last lookup read the same ones of this texture (the same bits:
+    /// only the decoding is saved).
+    #[inline]
+    pub fn filter_cached(&self, taps: &Taps, cache: &mut TexelCache) -> [f32; 4] {
+        assert_eq!(taps.size, (self.width, self.height), "taps of another size");
+        let key = Some((self as *const Texture as usize, taps.at));
+        if cache.key != key {
+            cache.texels = self.fetch(taps.at);
+            cache.key = key;
+        }
+        weigh(&cache.texels, taps)
+    }
+}
+
+/// The bilinear mean of four texels with the weights of `taps`: four
+/// channels at once, summed tap by tap in this order (the same bits as a
+/// scalar loop over the channels).
+#[inline]
+fn weigh(texels: &[[f32; 4]; 4], taps: &Taps) -> [f32; 4] {
+    let mut out = Vec4::ZERO;
+    for (t, w) in texels.iter().zip(taps.weights) {
+        out += Vec4::from_array(*t) * w;
+    }
+    out.to_array()
 }
 
 #[cfg(test)]
@@ -305,5 +334,28 @@ mod tests {
         let taps = a.taps(uv, Wrap::Repeat, Wrap::Clamp);
         assert_eq!(a.filter(&taps), a.bilinear(uv, Wrap::Repeat, Wrap::Clamp));
         assert_eq!(b.filter(&taps), b.bilinear(uv, Wrap::Repeat, Wrap::Clamp));
+    }
+
+    #[test]
+    fn cached_lookups_equal_plain_ones_across_texels_and_textures() {
+        let a =
+            Texture::from_rgba8_vec(5, 3, (0..60).map(|v| (v * 37 % 256) as u8).collect(), true)
+                .unwrap();
+        // The same storage read as data: a cache of one must not serve the other.
+        let b = a.with_srgb(false);
+        let mut cache = TexelCache::default();
+        let mut reused = 0;
+        for k in 0..200 {
+            let uv = [(k % 23) as f32 / 37.0, (k % 11) as f32 / 19.0];
+            let texture = if k % 3 == 0 { &b } else { &a };
+            let taps = texture.taps(uv, Wrap::Repeat, Wrap::Mirror);
+            reused += (cache.key == Some((texture as *const Texture as usize, taps.at))) as usize;
+            assert_eq!(
+                texture.filter_cached(&taps, &mut cache),
+                texture.filter(&taps),
+                "lookup {k}"
+            );
+        }
+        assert!(reused > 10, "{reused} lookups reused the cache");
     }
 }
