@@ -375,18 +375,26 @@ impl ScreenTriangle {
             let mut e = row;
             let line = (y - row0) as usize * width;
             let zy = z0 + dzdy * (y as f32 + 0.5 - y0);
-            for x in x_start..x_end {
-                if (e[0] | e[1] | e[2]) >= 0 {
-                    let z = zy + dzdx * (x as f32 + 0.5 - x0);
-                    let i = line + x as usize;
-                    if z < depth[i] {
-                        depth[i] = z;
-                        ids[i] = id;
-                    }
+            // A row of a triangle is one run of samples (the edge functions
+            // are linear in x): find where it starts, draw it, stop at its end.
+            let mut x = x_start;
+            while x < x_end && (e[0] | e[1] | e[2]) < 0 {
+                e[0] += step_x[0];
+                e[1] += step_x[1];
+                e[2] += step_x[2];
+                x += 1;
+            }
+            while x < x_end && (e[0] | e[1] | e[2]) >= 0 {
+                let z = zy + dzdx * (x as f32 + 0.5 - x0);
+                let i = line + x as usize;
+                if z < depth[i] {
+                    depth[i] = z;
+                    ids[i] = id;
                 }
                 e[0] += step_x[0];
                 e[1] += step_x[1];
                 e[2] += step_x[2];
+                x += 1;
             }
             row[0] += step_y[0];
             row[1] += step_y[1];
