@@ -152,26 +152,26 @@ impl Profile {
         let x = n_dot_h.max(0.0);
         let threshold = 1.0 - ilm_b;
         let s = self.shade.shininess;
-        if s.fract() == 0.0 && (1.0..=256.0).contains(&s) {
-            if threshold <= 0.0 {
-                // A power of a non-negative number is never below 0.
-                return true;
-            }
-            if threshold < 1e-30 {
-                // Near the subnormals: powf decides.
-                return x.powf(s) >= threshold;
-            }
-            let power = (x as f64).powi(s as i32);
-            let t = threshold as f64;
-            let margin = t * (1.0 / (1u32 << 20) as f64);
-            if power >= t + margin {
-                return true;
-            }
-            if power <= t - margin {
-                return false;
-            }
+        let whole = (1.0..=256.0).contains(&s) && s == (s as u32) as f32;
+        if whole && threshold <= 0.0 {
+            // A power of a number that is not negative is not below 0.
+            return true;
         }
-        x.powf(s) >= threshold
+        if !whole || !(threshold > 1e-30) {
+            // Not a whole power, a threshold of 0 or less, near the
+            // subnormals or not a number: powf decides.
+            return powf_at_least(x, s, threshold);
+        }
+        let power = whole_power(x as f64, s as u32);
+        let t = threshold as f64;
+        let margin = t * (1.0 / (1u32 << 20) as f64);
+        if power >= t + margin {
+            true
+        } else if power <= t - margin {
+            false
+        } else {
+            powf_at_least(x, s, threshold)
+        }
     }
 
     /// The factor a colour channel is multiplied by for the inner-line mask:
@@ -321,6 +321,29 @@ impl Profile {
 /// `height` pixels tall with vertical field of view `fov`.
 pub fn world_to_pixels(world: f32, depth: f32, fov: f32, height: f32) -> f32 {
     world / (2.0 * depth * (fov * 0.5).tan()) * height
+}
+
+/// `x^n` by repeated squaring: for `n ≤ 256` at most 16 products, each
+/// rounding once, so within 2⁻⁴⁴ of the true power.
+#[inline]
+fn whole_power(mut x: f64, mut n: u32) -> f64 {
+    let mut power = 1.0;
+    while n > 0 {
+        if n & 1 == 1 {
+            power *= x;
+        }
+        x *= x;
+        n >>= 1;
+    }
+    power
+}
+
+/// `x^s ≥ threshold` through `f32::powf`; kept out of line and cold so the
+/// compiler does not call it ahead of the cheap test that makes it rare.
+#[cold]
+#[inline(never)]
+fn powf_at_least(x: f32, s: f32, threshold: f32) -> bool {
+    x.powf(s) >= threshold
 }
 
 #[cfg(test)]
