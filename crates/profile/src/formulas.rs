@@ -157,7 +157,7 @@ impl Profile {
             // A power of a number that is not negative is not below 0.
             return true;
         }
-        if !whole || !(threshold > 1e-30) {
+        if !whole || threshold.is_nan() || threshold <= 1e-30 {
             // Not a whole power, a threshold of 0 or less, near the
             // subnormals or not a number: powf decides.
             return powf_at_least(x, s, threshold);
