@@ -135,10 +135,42 @@ impl Profile {
 
     /// Specular weight: ilm.R where `max(N·H, 0)^shininess ≥ 1 − ilm.B`, else 0.
     pub fn specular(&self, ilm_r: f32, ilm_b: f32, n_dot_h: f32) -> f32 {
-        if n_dot_h.max(0.0).powf(self.shade.shininess) >= 1.0 - ilm_b {
+        if self.highlight(ilm_b, n_dot_h) {
             ilm_r
         } else {
             0.0
+        }
+    }
+
+    /// `max(N·H, 0)^shininess ≥ 1 − ilm.B`, as `f32::powf` decides it. For
+    /// a whole shininess up to 256 the power is first taken in `f64` by
+    /// multiplication (relative error below 2⁻⁴⁴); `powf` is within one
+    /// `f32` ulp (2⁻²³) of the true power, so wherever the two sides differ
+    /// by more than 2⁻²⁰ of a (normal, positive) threshold the answer is
+    /// `powf`'s, and only the few samples closer than that pay for the call.
+    fn highlight(&self, ilm_b: f32, n_dot_h: f32) -> bool {
+        let x = n_dot_h.max(0.0);
+        let threshold = 1.0 - ilm_b;
+        let s = self.shade.shininess;
+        let whole = (1.0..=256.0).contains(&s) && s == (s as u32) as f32;
+        if whole && threshold <= 0.0 {
+            // A power of a number that is not negative is not below 0.
+            return true;
+        }
+        if !whole || threshold.is_nan() || threshold <= 1e-30 {
+            // Not a whole power, a threshold of 0 or less, near the
+            // subnormals or not a number: powf decides.
+            return powf_at_least(x, s, threshold);
+        }
+        let power = whole_power(x as f64, s as u32);
+        let t = threshold as f64;
+        let margin = t * (1.0 / (1u32 << 20) as f64);
+        if power >= t + margin {
+            true
+        } else if power <= t - margin {
+            false
+        } else {
+            powf_at_least(x, s, threshold)
         }
     }
 
@@ -291,6 +323,29 @@ pub fn world_to_pixels(world: f32, depth: f32, fov: f32, height: f32) -> f32 {
     world / (2.0 * depth * (fov * 0.5).tan()) * height
 }
 
+/// `x^n` by repeated squaring: for `n ≤ 256` at most 16 products, each
+/// rounding once, so within 2⁻⁴⁴ of the true power.
+#[inline]
+fn whole_power(mut x: f64, mut n: u32) -> f64 {
+    let mut power = 1.0;
+    while n > 0 {
+        if n & 1 == 1 {
+            power *= x;
+        }
+        x *= x;
+        n >>= 1;
+    }
+    power
+}
+
+/// `x^s ≥ threshold` through `f32::powf`; kept out of line and cold so the
+/// compiler does not call it ahead of the cheap test that makes it rare.
+#[cold]
+#[inline(never)]
+fn powf_at_least(x: f32, s: f32, threshold: f32) -> bool {
+    x.powf(s) >= threshold
+}
+
 #[cfg(test)]
 mod tests {
     use super::world_to_pixels;
@@ -298,6 +353,40 @@ mod tests {
 
     fn close(a: f32, b: f32) -> bool {
         (a - b).abs() < 1e-4 * b.abs().max(1.0)
+    }
+
+    #[test]
+    fn the_highlight_test_answers_as_powf_does() {
+        let mut p = Profile::ggxrd();
+        let mut near = 0;
+        for shininess in [32.0, 1.0, 7.0, 256.0, 2.5] {
+            p.shade.shininess = shininess;
+            for b in 0..=64 {
+                let ilm_b = b as f32 / 64.0;
+                let threshold = 1.0 - ilm_b;
+                // The N·H whose power is the threshold, and its f32 neighbours.
+                let root = threshold.max(0.0).powf(1.0 / shininess);
+                let mut cases = vec![-0.5, 0.0, 0.3, 0.999, 1.0, 1.0001, f32::NAN];
+                let mut x = root;
+                for _ in 0..40 {
+                    cases.extend([
+                        x,
+                        f32::from_bits(root.to_bits().saturating_sub(x.to_bits() - root.to_bits())),
+                    ]);
+                    x = f32::from_bits(x.to_bits() + 1);
+                }
+                for n_dot_h in cases {
+                    let expected = n_dot_h.max(0.0).powf(shininess) >= threshold;
+                    assert_eq!(
+                        p.highlight(ilm_b, n_dot_h),
+                        expected,
+                        "shininess {shininess}, ilm.B {ilm_b}, N·H {n_dot_h}"
+                    );
+                    near += (n_dot_h.max(0.0).powf(shininess) == threshold) as usize;
+                }
+            }
+        }
+        assert!(near > 0, "no case on the threshold itself");
     }
 
     #[test]
