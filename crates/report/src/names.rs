@@ -7,6 +7,8 @@
 
 use std::collections::BTreeMap;
 
+use serde::{Deserialize, Serialize};
+
 /// Names of the objects a report's pointers reach, and of its channels.
 ///
 /// ```
@@ -16,7 +18,8 @@ use std::collections::BTreeMap;
 /// assert_eq!(names.channel("R"), "R (shadow offset)");
 /// assert_eq!(names.channel("Q"), "Q");
 /// ```
-#[derive(Debug, Clone, Default, PartialEq, Eq)]
+/// Serializable for a cache of reports; the JSON report leaves it out.
+#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Names {
     /// JSON pointer of a named object (`/meshes/0`, `/materials/2`,
     /// `/textures/1`) → its name (`head`, `skin`, `ilm.png`).

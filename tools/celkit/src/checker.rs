@@ -9,9 +9,12 @@ use std::process::ExitCode;
 
 use anyhow::{anyhow, bail, Result};
 use cel_report::render::{render, Format};
-use cel_report::{FilterOptions, Report, Rule};
+use cel_report::{FilterOptions, Names, Report, Rule};
+use serde::{Deserialize, Serialize};
 
+use crate::cache::{Done, Reads, Units};
 use crate::common::{self, FileStatus};
+use crate::invocation::BuildArgs;
 use crate::limits::MemoryArg;
 use crate::progress::Progress;
 
@@ -44,6 +47,8 @@ pub struct ReportArgs {
     pub explain: Option<String>,
     #[command(flatten)]
     pub memory: MemoryArg,
+    #[command(flatten)]
+    pub build: BuildArgs,
 }
 
 impl ReportArgs {
@@ -72,30 +77,50 @@ impl ReportArgs {
         common::refuse_outputs_over(inputs, &outputs, false)
     }
 
-    /// Checks `files` in parallel with `check`, then hands each result to
-    /// `finish` in input order (to write per-file extras such as overlays)
-    /// for its report; prints one report per file (a file that failed gives
-    /// [`Report::unreadable`] with its error) and the summary, and returns
-    /// 0 clean, 1 failing findings, 2 any file unreadable.
-    pub fn run_batch<T: Send, C>(
+    /// Checks `files` in parallel with `check` (each file's report and the
+    /// extras it wrote, such as overlays; restored from the cache when the
+    /// run has one, as [`Caching`] says), prints one report per file in
+    /// input order (a file that failed gives [`Report::unreadable`] with its
+    /// error) and the summary, and returns 0 clean, 1 failing findings, 2
+    /// any file unreadable.
+    pub fn run_batch<C>(
         &self,
         label: &'static str,
         files: &[PathBuf],
         rules: &[Rule<C>],
-        check: impl Fn(&Path) -> Result<T> + Sync + Send,
-        mut finish: impl FnMut(&Path, T) -> Result<Report>,
+        caching: Caching,
+        check: impl Fn(&Path) -> Result<Done<Report>> + Sync + Send,
     ) -> Result<ExitCode> {
+        // The report's format and file are made from the reports after the
+        // checks, so they are no part of a check's key.
+        let units = Units::new(&["paths", "output", "format", "overlay"], &caching.shared)?;
         let progress = Progress::new(label, files.len());
         let results = common::run_parallel(files, self.jobs, |path| {
-            let result = check(path);
+            let extras: Vec<String> = (caching.writes)(path)
+                .iter()
+                .map(|p| p.display().to_string())
+                .collect();
+            let result = units.run(
+                &[path],
+                &extras,
+                || Reads::Listed((caching.reads)(path)),
+                || {
+                    let done = check(path)?;
+                    Ok(Done {
+                        value: CachedReport::from(done.value),
+                        wrote: done.wrote,
+                    })
+                },
+            );
             progress.tick();
-            result
+            result.map(|done| Report::from(done.value))
         });
         progress.finish();
+        units.finish();
         let mut reports = Vec::new();
         let mut statuses = Vec::new();
         for (path, result) in files.iter().zip(results) {
-            match result.and_then(|checked| finish(path, checked)) {
+            match result {
                 Ok(report) => {
                     let status = if report.fails(self.deny_warnings()) {
                         FileStatus::Failed
@@ -126,6 +151,49 @@ impl ReportArgs {
             common::emit(self.output.as_deref(), &text)?;
         }
         Ok(common::summarise(&statuses))
+    }
+}
+
+/// What the checks of a batch read and write besides their reports, for the cache.
+pub struct Caching<'a> {
+    /// Files every check reads (a profile or preset file, `--texture`).
+    pub shared: Vec<&'a Path>,
+    /// The files the check of one input reads, listed before it runs.
+    pub reads: &'a (dyn Fn(&Path) -> Vec<PathBuf> + Sync),
+    /// The files the check of one input may write besides its report (an overlay).
+    pub writes: &'a (dyn Fn(&Path) -> Vec<PathBuf> + Sync),
+}
+
+/// A check with no files of its own besides `input`.
+pub fn reads_itself(input: &Path) -> Vec<PathBuf> {
+    vec![input.to_path_buf()]
+}
+
+/// A check that writes nothing besides its report.
+pub fn writes_nothing(_: &Path) -> Vec<PathBuf> {
+    Vec::new()
+}
+
+/// A report as the cache keeps it: with the names the JSON leaves out.
+#[derive(Serialize, Deserialize)]
+struct CachedReport {
+    report: Report,
+    names: Names,
+}
+
+impl From<Report> for CachedReport {
+    fn from(mut report: Report) -> CachedReport {
+        let names = std::mem::take(&mut report.names);
+        CachedReport { report, names }
+    }
+}
+
+impl From<CachedReport> for Report {
+    fn from(cached: CachedReport) -> Report {
+        Report {
+            names: cached.names,
+            ..cached.report
+        }
     }
 }
 

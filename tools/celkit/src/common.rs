@@ -168,6 +168,11 @@ pub enum FileStatus {
 /// Prints the one summary line of a batch on stderr, failing files sorted,
 /// and returns the exit code: 2 if any file was unreadable, 1 if any failed, else 0.
 pub fn summarise(results: &[(PathBuf, FileStatus)]) -> ExitCode {
+    ExitCode::from(summarise_code(results))
+}
+
+/// [`summarise`], with the exit code as a number.
+pub fn summarise_code(results: &[(PathBuf, FileStatus)]) -> u8 {
     let failed: Vec<_> = results
         .iter()
         .filter(|(_, s)| *s == FileStatus::Failed)
@@ -192,11 +197,18 @@ pub fn summarise(results: &[(PathBuf, FileStatus)]) -> ExitCode {
             log!("  failed: {}", path.display());
         }
     }
-    ExitCode::from(if !unreadable.is_empty() {
+    if !unreadable.is_empty() {
         EXIT_CANNOT_RUN
     } else if !failed.is_empty() {
         EXIT_FINDINGS
     } else {
         EXIT_OK
-    })
+    }
+}
+
+/// `name` as a file, when it names one (a `--profile` or `--preset` may
+/// also be a built-in name): an input every unit of a cached run reads.
+pub fn named_file(name: &str) -> Option<&Path> {
+    let path = Path::new(name);
+    path.is_file().then_some(path)
 }

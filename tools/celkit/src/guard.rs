@@ -58,12 +58,15 @@ struct Registry {
     replaceable: Vec<FileId>,
     /// Outputs claimed so far: the real folder and the file name.
     claimed: Vec<PathBuf>,
+    /// The same outputs as the run named them, in the order claimed.
+    written: Vec<PathBuf>,
 }
 
 static RUN: Mutex<Registry> = Mutex::new(Registry {
     reads: Vec::new(),
     replaceable: Vec::new(),
     claimed: Vec::new(),
+    written: Vec::new(),
 });
 
 fn registry() -> std::sync::MutexGuard<'static, Registry> {
@@ -181,5 +184,39 @@ pub fn claim(path: &Path) -> Result<()> {
     let mut registry = registry();
     let entry = writable(path, &registry)?;
     registry.claimed.push(entry);
+    registry.written.push(path.to_path_buf());
     Ok(())
+}
+
+/// What a run read and wrote, for its depfile and its cache entry.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct Record {
+    /// Every file read, once each (by identity), as first named, minus
+    /// those the run also wrote (a bake in place).
+    pub read: Vec<PathBuf>,
+    /// Every output written, in the order written.
+    pub written: Vec<PathBuf>,
+}
+
+/// The files this run has read and written so far.
+pub fn record() -> Record {
+    let registry = registry();
+    let written_ids: Vec<FileId> = registry
+        .written
+        .iter()
+        .filter_map(|p| FileId::of(p))
+        .collect();
+    let mut seen: Vec<&FileId> = Vec::new();
+    let mut read = Vec::new();
+    for r in &registry.reads {
+        if seen.contains(&&r.id) || written_ids.contains(&r.id) {
+            continue;
+        }
+        seen.push(&r.id);
+        read.push(r.path.clone());
+    }
+    Record {
+        read,
+        written: registry.written.clone(),
+    }
 }

@@ -17,18 +17,21 @@ macro_rules! log {
 }
 
 mod batch_outputs;
+mod cache;
 mod checker;
 mod commands;
 mod common;
 mod demo;
+mod depfile;
 mod guard;
+mod invocation;
 mod limits;
 mod models;
 mod progress;
 
 use std::process::ExitCode;
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 
 /// Tools for cel-shaded (anime-style, Guilty Gear Xrd) 3D game assets.
 #[derive(Parser)]
@@ -78,8 +81,42 @@ enum LinesCommand {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
-    let result = match cli.command {
+    let command = Cli::command();
+    let matches = command.clone().get_matches();
+    let cli = Cli::from_arg_matches(&matches).unwrap_or_else(|e| e.exit());
+    invocation::set(invocation::Invocation::from_matches(&command, &matches));
+    let code = match run(cli.command) {
+        Ok(code) => code,
+        Err(error) => {
+            log!("celkit: error: {error:#}");
+            ExitCode::from(common::EXIT_CANNOT_RUN)
+        }
+    };
+    finish(code)
+}
+
+/// Writes the depfile of a run that finished (exit 0 or 1), removes a
+/// stale one otherwise, and gives the exit code.
+fn finish(code: ExitCode) -> ExitCode {
+    let Some(path) = &invocation::current().depfile else {
+        return code;
+    };
+    if code == ExitCode::from(common::EXIT_CANNOT_RUN) {
+        depfile::remove_stale(path);
+        return code;
+    }
+    match depfile::write(path) {
+        Ok(()) => code,
+        Err(error) => {
+            log!("celkit: error: {error:#}");
+            depfile::remove_stale(path);
+            ExitCode::from(common::EXIT_CANNOT_RUN)
+        }
+    }
+}
+
+fn run(command: Command) -> anyhow::Result<ExitCode> {
+    match command {
         Command::Demo(args) => demo::run(args),
         Command::Info(args) => commands::info::run(args),
         Command::Lint(args) => commands::lint::run(args),
@@ -92,12 +129,5 @@ fn main() -> ExitCode {
         Command::Lines(LinesCommand::DemoStage(args)) => demo::run_lines_stage(args),
         Command::Render(args) => commands::render::run(*args),
         Command::Report(args) => commands::report::run(*args),
-    };
-    match result {
-        Ok(code) => code,
-        Err(error) => {
-            log!("celkit: error: {error:#}");
-            ExitCode::from(common::EXIT_CANNOT_RUN)
-        }
     }
 }

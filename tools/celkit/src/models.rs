@@ -80,6 +80,14 @@ impl ModelLoader {
         Ok(scene)
     }
 
+    /// The files loading `input` reads (itself, its buffers and images, the
+    /// sidecar textures), listed without loading it; the input alone when
+    /// it cannot be read.
+    pub fn files_of(&self, input: &Path) -> Vec<PathBuf> {
+        Scene::referenced_files(input, &self.options(input))
+            .unwrap_or_else(|_| vec![input.to_path_buf()])
+    }
+
     /// Notes the files each of `inputs` will read, before any output is
     /// written (a batch that writes as it goes must not write over a file a
     /// later model reads). Unreadable inputs are left to their load.

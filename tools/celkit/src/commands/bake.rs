@@ -8,6 +8,7 @@ use anyhow::{anyhow, bail, Result};
 use cel_profile::{Channel, Profile};
 use cel_scene::{AttributeEdit, Scene};
 
+use crate::invocation::BuildArgs;
 use crate::limits::MemoryArg;
 use crate::{common, guard, models};
 
@@ -26,6 +27,8 @@ pub struct InOut {
     root: models::RootArg,
     #[command(flatten)]
     memory: MemoryArg,
+    #[command(flatten)]
+    build: BuildArgs,
 }
 
 impl InOut {

@@ -3,14 +3,17 @@
 //! their base/ilm/SSS textures, the model's own light, extensions — as text
 //! or JSON.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::Result;
 use cel_scene::{CelTexture, ImageSource, Scene, TextureRef};
 use serde_json::{json, Value};
 
-use crate::common::{collect_inputs, emit, run_parallel, summarise, FileStatus};
+use crate::common::{
+    collect_inputs, emit, refuse_outputs_over, run_parallel, summarise, FileStatus,
+};
+use crate::invocation::BuildArgs;
 use crate::limits::MemoryArg;
 use crate::models::{ModelLoader, RootArg};
 
@@ -38,10 +41,15 @@ pub struct Args {
     /// Files read at once (0 = one per core).
     #[arg(long, short = 'j', default_value_t = 0)]
     jobs: usize,
+    /// Write the description here instead of stdout.
+    #[arg(short = 'o', long = "output", value_name = "FILE")]
+    output: Option<PathBuf>,
     #[command(flatten)]
     root: RootArg,
     #[command(flatten)]
     memory: MemoryArg,
+    #[command(flatten)]
+    build: BuildArgs,
 }
 
 fn image_label(scene: &Scene, image: usize) -> String {
@@ -330,6 +338,8 @@ pub fn human(d: &Value) -> String {
 pub fn run(args: Args) -> Result<ExitCode> {
     let loader = ModelLoader::new(&args.root, &args.paths)?.with_memory(args.memory);
     let files = collect_inputs(&args.paths, &["gltf", "glb"])?;
+    let inputs: Vec<&Path> = files.iter().map(PathBuf::as_path).collect();
+    refuse_outputs_over(&inputs, &args.output.as_deref().into_iter().collect::<Vec<_>>(), false)?;
     let results = run_parallel(&files, args.jobs, |path: &PathBuf| {
         loader
             .load(path)
@@ -360,6 +370,6 @@ pub fn run(args: Args) -> Result<ExitCode> {
         text = serde_json::to_string_pretty(&json!({ "assets": entries }))?;
         text.push('\n');
     }
-    emit(None, &text)?;
+    emit(args.output.as_deref(), &text)?;
     Ok(summarise(&statuses))
 }

@@ -2,7 +2,8 @@
 //! patches that carry them (`strip`), and the check of a UV layout against
 //! its line texture (`check`).
 
-use crate::checker::ReportArgs;
+use crate::cache::{Done, Reads, Replay, Units};
+use crate::checker::{Caching, ReportArgs};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -13,6 +14,7 @@ use cel_profile::{Channel, Profile};
 use cel_report::FilterOptions;
 use cel_scene::AssetRoot;
 
+use crate::invocation::BuildArgs;
 use crate::{common, guard, models};
 
 /// `celkit lines` subcommands.
@@ -59,6 +61,8 @@ pub struct TextureArgs {
     /// Allow the output to replace an input.
     #[arg(long)]
     overwrite: bool,
+    #[command(flatten)]
+    build: BuildArgs,
 }
 
 /// `celkit lines strip` arguments.
@@ -82,6 +86,8 @@ pub struct StripArgs {
     /// working directory when the curve file lies inside it, else its folder).
     #[command(flatten)]
     root: models::RootArg,
+    #[command(flatten)]
+    build: BuildArgs,
 }
 
 /// `celkit lines check` arguments.
@@ -274,18 +280,28 @@ fn check(args: CheckArgs) -> Result<ExitCode> {
     if let Some(out) = &args.overlay {
         guard::check_output(out)?;
     }
-    report.run_batch(
-        "lines check",
-        &files,
-        RULES,
-        |path| check_file(&loader, path, &profile, &options, &filter),
-        |_, checked| {
-            if let Some(out) = &args.overlay {
-                if write_overlay(out, &checked)? {
-                    log!("wrote {}", out.display());
-                }
+    let caching = Caching {
+        shared: common::named_file(&args.profile)
+            .into_iter()
+            .chain(args.texture.as_deref())
+            .collect(),
+        reads: &|path| loader.files_of(path),
+        writes: &|_| args.overlay.iter().cloned().collect(),
+    };
+    // `--overlay` takes one input, so writing it from the check keeps the
+    // order of outputs.
+    report.run_batch("lines check", &files, RULES, caching, |path| {
+        let checked = check_file(&loader, path, &profile, &options, &filter)?;
+        let mut wrote = Vec::new();
+        if let Some(out) = &args.overlay {
+            if write_overlay(out, &checked)? {
+                log!("wrote {}", out.display());
+                wrote.push(out.clone());
             }
-            Ok(checked.report)
-        },
-    )
+        }
+        Ok(Done {
+            value: checked.report,
+            wrote,
+        })
+    })
 }

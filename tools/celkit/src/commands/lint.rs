@@ -1,6 +1,7 @@
 //! `celkit lint`: vertex-colour conventions and outline geometry, as findings.
 
-use crate::checker::ReportArgs;
+use crate::cache::Done;
+use crate::checker::{writes_nothing, Caching, ReportArgs};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -59,11 +60,15 @@ pub fn run(args: Args) -> Result<ExitCode> {
     let loader = models::ModelLoader::new(&args.root, &args.paths)?.with_memory(report.memory);
     let files = common::collect_inputs(&args.paths, &["gltf", "glb"])?;
     report.refuse_output_over(&files.iter().map(PathBuf::as_path).collect::<Vec<_>>())?;
-    report.run_batch(
-        "lint",
-        &files,
-        cel_lint::RULES,
-        |path| lint_file(&loader, path, &profile, &filter),
-        |_, report| Ok(report),
-    )
+    let caching = Caching {
+        shared: common::named_file(&args.profile).into_iter().collect(),
+        reads: &|path| loader.files_of(path),
+        writes: &writes_nothing,
+    };
+    report.run_batch("lint", &files, cel_lint::RULES, caching, |path| {
+        Ok(Done {
+            value: lint_file(&loader, path, &profile, &filter)?,
+            wrote: Vec::new(),
+        })
+    })
 }

@@ -22,6 +22,7 @@ use flags::{DebugFlag, LineFilterFlag, OutlineFlag, ViewFlag};
 use crate::batch_outputs::mirrored_outputs;
 use crate::common::{collect_inputs, refuse_outputs_over, summarise, write_atomic, FileStatus};
 use crate::guard;
+use crate::invocation::BuildArgs;
 use crate::limits::MemoryArg;
 use crate::models::{ModelLoader, RootArg};
 
@@ -105,6 +106,8 @@ pub struct Args {
     root: RootArg,
     #[command(flatten)]
     memory: MemoryArg,
+    #[command(flatten)]
+    build: BuildArgs,
 }
 
 fn numbers(flag: &str, text: &str, counts: &[usize]) -> Result<Vec<f32>> {

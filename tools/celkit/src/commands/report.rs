@@ -17,6 +17,7 @@ use cel_report::{FilterOptions, Rule};
 
 use crate::common::{self, FileStatus};
 use crate::progress::Progress;
+use crate::invocation::BuildArgs;
 use crate::{guard, models};
 
 use checks::check_model;
@@ -69,6 +70,8 @@ pub struct Args {
     jobs: usize,
     #[command(flatten)]
     root: models::RootArg,
+    #[command(flatten)]
+    build: BuildArgs,
 }
 
 /// The rules of all three checkers, for the filters and the explanations.

@@ -12,6 +12,7 @@ use cel_texpack::{
 
 use crate::common::{self, FileStatus};
 use crate::guard;
+use crate::invocation::BuildArgs;
 use crate::limits::MemoryArg;
 
 /// `celkit pack` arguments.
@@ -74,6 +75,8 @@ pub struct PackArgs {
     overwrite: bool,
     #[command(flatten)]
     memory: MemoryArg,
+    #[command(flatten)]
+    build: BuildArgs,
 }
 
 /// `celkit pack`.

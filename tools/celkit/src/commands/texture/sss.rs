@@ -10,6 +10,7 @@ use cel_texpack::check::render_overlay;
 use cel_texpack::{derive_sss, parse_hex_colour, read_image, Compression, SSS_RULES};
 
 use crate::common;
+use crate::invocation::BuildArgs;
 use crate::limits::MemoryArg;
 
 /// `celkit sss` subcommands.
@@ -53,6 +54,8 @@ pub struct DeriveArgs {
     overwrite: bool,
     #[command(flatten)]
     memory: MemoryArg,
+    #[command(flatten)]
+    build: BuildArgs,
 }
 
 /// `celkit sss`.

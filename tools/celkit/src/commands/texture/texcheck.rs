@@ -2,7 +2,8 @@
 //! shadow-threshold shares, Motomura line faults) in the lint's formats,
 //! with an optional overlay picture of where.
 
-use crate::checker::ReportArgs;
+use crate::cache::Done;
+use crate::checker::{reads_itself, Caching, ReportArgs};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -105,14 +106,20 @@ pub fn texcheck(args: TexcheckArgs) -> Result<ExitCode> {
         let i = files.iter().position(|f| f == path)?;
         overlays[i].as_deref()
     };
-    report.run_batch(
-        "texcheck",
-        &files,
-        RULES,
-        |path| {
-            let limits = report.memory.read_limits();
-            check_file(path, &preset, &profile, &filter, overlay_for(path), limits)
-        },
-        |_, report| Ok(report),
-    )
+    let caching = Caching {
+        shared: [&args.preset, &args.profile]
+            .into_iter()
+            .filter_map(|name| common::named_file(name))
+            .collect(),
+        reads: &reads_itself,
+        writes: &|path| overlay_for(path).map(Path::to_path_buf).into_iter().collect(),
+    };
+    report.run_batch("texcheck", &files, RULES, caching, |path| {
+        let limits = report.memory.read_limits();
+        let overlay = overlay_for(path);
+        Ok(Done {
+            value: check_file(path, &preset, &profile, &filter, overlay, limits)?,
+            wrote: overlay.map(Path::to_path_buf).into_iter().collect(),
+        })
+    })
 }

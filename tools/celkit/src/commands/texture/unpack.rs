@@ -11,6 +11,7 @@ use super::IMAGE_EXTENSIONS;
 use crate::batch_outputs;
 use crate::common::{self, FileStatus};
 use crate::guard;
+use crate::invocation::BuildArgs;
 use crate::limits::MemoryArg;
 
 /// `celkit unpack` arguments.
@@ -47,6 +48,8 @@ pub struct UnpackArgs {
     overwrite: bool,
     #[command(flatten)]
     memory: MemoryArg,
+    #[command(flatten)]
+    build: BuildArgs,
 }
 
 /// `celkit unpack`.
