@@ -110,8 +110,10 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
 
 /// Writes the files of a glTF save (a `.gltf` and its new `.bin`, or a
 /// `.glb`), each checked as [`write_atomic`] checks one, the `.gltf` last.
+/// The `.gltf` is claimed first, so a depfile names it first, as the
+/// output a build rule names.
 pub fn write_plan(plan: &SavePlan) -> Result<()> {
-    for path in plan.paths() {
+    for path in plan.paths().iter().rev() {
         guard::claim(path)?;
     }
     if let Some(path) = plan.paths().last() {

@@ -8,6 +8,7 @@ use anyhow::{anyhow, bail, Result};
 use cel_profile::{Channel, Profile};
 use cel_scene::{AttributeEdit, Scene};
 
+use crate::cache::{Done, Reads, Replay, Units};
 use crate::invocation::BuildArgs;
 use crate::limits::MemoryArg;
 use crate::{common, guard, models};
@@ -128,32 +129,51 @@ fn save(scene: &Scene, edits: &[AttributeEdit], out: &Path) -> Result<()> {
     common::write_plan(&plan)
 }
 
-/// Runs the command.
+/// Runs the command: one unit of the cache, the whole bake.
 pub fn run(cmd: Command) -> Result<ExitCode> {
+    let (io, profile) = match &cmd {
+        Command::OutlineNormals { io, profile } => (io, Some(profile.as_str())),
+        Command::FixSrgb { io, .. } => (io, None),
+    };
+    let shared: Vec<&Path> = profile.and_then(common::named_file).into_iter().collect();
+    let units = Units::new(&[], &shared)?;
+    let done = units.run(&[&io.input], &[], || Reads::Recorded, || {
+        Ok(Done {
+            value: bake(&cmd)?,
+            wrote: guard::record().written,
+        })
+    })?;
+    done.value.play()
+}
+
+/// Bakes, saying what it did in the lines of its replay.
+fn bake(cmd: &Command) -> Result<Replay> {
+    let mut said = Vec::new();
     match cmd {
         Command::OutlineNormals { io, profile: name } => {
-            let profile = Profile::resolve(&name).map_err(|e| anyhow!("--profile: {e}"))?;
-            guard::reading_if_file(&name);
+            let profile = Profile::resolve(name).map_err(|e| anyhow!("--profile: {e}"))?;
+            guard::reading_if_file(name);
             let out = io.output()?;
             let n = outline_normals(&io.loader()?, &io.input, &out, &profile)?;
-            log!(
+            said.push(format!(
                 "celkit: wrote _OUTLINE_NORMAL on {n} primitive(s) to {}",
                 out.display()
-            );
+            ));
         }
         Command::FixSrgb { io, channels } => {
             let out = io.output()?;
             let changed = fix_srgb(&io.loader()?, &io.input, &out, channels.as_deref())?;
             if changed.is_empty() {
-                log!(
+                said.push(format!(
                     "celkit: nothing to convert; wrote {} unchanged",
                     out.display()
-                );
+                ));
             }
-            for line in changed {
-                log!("celkit: converted {line}");
-            }
+            said.extend(changed.iter().map(|line| format!("celkit: converted {line}")));
         }
     }
-    Ok(ExitCode::SUCCESS)
+    Ok(Replay {
+        stderr: said,
+        ..Replay::default()
+    })
 }

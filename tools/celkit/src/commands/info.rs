@@ -13,6 +13,7 @@ use serde_json::{json, Value};
 use crate::common::{
     collect_inputs, emit, refuse_outputs_over, run_parallel, summarise, FileStatus,
 };
+use crate::cache::{Done, Reads, Units};
 use crate::invocation::BuildArgs;
 use crate::limits::MemoryArg;
 use crate::models::{ModelLoader, RootArg};
@@ -340,12 +341,23 @@ pub fn run(args: Args) -> Result<ExitCode> {
     let files = collect_inputs(&args.paths, &["gltf", "glb"])?;
     let inputs: Vec<&Path> = files.iter().map(PathBuf::as_path).collect();
     refuse_outputs_over(&inputs, &args.output.as_deref().into_iter().collect::<Vec<_>>(), false)?;
+    let units = Units::new(&["paths", "output", "format"], &[])?;
     let results = run_parallel(&files, args.jobs, |path: &PathBuf| {
-        loader
-            .load(path)
-            .map(|scene| describe(&scene))
-            .map_err(|e| e.to_string())
+        let described = units.run(
+            &[path],
+            &[],
+            || Reads::Listed(loader.files_of(path)),
+            || {
+                let scene = loader.load(path)?;
+                Ok(Done {
+                    value: describe(&scene),
+                    wrote: Vec::new(),
+                })
+            },
+        );
+        described.map(|done| done.value).map_err(|e| e.to_string())
     });
+    units.finish();
     let mut statuses = Vec::new();
     let mut entries = Vec::new();
     let mut text = String::new();

@@ -137,25 +137,43 @@ pub(crate) fn generate_file(spec: &Path) -> Result<LineMask> {
     cel_lines::generate(&spec_value).map_err(|e| anyhow!("{origin}: {e}"))
 }
 
+/// Runs `work`, a whole run of one input, as one unit of the cache.
+fn cached_run(input: &Path, shared: &[&Path], work: impl FnOnce() -> Result<Replay>) -> Result<ExitCode> {
+    let units = Units::new(&[], shared)?;
+    let done = units.run(&[input], &[], || Reads::Recorded, || {
+        Ok(Done {
+            value: work()?,
+            wrote: guard::record().written,
+        })
+    })?;
+    done.value.play()
+}
+
 fn texture(args: TextureArgs) -> Result<ExitCode> {
     common::refuse_outputs_over(&[&args.spec], &[&args.output], args.overwrite)?;
-    let mask = generate_file(&args.spec)?;
-    let short = cel_ink::off_axis_texels(&mask.runs());
-    if let Some([x, y]) = short.first() {
-        log!(
-            "celkit: warning: {} ink texel(s) are on runs shorter than {} texels (first at ({x}, {y})); they will show as squares when magnified",
-            short.len(),
-            cel_ink::MIN_RUN
-        );
-    }
-    common::write_atomic(&args.output, &mask.png_bytes())?;
-    log!(
-        "wrote {} ({}×{})",
-        args.output.display(),
-        mask.width,
-        mask.height
-    );
-    Ok(ExitCode::SUCCESS)
+    cached_run(&args.spec, &[], || {
+        let mask = generate_file(&args.spec)?;
+        let mut said = Vec::new();
+        let short = cel_ink::off_axis_texels(&mask.runs());
+        if let Some([x, y]) = short.first() {
+            said.push(format!(
+                "celkit: warning: {} ink texel(s) are on runs shorter than {} texels (first at ({x}, {y})); they will show as squares when magnified",
+                short.len(),
+                cel_ink::MIN_RUN
+            ));
+        }
+        common::write_atomic(&args.output, &mask.png_bytes())?;
+        said.push(format!(
+            "wrote {} ({}×{})",
+            args.output.display(),
+            mask.width,
+            mask.height
+        ));
+        Ok(Replay {
+            stderr: said,
+            ..Replay::default()
+        })
+    })
 }
 
 /// Builds the strips of the curve file at `curves` and writes them to
@@ -185,8 +203,18 @@ fn strip(args: StripArgs) -> Result<ExitCode> {
     let profile = Profile::resolve(&args.profile).map_err(|e| anyhow!("--profile: {e}"))?;
     guard::reading_if_file(&args.profile);
     let root = models::ModelLoader::new(&args.root, &[])?.root_for(&args.curves);
-    let built = build_strips(&args.curves, &args.output, &profile, &root)?;
-    let text = if args.format == "json" {
+    let shared: Vec<&Path> = common::named_file(&args.profile).into_iter().collect();
+    cached_run(&args.curves, &shared, || {
+        Ok(Replay {
+            stdout: strip_summary(&args, &build_strips(&args.curves, &args.output, &profile, &root)?)?,
+            ..Replay::default()
+        })
+    })
+}
+
+/// What `lines strip` prints: the meshes it built, as text or JSON.
+fn strip_summary(args: &StripArgs, built: &cel_lines::curves_file::Built) -> Result<String> {
+    Ok(if args.format == "json" {
         let mut t = serde_json::to_string_pretty(&serde_json::json!({
             "output": args.output.display().to_string(),
             "tolerance_world": built.tolerance,
@@ -208,9 +236,7 @@ fn strip(args: StripArgs) -> Result<ExitCode> {
             ));
         }
         t
-    };
-    common::emit(None, &text)?;
-    Ok(ExitCode::SUCCESS)
+    })
 }
 
 /// Checks the file at `path` and applies the user's filter to its report.

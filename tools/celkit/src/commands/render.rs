@@ -20,7 +20,10 @@ mod flags;
 use flags::{DebugFlag, LineFilterFlag, OutlineFlag, ViewFlag};
 
 use crate::batch_outputs::mirrored_outputs;
-use crate::common::{collect_inputs, refuse_outputs_over, summarise, write_atomic, FileStatus};
+use crate::cache::{Done, Reads, Units};
+use crate::common::{
+    collect_inputs, named_file, refuse_outputs_over, summarise, write_atomic, FileStatus,
+};
 use crate::guard;
 use crate::invocation::BuildArgs;
 use crate::limits::MemoryArg;
@@ -383,24 +386,41 @@ pub fn run(args: Args) -> Result<ExitCode> {
         .num_threads(args.jobs)
         .build()
         .context("cannot start the worker threads")?;
+    let shared: Vec<&Path> = named_file(&args.profile)
+        .into_iter()
+        .chain(args.findings.as_deref())
+        .collect();
+    let units = Units::new(&["paths", "output"], &shared)?;
     let mut results = Vec::new();
     for (input, output) in inputs.iter().zip(&outputs) {
-        let outcome = pool.install(|| {
-            render_one(
-                &loader.load(input)?,
-                output,
-                &profile,
-                &frames,
-                match (&args.findings, args.lint) {
-                    (Some(report), _) => Findings::Report(report),
-                    (None, true) => Findings::Lint,
-                    (None, false) => Findings::None,
-                },
-            )
-        });
+        let pngs: Vec<String> = targets(output, &views)
+            .iter()
+            .map(|p| p.display().to_string())
+            .collect();
+        let outcome = units.run(
+            &[input],
+            &pngs,
+            || Reads::Listed(loader.files_of(input)),
+            || {
+                let wrote = pool.install(|| {
+                    render_one(
+                        &loader.load(input)?,
+                        output,
+                        &profile,
+                        &frames,
+                        match (&args.findings, args.lint) {
+                            (Some(report), _) => Findings::Report(report),
+                            (None, true) => Findings::Lint,
+                            (None, false) => Findings::None,
+                        },
+                    )
+                })?;
+                Ok(Done { value: (), wrote })
+            },
+        );
         match outcome {
-            Ok(files) => {
-                for f in files {
+            Ok(done) => {
+                for f in done.wrote {
                     log!("{}: wrote {}", input.display(), f.display());
                 }
                 results.push((input.clone(), FileStatus::Ok));
@@ -411,5 +431,6 @@ pub fn run(args: Args) -> Result<ExitCode> {
             }
         }
     }
+    units.finish();
     Ok(summarise(&results))
 }

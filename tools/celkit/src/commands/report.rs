@@ -17,6 +17,7 @@ use cel_report::{FilterOptions, Rule};
 
 use crate::common::{self, FileStatus};
 use crate::progress::Progress;
+use crate::cache::{Done, Reads, Replay, Units};
 use crate::invocation::BuildArgs;
 use crate::{guard, models};
 
@@ -141,9 +142,30 @@ pub fn run(args: Args) -> Result<ExitCode> {
     common::refuse_outputs_over(&inputs, &[&args.output], false)?;
     loader.note_files_of(&files);
     guard::check_output(&args.output)?;
+    // The page is one output of every model: the whole run is one unit.
+    let shared: Vec<&Path> = common::named_file(&args.profile).into_iter().collect();
+    let units = Units::new(&[], &shared)?;
+    let done = units.run(&inputs, &[], || Reads::Recorded, || {
+        Ok(Done {
+            value: write_report(&args, &loader, &files, &profile, &filter, &sizes)?,
+            wrote: guard::record().written,
+        })
+    })?;
+    done.value.play()
+}
+
+/// Checks and pictures every model and writes the page.
+fn write_report(
+    args: &Args,
+    loader: &models::ModelLoader,
+    files: &[PathBuf],
+    profile: &Profile,
+    filter: &FilterOptions,
+    sizes: &PictureSizes,
+) -> Result<Replay> {
     let progress = Progress::new("report", files.len());
-    let results = common::run_parallel(&files, args.jobs, |path| {
-        let result = report_model(&loader, path, &profile, &filter, &sizes);
+    let results = common::run_parallel(files, args.jobs, |path| {
+        let result = report_model(loader, path, profile, filter, sizes);
         progress.tick();
         result
     });
@@ -174,7 +196,10 @@ pub fn run(args: Args) -> Result<ExitCode> {
             (path.clone(), status)
         })
         .collect();
-    common::write_atomic(&args.output, render_page(&files, results).as_bytes())?;
-    log!("wrote {}", args.output.display());
-    Ok(common::summarise(&statuses))
+    common::write_atomic(&args.output, render_page(files, results).as_bytes())?;
+    Ok(Replay {
+        stderr: vec![format!("wrote {}", args.output.display())],
+        exit: common::summarise_code(&statuses),
+        ..Replay::default()
+    })
 }

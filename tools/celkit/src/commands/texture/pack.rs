@@ -11,6 +11,7 @@ use cel_texpack::{
 };
 
 use crate::common::{self, FileStatus};
+use crate::cache::{Done, Reads, Units};
 use crate::guard;
 use crate::invocation::BuildArgs;
 use crate::limits::MemoryArg;
@@ -107,13 +108,32 @@ pub fn pack(args: PackArgs) -> Result<ExitCode> {
             );
         }
     }
+    let units = Units::new(&[], &[])?;
     let progress = crate::progress::Progress::new("pack", jobs.len());
     let results = common::run_parallel(&jobs, args.jobs, |job| {
-        let result = run_job(job, args.compression);
+        let files = slot_files(job);
+        // The job as resolved (preset, slots, options, output) keys it, so
+        // editing one pack of a job file leaves the others cached.
+        let result = units.run(
+            &files,
+            &[format!("{job:?}")],
+            || {
+                let preset = job.preset_file.iter().cloned();
+                Reads::Listed(files.iter().map(|p| p.to_path_buf()).chain(preset).collect())
+            },
+            || {
+                run_job(job, args.compression)?;
+                Ok(Done {
+                    value: (),
+                    wrote: vec![job.output.clone()],
+                })
+            },
+        );
         progress.tick();
-        result
+        result.map(|_| ())
     });
     progress.finish();
+    units.finish();
     let mut statuses = Vec::new();
     for (job, result) in jobs.iter().zip(results) {
         match result {

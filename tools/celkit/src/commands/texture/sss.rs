@@ -9,7 +9,8 @@ use cel_report::render::{render, Format};
 use cel_texpack::check::render_overlay;
 use cel_texpack::{derive_sss, parse_hex_colour, read_image, Compression, SSS_RULES};
 
-use crate::common;
+use crate::cache::{Done, Reads, Replay, Units};
+use crate::{common, guard};
 use crate::invocation::BuildArgs;
 use crate::limits::MemoryArg;
 
@@ -77,17 +78,31 @@ fn derive(args: DeriveArgs) -> Result<ExitCode> {
         .chain(args.overlay.as_deref())
         .collect();
     common::refuse_outputs_over(&inputs, &outputs, args.overwrite)?;
+    let units = Units::new(&[], &[])?;
+    let done = units.run(&inputs, &[], || Reads::Recorded, || {
+        Ok(Done {
+            value: derive_files(&args, ambient)?,
+            wrote: guard::record().written,
+        })
+    })?;
+    done.value.play()
+}
+
+/// Derives and writes the texture (and overlay); what it prints is the replay.
+fn derive_files(args: &DeriveArgs, ambient: [f32; 3]) -> Result<Replay> {
+    let inputs = [args.base.as_path(), args.shadow.as_path()];
+    let mut said = Vec::new();
     let base = read_image(&args.base, args.memory.read_limits()).map_err(|e| anyhow!(e))?;
     let shadow = read_image(&args.shadow, args.memory.read_limits()).map_err(|e| anyhow!(e))?;
     let uri = args.output.display().to_string();
     let result =
         derive_sss(&base.raster, &shadow.raster, ambient, inputs, &uri).map_err(|e| anyhow!(e))?;
     super::write_png(&args.output, &result.pixels, Compression::default())?;
-    log!("celkit: wrote {}", args.output.display());
+    said.push(format!("celkit: wrote {}", args.output.display()));
     if let Some(overlay) = &args.overlay {
         let pixels = render_overlay(&design_rgb8(&shadow.raster), &result.marks);
         super::write_png(overlay, &pixels, Compression::default())?;
-        log!("celkit: wrote {}", overlay.display());
+        said.push(format!("celkit: wrote {}", overlay.display()));
     }
     let reports = [result.report];
     let text = render(
@@ -97,14 +112,16 @@ fn derive(args: DeriveArgs) -> Result<ExitCode> {
         "celkit sss derive",
         common::use_color_stdout(),
     );
-    if !reports[0].findings.is_empty() || args.format != Format::Human {
-        common::emit(None, &text)?;
-    }
-    Ok(ExitCode::from(if reports[0].fails(false) {
-        common::EXIT_FINDINGS
-    } else {
-        common::EXIT_OK
-    }))
+    let printed = !reports[0].findings.is_empty() || args.format != Format::Human;
+    Ok(Replay {
+        stdout: if printed { text } else { String::new() },
+        stderr: said,
+        exit: if reports[0].fails(false) {
+            common::EXIT_FINDINGS
+        } else {
+            common::EXIT_OK
+        },
+    })
 }
 
 /// The design as 8-bit RGB triples, the overlay's background.

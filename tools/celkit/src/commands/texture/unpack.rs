@@ -9,6 +9,7 @@ use cel_texpack::{read_image, unpack as split, Compression, Depth, Preset, ReadL
 
 use super::IMAGE_EXTENSIONS;
 use crate::batch_outputs;
+use crate::cache::{Done, Reads, Units};
 use crate::common::{self, FileStatus};
 use crate::guard;
 use crate::invocation::BuildArgs;
@@ -69,14 +70,25 @@ pub fn unpack(args: UnpackArgs) -> Result<ExitCode> {
         vec![args.output.clone()]
     };
     let jobs: Vec<(&PathBuf, &PathBuf)> = files.iter().zip(&dirs).collect();
+    let units = Units::new(&["paths", "output"], &common::named_file(&args.preset).into_iter().collect::<Vec<_>>())?;
     let progress = crate::progress::Progress::new("unpack", files.len());
     let results = common::run_parallel(&jobs, args.jobs, |(path, dir)| {
         let limits = args.memory.read_limits();
-        let result = unpack_file(path, dir, &preset, args.depth, args.compression, limits);
+        let result = units.run(
+            &[path],
+            &[dir.display().to_string()],
+            || Reads::Listed(vec![path.to_path_buf()]),
+            || {
+                let wrote =
+                    unpack_file(path, dir, &preset, args.depth, args.compression, limits)?;
+                Ok(Done { value: (), wrote })
+            },
+        );
         progress.tick();
-        result
+        result.map(|done| done.wrote)
     });
     progress.finish();
+    units.finish();
     let mut statuses = Vec::new();
     for (path, result) in files.iter().zip(results) {
         match result {
