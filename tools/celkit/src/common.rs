@@ -30,21 +30,12 @@ pub fn use_color_stdout() -> bool {
 /// they are. A file met again (the same file by identity, however it is
 /// spelled) is dropped after its first appearance.
 pub fn collect_inputs(paths: &[PathBuf], extensions: &[&str]) -> Result<Vec<PathBuf>> {
-    let mut found = Vec::new();
-    for path in paths {
-        if path.is_dir() {
-            walk(path, extensions, &mut found)
-                .with_context(|| format!("{}: cannot list the directory", path.display()))?;
-        } else {
-            found.push(path.clone());
-        }
-    }
-    // A path that does not resolve (it will be reported unreadable) is known by its text.
-    let mut seen = std::collections::HashSet::new();
-    let files: Vec<PathBuf> = found
-        .into_iter()
-        .filter(|p| seen.insert(std::fs::canonicalize(p).unwrap_or_else(|_| p.clone())))
-        .collect();
+    let has_extension = |path: &Path| {
+        path.extension()
+            .and_then(|e| e.to_str())
+            .is_some_and(|e| extensions.contains(&e.to_ascii_lowercase().as_str()))
+    };
+    let files = collect_matching(paths, &has_extension)?;
     if files.is_empty() {
         bail!(
             "no input files (looked for .{} files)",
@@ -54,18 +45,33 @@ pub fn collect_inputs(paths: &[PathBuf], extensions: &[&str]) -> Result<Vec<Path
     Ok(files)
 }
 
-fn walk(dir: &Path, extensions: &[&str], out: &mut Vec<PathBuf>) -> std::io::Result<()> {
+/// [`collect_inputs`] for the files that `keep` takes, which may be none.
+pub fn collect_matching(paths: &[PathBuf], keep: &dyn Fn(&Path) -> bool) -> Result<Vec<PathBuf>> {
+    let mut found = Vec::new();
+    for path in paths {
+        if path.is_dir() {
+            walk(path, keep, &mut found)
+                .with_context(|| format!("{}: cannot list the directory", path.display()))?;
+        } else {
+            found.push(path.clone());
+        }
+    }
+    // A path that does not resolve (it will be reported unreadable) is known by its text.
+    let mut seen = std::collections::HashSet::new();
+    Ok(found
+        .into_iter()
+        .filter(|p| seen.insert(std::fs::canonicalize(p).unwrap_or_else(|_| p.clone())))
+        .collect())
+}
+
+fn walk(dir: &Path, keep: &dyn Fn(&Path) -> bool, out: &mut Vec<PathBuf>) -> std::io::Result<()> {
     let mut entries: Vec<_> = std::fs::read_dir(dir)?.collect::<std::io::Result<_>>()?;
     entries.sort_by_key(|e| e.path());
     for entry in entries {
         let path = entry.path();
         if entry.file_type()?.is_dir() {
-            walk(&path, extensions, out)?;
-        } else if path
-            .extension()
-            .and_then(|e| e.to_str())
-            .is_some_and(|e| extensions.contains(&e.to_ascii_lowercase().as_str()))
-        {
+            walk(&path, keep, out)?;
+        } else if keep(&path) {
             out.push(path);
         }
     }
@@ -113,7 +119,8 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
 /// The `.gltf` is claimed first, so a depfile names it first, as the
 /// output a build rule names.
 pub fn write_plan(plan: &SavePlan) -> Result<()> {
-    for path in plan.paths().iter().rev() {
+    let paths: Vec<&Path> = plan.paths().collect();
+    for path in paths.into_iter().rev() {
         guard::claim(path)?;
     }
     if let Some(path) = plan.paths().last() {
