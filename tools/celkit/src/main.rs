@@ -68,6 +68,8 @@ enum Command {
     Render(Box<commands::render::Args>),
     /// One self-contained HTML page of every check's findings, with pictures of where.
     Report(Box<commands::report::Args>),
+    /// Write a ninja build file that lints, bakes, renders and packs a tree of assets.
+    Ninja(commands::ninja::Args),
 }
 
 /// `celkit lines`: the line commands, and the demo's `lines` stage alone.
@@ -129,5 +131,6 @@ fn run(command: Command) -> anyhow::Result<ExitCode> {
         Command::Lines(LinesCommand::DemoStage(args)) => demo::run_lines_stage(args),
         Command::Render(args) => commands::render::run(*args),
         Command::Report(args) => commands::report::run(*args),
+        Command::Ninja(args) => commands::ninja::run(args),
     }
 }

@@ -6,6 +6,7 @@ pub mod bake;
 pub mod info;
 pub mod lines;
 pub mod lint;
+pub mod ninja;
 pub mod render;
 pub mod report;
 pub mod texture;
