@@ -74,22 +74,24 @@ fn drain<R: std::io::Read + Send + 'static>(pipe: Option<R>) -> std::thread::Joi
     })
 }
 
-/// Copies the bundled `samples/` folder to `dest/samples` and returns it.
-pub fn copy_samples(dest: &Path) -> PathBuf {
-    fn copy(from: &Path, to: &Path) {
-        std::fs::create_dir_all(to).expect("create");
-        for entry in std::fs::read_dir(from).expect("list") {
-            let entry = entry.expect("entry");
-            let target = to.join(entry.file_name());
-            if entry.file_type().expect("type").is_dir() {
-                copy(&entry.path(), &target);
-            } else {
-                std::fs::copy(entry.path(), &target).expect("copy");
-            }
+/// Copies the folder `from` with everything in it to `to`.
+pub fn copy_tree(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).expect("create");
+    for entry in std::fs::read_dir(from).expect("list") {
+        let entry = entry.expect("entry");
+        let target = to.join(entry.file_name());
+        if entry.file_type().expect("type").is_dir() {
+            copy_tree(&entry.path(), &target);
+        } else {
+            std::fs::copy(entry.path(), &target).expect("copy");
         }
     }
+}
+
+/// Copies the bundled `samples/` folder to `dest/samples` and returns it.
+pub fn copy_samples(dest: &Path) -> PathBuf {
     let out = dest.join("samples");
-    copy(&super::samples_dir(), &out);
+    copy_tree(&super::samples_dir(), &out);
     out
 }
 

@@ -2,6 +2,7 @@
 //! its output, finding the bundled samples, and the standard vertex colour.
 //! Area-specific helpers live in the submodules.
 
+pub mod build;
 pub mod files;
 pub mod lint;
 pub mod report;
