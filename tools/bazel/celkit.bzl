@@ -71,12 +71,30 @@ def _model_inputs(ctx):
         flags = ["--profile", ctx.file.profile_file.path]
     return model, files, flags
 
-def _celkit(ctx, mnemonic, arguments, inputs, outputs, findings_fail = True):
-    """Runs celkit with `arguments`; exit 1 (findings) passes unless `findings_fail`."""
-    command = '"$@"' if findings_fail else '"$@"; s=$?; [ "$s" -le 1 ]'
+# The sandbox links each input to where it really lives (the source tree,
+# or the output base for a generated model), and celkit follows links
+# before it checks a file against the asset root: the root is the deepest
+# folder that really holds every declared file of the model. The files come
+# first in the arguments, then `--`, then celkit's command line.
+_ROOTED = """
+root="$(dirname "$(readlink -f "$1")")"
+while [ "$1" != -- ]; do
+    real="$(readlink -f "$1")"
+    while [ "${real#"$root"/}" = "$real" ] && [ "$root" != / ]; do root="$(dirname "$root")"; done
+    shift
+done
+shift
+"""
+
+def _celkit(ctx, mnemonic, arguments, inputs, outputs, findings_fail = True, rooted = False):
+    """Runs celkit with `arguments`: exit 1 (findings) passes unless
+    `findings_fail`; with `rooted`, under the asset root of `inputs`."""
+    run = '"$@" --root "$root"' if rooted else '"$@"'
+    command = (_ROOTED if rooted else "") + (run if findings_fail else run + '; s=$?; [ "$s" -le 1 ]')
+    files = [f.path for f in inputs] + ["--"] if rooted else []
     ctx.actions.run_shell(
         command = command,
-        arguments = [ctx.executable.celkit.path] + arguments,
+        arguments = files + [ctx.executable.celkit.path] + arguments,
         inputs = inputs,
         outputs = outputs,
         tools = [ctx.executable.celkit],
@@ -90,10 +108,11 @@ def _lint_impl(ctx):
     _celkit(
         ctx,
         "CelkitLint",
-        ["lint", model.path, "--format", ctx.attr.format, "-o", out.path, "--root", "/"] + flags,
+        ["lint", model.path, "--format", ctx.attr.format, "-o", out.path] + flags,
         [model] + files,
         [out],
         findings_fail = ctx.attr.gate,
+        rooted = True,
     )
     return [DefaultInfo(files = depset([out]))]
 
@@ -118,9 +137,10 @@ def _bake_impl(ctx):
     _celkit(
         ctx,
         "CelkitBake",
-        ["bake", ctx.attr.bake, model.path, "-o", out.path, "--root", "/"] + (flags if ctx.attr.bake == "outline-normals" else []),
+        ["bake", ctx.attr.bake, model.path, "-o", out.path] + (flags if ctx.attr.bake == "outline-normals" else []),
         [model] + files,
         [out],
+        rooted = True,
     )
     return [
         DefaultInfo(files = depset([out])),
@@ -141,9 +161,10 @@ def _render_impl(ctx):
     _celkit(
         ctx,
         "CelkitRender",
-        ["render", model.path, "-o", out.path, "--size", ctx.attr.image_size, "--ssaa", str(ctx.attr.ssaa), "--root", "/"] + flags + ctx.attr.flags,
+        ["render", model.path, "-o", out.path, "--size", ctx.attr.image_size, "--ssaa", str(ctx.attr.ssaa)] + flags + ctx.attr.flags,
         [model] + files,
         [out],
+        rooted = True,
     )
     return [DefaultInfo(files = depset([out]))]
 

@@ -5,6 +5,7 @@
 //! `cargo run --release -p cel-bench -- <area>`; `--help` lists the areas.
 
 mod accuracy;
+mod cache;
 mod chart;
 mod lines;
 mod lint;
@@ -28,6 +29,8 @@ struct Cli {
 enum Area {
     /// Error against cost for outlines, supersampling and Motomura line methods (CSV, SVG and PNG charts).
     Accuracy(accuracy::AccuracyArgs),
+    /// `celkit --cache` on the shared assets (lint + render): first run, second run, one texture changed, against no cache.
+    Cache(cache::CacheArgs),
     /// Draw a chart from an existing CSV (see `chart --help`).
     Chart(chart::ChartArgs),
     /// Motomura strips against painted line textures: staircase, width, flicker, minification remedies.
@@ -45,6 +48,7 @@ enum Area {
 fn main() -> anyhow::Result<()> {
     match Cli::parse().area {
         Area::Accuracy(args) => accuracy::run(args),
+        Area::Cache(args) => cache::run(args),
         Area::Chart(args) => chart::run(args),
         Area::Lines(args) => lines::run(args),
         Area::Lint(args) => lint::run(args),
