@@ -44,8 +44,13 @@ fn a_second_run_restores_every_output_and_replays_stdout_and_exit_code() {
         "texcheck samples/textures --preset ggxrd-ilm --overlay out/overlays --format json",
     ] {
         let args: Vec<&str> = line.split(' ').chain(["--cache", "cache"]).collect();
+        std::fs::remove_dir_all(root.join("out")).ok();
         let first = celkit_in(root, &args);
-        let written = contents(&root.join("out"));
+        let outputs = || match root.join("out").is_dir() {
+            true => contents(&root.join("out")),
+            false => Default::default(),
+        };
+        let written = outputs();
         std::fs::remove_dir_all(root.join("out")).ok();
         let second = celkit_in(root, &args);
         assert_eq!(tally(&stderr(&first)).0, 0, "{line}: {}", stderr(&first));
@@ -54,7 +59,7 @@ fn a_second_run_restores_every_output_and_replays_stdout_and_exit_code() {
         assert_eq!(code(&first), code(&second), "{line}");
         assert_eq!(stdout(&first), stdout(&second), "{line}");
         assert!(!stdout(&first).is_empty() || !written.is_empty(), "{line}");
-        assert!(written == contents(&root.join("out")), "{line}: outputs differ");
+        assert!(written == outputs(), "{line}: outputs differ");
     }
 }
 
@@ -82,7 +87,12 @@ fn one_changed_texture_runs_again_exactly_the_models_that_use_it() {
     let bytes = std::fs::read(&texture).expect("texture");
     let second = celkit_in(root, &args);
     let (hit, ran) = tally(&stderr(&second));
-    assert_eq!((hit, ran), (models - users.len(), users.len()), "{}", stderr(&second));
+    assert_eq!(
+        (hit, ran),
+        (models - users.len(), users.len()),
+        "{}",
+        stderr(&second)
+    );
     let hit_inputs = hits(&stderr(&second));
     for user in &users {
         assert!(!hit_inputs.contains(user), "{user} was restored, not run");
@@ -99,8 +109,16 @@ fn a_corrupt_entry_is_run_again_not_trusted() {
     let root = dir.path();
     copy_samples(root);
     let args = [
-        "render", "samples/character.gltf", "-o", "out.png", "--size", "48x48", "--ssaa", "1",
-        "--cache", "cache",
+        "render",
+        "samples/character.gltf",
+        "-o",
+        "out.png",
+        "--size",
+        "48x48",
+        "--ssaa",
+        "1",
+        "--cache",
+        "cache",
     ];
     let first = celkit_in(root, &args);
     assert_eq!(code(&first), 0, "{}", stderr(&first));
@@ -127,7 +145,13 @@ fn a_bake_is_one_unit_restored_with_its_bin_and_message() {
     let root = dir.path();
     copy_samples(root);
     let args = [
-        "bake", "outline-normals", "samples/character.gltf", "-o", "baked/c.gltf", "--cache", "c",
+        "bake",
+        "outline-normals",
+        "samples/character.gltf",
+        "-o",
+        "baked/c.gltf",
+        "--cache",
+        "c",
     ];
     let first = celkit_in(root, &args);
     assert_eq!(code(&first), 0, "{}", stderr(&first));
@@ -136,12 +160,24 @@ fn a_bake_is_one_unit_restored_with_its_bin_and_message() {
     std::fs::remove_dir_all(root.join("baked")).expect("removed");
     let second = celkit_in(root, &args);
     assert!(stderr(&second).contains("samples/character.gltf: cache hit"));
-    assert!(stderr(&second).contains("wrote _OUTLINE_NORMAL on"), "{}", stderr(&second));
+    assert!(
+        stderr(&second).contains("wrote _OUTLINE_NORMAL on"),
+        "{}",
+        stderr(&second)
+    );
     assert!(baked == contents(&root.join("baked")));
     // Another output name is another bake (the .bin is named after it).
     let other = celkit_in(
         root,
-        &["bake", "outline-normals", "samples/character.gltf", "-o", "baked/d.gltf", "--cache", "c"],
+        &[
+            "bake",
+            "outline-normals",
+            "samples/character.gltf",
+            "-o",
+            "baked/d.gltf",
+            "--cache",
+            "c",
+        ],
     );
     assert!(!stderr(&other).contains("cache hit"), "{}", stderr(&other));
 }
@@ -154,12 +190,23 @@ fn a_changed_option_or_profile_file_is_a_miss() {
     let profile = Path::new(env!("CARGO_MANIFEST_DIR")).join("crates/profile/profiles/ggxrd.json");
     std::fs::copy(&profile, root.join("p.json")).expect("profile");
     let lint = |extra: &[&str]| {
-        let mut args = vec!["lint", "samples/character.gltf", "--profile", "p.json", "--cache", "c"];
+        let mut args = vec![
+            "lint",
+            "samples/character.gltf",
+            "--profile",
+            "p.json",
+            "--cache",
+            "c",
+        ];
         args.extend(extra);
         tally(&stderr(&celkit_in(root, &args)))
     };
     assert_eq!(lint(&[]), (0, 1));
-    assert_eq!(lint(&["--jobs", "1", "--format", "json"]), (1, 0), "neither decides a report");
+    assert_eq!(
+        lint(&["--jobs", "1", "--format", "json"]),
+        (1, 0),
+        "neither decides a report"
+    );
     assert_eq!(lint(&["--ignore", "COLOR_UNPAINTED"]), (0, 1));
     let mut text = std::fs::read_to_string(root.join("p.json")).expect("profile");
     text = text.replacen("\"k_g\": 2.0", "\"k_g\": 1.5", 1);

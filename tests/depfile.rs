@@ -15,7 +15,18 @@ fn a_render_batch_names_every_png_then_each_model_its_buffer_and_textures() {
     copy_samples(root);
     let run = celkit_in(
         root,
-        &["render", "samples", "-o", "out", "--size", "32x32", "--ssaa", "1", "--depfile", "r.d"],
+        &[
+            "render",
+            "samples",
+            "-o",
+            "out",
+            "--size",
+            "32x32",
+            "--ssaa",
+            "1",
+            "--depfile",
+            "r.d",
+        ],
     );
     assert_eq!(code(&run), 0, "{}", stderr(&run));
     let (targets, deps) = read_depfile(&root.join("r.d"));
@@ -32,7 +43,10 @@ fn a_render_batch_names_every_png_then_each_model_its_buffer_and_textures() {
         "samples/textures/ilm.png",
         "samples/textures/sss.png",
     ] {
-        assert!(deps.iter().any(|d| d == file), "{file} missing from {deps:?}");
+        assert!(
+            deps.iter().any(|d| d == file),
+            "{file} missing from {deps:?}"
+        );
     }
     assert!(
         !deps.iter().any(|d| d.ends_with("ilm_spec.png")),
@@ -47,7 +61,15 @@ fn a_bake_names_its_gltf_first_then_its_new_bin() {
     copy_samples(root);
     let run = celkit_in(
         root,
-        &["bake", "outline-normals", "samples/character.gltf", "-o", "b/c.gltf", "--depfile", "b.d"],
+        &[
+            "bake",
+            "outline-normals",
+            "samples/character.gltf",
+            "-o",
+            "b/c.gltf",
+            "--depfile",
+            "b.d",
+        ],
     );
     assert_eq!(code(&run), 0, "{}", stderr(&run));
     let (targets, deps) = read_depfile(&root.join("b.d"));
@@ -56,7 +78,10 @@ fn a_bake_names_its_gltf_first_then_its_new_bin() {
     assert!(targets[1].starts_with("b/c.") && targets[1].ends_with(".bin"));
     assert!(root.join(&targets[1]).is_file());
     assert_eq!(deps[0], "samples/character.gltf");
-    assert!(deps.iter().any(|d| d == "samples/textures/ilm.png"), "{deps:?}");
+    assert!(
+        deps.iter().any(|d| d == "samples/textures/ilm.png"),
+        "{deps:?}"
+    );
 }
 
 #[test]
@@ -68,7 +93,14 @@ fn spaces_hashes_and_dollars_are_escaped_for_make() {
     crate::support::copy_mistakes_sample(&folder, "char$1 #a.gltf");
     let run = celkit_in(
         root,
-        &["lint", "my assets/char$1 #a.gltf", "-o", "r #1.json", "--depfile", "x.d"],
+        &[
+            "lint",
+            "my assets/char$1 #a.gltf",
+            "-o",
+            "r #1.json",
+            "--depfile",
+            "x.d",
+        ],
     );
     assert_eq!(code(&run), 1, "findings: {}", stderr(&run));
     let text = std::fs::read_to_string(root.join("x.d")).expect("depfile");
@@ -88,15 +120,31 @@ fn a_run_that_cannot_finish_leaves_no_depfile() {
     std::fs::write(root.join("old.d"), "r.json: broken.gltf\n").expect("stale");
     let run = celkit_in(
         root,
-        &["lint", "broken.gltf", "--format", "json", "-o", "r.json", "--depfile", "old.d"],
+        &[
+            "lint",
+            "broken.gltf",
+            "--format",
+            "json",
+            "-o",
+            "r.json",
+            "--depfile",
+            "old.d",
+        ],
     );
     assert_eq!(code(&run), 2);
     assert!(!root.join("old.d").exists(), "the stale depfile is removed");
     // Without an output file there is nothing to name.
     copy_samples(root);
-    let run = celkit_in(root, &["lint", "samples/character.gltf", "--depfile", "l.d"]);
+    let run = celkit_in(
+        root,
+        &["lint", "samples/character.gltf", "--depfile", "l.d"],
+    );
     assert_eq!(code(&run), 2);
-    assert!(stderr(&run).contains("--depfile l.d: the run wrote no file"), "{}", stderr(&run));
+    assert!(
+        stderr(&run).contains("--depfile l.d: the run wrote no file"),
+        "{}",
+        stderr(&run)
+    );
     assert!(!root.join("l.d").exists());
 }
 

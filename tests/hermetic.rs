@@ -69,7 +69,7 @@ const CASES: &[Case] = &[
         jobs: true,
     },
     Case {
-        line: "report samples/character_mistakes.gltf -o out/report.html --size 48 --ssaa 1",
+        line: "report samples/character_mistakes.gltf -o out/report.html --size 128 --ssaa 1",
         jobs: true,
     },
 ];
@@ -98,7 +98,12 @@ fn run_hermetic(case: &Case, root: &Path, one_thread: bool) -> Vec<(String, Vec<
     assert!(code(&run) <= 1, "{}: {}", case.line, stderr(&run));
     let after = contents(root);
     for (file, bytes) in &before {
-        assert_eq!(after.get(file), Some(bytes), "{}: changed {file}", case.line);
+        assert_eq!(
+            after.get(file),
+            Some(bytes),
+            "{}: changed {file}",
+            case.line
+        );
     }
     let created: Vec<&String> = after.keys().filter(|f| !before.contains_key(*f)).collect();
     let (targets, deps) = read_depfile(&root.join("out/step.d"));
@@ -136,7 +141,11 @@ fn every_command_reads_its_root_writes_its_outputs_and_gives_the_same_bytes_anyw
             case.line
         );
         for ((file, a), (_, b)) in first.iter().zip(&second) {
-            assert!(a == b, "{}: {file} differs between the two roots", case.line);
+            assert!(
+                a == b,
+                "{}: {file} differs between the two roots",
+                case.line
+            );
         }
     }
 }

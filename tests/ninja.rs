@@ -21,7 +21,14 @@ fn lay_out(root: &Path) -> bool {
     for file in ["character.gltf", "character.bin"] {
         std::fs::copy(samples.join(file), character.join(file)).expect("copy");
     }
-    for map in ["base", "sss", "ilm_spec", "ilm_shadow", "ilm_ease", "ilm_lines"] {
+    for map in [
+        "base",
+        "sss",
+        "ilm_spec",
+        "ilm_shadow",
+        "ilm_ease",
+        "ilm_lines",
+    ] {
         let name = format!("textures/{map}.png");
         std::fs::copy(samples.join(&name), character.join(&name)).expect("copy");
     }
@@ -34,7 +41,10 @@ fn lay_out(root: &Path) -> bool {
         return false;
     };
     for model in ["Cube", "Box"] {
-        copy_tree(&shared.join("models").join(model), &root.join("assets").join(model));
+        copy_tree(
+            &shared.join("models").join(model),
+            &root.join("assets").join(model),
+        );
     }
     true
 }
@@ -47,7 +57,11 @@ fn ninja(root: &Path, args: &[&str]) -> Vec<String> {
         .output()
         .expect("ninja runs");
     let text = String::from_utf8_lossy(&out.stdout).into_owned();
-    assert!(out.status.success(), "ninja {args:?}: {text}{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "ninja {args:?}: {text}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let mut steps: Vec<String> = text
         .lines()
         .filter_map(|l| l.strip_prefix('[').and_then(|l| l.split_once("] ")))
@@ -77,7 +91,16 @@ fn ninja_builds_the_tree_then_reruns_only_the_steps_a_touched_texture_feeds() {
     // The shared models have lint findings: reported, not fatal.
     let generate = celkit_in(
         root,
-        &["ninja", "assets", "-o", "build.ninja", "--size", "48x48", "--lint-gate", "off"],
+        &[
+            "ninja",
+            "assets",
+            "-o",
+            "build.ninja",
+            "--size",
+            "48x48",
+            "--lint-gate",
+            "off",
+        ],
     );
     assert_eq!(code(&generate), 0, "{}", stderr(&generate));
     let first = ninja(root, &[]);
@@ -92,7 +115,11 @@ fn ninja_builds_the_tree_then_reruns_only_the_steps_a_touched_texture_feeds() {
         assert!(root.join(output).is_file(), "{output}");
     }
     assert!(ninja(root, &[]).is_empty(), "a second build has no work");
-    let dry = Command::new("ninja").arg("-n").current_dir(root).output().expect("ninja -n");
+    let dry = Command::new("ninja")
+        .arg("-n")
+        .current_dir(root)
+        .output()
+        .expect("ninja -n");
     assert!(String::from_utf8_lossy(&dry.stdout).contains("no work to do"));
 
     // One of the ilm maps: the pack, then the character's three steps.

@@ -70,7 +70,10 @@ fn lint_and_render(celkit: &Path, dir: &Path, size: &str, cached: bool) -> Resul
         let code = out.status.code().unwrap_or(-1);
         let stderr = String::from_utf8_lossy(&out.stderr);
         ensure!(code <= 1, "celkit {args:?} exited {code}: {stderr}");
-        hits += stderr.lines().filter(|l| l.ends_with(": cache hit")).count();
+        hits += stderr
+            .lines()
+            .filter(|l| l.ends_with(": cache hit"))
+            .count();
     }
     Ok((start.elapsed().as_secs_f64(), hits))
 }
@@ -90,13 +93,21 @@ pub fn run(args: CacheArgs) -> Result<()> {
         None => std::env::current_exe()?.with_file_name("celkit"),
     };
     if !celkit.exists() {
-        bail!("{}: build celkit first (`cargo build --release`)", celkit.display());
+        bail!(
+            "{}: build celkit first (`cargo build --release`)",
+            celkit.display()
+        );
     }
     let models = args.assets.join("models");
     if !models.is_dir() {
         bail!("{}: the shared assets are not there", models.display());
     }
-    let names = ["no cache", "first run (empty cache)", "second run (nothing changed)", "one texture changed"];
+    let names = [
+        "no cache",
+        "first run (empty cache)",
+        "second run (nothing changed)",
+        "one texture changed",
+    ];
     let mut times: [Vec<f64>; 4] = Default::default();
     let mut hits = [0usize; 4];
     for run in 0..args.runs {
@@ -108,7 +119,10 @@ pub fn run(args: CacheArgs) -> Result<()> {
                 change_texel(&dir.join("models").join(SHARED_TEXTURE))?;
             }
             let (seconds, hit) = lint_and_render(&celkit, dir, &args.size, i > 0)?;
-            eprintln!("run {}: {name}: {seconds:.2} s, {hit} cache hit(s)", run + 1);
+            eprintln!(
+                "run {}: {name}: {seconds:.2} s, {hit} cache hit(s)",
+                run + 1
+            );
             times[i].push(seconds);
             hits[i] = hit;
         }
@@ -117,7 +131,13 @@ pub fn run(args: CacheArgs) -> Result<()> {
     let out_dir = PathBuf::from("target/bench");
     std::fs::create_dir_all(&out_dir)?;
     let mut csv = String::from("run,median_s,min_s,max_s,cache_hits,ratio_to_first\n");
-    println!("celkit lint + render of {} with --size {} ({} repetitions, {})", models.display(), args.size, args.runs, machine());
+    println!(
+        "celkit lint + render of {} with --size {} ({} repetitions, {})",
+        models.display(),
+        args.size,
+        args.runs,
+        machine()
+    );
     println!("| run | median | range | cache hits | of the first run |");
     println!("|---|---|---|---|---|");
     for (i, name) in names.iter().enumerate() {
@@ -125,7 +145,10 @@ pub fn run(args: CacheArgs) -> Result<()> {
             .iter()
             .fold((f64::MAX, f64::MIN), |(a, b), &t| (a.min(t), b.max(t)));
         let ratio = medians[i] / medians[1];
-        csv.push_str(&format!("{name},{:.3},{min:.3},{max:.3},{},{ratio:.4}\n", medians[i], hits[i]));
+        csv.push_str(&format!(
+            "{name},{:.3},{min:.3},{max:.3},{},{ratio:.4}\n",
+            medians[i], hits[i]
+        ));
         println!(
             "| {name} | {:.2} s | {min:.2}–{max:.2} s | {} | {:.1} % |",
             medians[i],

@@ -116,11 +116,8 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
 
 /// Writes the files of a glTF save (a `.gltf` and its new `.bin`, or a
 /// `.glb`), each checked as [`write_atomic`] checks one, the `.gltf` last.
-/// The `.gltf` is claimed first, so a depfile names it first, as the
-/// output a build rule names.
 pub fn write_plan(plan: &SavePlan) -> Result<()> {
-    let paths: Vec<&Path> = plan.paths().collect();
-    for path in paths.into_iter().rev() {
+    for path in plan.paths() {
         guard::claim(path)?;
     }
     if let Some(path) = plan.paths().last() {

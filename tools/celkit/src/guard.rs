@@ -192,9 +192,14 @@ pub fn claim(path: &Path) -> Result<()> {
 #[derive(Debug, Clone, Default, PartialEq, Eq)]
 pub struct Record {
     /// Every file read, once each (by identity), as first named, minus
-    /// those the run also wrote (a bake in place).
+    /// those the run also wrote (a bake in place): the inputs named on the
+    /// command line in their order, then the rest sorted (models of a
+    /// batch load in parallel, so the order they were noted in is not
+    /// the same from run to run).
     pub read: Vec<PathBuf>,
-    /// Every output written, in the order written.
+    /// Every output written, sorted, with `.bin` files last (a glTF's
+    /// buffers after the `.gltf` a build rule names): outputs of a batch
+    /// are written in parallel.
     pub written: Vec<PathBuf>,
 }
 
@@ -206,17 +211,23 @@ pub fn record() -> Record {
         .iter()
         .filter_map(|p| FileId::of(p))
         .collect();
-    let mut seen: Vec<&FileId> = Vec::new();
-    let mut read = Vec::new();
+    let mut seen = std::collections::BTreeSet::new();
+    let (mut named, mut others) = (Vec::new(), Vec::new());
     for r in &registry.reads {
-        if seen.contains(&&r.id) || written_ids.contains(&r.id) {
+        if written_ids.contains(&r.id) || !seen.insert(&r.id) {
             continue;
         }
-        seen.push(&r.id);
-        read.push(r.path.clone());
+        match r.input {
+            true => named.push(r.path.clone()),
+            false => others.push(r.path.clone()),
+        }
     }
+    others.sort();
+    named.extend(others);
+    let mut written = registry.written.clone();
+    written.sort_by_key(|p| (p.extension().is_some_and(|e| e == "bin"), p.clone()));
     Record {
-        read,
-        written: registry.written.clone(),
+        read: named,
+        written,
     }
 }

@@ -22,7 +22,7 @@ use std::time::SystemTime;
 use anyhow::{Context, Result};
 use serde::{Deserialize, Serialize};
 
-pub use unit::{Done, Reads, Replay, Units};
+pub use unit::{whole_run, Done, Reads, Replay, Units};
 
 /// A file and the hash of its bytes.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -143,7 +143,8 @@ impl Cache {
                 .with_context(|| format!("{}: cannot read back", output.display()))?;
             let hash = key::of_bytes(&bytes);
             let blob = self.blob_path(&hash);
-            if !blob.is_file() {
+            // A blob already there is kept only when it is whole.
+            if key::of_file(&blob).ok().as_ref() != Some(&hash) {
                 write_file(&blob, &bytes)?;
             }
             stored.push(FileHash {

@@ -56,6 +56,29 @@ impl Replay {
     }
 }
 
+/// Runs `work`, the whole run of a command on `inputs` (every option of
+/// the command, and the bytes of `inputs` and `shared`, key it), as one
+/// unit of the cache; on a hit its output is replayed.
+pub fn whole_run(
+    inputs: &[&Path],
+    shared: &[&Path],
+    work: impl FnOnce() -> Result<Replay>,
+) -> Result<ExitCode> {
+    let units = Units::new(&[], shared)?;
+    let done = units.run(
+        inputs,
+        &[],
+        || Reads::Recorded,
+        || {
+            Ok(Done {
+                value: work()?,
+                wrote: guard::record().written,
+            })
+        },
+    )?;
+    done.value.play()
+}
+
 /// The cached units of one run: the cache (when the run has one) and the
 /// part of every unit's key that the run shares.
 pub struct Units {
@@ -108,9 +131,10 @@ impl Units {
         let Some(key) = self.key(inputs, extra) else {
             return work();
         };
-        let label = inputs
-            .first()
-            .map_or_else(|| invocation::current().command.clone(), |p| p.display().to_string());
+        let label = inputs.first().map_or_else(
+            || invocation::current().command.clone(),
+            |p| p.display().to_string(),
+        );
         if let Some(done) = self.restore(cache, &key)? {
             self.hits.fetch_add(1, Ordering::Relaxed);
             log!("{label}: cache hit");

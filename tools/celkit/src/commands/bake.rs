@@ -8,7 +8,7 @@ use anyhow::{anyhow, bail, Result};
 use cel_profile::{Channel, Profile};
 use cel_scene::{AttributeEdit, Scene};
 
-use crate::cache::{Done, Reads, Replay, Units};
+use crate::cache::{whole_run, Replay};
 use crate::invocation::BuildArgs;
 use crate::limits::MemoryArg;
 use crate::{common, guard, models};
@@ -136,14 +136,7 @@ pub fn run(cmd: Command) -> Result<ExitCode> {
         Command::FixSrgb { io, .. } => (io, None),
     };
     let shared: Vec<&Path> = profile.and_then(common::named_file).into_iter().collect();
-    let units = Units::new(&[], &shared)?;
-    let done = units.run(&[&io.input], &[], || Reads::Recorded, || {
-        Ok(Done {
-            value: bake(&cmd)?,
-            wrote: guard::record().written,
-        })
-    })?;
-    done.value.play()
+    whole_run(&[&io.input], &shared, || bake(&cmd))
 }
 
 /// Bakes, saying what it did in the lines of its replay.
@@ -169,7 +162,11 @@ fn bake(cmd: &Command) -> Result<Replay> {
                     out.display()
                 ));
             }
-            said.extend(changed.iter().map(|line| format!("celkit: converted {line}")));
+            said.extend(
+                changed
+                    .iter()
+                    .map(|line| format!("celkit: converted {line}")),
+            );
         }
     }
     Ok(Replay {

@@ -10,10 +10,10 @@ use anyhow::Result;
 use cel_scene::{CelTexture, ImageSource, Scene, TextureRef};
 use serde_json::{json, Value};
 
+use crate::cache::{Done, Reads, Units};
 use crate::common::{
     collect_inputs, emit, refuse_outputs_over, run_parallel, summarise, FileStatus,
 };
-use crate::cache::{Done, Reads, Units};
 use crate::invocation::BuildArgs;
 use crate::limits::MemoryArg;
 use crate::models::{ModelLoader, RootArg};
@@ -340,7 +340,11 @@ pub fn run(args: Args) -> Result<ExitCode> {
     let loader = ModelLoader::new(&args.root, &args.paths)?.with_memory(args.memory);
     let files = collect_inputs(&args.paths, &["gltf", "glb"])?;
     let inputs: Vec<&Path> = files.iter().map(PathBuf::as_path).collect();
-    refuse_outputs_over(&inputs, &args.output.as_deref().into_iter().collect::<Vec<_>>(), false)?;
+    refuse_outputs_over(
+        &inputs,
+        &args.output.as_deref().into_iter().collect::<Vec<_>>(),
+        false,
+    )?;
     let units = Units::new(&["paths", "output", "format"], &[])?;
     let results = run_parallel(&files, args.jobs, |path: &PathBuf| {
         let described = units.run(

@@ -2,7 +2,7 @@
 //! patches that carry them (`strip`), and the check of a UV layout against
 //! its line texture (`check`).
 
-use crate::cache::{Done, Reads, Replay, Units};
+use crate::cache::{whole_run, Done, Replay};
 use crate::checker::{Caching, ReportArgs};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -137,21 +137,9 @@ pub(crate) fn generate_file(spec: &Path) -> Result<LineMask> {
     cel_lines::generate(&spec_value).map_err(|e| anyhow!("{origin}: {e}"))
 }
 
-/// Runs `work`, a whole run of one input, as one unit of the cache.
-fn cached_run(input: &Path, shared: &[&Path], work: impl FnOnce() -> Result<Replay>) -> Result<ExitCode> {
-    let units = Units::new(&[], shared)?;
-    let done = units.run(&[input], &[], || Reads::Recorded, || {
-        Ok(Done {
-            value: work()?,
-            wrote: guard::record().written,
-        })
-    })?;
-    done.value.play()
-}
-
 fn texture(args: TextureArgs) -> Result<ExitCode> {
     common::refuse_outputs_over(&[&args.spec], &[&args.output], args.overwrite)?;
-    cached_run(&args.spec, &[], || {
+    whole_run(&[&args.spec], &[], || {
         let mask = generate_file(&args.spec)?;
         let mut said = Vec::new();
         let short = cel_ink::off_axis_texels(&mask.runs());
@@ -204,9 +192,12 @@ fn strip(args: StripArgs) -> Result<ExitCode> {
     guard::reading_if_file(&args.profile);
     let root = models::ModelLoader::new(&args.root, &[])?.root_for(&args.curves);
     let shared: Vec<&Path> = common::named_file(&args.profile).into_iter().collect();
-    cached_run(&args.curves, &shared, || {
+    whole_run(&[&args.curves], &shared, || {
         Ok(Replay {
-            stdout: strip_summary(&args, &build_strips(&args.curves, &args.output, &profile, &root)?)?,
+            stdout: strip_summary(
+                &args,
+                &build_strips(&args.curves, &args.output, &profile, &root)?,
+            )?,
             ..Replay::default()
         })
     })

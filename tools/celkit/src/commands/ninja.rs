@@ -30,7 +30,12 @@ pub struct Args {
     #[arg(required = true)]
     paths: Vec<PathBuf>,
     /// The build file to write.
-    #[arg(short = 'o', long = "output", value_name = "FILE", default_value = "build.ninja")]
+    #[arg(
+        short = 'o',
+        long = "output",
+        value_name = "FILE",
+        default_value = "build.ninja"
+    )]
     output: PathBuf,
     /// The folder the steps write into, relative to the build file's folder.
     #[arg(long, value_name = "DIR", default_value = "build")]
@@ -154,14 +159,13 @@ pub fn run(args: Args) -> Result<ExitCode> {
         packs.push((job.clone(), outputs));
     }
     let loader = models::ModelLoader::new(&models::RootArg::default(), &args.paths)?;
-    let mirrored =
-        |dir: &str, suffix: &str| -> Result<Vec<PathBuf>> {
-            mirrored_outputs(&models, &args.paths, &build.join(dir), |rel| {
-                let mut name = rel.as_os_str().to_owned();
-                name.push(suffix);
-                PathBuf::from(name)
-            })
-        };
+    let mirrored = |dir: &str, suffix: &str| -> Result<Vec<PathBuf>> {
+        mirrored_outputs(&models, &args.paths, &build.join(dir), |rel| {
+            let mut name = rel.as_os_str().to_owned();
+            name.push(suffix);
+            PathBuf::from(name)
+        })
+    };
     let (lints, bakes, renders) = (
         mirrored("lint", ".json")?,
         mirrored("baked", "")?,
@@ -244,10 +248,15 @@ fn build_file(
         f.push_str(text);
         f.push('\n');
     };
-    line("# Written by `celkit ninja`: lint, bake and render every model, run every pack job file.");
+    line(
+        "# Written by `celkit ninja`: lint, bake and render every model, run every pack job file.",
+    );
     line("# Run ninja in this folder; write the file again when models or job files come or go.");
     line("ninja_required_version = 1.10");
-    line(&format!("celkit = {}", shell_word(&celkit.to_string_lossy())));
+    line(&format!(
+        "celkit = {}",
+        shell_word(&celkit.to_string_lossy())
+    ));
     line(&format!("profile = {profile}"));
     line(&format!("flags = --profile $profile{root}{cache}"));
     line("");
@@ -271,7 +280,10 @@ fn build_file(
             shell_word(&args.size)
         ),
     ));
-    line(&rule("pack", &format!("$celkit pack --job $in{cache} --depfile $out.d")));
+    line(&rule(
+        "pack",
+        &format!("$celkit pack --job $in{cache} --depfile $out.d"),
+    ));
     // Every step depends on celkit itself: a new build may write other bytes.
     let mut all: [(&str, Vec<String>); 4] = [
         ("lint", vec![]),
@@ -282,15 +294,15 @@ fn build_file(
     let exe = ninja_path(celkit);
     for (job, outputs) in packs {
         let outs: Vec<String> = outputs.iter().map(|o| rel(o)).collect();
-        line(&format!("build {}: pack {} | {exe}", outs.join(" "), rel(job)));
+        line(&format!(
+            "build {}: pack {} | {exe}",
+            outs.join(" "),
+            rel(job)
+        ));
         all[3].1.extend(outs);
     }
     for step in steps {
-        let order: String = step
-            .packed
-            .iter()
-            .map(|p| format!(" {}", rel(p)))
-            .collect();
+        let order: String = step.packed.iter().map(|p| format!(" {}", rel(p))).collect();
         let (source, baked) = (rel(&step.source), rel(&step.baked));
         let lint = rel(&step.lint);
         let render = rel(&step.render);
@@ -319,14 +331,23 @@ mod tests {
 
     #[test]
     fn paths_relative_to_the_build_file() {
-        assert_eq!(relative(Path::new("/a/b/c.gltf"), Path::new("/a")), Path::new("b/c.gltf"));
-        assert_eq!(relative(Path::new("/x/c.gltf"), Path::new("/a/b")), Path::new("../../x/c.gltf"));
+        assert_eq!(
+            relative(Path::new("/a/b/c.gltf"), Path::new("/a")),
+            Path::new("b/c.gltf")
+        );
+        assert_eq!(
+            relative(Path::new("/x/c.gltf"), Path::new("/a/b")),
+            Path::new("../../x/c.gltf")
+        );
         assert_eq!(relative(Path::new("/a"), Path::new("/a")), Path::new("."));
     }
 
     #[test]
     fn escapes_for_ninja_and_the_shell() {
-        assert_eq!(ninja_path(Path::new("my model:1.gltf")), "my$ model$:1.gltf");
+        assert_eq!(
+            ninja_path(Path::new("my model:1.gltf")),
+            "my$ model$:1.gltf"
+        );
         assert_eq!(shell_word("/usr/bin/celkit"), "/usr/bin/celkit");
         assert_eq!(shell_word("/opt/my tools/celkit"), "'/opt/my tools/celkit'");
         assert_eq!(shell_word("it's$"), r"'it'\''s$$'");

@@ -15,10 +15,10 @@ use cel_profile::Profile;
 use cel_report::html::{page, ModelPage};
 use cel_report::{FilterOptions, Rule};
 
+use crate::cache::{whole_run, Replay};
 use crate::common::{self, FileStatus};
-use crate::progress::Progress;
-use crate::cache::{Done, Reads, Replay, Units};
 use crate::invocation::BuildArgs;
+use crate::progress::Progress;
 use crate::{guard, models};
 
 use checks::check_model;
@@ -144,14 +144,9 @@ pub fn run(args: Args) -> Result<ExitCode> {
     guard::check_output(&args.output)?;
     // The page is one output of every model: the whole run is one unit.
     let shared: Vec<&Path> = common::named_file(&args.profile).into_iter().collect();
-    let units = Units::new(&[], &shared)?;
-    let done = units.run(&inputs, &[], || Reads::Recorded, || {
-        Ok(Done {
-            value: write_report(&args, &loader, &files, &profile, &filter, &sizes)?,
-            wrote: guard::record().written,
-        })
-    })?;
-    done.value.play()
+    whole_run(&inputs, &shared, || {
+        write_report(&args, &loader, &files, &profile, &filter, &sizes)
+    })
 }
 
 /// Checks and pictures every model and writes the page.

@@ -10,8 +10,8 @@ use cel_texpack::{
     ResizeFilter, SlotInput, CHANNELS,
 };
 
-use crate::common::{self, FileStatus};
 use crate::cache::{Done, Reads, Units};
+use crate::common::{self, FileStatus};
 use crate::guard;
 use crate::invocation::BuildArgs;
 use crate::limits::MemoryArg;
@@ -119,7 +119,13 @@ pub fn pack(args: PackArgs) -> Result<ExitCode> {
             &[format!("{job:?}")],
             || {
                 let preset = job.preset_file.iter().cloned();
-                Reads::Listed(files.iter().map(|p| p.to_path_buf()).chain(preset).collect())
+                Reads::Listed(
+                    files
+                        .iter()
+                        .map(|p| p.to_path_buf())
+                        .chain(preset)
+                        .collect(),
+                )
             },
             || {
                 run_job(job, args.compression)?;

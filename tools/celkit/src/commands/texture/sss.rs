@@ -9,8 +9,8 @@ use cel_report::render::{render, Format};
 use cel_texpack::check::render_overlay;
 use cel_texpack::{derive_sss, parse_hex_colour, read_image, Compression, SSS_RULES};
 
-use crate::cache::{Done, Reads, Replay, Units};
-use crate::{common, guard};
+use crate::cache::{whole_run, Replay};
+use crate::common;
 use crate::invocation::BuildArgs;
 use crate::limits::MemoryArg;
 
@@ -78,14 +78,7 @@ fn derive(args: DeriveArgs) -> Result<ExitCode> {
         .chain(args.overlay.as_deref())
         .collect();
     common::refuse_outputs_over(&inputs, &outputs, args.overwrite)?;
-    let units = Units::new(&[], &[])?;
-    let done = units.run(&inputs, &[], || Reads::Recorded, || {
-        Ok(Done {
-            value: derive_files(&args, ambient)?,
-            wrote: guard::record().written,
-        })
-    })?;
-    done.value.play()
+    whole_run(&inputs, &[], || derive_files(&args, ambient))
 }
 
 /// Derives and writes the texture (and overlay); what it prints is the replay.

@@ -112,7 +112,12 @@ pub fn texcheck(args: TexcheckArgs) -> Result<ExitCode> {
             .filter_map(|name| common::named_file(name))
             .collect(),
         reads: &reads_itself,
-        writes: &|path| overlay_for(path).map(Path::to_path_buf).into_iter().collect(),
+        writes: &|path| {
+            overlay_for(path)
+                .map(Path::to_path_buf)
+                .into_iter()
+                .collect()
+        },
     };
     report.run_batch("texcheck", &files, RULES, caching, |path| {
         let limits = report.memory.read_limits();

@@ -70,7 +70,12 @@ pub fn unpack(args: UnpackArgs) -> Result<ExitCode> {
         vec![args.output.clone()]
     };
     let jobs: Vec<(&PathBuf, &PathBuf)> = files.iter().zip(&dirs).collect();
-    let units = Units::new(&["paths", "output"], &common::named_file(&args.preset).into_iter().collect::<Vec<_>>())?;
+    let units = Units::new(
+        &["paths", "output"],
+        &common::named_file(&args.preset)
+            .into_iter()
+            .collect::<Vec<_>>(),
+    )?;
     let progress = crate::progress::Progress::new("unpack", files.len());
     let results = common::run_parallel(&jobs, args.jobs, |(path, dir)| {
         let limits = args.memory.read_limits();
@@ -79,8 +84,7 @@ pub fn unpack(args: UnpackArgs) -> Result<ExitCode> {
             &[dir.display().to_string()],
             || Reads::Listed(vec![path.to_path_buf()]),
             || {
-                let wrote =
-                    unpack_file(path, dir, &preset, args.depth, args.compression, limits)?;
+                let wrote = unpack_file(path, dir, &preset, args.depth, args.compression, limits)?;
                 Ok(Done { value: (), wrote })
             },
         );
