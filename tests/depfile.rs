@@ -4,7 +4,7 @@
 
 use std::path::Path;
 
-use crate::support::build::{read_depfile, tool_or_skip};
+use crate::support::build::{read_depfile, tool_or_skip, touch};
 use crate::support::files::{celkit_in, copy_samples};
 use crate::support::{code, stderr};
 
@@ -179,13 +179,4 @@ fn make_rebuilds_from_the_depfile_exactly_when_a_texture_changes() {
     assert_eq!(make(&["-q"]).status.code(), Some(0), "not a prerequisite");
     touch(&root.join("samples/character.bin"));
     assert_eq!(make(&["-q"]).status.code(), Some(1), "the buffer is one");
-}
-
-/// Sets the modification time of `path` to now.
-fn touch(path: &Path) {
-    std::fs::File::options()
-        .write(true)
-        .open(path)
-        .and_then(|f| f.set_modified(std::time::SystemTime::now()))
-        .expect("touched");
 }

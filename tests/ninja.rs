@@ -7,7 +7,7 @@
 use std::path::Path;
 use std::process::Command;
 
-use crate::support::build::tool_or_skip;
+use crate::support::build::{tool_or_skip, touch};
 use crate::support::files::{celkit_in, copy_tree};
 use crate::support::{code, samples_dir, stderr};
 
@@ -71,14 +71,6 @@ fn ninja(root: &Path, args: &[&str]) -> Vec<String> {
     steps
 }
 
-/// Sets the modification time of `path` to now.
-fn touch(path: &Path) {
-    std::fs::File::options()
-        .write(true)
-        .open(path)
-        .and_then(|f| f.set_modified(std::time::SystemTime::now()))
-        .expect("touched");
-}
 
 #[test]
 fn ninja_builds_the_tree_then_reruns_only_the_steps_a_touched_texture_feeds() {

@@ -73,3 +73,12 @@ pub fn tool_or_skip(tool: &str, package: &str, test: &str) -> bool {
     }
     found
 }
+
+/// Sets the modification time of `path` to now, as `touch` does.
+pub fn touch(path: &Path) {
+    std::fs::File::options()
+        .write(true)
+        .open(path)
+        .and_then(|f| f.set_modified(std::time::SystemTime::now()))
+        .expect("touched");
+}

@@ -103,7 +103,8 @@ fn derive_files(args: &DeriveArgs, ambient: [f32; 3]) -> Result<Replay> {
         &reports,
         SSS_RULES,
         "celkit sss derive",
-        common::use_color_stdout(),
+        // Kept in a cache entry, the text is replayed to any stdout: no colour.
+        common::use_color_stdout() && crate::invocation::cache_dir().is_none(),
     );
     let printed = !reports[0].findings.is_empty() || args.format != Format::Human;
     Ok(Replay {
