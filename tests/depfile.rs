@@ -2,8 +2,6 @@
 //! make reads them; none left behind by a run that could not finish; make
 //! rebuilds from it exactly when a texture changes.
 
-use std::path::Path;
-
 use crate::support::build::{read_depfile, tool_or_skip, touch};
 use crate::support::files::{celkit_in, copy_samples};
 use crate::support::{code, stderr};

@@ -71,7 +71,6 @@ fn ninja(root: &Path, args: &[&str]) -> Vec<String> {
     steps
 }
 
-
 #[test]
 fn ninja_builds_the_tree_then_reruns_only_the_steps_a_touched_texture_feeds() {
     if !tool_or_skip("ninja", "ninja-build", "ninja::ninja_builds_the_tree") {
