@@ -3,7 +3,6 @@
 
 use std::io::Read;
 use std::path::Path;
-use std::sync::OnceLock;
 
 use anyhow::{Context, Result};
 use sha2::{Digest, Sha256};
@@ -40,19 +39,6 @@ pub fn of_file(path: &Path) -> Result<Hash> {
     Ok(hex(&hasher.finalize()))
 }
 
-/// The celkit build: its version and the hash of its own executable, so a
-/// rebuilt binary never reuses an older build's outputs.
-fn build_identity() -> &'static str {
-    static BUILD: OnceLock<String> = OnceLock::new();
-    BUILD.get_or_init(|| {
-        let exe = std::env::current_exe()
-            .ok()
-            .and_then(|p| of_file(&p).ok())
-            .unwrap_or_default();
-        format!("celkit {} {exe}", env!("CARGO_PKG_VERSION"))
-    })
-}
-
 /// Builds a key from labelled parts; the same parts in the same order give
 /// the same key on any machine.
 #[derive(Clone)]
@@ -61,13 +47,13 @@ pub struct KeyBuilder {
 }
 
 impl KeyBuilder {
-    /// A key of the celkit build, the command of `invocation` and its
+    /// A key of the celkit `build`, the command of `invocation` and its
     /// options except those in `skip`.
-    pub fn new(invocation: &Invocation, skip: &[&str]) -> KeyBuilder {
+    pub fn new(build: &str, invocation: &Invocation, skip: &[&str]) -> KeyBuilder {
         let mut key = KeyBuilder {
             text: String::new(),
         };
-        key.part("build", build_identity());
+        key.part("build", build);
         key.part("command", &invocation.command);
         for (id, values) in invocation.options_without(skip) {
             key.part(&format!("option {id}"), &values.join("\u{1f}"));

@@ -74,6 +74,46 @@ impl Cache {
         &self.dir
     }
 
+    /// The celkit build: its version and the hash of its own executable, so
+    /// a rebuilt binary never reuses an older build's outputs. The hash is
+    /// kept in the cache by the executable's path, size, time and inode
+    /// (as ccache checks a compiler), so a run hashes its 50 MB only once.
+    pub fn build_identity(&self) -> String {
+        let version = env!("CARGO_PKG_VERSION");
+        let Ok(exe) = std::env::current_exe() else {
+            return format!("celkit {version}");
+        };
+        let stamp = std::fs::metadata(&exe).ok().map(|meta| {
+            let modified = meta
+                .modified()
+                .ok()
+                .and_then(|t| t.duration_since(std::time::UNIX_EPOCH).ok());
+            #[cfg(unix)]
+            let inode = std::os::unix::fs::MetadataExt::ino(&meta);
+            #[cfg(not(unix))]
+            let inode = 0u64;
+            key::of_bytes(
+                format!("{}\n{}\n{modified:?}\n{inode}", exe.display(), meta.len()).as_bytes(),
+            )
+        });
+        let memo = stamp.map(|s| self.dir.join("builds").join(s));
+        let known = memo
+            .as_ref()
+            .and_then(|m| std::fs::read_to_string(m).ok())
+            .filter(|h| h.len() == 64 && h.bytes().all(|b| b.is_ascii_hexdigit()));
+        let hash = match known {
+            Some(hash) => hash,
+            None => {
+                let hash = key::of_file(&exe).unwrap_or_default();
+                if let (Some(memo), false) = (&memo, hash.is_empty()) {
+                    let _ = write_file(memo, hash.as_bytes());
+                }
+                hash
+            }
+        };
+        format!("celkit {version} {hash}")
+    }
+
     fn manifest_path(&self, key: &str) -> PathBuf {
         self.dir
             .join("manifests")

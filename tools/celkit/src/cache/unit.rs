@@ -94,16 +94,19 @@ impl Units {
     /// destination) and on the files every unit reads (`shared`: a
     /// profile or preset file, a findings report).
     pub fn new(skip: &[&str], shared: &[&Path]) -> Result<Units> {
-        let mut base = KeyBuilder::new(invocation::current(), skip);
-        let cache = match invocation::cache_dir() {
-            Some(dir) => {
-                for file in shared {
-                    base.file("shared", file)?;
-                }
-                Some(Cache::open(&dir)?)
+        let cache = invocation::cache_dir()
+            .map(|dir| Cache::open(&dir))
+            .transpose()?;
+        let build = cache
+            .as_ref()
+            .map(Cache::build_identity)
+            .unwrap_or_default();
+        let mut base = KeyBuilder::new(&build, invocation::current(), skip);
+        if cache.is_some() {
+            for file in shared {
+                base.file("shared", file)?;
             }
-            None => None,
-        };
+        }
         Ok(Units {
             cache,
             base,
@@ -135,7 +138,7 @@ impl Units {
             || invocation::current().command.clone(),
             |p| p.display().to_string(),
         );
-        if let Some(done) = self.restore(cache, &key)? {
+        if let Some(done) = self.restore(cache, &key, inputs)? {
             self.hits.fetch_add(1, Ordering::Relaxed);
             log!("{label}: cache hit");
             return Ok(done);
@@ -144,10 +147,16 @@ impl Units {
         let started = SystemTime::now();
         let listed = reads();
         let done = work()?;
-        let read = match listed {
+        let mut read = match listed {
             Reads::Listed(files) => files,
             Reads::Recorded => guard::record().read,
         };
+        // The key holds the unit's own inputs already: no need to hash them twice.
+        let keyed: Vec<PathBuf> = inputs
+            .iter()
+            .filter_map(|i| std::fs::canonicalize(i).ok())
+            .collect();
+        read.retain(|r| std::fs::canonicalize(r).map_or(true, |r| !keyed.contains(&r)));
         let stored = serde_json::to_value(&done.value)
             .map_err(anyhow::Error::from)
             .and_then(|payload| cache.store(&key, &read, &done.wrote, payload, started));
@@ -171,13 +180,21 @@ impl Units {
     }
 
     /// Restores the entry of `key`, if it is valid.
-    fn restore<T: DeserializeOwned>(&self, cache: &Cache, key: &str) -> Result<Option<Done<T>>> {
+    fn restore<T: DeserializeOwned>(
+        &self,
+        cache: &Cache,
+        key: &str,
+        inputs: &[&Path],
+    ) -> Result<Option<Done<T>>> {
         let Some(hit) = cache.lookup(key) else {
             return Ok(None);
         };
         let Ok(value) = serde_json::from_value::<T>(hit.payload) else {
             return Ok(None);
         };
+        for input in inputs {
+            guard::reading_input(input);
+        }
         for input in &hit.inputs {
             guard::reading(input);
         }
