@@ -5,7 +5,7 @@
 //! cache (every model runs and is stored), the second with nothing changed
 //! (every model restored), and one after a texture that eight models share
 //! changed (those eight run again). Medians of the repetitions go to
-//! `target/bench/cache.csv`.
+//! `target/bench/cache/cache.csv`.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -128,7 +128,7 @@ pub fn run(args: CacheArgs) -> Result<()> {
         }
     }
     let medians: Vec<f64> = times.iter().map(|t| median(t)).collect();
-    let out_dir = PathBuf::from("target/bench");
+    let out_dir = PathBuf::from("target/bench/cache");
     std::fs::create_dir_all(&out_dir)?;
     let mut csv = String::from("run,median_s,min_s,max_s,cache_hits,ratio_to_first\n");
     println!(
