@@ -117,10 +117,10 @@ impl Units {
 
     /// Runs `work`, the unit of `inputs` with `extra` deciding its outputs
     /// too (the output paths or folder they are named from, a pack's
-    /// settings), unless the
-    /// cache has a valid entry for it: then its outputs are restored, the
-    /// files it read are noted with the [`guard`], and its value returned.
-    /// `reads` is asked only when the run has a cache.
+    /// settings), unless the cache has a valid entry for it: then its
+    /// outputs are restored, the files it read are noted with the
+    /// [`guard`], and its value returned. `reads` is asked only when the
+    /// run has a cache.
     pub fn run<T: Serialize + DeserializeOwned>(
         &self,
         inputs: &[&Path],
@@ -151,15 +151,24 @@ impl Units {
             Reads::Listed(files) => files,
             Reads::Recorded => guard::record().read,
         };
-        // The key holds the unit's own inputs already: no need to hash them twice.
+        // The key holds the unit's own inputs already: no need to hash them
+        // twice, but one that changed while the unit ran is not stored either.
+        let changed = inputs.iter().any(|i| {
+            std::fs::metadata(i)
+                .and_then(|m| m.modified())
+                .map_or(true, |t| t > started)
+        });
         let keyed: Vec<PathBuf> = inputs
             .iter()
             .filter_map(|i| std::fs::canonicalize(i).ok())
             .collect();
         read.retain(|r| std::fs::canonicalize(r).map_or(true, |r| !keyed.contains(&r)));
-        let stored = serde_json::to_value(&done.value)
-            .map_err(anyhow::Error::from)
-            .and_then(|payload| cache.store(&key, &read, &done.wrote, payload, started));
+        let stored = match changed {
+            true => Ok(false),
+            false => serde_json::to_value(&done.value)
+                .map_err(anyhow::Error::from)
+                .and_then(|payload| cache.store(&key, &read, &done.wrote, payload, started)),
+        };
         match stored {
             Ok(true) => {}
             Ok(false) => log!("{label}: not cached: an input changed while it ran"),
