@@ -43,8 +43,8 @@ fi
 
 work="$(mktemp -d)"
 ws="$work/ws"
+# Bazel runs in --batch mode (no server left behind); its output root holds read-only files.
 cleanup() {
-    (cd "$ws" 2>/dev/null && bazel --batch --output_user_root="$work/bazel" clean --expunge >/dev/null 2>&1) || true
     chmod -R u+w "$work" 2>/dev/null || true
     rm -rf "$work"
 }
@@ -118,7 +118,7 @@ PY
 echo "bazel: first build"
 first="$(build)"
 echo "$first"
-bin="$(bazel --batch --output_user_root="$work/bazel" info bazel-bin 2>/dev/null)"
+bin="$ws/bazel-bin"
 check "the first build runs 7 actions" '[ "$(echo "$first" | grep -c Celkit)" = 7 ]'
 for out in a/lint.json a/baked.glb a/preview.png a/ilm_packed.png b/lint.json b/baked.glb b/preview.png; do
     check "$out is built" "[ -s '$bin/$out' ]"
