@@ -24,6 +24,7 @@ use cel_preview::{Model, RenderOptions};
 use cel_profile::Profile;
 
 use crate::chart::scatter::{draw, Scatter};
+use crate::progress::Steps;
 use crate::stats::machine;
 use frames::Spread;
 
@@ -263,28 +264,6 @@ pub fn run(args: AccuracyArgs) -> Result<()> {
     let sizes: &[u32] = if args.quick { &[256] } else { &[512, 1024] };
     let outline_pans = pans(if args.quick { 1 } else { 2 });
     let runs = 3;
-    let (mut outline_rows, mut ss_rows) = (Vec::new(), Vec::new());
-    for scene in &scenes {
-        for &size in sizes {
-            let (rows, references) = outlines::measure(scene, &profile, size, &outline_pans, runs)?;
-            outline_rows.extend(rows);
-            ss_rows.extend(supersampling::measure(
-                scene,
-                &profile,
-                size,
-                &outline_pans,
-                &references,
-                runs,
-            )?);
-            eprintln!(
-                "accuracy: outlines and supersampling, {} at {size}² done ({:.0} s)",
-                scene.name,
-                start.elapsed().as_secs_f64()
-            );
-        }
-    }
-    write_csv(&args.out.join("outlines.csv"), &outline_rows)?;
-    write_csv(&args.out.join("supersampling.csv"), &ss_rows)?;
     let sweep = if args.quick {
         lines::Sweep {
             densities: vec![0.25, 1.0, 4.0],
@@ -302,17 +281,46 @@ pub fn run(args: AccuracyArgs) -> Result<()> {
             runs,
         }
     };
-    let line_rows = lines::measure(&sweep, &profile)?;
+    // Steps: each scene at each size, each line density at each sample
+    // count, the charts, and the stability scenes.
+    let steps = Steps::new(
+        "accuracy",
+        (scenes.len() * sizes.len() + sweep.densities.len() * sweep.samples.len() + 2) as u64,
+    );
+    let (mut outline_rows, mut ss_rows) = (Vec::new(), Vec::new());
+    for scene in &scenes {
+        for &size in sizes {
+            let (rows, references) = outlines::measure(scene, &profile, size, &outline_pans, runs)?;
+            outline_rows.extend(rows);
+            ss_rows.extend(supersampling::measure(
+                scene,
+                &profile,
+                size,
+                &outline_pans,
+                &references,
+                runs,
+            )?);
+            steps.done(&format!(
+                "accuracy: outlines and supersampling, {} at {size}² done ({:.0} s)",
+                scene.name,
+                start.elapsed().as_secs_f64()
+            ));
+        }
+    }
+    write_csv(&args.out.join("outlines.csv"), &outline_rows)?;
+    write_csv(&args.out.join("supersampling.csv"), &ss_rows)?;
+    let line_rows = lines::measure(&sweep, &profile, &steps)?;
     write_csv(&args.out.join("lines.csv"), &line_rows)?;
     for scene in &scenes {
         outline_charts(&args.out, scene.name)?;
     }
     line_charts(&args.out, &sweep.samples)?;
+    steps.done("accuracy: charts drawn");
     stability::run(&args.out)?;
-    eprintln!(
+    steps.done(&format!(
         "accuracy: stability scenes done ({:.0} s)",
         start.elapsed().as_secs_f64()
-    );
+    ));
     let took = start.elapsed().as_secs_f64();
     let about = format!(
         "{}\n{} s for the whole run{}\n",
@@ -321,10 +329,10 @@ pub fn run(args: AccuracyArgs) -> Result<()> {
         if args.quick { " (--quick)" } else { "" }
     );
     std::fs::write(args.out.join("machine.txt"), &about)?;
-    eprintln!(
+    steps.say(&format!(
         "accuracy: wrote {} in {took:.0} s on {}",
         args.out.display(),
         machine()
-    );
+    ));
     Ok(())
 }

@@ -19,7 +19,7 @@ pub const EXIT_FINDINGS: u8 = 1;
 pub const EXIT_CANNOT_RUN: u8 = 2;
 
 pub use crate::global::use_color_stdout;
-pub use crate::walk::collect_inputs;
+pub use crate::walk::{collect_inputs, collect_matching};
 
 /// Runs `job` over `items` on `jobs` threads (0 = one per core), keeping the
 /// input order in the result so output never depends on scheduling.
@@ -118,6 +118,11 @@ pub enum FileStatus {
 /// and returns the exit code: 2 if any file (or a folder walked for files,
 /// [`crate::walk::failures`]) was unreadable, 1 if any failed, else 0.
 pub fn summarise(results: &[(PathBuf, FileStatus)]) -> ExitCode {
+    ExitCode::from(summarise_code(results))
+}
+
+/// [`summarise`], with the exit code as a number.
+pub fn summarise_code(results: &[(PathBuf, FileStatus)]) -> u8 {
     let mut results = results.to_vec();
     for (folder, _) in crate::walk::failures() {
         results.push((folder, FileStatus::Unreadable));
@@ -146,11 +151,18 @@ pub fn summarise(results: &[(PathBuf, FileStatus)]) -> ExitCode {
             info!("  failed: {}", path.display());
         }
     }
-    ExitCode::from(if !unreadable.is_empty() {
+    if !unreadable.is_empty() {
         EXIT_CANNOT_RUN
     } else if !failed.is_empty() {
         EXIT_FINDINGS
     } else {
         EXIT_OK
-    })
+    }
+}
+
+/// `name` as a file, when it names one (a `--profile` or `--preset` may
+/// also be a built-in name): an input every unit of a cached run reads.
+pub fn named_file(name: &str) -> Option<&Path> {
+    let path = Path::new(name);
+    path.is_file().then_some(path)
 }

@@ -58,12 +58,15 @@ struct Registry {
     replaceable: Vec<FileId>,
     /// Outputs claimed so far: the real folder and the file name.
     claimed: Vec<PathBuf>,
+    /// The same outputs as the run named them, in the order claimed.
+    written: Vec<PathBuf>,
 }
 
 static RUN: Mutex<Registry> = Mutex::new(Registry {
     reads: Vec::new(),
     replaceable: Vec::new(),
     claimed: Vec::new(),
+    written: Vec::new(),
 });
 
 fn registry() -> std::sync::MutexGuard<'static, Registry> {
@@ -181,5 +184,50 @@ pub fn claim(path: &Path) -> Result<()> {
     let mut registry = registry();
     let entry = writable(path, &registry)?;
     registry.claimed.push(entry);
+    registry.written.push(path.to_path_buf());
     Ok(())
+}
+
+/// What a run read and wrote, for its depfile and its cache entry.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct Record {
+    /// Every file read, once each (by identity), as first named, minus
+    /// those the run also wrote (a bake in place): the inputs named on the
+    /// command line in their order, then the rest sorted (models of a
+    /// batch load in parallel, so the order they were noted in is not
+    /// the same from run to run).
+    pub read: Vec<PathBuf>,
+    /// Every output written, sorted, with `.bin` files last (a glTF's
+    /// buffers after the `.gltf` a build rule names): outputs of a batch
+    /// are written in parallel.
+    pub written: Vec<PathBuf>,
+}
+
+/// The files this run has read and written so far.
+pub fn record() -> Record {
+    let registry = registry();
+    let written_ids: Vec<FileId> = registry
+        .written
+        .iter()
+        .filter_map(|p| FileId::of(p))
+        .collect();
+    let mut seen = std::collections::BTreeSet::new();
+    let (mut named, mut others) = (Vec::new(), Vec::new());
+    for r in &registry.reads {
+        if written_ids.contains(&r.id) || !seen.insert(&r.id) {
+            continue;
+        }
+        match r.input {
+            true => named.push(r.path.clone()),
+            false => others.push(r.path.clone()),
+        }
+    }
+    others.sort();
+    named.extend(others);
+    let mut written = registry.written.clone();
+    written.sort_by_key(|p| (p.extension().is_some_and(|e| e == "bin"), p.clone()));
+    Record {
+        read: named,
+        written,
+    }
 }

@@ -36,12 +36,15 @@ macro_rules! verbose {
 }
 
 mod batch_outputs;
+mod cache;
 mod checker;
 mod commands;
 mod common;
 mod demo;
+mod depfile;
 mod global;
 mod guard;
+mod invocation;
 mod limits;
 mod models;
 mod progress;
@@ -51,7 +54,7 @@ mod walk;
 
 use std::process::ExitCode;
 
-use clap::{ArgAction, CommandFactory, Parser, Subcommand};
+use clap::{ArgAction, CommandFactory, FromArgMatches, Parser, Subcommand};
 
 /// Tools for cel-shaded (anime-style, Guilty Gear Xrd) 3D game assets.
 // The version flag is declared here rather than by clap, so that
@@ -112,6 +115,8 @@ enum Command {
     Completions(commands::shell::CompletionsArgs),
     /// Print the man page (roff), or write one page per command with --out-dir.
     Man(commands::shell::ManArgs),
+    /// Write a ninja build file that lints, bakes, renders and packs a tree of assets.
+    Ninja(commands::ninja::Args),
 }
 
 /// `celkit lines`: the line commands, and the demo's `lines` stage alone.
@@ -125,9 +130,11 @@ enum LinesCommand {
 }
 
 fn main() -> ExitCode {
-    let mut cli = Cli::parse();
+    let definition = Cli::command();
+    let matches = definition.clone().get_matches();
+    let mut cli = Cli::from_arg_matches(&matches).unwrap_or_else(|e| e.exit());
     let command = match cli.command {
-        _ if cli.version => return finish(version::run(cli.format)),
+        _ if cli.version => return exit_code(version::run(cli.format)),
         Some(command) => command,
         None => Cli::command()
             .error(
@@ -144,7 +151,43 @@ fn main() -> ExitCode {
         cli.global.no_config = true;
     }
     global::init(cli.global);
-    let result = match command {
+    invocation::set(invocation::Invocation::from_matches(&definition, &matches));
+    finish(exit_code(run(command)))
+}
+
+/// The exit code of a run: its own, or 2 with the error on stderr.
+fn exit_code(result: anyhow::Result<ExitCode>) -> ExitCode {
+    match result {
+        Ok(code) => code,
+        Err(error) => {
+            log!("celkit: error: {error:#}");
+            ExitCode::from(common::EXIT_CANNOT_RUN)
+        }
+    }
+}
+
+/// Writes the depfile of a run that finished (exit 0 or 1), removes a
+/// stale one otherwise, and gives the exit code.
+fn finish(code: ExitCode) -> ExitCode {
+    let Some(path) = &invocation::current().depfile else {
+        return code;
+    };
+    if code == ExitCode::from(common::EXIT_CANNOT_RUN) {
+        depfile::remove_stale(path);
+        return code;
+    }
+    match depfile::write(path) {
+        Ok(()) => code,
+        Err(error) => {
+            log!("celkit: error: {error:#}");
+            depfile::remove_stale(path);
+            ExitCode::from(common::EXIT_CANNOT_RUN)
+        }
+    }
+}
+
+fn run(command: Command) -> anyhow::Result<ExitCode> {
+    match command {
         Command::Demo(args) => demo::run(args),
         Command::Info(args) => commands::info::run(args),
         Command::Lint(args) => commands::lint::run(args),
@@ -160,17 +203,6 @@ fn main() -> ExitCode {
         Command::Config(args) => commands::config::run(args),
         Command::Completions(args) => commands::shell::completions::<Cli>(args),
         Command::Man(args) => commands::shell::man::<Cli>(args),
-    };
-    finish(result)
-}
-
-/// The exit code of a run: its own, or 2 with the error on stderr.
-fn finish(result: anyhow::Result<ExitCode>) -> ExitCode {
-    match result {
-        Ok(code) => code,
-        Err(error) => {
-            log!("celkit: error: {error:#}");
-            ExitCode::from(common::EXIT_CANNOT_RUN)
-        }
+        Command::Ninja(args) => commands::ninja::run(args),
     }
 }

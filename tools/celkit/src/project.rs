@@ -208,6 +208,15 @@ impl Profiles {
         self.resolve(settings()?.profile.or_flag(self.flag.clone()))
     }
 
+    /// Every profile file the run has read (not the built-in ones),
+    /// sorted: inputs of every unit of a cached run.
+    pub fn files(&self) -> Vec<PathBuf> {
+        let loaded = self.loaded.lock().unwrap_or_else(|e| e.into_inner());
+        let mut files: Vec<PathBuf> = loaded.keys().filter(|p| p.is_file()).cloned().collect();
+        files.sort();
+        files
+    }
+
     fn resolve(&self, setting: Sourced<String>) -> Result<Arc<Profile>> {
         let path = match Profile::builtin(&setting.value) {
             Some(_) => PathBuf::from(&setting.value),

@@ -30,21 +30,12 @@ pub fn failures() -> Vec<(PathBuf, String)> {
 /// (the same file by identity, however it is spelled) is dropped after its
 /// first appearance.
 pub fn collect_inputs(paths: &[PathBuf], extensions: &[&str]) -> Result<Vec<PathBuf>> {
-    let config = crate::project::config()?;
-    let mut found = Vec::new();
-    for path in paths {
-        if path.is_dir() {
-            walk(path, extensions, config, &mut found);
-        } else {
-            found.push(path.clone());
-        }
-    }
-    // A path that does not resolve (it will be reported unreadable) is known by its text.
-    let mut seen = std::collections::HashSet::new();
-    let files: Vec<PathBuf> = found
-        .into_iter()
-        .filter(|p| seen.insert(std::fs::canonicalize(p).unwrap_or_else(|_| p.clone())))
-        .collect();
+    let has_extension = |path: &Path| {
+        path.extension()
+            .and_then(|e| e.to_str())
+            .is_some_and(|e| extensions.contains(&e.to_ascii_lowercase().as_str()))
+    };
+    let files = collect_matching(paths, &has_extension)?;
     if files.is_empty() {
         bail!(
             "no input files (looked for .{} files)",
@@ -54,7 +45,26 @@ pub fn collect_inputs(paths: &[PathBuf], extensions: &[&str]) -> Result<Vec<Path
     Ok(files)
 }
 
-fn walk(dir: &Path, extensions: &[&str], config: Option<&Config>, out: &mut Vec<PathBuf>) {
+/// [`collect_inputs`] for the files that `keep` takes, which may be none.
+pub fn collect_matching(paths: &[PathBuf], keep: &dyn Fn(&Path) -> bool) -> Result<Vec<PathBuf>> {
+    let config = crate::project::config()?;
+    let mut found = Vec::new();
+    for path in paths {
+        if path.is_dir() {
+            walk(path, keep, config, &mut found);
+        } else {
+            found.push(path.clone());
+        }
+    }
+    // A path that does not resolve (it will be reported unreadable) is known by its text.
+    let mut seen = std::collections::HashSet::new();
+    Ok(found
+        .into_iter()
+        .filter(|p| seen.insert(std::fs::canonicalize(p).unwrap_or_else(|_| p.clone())))
+        .collect())
+}
+
+fn walk(dir: &Path, keep: &dyn Fn(&Path) -> bool, config: Option<&Config>, out: &mut Vec<PathBuf>) {
     let (no_ignore, hidden, follow) = global::walk_flags();
     let mut builder = ignore::WalkBuilder::new(dir);
     builder
@@ -73,11 +83,7 @@ fn walk(dir: &Path, extensions: &[&str], config: Option<&Config>, out: &mut Vec<
             }
         };
         let path = entry.path();
-        let wanted = path
-            .extension()
-            .and_then(|e| e.to_str())
-            .is_some_and(|e| extensions.contains(&e.to_ascii_lowercase().as_str()));
-        if entry.depth() == 0 || !wanted || path.is_dir() {
+        if entry.depth() == 0 || path.is_dir() || !keep(path) {
             continue;
         }
         if config.is_some_and(|c| !c.takes(path)) {

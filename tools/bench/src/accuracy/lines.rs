@@ -34,6 +34,7 @@ use super::matched_flicker::Table;
 use super::Row;
 use crate::lines::curves::{reference, TestCurve};
 use crate::lines::metrics;
+use crate::progress::Steps;
 
 /// Screen size in pixels.
 pub const SCREEN: u32 = 160;
@@ -403,7 +404,7 @@ fn measure_drawn(
 }
 
 /// Every method at every density and sample count: rows of the CSV.
-pub fn measure(sweep: &Sweep, profile: &Profile) -> Result<Vec<Row>> {
+pub fn measure(sweep: &Sweep, profile: &Profile, steps: &Steps) -> Result<Vec<Row>> {
     let mut rows = Vec::new();
     for &density in &sweep.densities {
         let strips: Vec<Drawn> = sweep
@@ -481,7 +482,9 @@ pub fn measure(sweep: &Sweep, profile: &Profile) -> Result<Vec<Row>> {
                     });
                 }
             }
-            eprintln!("accuracy: lines at {density} px/texel, {samples} spp done");
+            steps.done(&format!(
+                "accuracy: lines at {density} px/texel, {samples} spp done"
+            ));
         }
     }
     Ok(rows)

@@ -8,6 +8,8 @@ use anyhow::{anyhow, bail, Result};
 use cel_profile::{Channel, Profile};
 use cel_scene::{AttributeEdit, Scene};
 
+use crate::cache::{whole_run, Replay};
+use crate::invocation::BuildArgs;
 use crate::limits::MemoryArg;
 use crate::project::Profiles;
 use crate::{common, models};
@@ -34,6 +36,8 @@ pub struct InOut {
     root: models::RootArg,
     #[command(flatten)]
     memory: MemoryArg,
+    #[command(flatten)]
+    build: BuildArgs,
 }
 
 impl InOut {
@@ -48,14 +52,15 @@ impl InOut {
         Ok(out)
     }
 
-    /// Under `--format json`, prints the summary of bake `kind` on stdout.
-    fn summarise(&self, kind: &str, baked: &Baked) -> Result<()> {
+    /// What the bake `kind` prints on stdout: under `--format json` its
+    /// summary, else nothing.
+    fn summary(&self, kind: &str, baked: &Baked) -> Result<String> {
         if self.format != "json" {
-            return Ok(());
+            return Ok(String::new());
         }
         let mut text = serde_json::to_string_pretty(&baked.json(kind, &self.input))?;
         text.push('\n');
-        common::emit(None, &text)
+        Ok(text)
     }
 
     fn loader(&self) -> Result<models::ModelLoader> {
@@ -149,34 +154,48 @@ fn save(scene: &Scene, edits: &[AttributeEdit], out: &Path, edited: Vec<Edited>)
     })
 }
 
-/// Runs the command.
+/// Runs the command: one unit of the cache, the whole bake.
 pub fn run(cmd: Command) -> Result<ExitCode> {
+    let (io, profile) = match &cmd {
+        Command::OutlineNormals { io, profile } => (io, profile.as_deref()),
+        Command::FixSrgb { io, .. } => (io, None),
+    };
+    let shared: Vec<&Path> = profile.and_then(common::named_file).into_iter().collect();
+    whole_run(&[&io.input], &shared, || bake(&cmd))
+}
+
+/// Bakes, saying what it did in the lines of its replay.
+fn bake(cmd: &Command) -> Result<Replay> {
+    let mut said = Replay::default();
     match cmd {
         Command::OutlineNormals { io, profile: name } => {
             let profile = Profiles::new(name.as_deref())?.for_file(&io.input)?;
             let out = io.output()?;
             let baked = outline_normals(&io.loader()?, &io.input, &out, &profile)?;
-            info!(
+            said.notes.push(format!(
                 "celkit: wrote _OUTLINE_NORMAL on {} primitive(s) to {}",
                 baked.edited.len(),
                 out.display()
-            );
-            io.summarise("outline-normals", &baked)?;
+            ));
+            said.stdout = io.summary("outline-normals", &baked)?;
         }
         Command::FixSrgb { io, channels } => {
             let out = io.output()?;
             let baked = fix_srgb(&io.loader()?, &io.input, &out, channels.as_deref())?;
             if baked.edited.is_empty() {
-                info!(
+                said.notes.push(format!(
                     "celkit: nothing to convert; wrote {} unchanged",
                     out.display()
-                );
+                ));
             }
-            for line in baked.lines() {
-                info!("celkit: converted {line}");
-            }
-            io.summarise("fix-srgb", &baked)?;
+            said.notes.extend(
+                baked
+                    .lines()
+                    .into_iter()
+                    .map(|line| format!("celkit: converted {line}")),
+            );
+            said.stdout = io.summary("fix-srgb", &baked)?;
         }
     }
-    Ok(ExitCode::SUCCESS)
+    Ok(said)
 }

@@ -3,14 +3,18 @@
 //! their base/ilm/SSS textures, the model's own light, extensions — as text
 //! or JSON.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::Result;
 use cel_scene::{CelTexture, ImageSource, Scene, TextureRef};
 use serde_json::{json, Value};
 
-use crate::common::{collect_inputs, emit, run_parallel, summarise, FileStatus};
+use crate::cache::{Done, Reads, Units};
+use crate::common::{
+    collect_inputs, emit, refuse_outputs_over, run_parallel, summarise, FileStatus,
+};
+use crate::invocation::BuildArgs;
 use crate::limits::MemoryArg;
 use crate::models::{ModelLoader, RootArg};
 
@@ -38,10 +42,15 @@ pub struct Args {
     /// Files read at once (0 = one per core).
     #[arg(long, short = 'j', default_value_t = 0)]
     jobs: usize,
+    /// Write the description here instead of stdout.
+    #[arg(short = 'o', long = "output", value_name = "FILE")]
+    output: Option<PathBuf>,
     #[command(flatten)]
     root: RootArg,
     #[command(flatten)]
     memory: MemoryArg,
+    #[command(flatten)]
+    build: BuildArgs,
 }
 
 fn image_label(scene: &Scene, image: usize) -> String {
@@ -336,16 +345,32 @@ pub fn human(d: &Value) -> String {
 pub fn run(args: Args) -> Result<ExitCode> {
     let loader = ModelLoader::new(&args.root, &args.paths)?.with_memory(args.memory);
     let files = collect_inputs(&args.paths, &["gltf", "glb"])?;
+    let inputs: Vec<&Path> = files.iter().map(PathBuf::as_path).collect();
+    refuse_outputs_over(
+        &inputs,
+        &args.output.as_deref().into_iter().collect::<Vec<_>>(),
+        false,
+    )?;
+    let units = Units::new(&["paths", "output", "format"], &[])?;
     let progress = crate::progress::Progress::new("info", files.len());
     let results = run_parallel(&files, args.jobs, |path: &PathBuf| {
-        let described = loader
-            .load(path)
-            .map(|scene| describe(&scene))
-            .map_err(|e| e.to_string());
+        let described = units.run(
+            &[path],
+            &[],
+            || Reads::Listed(loader.files_of(path)),
+            || {
+                let scene = loader.load(path)?;
+                Ok(Done {
+                    value: describe(&scene),
+                    wrote: Vec::new(),
+                })
+            },
+        );
         progress.tick();
-        described
+        described.map(|done| done.value).map_err(|e| e.to_string())
     });
     progress.finish();
+    units.finish();
     let mut statuses = Vec::new();
     let mut entries = Vec::new();
     let mut text = String::new();
@@ -373,6 +398,6 @@ pub fn run(args: Args) -> Result<ExitCode> {
         text = serde_json::to_string_pretty(&document(entries))?;
         text.push('\n');
     }
-    emit(None, &text)?;
+    emit(args.output.as_deref(), &text)?;
     Ok(summarise(&statuses))
 }

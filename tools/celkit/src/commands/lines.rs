@@ -2,7 +2,8 @@
 //! patches that carry them (`strip`), and the check of a UV layout against
 //! its line texture (`check`).
 
-use crate::checker::ReportArgs;
+use crate::cache::{whole_run, Done, Replay};
+use crate::checker::{Caching, ReportArgs};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -13,6 +14,7 @@ use cel_profile::{Channel, Profile};
 use cel_report::FilterOptions;
 use cel_scene::AssetRoot;
 
+use crate::invocation::BuildArgs;
 use crate::project::Profiles;
 use crate::{common, guard, models};
 
@@ -60,6 +62,8 @@ pub struct TextureArgs {
     /// Allow the output to replace an input.
     #[arg(long)]
     overwrite: bool,
+    #[command(flatten)]
+    build: BuildArgs,
 }
 
 /// `celkit lines strip` arguments.
@@ -84,6 +88,8 @@ pub struct StripArgs {
     /// working directory when the curve file lies inside it, else its folder).
     #[command(flatten)]
     root: models::RootArg,
+    #[command(flatten)]
+    build: BuildArgs,
 }
 
 /// `celkit lines check` arguments.
@@ -136,23 +142,26 @@ pub(crate) fn generate_file(spec: &Path) -> Result<LineMask> {
 
 fn texture(args: TextureArgs) -> Result<ExitCode> {
     common::refuse_outputs_over(&[&args.spec], &[&args.output], args.overwrite)?;
-    let mask = generate_file(&args.spec)?;
-    let short = cel_ink::off_axis_texels(&mask.runs());
-    if let Some([x, y]) = short.first() {
-        log!(
-            "celkit: warning: {} ink texel(s) are on runs shorter than {} texels (first at ({x}, {y})); they will show as squares when magnified",
-            short.len(),
-            cel_ink::MIN_RUN
-        );
-    }
-    common::write_atomic(&args.output, &mask.png_bytes())?;
-    info!(
-        "wrote {} ({}×{})",
-        args.output.display(),
-        mask.width,
-        mask.height
-    );
-    Ok(ExitCode::SUCCESS)
+    whole_run(&[&args.spec], &[], || {
+        let mask = generate_file(&args.spec)?;
+        let mut said = Replay::default();
+        let short = cel_ink::off_axis_texels(&mask.runs());
+        if let Some([x, y]) = short.first() {
+            said.warnings.push(format!(
+                "celkit: warning: {} ink texel(s) are on runs shorter than {} texels (first at ({x}, {y})); they will show as squares when magnified",
+                short.len(),
+                cel_ink::MIN_RUN
+            ));
+        }
+        common::write_atomic(&args.output, &mask.png_bytes())?;
+        said.notes.push(format!(
+            "wrote {} ({}×{})",
+            args.output.display(),
+            mask.width,
+            mask.height
+        ));
+        Ok(said)
+    })
 }
 
 /// Builds the strips of the curve file at `curves` and writes them to
@@ -181,8 +190,26 @@ fn strip(args: StripArgs) -> Result<ExitCode> {
     common::refuse_outputs_over(&[&args.curves], &[&args.output], args.overwrite)?;
     let profile = Profiles::new(args.profile.as_deref())?.for_file(&args.curves)?;
     let root = models::ModelLoader::new(&args.root, &[])?.root_for(&args.curves);
-    let built = build_strips(&args.curves, &args.output, &profile, &root)?;
-    let text = if args.format == "json" {
+    let shared: Vec<&Path> = args
+        .profile
+        .as_deref()
+        .and_then(common::named_file)
+        .into_iter()
+        .collect();
+    whole_run(&[&args.curves], &shared, || {
+        Ok(Replay {
+            stdout: strip_summary(
+                &args,
+                &build_strips(&args.curves, &args.output, &profile, &root)?,
+            )?,
+            ..Replay::default()
+        })
+    })
+}
+
+/// What `lines strip` prints: the meshes it built, as text or JSON.
+fn strip_summary(args: &StripArgs, built: &cel_lines::curves_file::Built) -> Result<String> {
+    Ok(if args.format == "json" {
         let mut t = serde_json::to_string_pretty(&serde_json::json!({
             "schemaVersion": cel_report::SCHEMA_VERSION,
             "output": args.output.display().to_string(),
@@ -205,9 +232,7 @@ fn strip(args: StripArgs) -> Result<ExitCode> {
             ));
         }
         t
-    };
-    common::emit(None, &text)?;
-    Ok(ExitCode::SUCCESS)
+    })
 }
 
 /// Checks the file at `path` and applies the user's filter to its report.
@@ -276,18 +301,30 @@ fn check(args: CheckArgs) -> Result<ExitCode> {
     if let Some(out) = &args.overlay {
         guard::check_output(out)?;
     }
-    report.run_batch(
-        "lines check",
-        &files,
-        RULES,
-        |path, filter| check_file(&loader, path, &*profiles.for_file(path)?, &options, filter),
-        |_, checked| {
-            if let Some(out) = &args.overlay {
-                if write_overlay(out, &checked)? {
-                    info!("wrote {}", out.display());
-                }
+    let profile_files = profiles.files();
+    let caching = Caching {
+        shared: profile_files
+            .iter()
+            .map(PathBuf::as_path)
+            .chain(args.texture.as_deref())
+            .collect(),
+        reads: &|path| loader.files_of(path),
+        writes: &|_| args.overlay.iter().cloned().collect(),
+    };
+    // `--overlay` takes one input, so writing it from the check keeps the
+    // order of outputs.
+    report.run_batch("lines check", &files, RULES, caching, |path, filter| {
+        let checked = check_file(&loader, path, &*profiles.for_file(path)?, &options, filter)?;
+        let mut wrote = Vec::new();
+        if let Some(out) = &args.overlay {
+            if write_overlay(out, &checked)? {
+                info!("wrote {}", out.display());
+                wrote.push(out.clone());
             }
-            Ok(checked.report)
-        },
-    )
+        }
+        Ok(Done {
+            value: checked.report,
+            wrote,
+        })
+    })
 }

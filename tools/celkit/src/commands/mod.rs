@@ -7,6 +7,7 @@ pub mod config;
 pub mod info;
 pub mod lines;
 pub mod lint;
+pub mod ninja;
 pub mod render;
 pub mod report;
 pub mod shell;

@@ -5,6 +5,7 @@
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::sync::atomic::{AtomicU64, Ordering};
 
 use anyhow::{anyhow, bail, Context, Result};
 use cel_config::{RenderSettings, Source, Sourced};
@@ -21,8 +22,10 @@ mod flags;
 use flags::{DebugFlag, LineFilterFlag, OutlineFlag, ViewFlag};
 
 use crate::batch_outputs::mirrored_outputs;
+use crate::cache::{Done, Reads, Units};
 use crate::common::{collect_inputs, refuse_outputs_over, summarise, write_atomic, FileStatus};
 use crate::guard;
+use crate::invocation::BuildArgs;
 use crate::limits::MemoryArg;
 use crate::models::{ModelLoader, RootArg};
 use crate::progress::Progress;
@@ -110,6 +113,8 @@ pub struct Args {
     root: RootArg,
     #[command(flatten)]
     memory: MemoryArg,
+    #[command(flatten)]
+    build: BuildArgs,
 }
 
 fn numbers(by: &str, text: &str, counts: &[usize]) -> Result<Vec<f32>> {
@@ -464,9 +469,20 @@ pub fn run(args: Args) -> Result<ExitCode> {
         || args.sheet.is_some_and(|n| n > 1)
         || per_model.iter().any(|(o, _)| o.ssaa >= 16);
     let progress = Progress::of("render", rows, "rows", long);
-    let rows_done = |n: u32| progress.add(u64::from(n));
+    let profile_files = profiles.files();
+    let shared: Vec<&Path> = profile_files
+        .iter()
+        .map(PathBuf::as_path)
+        .chain(args.findings.as_deref())
+        .collect();
+    let units = Units::new(&["paths", "output"], &shared)?;
     let mut results = Vec::new();
     for ((input, output), (options, profile)) in inputs.iter().zip(&outputs).zip(&per_model) {
+        let model_rows = AtomicU64::new(0);
+        let rows_done = |n: u32| {
+            model_rows.fetch_add(u64::from(n), Ordering::Relaxed);
+            progress.add(u64::from(n));
+        };
         let frames = Frames {
             options,
             views: &views,
@@ -474,22 +490,36 @@ pub fn run(args: Args) -> Result<ExitCode> {
             light_given: args.light.is_some(),
             rows_done: &rows_done,
         };
-        let outcome = pool.install(|| {
-            render_one(
-                &loader.load(input)?,
-                output,
-                profile,
-                &frames,
-                match (&args.findings, args.lint) {
-                    (Some(report), _) => Findings::Report(report),
-                    (None, true) => Findings::Lint,
-                    (None, false) => Findings::None,
-                },
-            )
-        });
+        let pngs: Vec<String> = targets(output, &views)
+            .iter()
+            .map(|p| p.display().to_string())
+            .collect();
+        let outcome = units.run(
+            &[input],
+            &pngs,
+            || Reads::Listed(loader.files_of(input)),
+            || {
+                let wrote = pool.install(|| {
+                    render_one(
+                        &loader.load(input)?,
+                        output,
+                        profile,
+                        &frames,
+                        match (&args.findings, args.lint) {
+                            (Some(report), _) => Findings::Report(report),
+                            (None, true) => Findings::Lint,
+                            (None, false) => Findings::None,
+                        },
+                    )
+                })?;
+                Ok(Done { value: (), wrote })
+            },
+        );
+        // A model restored from the cache (or one that failed) counts whole.
+        progress.add(frames_of(options).saturating_sub(model_rows.load(Ordering::Relaxed)));
         match outcome {
-            Ok(files) => {
-                for f in files {
+            Ok(done) => {
+                for f in done.wrote {
                     info!("{}: wrote {}", input.display(), f.display());
                 }
                 results.push((input.clone(), FileStatus::Ok));
@@ -501,5 +531,6 @@ pub fn run(args: Args) -> Result<ExitCode> {
         }
     }
     progress.finish();
+    units.finish();
     Ok(summarise(&results))
 }

@@ -9,13 +9,16 @@ mod pictures;
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::sync::Arc;
 
 use anyhow::Result;
 use cel_profile::Profile;
 use cel_report::html::{page, ModelPage};
 use cel_report::{FilterOptions, Rule};
 
+use crate::cache::{whole_run, Replay};
 use crate::common::{self, FileStatus};
+use crate::invocation::BuildArgs;
 use crate::progress::Progress;
 use crate::project::{self, Profiles, RuleArgs};
 use crate::{guard, models};
@@ -64,6 +67,8 @@ pub struct Args {
     jobs: usize,
     #[command(flatten)]
     root: models::RootArg,
+    #[command(flatten)]
+    build: BuildArgs,
 }
 
 /// The rules of all three checkers, for the filters and the explanations.
@@ -140,16 +145,31 @@ pub fn run(args: Args) -> Result<ExitCode> {
     common::refuse_outputs_over(&inputs, &[&args.output], false)?;
     loader.note_files_of(&files);
     guard::check_output(&args.output)?;
+    // The page is one output of every model: the whole run is one unit.
+    let shared = profiles.files();
+    let shared: Vec<&Path> = shared.iter().map(PathBuf::as_path).collect();
+    whole_run(&inputs, &shared, || {
+        write_report(&args, &loader, &files, &per_model)
+    })
+}
+
+/// Each model's path, profile, findings filter, `--deny warnings` and picture sizes.
+type PerModel<'a> = (&'a PathBuf, Arc<Profile>, FilterOptions, bool, PictureSizes);
+
+/// Checks and pictures every model and writes the page.
+fn write_report(
+    args: &Args,
+    loader: &models::ModelLoader,
+    files: &[PathBuf],
+    per_model: &[PerModel],
+) -> Result<Replay> {
     let progress = Progress::new("report", files.len());
-    let results = common::run_parallel(
-        &per_model,
-        args.jobs,
-        |(path, profile, filter, _, sizes)| {
-            let result = report_model(&loader, path, profile, filter, sizes);
+    let results =
+        common::run_parallel(per_model, args.jobs, |(path, profile, filter, _, sizes)| {
+            let result = report_model(loader, path, profile, filter, sizes);
             progress.tick();
             result
-        },
-    );
+        });
     progress.finish();
     let statuses: Vec<(PathBuf, FileStatus)> = per_model
         .iter()
@@ -176,7 +196,10 @@ pub fn run(args: Args) -> Result<ExitCode> {
             (path.to_path_buf(), status)
         })
         .collect();
-    common::write_atomic(&args.output, render_page(&files, results).as_bytes())?;
-    info!("wrote {}", args.output.display());
-    Ok(common::summarise(&statuses))
+    common::write_atomic(&args.output, render_page(files, results).as_bytes())?;
+    Ok(Replay {
+        notes: vec![format!("wrote {}", args.output.display())],
+        exit: common::summarise_code(&statuses),
+        ..Replay::default()
+    })
 }

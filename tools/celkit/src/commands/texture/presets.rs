@@ -106,6 +106,15 @@ impl Presets {
         Ok(preset)
     }
 
+    /// Every preset file the run has read (not the built-in ones), sorted:
+    /// inputs of every unit of a cached run.
+    pub fn files(&self) -> Vec<PathBuf> {
+        let loaded = self.loaded.lock().unwrap_or_else(|e| e.into_inner());
+        let mut files: Vec<PathBuf> = loaded.keys().filter(|p| p.is_file()).cloned().collect();
+        files.sort();
+        files
+    }
+
     /// The file `--preset`'s preset was read from, if it was one (pack notes it as an input).
     pub fn file_of(&self, preset: &Arc<Preset>) -> Option<PathBuf> {
         let loaded = self.loaded.lock().unwrap_or_else(|e| e.into_inner());

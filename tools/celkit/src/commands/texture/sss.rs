@@ -9,7 +9,9 @@ use cel_report::render::{render, Format};
 use cel_texpack::check::render_overlay;
 use cel_texpack::{derive_sss, parse_hex_colour, read_image, Compression, SSS_RULES};
 
+use crate::cache::{whole_run, Replay};
 use crate::common;
+use crate::invocation::BuildArgs;
 use crate::limits::MemoryArg;
 
 /// `celkit sss` subcommands.
@@ -53,6 +55,8 @@ pub struct DeriveArgs {
     overwrite: bool,
     #[command(flatten)]
     memory: MemoryArg,
+    #[command(flatten)]
+    build: BuildArgs,
 }
 
 /// `celkit sss`.
@@ -74,17 +78,24 @@ fn derive(args: DeriveArgs) -> Result<ExitCode> {
         .chain(args.overlay.as_deref())
         .collect();
     common::refuse_outputs_over(&inputs, &outputs, args.overwrite)?;
+    whole_run(&inputs, &[], || derive_files(&args, ambient))
+}
+
+/// Derives and writes the texture (and overlay); what it prints is the replay.
+fn derive_files(args: &DeriveArgs, ambient: [f32; 3]) -> Result<Replay> {
+    let inputs = [args.base.as_path(), args.shadow.as_path()];
+    let mut said = Vec::new();
     let base = read_image(&args.base, args.memory.read_limits()).map_err(|e| anyhow!(e))?;
     let shadow = read_image(&args.shadow, args.memory.read_limits()).map_err(|e| anyhow!(e))?;
     let uri = args.output.display().to_string();
     let result =
         derive_sss(&base.raster, &shadow.raster, ambient, inputs, &uri).map_err(|e| anyhow!(e))?;
     super::write_png(&args.output, &result.pixels, Compression::default())?;
-    info!("celkit: wrote {}", args.output.display());
+    said.push(format!("celkit: wrote {}", args.output.display()));
     if let Some(overlay) = &args.overlay {
         let pixels = render_overlay(&design_rgb8(&shadow.raster), &result.marks);
         super::write_png(overlay, &pixels, Compression::default())?;
-        info!("celkit: wrote {}", overlay.display());
+        said.push(format!("celkit: wrote {}", overlay.display()));
     }
     let reports = [result.report];
     let text = render(
@@ -92,16 +103,20 @@ fn derive(args: DeriveArgs) -> Result<ExitCode> {
         &reports,
         SSS_RULES,
         "celkit sss derive",
-        common::use_color_stdout(),
+        // Kept in a cache entry, the text is replayed to any stdout: no colour.
+        common::use_color_stdout() && crate::invocation::cache_dir().is_none(),
     );
-    if !reports[0].findings.is_empty() || args.format != Format::Human {
-        common::emit(None, &text)?;
-    }
-    Ok(ExitCode::from(if reports[0].fails(false) {
-        common::EXIT_FINDINGS
-    } else {
-        common::EXIT_OK
-    }))
+    let printed = !reports[0].findings.is_empty() || args.format != Format::Human;
+    Ok(Replay {
+        stdout: if printed { text } else { String::new() },
+        warnings: Vec::new(),
+        notes: said,
+        exit: if reports[0].fails(false) {
+            common::EXIT_FINDINGS
+        } else {
+            common::EXIT_OK
+        },
+    })
 }
 
 /// The design as 8-bit RGB triples, the overlay's background.

@@ -2,7 +2,8 @@
 //! shadow-threshold shares, Motomura line faults) in the lint's formats,
 //! with an optional overlay picture of where.
 
-use crate::checker::ReportArgs;
+use crate::cache::Done;
+use crate::checker::{reads_itself, Caching, ReportArgs};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -107,15 +108,28 @@ pub fn texcheck(args: TexcheckArgs) -> Result<ExitCode> {
         let i = files.iter().position(|f| f == path)?;
         overlays[i].as_deref()
     };
-    report.run_batch(
-        "texcheck",
-        &files,
-        RULES,
-        |path, filter| {
-            let limits = report.memory.read_limits();
-            let (preset, profile) = (presets.for_file(path)?, profiles.for_file(path)?);
-            check_file(path, &preset, &profile, filter, overlay_for(path), limits)
+    let shared: Vec<PathBuf> = presets
+        .files()
+        .into_iter()
+        .chain(profiles.files())
+        .collect();
+    let caching = Caching {
+        shared: shared.iter().map(PathBuf::as_path).collect(),
+        reads: &reads_itself,
+        writes: &|path| {
+            overlay_for(path)
+                .map(Path::to_path_buf)
+                .into_iter()
+                .collect()
         },
-        |_, report| Ok(report),
-    )
+    };
+    report.run_batch("texcheck", &files, RULES, caching, |path, filter| {
+        let limits = report.memory.read_limits();
+        let (preset, profile) = (presets.for_file(path)?, profiles.for_file(path)?);
+        let overlay = overlay_for(path);
+        Ok(Done {
+            value: check_file(path, &preset, &profile, filter, overlay, limits)?,
+            wrote: overlay.map(Path::to_path_buf).into_iter().collect(),
+        })
+    })
 }

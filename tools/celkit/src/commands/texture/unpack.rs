@@ -10,8 +10,10 @@ use cel_texpack::{read_image, unpack as split, Compression, Depth, Preset, ReadL
 use super::presets::Presets;
 use super::IMAGE_EXTENSIONS;
 use crate::batch_outputs;
+use crate::cache::{Done, Reads, Units};
 use crate::common::{self, FileStatus};
 use crate::guard;
+use crate::invocation::BuildArgs;
 use crate::limits::MemoryArg;
 
 /// `celkit unpack` arguments.
@@ -49,6 +51,8 @@ pub struct UnpackArgs {
     overwrite: bool,
     #[command(flatten)]
     memory: MemoryArg,
+    #[command(flatten)]
+    build: BuildArgs,
 }
 
 /// `celkit unpack`.
@@ -67,16 +71,32 @@ pub fn unpack(args: UnpackArgs) -> Result<ExitCode> {
         vec![args.output.clone()]
     };
     let jobs: Vec<(&PathBuf, &PathBuf)> = files.iter().zip(&dirs).collect();
+    let preset_files = presets.files();
+    let units = Units::new(
+        &["paths", "output"],
+        &preset_files
+            .iter()
+            .map(PathBuf::as_path)
+            .collect::<Vec<_>>(),
+    )?;
     let progress = crate::progress::Progress::new("unpack", files.len());
     let results = common::run_parallel(&jobs, args.jobs, |(path, dir)| {
         let limits = args.memory.read_limits();
-        let result = presets.for_file(path).and_then(|preset| {
-            unpack_file(path, dir, &preset, args.depth, args.compression, limits)
-        });
+        let result = units.run(
+            &[path],
+            &[dir.display().to_string()],
+            || Reads::Listed(vec![path.to_path_buf()]),
+            || {
+                let preset = presets.for_file(path)?;
+                let wrote = unpack_file(path, dir, &preset, args.depth, args.compression, limits)?;
+                Ok(Done { value: (), wrote })
+            },
+        );
         progress.tick();
-        result
+        result.map(|done| done.wrote)
     });
     progress.finish();
+    units.finish();
     let mut statuses = Vec::new();
     for (path, result) in files.iter().zip(results) {
         match result {
