@@ -88,13 +88,16 @@ shift
 
 def _celkit(ctx, mnemonic, arguments, inputs, outputs, findings_fail = True, rooted = False):
     """Runs celkit with `arguments`: exit 1 (findings) passes unless
-    `findings_fail`; with `rooted`, under the asset root of `inputs`."""
+    `findings_fail`; with `rooted`, under the asset root of `inputs`.
+    No celkit.toml is read (`--no-config`): one found above the execroot
+    would be an input Bazel does not know of; the rules' attributes carry
+    the settings instead."""
     run = '"$@" --root "$root"' if rooted else '"$@"'
     command = (_ROOTED if rooted else "") + (run if findings_fail else run + '; s=$?; [ "$s" -le 1 ]')
     files = [f.path for f in inputs] + ["--"] if rooted else []
     ctx.actions.run_shell(
         command = command,
-        arguments = files + [ctx.executable.celkit.path] + arguments,
+        arguments = files + [ctx.executable.celkit.path] + arguments + ["--no-config"],
         inputs = inputs,
         outputs = outputs,
         tools = [ctx.executable.celkit],

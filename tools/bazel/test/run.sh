@@ -53,6 +53,9 @@ trap cleanup EXIT
 # The workspace: no external repository, celkit as a checked-in tool.
 mkdir -p "$ws/tools/bazel"
 : >"$ws/WORKSPACE"
+# A celkit.toml celkit refuses (an unknown key): an action that read it would fail, so the build
+# passing shows the actions read no config (they pass --no-config).
+echo 'not_a_celkit_key = 1' >"$ws/celkit.toml"
 cp "$root/tools/bazel/celkit.bzl" "$ws/tools/bazel/"
 cp "$celkit" "$ws/tools/bazel/celkit"
 echo 'exports_files(["celkit"])' >"$ws/tools/bazel/BUILD"
