@@ -178,9 +178,35 @@ impl<'a> Shading<'a> {
             let c = self.material(item).outline_color;
             return Some([c[0], c[1], c[2]]);
         }
+        if let Some(view) = self.frame.options.debug {
+            return self.fixed_debug_colour(view, triangle, item, self.uniform_of(id)?);
+        }
         let colours = self.plain[item]?;
         self.uniform_of(id)
             .map(|lit| colours[if lit { 0 } else { 1 }])
+    }
+
+    /// [`Shading::fixed`] of a model triangle in debug view `view` whose
+    /// samples all take the lit answer `lit`: the views painted by the lit
+    /// test alone (`lit`, and `findings` on a triangle with no marked
+    /// corner) take one colour, as [`Shading::debug_colour`] gives it.
+    fn fixed_debug_colour(
+        &self,
+        view: DebugView,
+        triangle: &ScreenTriangle,
+        item: usize,
+        lit: bool,
+    ) -> Option<[f32; 3]> {
+        match view {
+            DebugView::LitMask => Some(if lit { LIT_COLOUR } else { SHADOW_COLOUR }),
+            DebugView::Findings => match &self.frame.model.marks {
+                // No marked corner: a mark weight of 0, no place.
+                Some(m) => (self.corners(triangle).iter().all(|&i| m.vertex[i] == 0))
+                    .then(|| finding_colour(lit, m.item[item], false)),
+                None => Some(finding_colour(lit, 0, false)),
+            },
+            _ => None,
+        }
     }
 
     /// The corners of the model triangle `triangle` was set up from.
@@ -196,7 +222,11 @@ impl<'a> Shading<'a> {
         let profile = self.frame.profile;
         let corners = self.corners(t);
         let item = g.vertex_item[corners[0]] as usize;
-        if self.frame.options.debug.is_some() {
+        // Of the debug views, only those painted by the lit test use it.
+        if !matches!(
+            self.frame.options.debug,
+            None | Some(DebugView::LitMask | DebugView::Findings)
+        ) {
             return None;
         }
         let material = self.material(item);
@@ -645,6 +675,51 @@ mod tests {
             assert_eq!(fast, general, "sample ({x}, {y}) on triangle {id}");
         }
         decided
+    }
+
+    #[test]
+    fn debug_views_take_one_colour_a_triangle_only_where_every_sample_has_it() {
+        let scene = cel_scene::Scene::load(std::path::Path::new("../../samples/character.gltf"))
+            .unwrap_or_else(|e| panic!("{e}"));
+        let profile = Profile::ggxrd();
+        let mut model = Model::from_scene(&scene, &profile).unwrap();
+        // Every eighth vertex marked, and the first item: marked and
+        // unmarked corners side by side.
+        let vertices = model.geometry.positions.len();
+        let items = model.geometry.items.len();
+        model.marks = Some(crate::findings::FindingMarks {
+            vertex: (0..vertices).map(|v| (v % 8 == 0) as u8 * 4).collect(),
+            item: (0..items).map(|i| (i == 0) as u8 * 3).collect(),
+            ..Default::default()
+        });
+        for view in DebugView::ALL {
+            let options = RenderOptions {
+                width: 64,
+                height: 64,
+                ssaa: 4,
+                debug: Some(view),
+                ..RenderOptions::default()
+            };
+            let frame = Frame::new(&model, &profile, &options).unwrap();
+            let shading = Shading::new(&frame);
+            let visibility = rasterize(frame.grid, &frame.triangles, frame.late);
+            let mut fixed = 0;
+            for (i, &id) in visibility.ids.iter().enumerate() {
+                let Some(colour) = (id != EMPTY).then(|| shading.fixed(id)).flatten() else {
+                    continue;
+                };
+                let (x, y) = (i as u32 % frame.grid.width, i as u32 / frame.grid.width);
+                let general = shading.shade_sample(id, x, y, false);
+                assert_eq!(colour, general, "{view:?}: sample ({x}, {y})");
+                fixed += !frame.is_hull(&frame.triangles[id as usize]) as usize;
+            }
+            let by_lit = matches!(view, DebugView::LitMask | DebugView::Findings);
+            assert_eq!(
+                fixed > 1000,
+                by_lit,
+                "{view:?}: {fixed} samples of one colour"
+            );
+        }
     }
 
     #[test]
