@@ -23,6 +23,7 @@ use glam::{Vec3, Vec4};
 use rayon::prelude::*;
 
 use crate::camera::Camera;
+use crate::debug_views::DebugView;
 use crate::hull::hull_clip_positions;
 use crate::image_out::Image;
 use crate::options::{OutlineMode, RenderOptions};
@@ -145,6 +146,67 @@ pub fn render_observed(
         Some(&edges),
         rows_done,
     ))
+}
+
+/// Samples up to which [`render_views_observed`] keeps one frame's
+/// visibility for all its views (4 bytes a sample; larger frames render
+/// each view band by band, as [`render_observed`] does).
+const SHARED_VISIBILITY_SAMPLES: u64 = 1 << 22;
+
+/// One picture of `model` per entry of `views` (`None`: the shaded colour,
+/// else that debug view), each as [`render_observed`] gives it with the
+/// options' `debug` set to the entry, handed to `each` with its index as
+/// soon as it is made. The views of one frame differ only in the colour
+/// each sample takes, so a small frame is set up and rasterized once for
+/// all of them (with its post-outline edges), and only the shading runs
+/// per view; `rows_done` is told `views × height` rows in all.
+pub fn render_views_observed<E: From<PreviewError>>(
+    model: &Model,
+    profile: &Profile,
+    options: &RenderOptions,
+    views: &[Option<DebugView>],
+    rows_done: RowsDone,
+    mut each: impl FnMut(usize, Image) -> Result<(), E>,
+) -> Result<(), E> {
+    let per_view: Vec<RenderOptions> = views
+        .iter()
+        .map(|&debug| RenderOptions {
+            debug,
+            ..options.clone()
+        })
+        .collect();
+    options.validate()?;
+    let f = u64::from(options.samples_per_side());
+    let samples = u64::from(options.width) * u64::from(options.height) * f * f;
+    if per_view.len() < 2 || samples > SHARED_VISIBILITY_SAMPLES {
+        for (k, o) in per_view.iter().enumerate() {
+            each(k, render_observed(model, profile, o, rows_done)?)?;
+        }
+        return Ok(());
+    }
+    let mut frame = Frame::new(model, profile, &per_view[0])?;
+    let mut visibility = rasterize(frame.grid, &frame.triangles, frame.late);
+    let edges = (options.outline == OutlineMode::Post).then(|| {
+        let (depth, normals) = Shading::new(&frame).view_depth_and_normal(&visibility);
+        detect_edges(
+            frame.grid,
+            &depth,
+            &normals,
+            &options.post,
+            options.samples_per_side(),
+        )
+    });
+    // The resolve reads the ids only.
+    visibility.depth = Vec::new();
+    for (k, o) in per_view.iter().enumerate() {
+        frame.options = o;
+        let shading = Shading::new(&frame);
+        each(
+            k,
+            resolve(&frame, &shading, &visibility, edges.as_deref(), rows_done),
+        )?;
+    }
+    Ok(())
 }
 
 impl<'a> Frame<'a> {
@@ -280,4 +342,44 @@ pub fn render_sheet_observed(
     }
     let columns = (views as f32).sqrt().ceil() as u32;
     Ok(Image::sheet(&frames, columns, [0, 0, 0, 0]))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn views_sharing_one_rasterization_give_the_bytes_of_each_render() {
+        let scene = cel_scene::Scene::load(std::path::Path::new("../../samples/character.gltf"))
+            .unwrap_or_else(|e| panic!("{e}"));
+        let profile = Profile::ggxrd();
+        let model = Model::from_scene(&scene, &profile).unwrap();
+        let views: Vec<Option<DebugView>> = std::iter::once(None)
+            .chain(DebugView::ALL.map(Some))
+            .collect();
+        for (outline, ssaa) in [(OutlineMode::Hull, 4), (OutlineMode::Post, 16)] {
+            let options = RenderOptions {
+                width: 48,
+                height: 40,
+                ssaa,
+                outline,
+                ..RenderOptions::default()
+            };
+            let mut shown = Vec::new();
+            render_views_observed(&model, &profile, &options, &views, &|_| {}, |k, image| {
+                shown.push((k, image));
+                Ok::<(), PreviewError>(())
+            })
+            .unwrap();
+            assert_eq!(shown.len(), views.len());
+            for ((k, image), view) in shown.into_iter().zip(&views) {
+                let alone = RenderOptions {
+                    debug: *view,
+                    ..options.clone()
+                };
+                let expected = render(&model, &profile, &alone).unwrap();
+                assert!(image == expected, "{view:?}, {outline:?}: view {k}");
+            }
+        }
+    }
 }

@@ -50,7 +50,7 @@ pub use debug_views::DebugView;
 pub use error::PreviewError;
 pub use frame::{
     bounding_sphere, frame_camera, render, render_observed, render_sheet, render_sheet_observed,
-    RowsDone,
+    render_views_observed, RowsDone,
 };
 pub use image_out::Image;
 pub use inner_lines::LineFilter;

@@ -9,7 +9,7 @@ use std::process::ExitCode;
 use anyhow::{anyhow, bail, Context, Result};
 use cel_config::{RenderSettings, Source, Sourced};
 use cel_preview::{
-    render_observed, render_sheet_observed, CameraOptions, DebugView, Image, Lighting, Model,
+    render_sheet_observed, render_views_observed, CameraOptions, DebugView, Image, Lighting, Model,
     PreviewError, RenderOptions, RowsDone,
 };
 use cel_profile::Profile;
@@ -338,6 +338,25 @@ fn options_for(scene: &Scene, frames: &Frames) -> RenderOptions {
     options
 }
 
+/// Why writing the views of a model stopped: the preview's reason (said
+/// with the flag it concerns), or writing a picture.
+enum Failure {
+    Preview(PreviewError),
+    Other(anyhow::Error),
+}
+
+impl From<PreviewError> for Failure {
+    fn from(e: PreviewError) -> Failure {
+        Failure::Preview(e)
+    }
+}
+
+impl From<anyhow::Error> for Failure {
+    fn from(e: anyhow::Error) -> Failure {
+        Failure::Other(e)
+    }
+}
+
 /// Renders one loaded model into the PNG(s) under `output`; returns what it wrote.
 pub(crate) fn render_one(
     scene: &Scene,
@@ -376,22 +395,41 @@ pub(crate) fn render_one(
             );
         }
     }
+    let preview_error = |e| match e {
+        PreviewError::Empty { reason, .. } => {
+            anyhow!("{}: nothing to render: {reason}", path.display())
+        }
+        other => flag_error(other),
+    };
+    let targets = targets(output, views);
     let mut written = Vec::new();
-    for (view, target) in views.iter().zip(targets(output, views)) {
+    let Some(n) = sheet else {
+        // The views of one frame share its set-up and rasterization.
+        render_views_observed(
+            &model,
+            profile,
+            options,
+            views,
+            frames.rows_done,
+            |k, image: Image| -> Result<(), Failure> {
+                write_atomic(&targets[k], &image.to_png()?)?;
+                written.push(targets[k].clone());
+                Ok(())
+            },
+        )
+        .map_err(|e| match e {
+            Failure::Preview(e) => preview_error(e),
+            Failure::Other(e) => e,
+        })?;
+        return Ok(written);
+    };
+    for (view, target) in views.iter().zip(targets) {
         let o = RenderOptions {
             debug: *view,
             ..options.clone()
         };
-        let image: Image = match sheet {
-            Some(n) => render_sheet_observed(&model, profile, &o, n, frames.rows_done),
-            None => render_observed(&model, profile, &o, frames.rows_done),
-        }
-        .map_err(|e| match e {
-            PreviewError::Empty { reason, .. } => {
-                anyhow!("{}: nothing to render: {reason}", path.display())
-            }
-            other => flag_error(other),
-        })?;
+        let image = render_sheet_observed(&model, profile, &o, n, frames.rows_done)
+            .map_err(preview_error)?;
         write_atomic(&target, &image.to_png()?)?;
         written.push(target);
     }

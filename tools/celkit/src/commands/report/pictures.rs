@@ -8,7 +8,9 @@ use anyhow::{bail, Result};
 use cel_config::ReportSettings;
 use cel_preview::finding_pictures::{finding_pictures, picture_around, PictureOptions, SIDES};
 use cel_preview::legends::{findings_legend, legend};
-use cel_preview::{render, DebugView, Image, Model, PreviewError, RenderOptions};
+use cel_preview::{
+    render, render_views_observed, DebugView, Image, Model, PreviewError, RenderOptions,
+};
 use cel_profile::Profile;
 use cel_report::html::{ModelPage, Picture, View};
 use cel_report::{Finding, Report};
@@ -262,18 +264,30 @@ fn views(
         pictures: side_pictures,
         legend: findings_legend(false),
     }];
-    let others: Vec<View> = DebugView::ALL
+    // The other views of the front share one frame's rasterization.
+    let others: Vec<DebugView> = DebugView::ALL
+        .into_iter()
+        .filter(|v| *v != DebugView::Findings)
+        .collect();
+    let mut images = Vec::with_capacity(others.len());
+    render_views_observed(
+        model,
+        profile,
+        &sizes.options(sizes.view),
+        &others.iter().copied().map(Some).collect::<Vec<_>>(),
+        &|_| {},
+        |_, image| -> Result<(), PreviewError> {
+            images.push(image);
+            Ok(())
+        },
+    )?;
+    let others: Vec<View> = others
         .par_iter()
-        .filter(|v| **v != DebugView::Findings)
-        .map(|&view| {
-            let options = RenderOptions {
-                debug: Some(view),
-                ..sizes.options(sizes.view)
-            };
-            let image = render(model, profile, &options)?;
+        .zip(images.par_iter())
+        .map(|(&view, image)| {
             Ok(View {
                 pictures: vec![picture(
-                    &image,
+                    image,
                     format!("the {} debug view", view.name()),
                     format!("{} · front", view.name()),
                 )?],
