@@ -172,6 +172,29 @@ enum Shot {
     },
 }
 
+impl Shot {
+    /// What a close-up's frame depends on (its camera), as bits; `None`
+    /// for a crop.
+    fn camera_key(&self) -> Option<[u32; 6]> {
+        match self {
+            Shot::Crop { .. } => None,
+            Shot::CloseUp {
+                yaw_deg,
+                pitch_deg,
+                focus,
+                ..
+            } => Some([
+                yaw_deg.to_bits(),
+                pitch_deg.to_bits(),
+                focus.centre.x.to_bits(),
+                focus.centre.y.to_bits(),
+                focus.centre.z.to_bits(),
+                focus.radius.to_bits(),
+            ]),
+        }
+    }
+}
+
 /// Pixels a region must span in a side view to be cropped rather than
 /// shot close up, as a share of the picture size.
 const CROP_MIN_SHARE: f32 = 0.45;
@@ -231,15 +254,50 @@ pub fn finding_pictures(
         radius: bounding_sphere(model).map_or(1.0, |(_, r)| r),
     };
     let materials = model.item_materials();
-    let pictures = findings
+    let shots: Vec<Option<(Region, Shot)>> = findings
         .par_iter()
-        .map(|finding| match Region::of(model, &materials, finding) {
-            Some(region) => photographer
-                .take(&region, &photographer.choose(&region))
-                .map(Some),
-            None => Ok(None),
+        .map(|finding| {
+            Region::of(model, &materials, finding).map(|region| {
+                let shot = photographer.choose(&region);
+                (region, shot)
+            })
+        })
+        .collect();
+    // Findings about one place often take the same close-up: each camera
+    // is rendered once.
+    let mut cameras: Vec<[u32; 6]> = shots
+        .iter()
+        .flatten()
+        .filter_map(|(_, shot)| shot.camera_key())
+        .collect();
+    cameras.sort_unstable();
+    cameras.dedup();
+    let close_ups: Vec<(Image, DepthProbe)> = cameras
+        .par_iter()
+        .map(|key| {
+            let shot = shots
+                .iter()
+                .flatten()
+                .map(|(_, shot)| shot)
+                .find(|shot| shot.camera_key() == Some(*key))
+                .expect("a shot of this camera");
+            photographer.close_up(shot)
         })
         .collect::<Result<_, PreviewError>>()?;
+    let close_up = |shot: &Shot| {
+        let key = shot.camera_key()?;
+        cameras
+            .binary_search(&key)
+            .ok()
+            .map(|k| (&close_ups[k].0, &close_ups[k].1))
+    };
+    let pictures = shots
+        .par_iter()
+        .map(|shot| {
+            shot.as_ref()
+                .map(|(region, shot)| photographer.take(region, shot, close_up(shot)))
+        })
+        .collect();
     Ok(Pictures {
         sides: photographer
             .sides
@@ -354,10 +412,40 @@ impl Photographer<'_> {
         }
     }
 
-    /// Takes the picture: crops the side view, or renders the close-up;
-    /// rings round the places it shows unless the finding is about the
-    /// whole primitive.
-    fn take(&self, region: &Region, shot: &Shot) -> Result<FindingPicture, PreviewError> {
+    /// The close-up frame of `shot` (a [`Shot::CloseUp`]) and its probe.
+    fn close_up(&self, shot: &Shot) -> Result<(Image, DepthProbe), PreviewError> {
+        let Shot::CloseUp {
+            yaw_deg,
+            pitch_deg,
+            focus,
+            ..
+        } = shot
+        else {
+            unreachable!("a close-up")
+        };
+        let mut o = self.base.clone();
+        o.width = self.size;
+        o.height = self.size;
+        o.camera.view = View::Front;
+        o.camera.yaw_deg = *yaw_deg;
+        o.camera.pitch_deg = *pitch_deg;
+        o.camera.focus = Some(*focus);
+        let (image, probe) = rayon::join(
+            || render(self.model, self.profile, &o),
+            || DepthProbe::new(self.model, self.profile, &o),
+        );
+        Ok((image?, probe?))
+    }
+
+    /// Takes the picture: crops the side view, or copies the close-up
+    /// `close_up` ([`Photographer::close_up`] of the shot); rings round the
+    /// places it shows unless the finding is about the whole primitive.
+    fn take(
+        &self,
+        region: &Region,
+        shot: &Shot,
+        close_up: Option<(&Image, &DepthProbe)>,
+    ) -> FindingPicture {
         let size = self.size;
         let (image, view, seen) = match shot {
             Shot::Crop { side, square, seen } => {
@@ -370,25 +458,10 @@ impl Photographer<'_> {
                 let picture = crop_with_rings(image, *square, &rings, size);
                 (picture, SIDES[*side].name.to_string(), seen.clone())
             }
-            Shot::CloseUp {
-                view,
-                yaw_deg,
-                pitch_deg,
-                focus,
-            } => {
-                let mut o = self.base.clone();
-                o.width = size;
-                o.height = size;
-                o.camera.view = View::Front;
-                o.camera.yaw_deg = *yaw_deg;
-                o.camera.pitch_deg = *pitch_deg;
-                o.camera.focus = Some(*focus);
-                let (image, probe) = rayon::join(
-                    || render(self.model, self.profile, &o),
-                    || DepthProbe::new(self.model, self.profile, &o),
-                );
-                let (mut image, probe) = (image?, probe?);
-                let seen = self.seen_by(&probe, &region.vertices);
+            Shot::CloseUp { view, .. } => {
+                let (image, probe) = close_up.expect("the close-up of the shot");
+                let mut image = image.clone();
+                let seen = self.seen_by(probe, &region.vertices);
                 if !region.whole {
                     for p in self.pixels(&probe, &seen) {
                         image.ring(p.x, p.y, ring_radius(size));
@@ -397,13 +470,13 @@ impl Photographer<'_> {
                 (image, view.clone(), seen)
             }
         };
-        Ok(FindingPicture {
+        FindingPicture {
             image,
             view,
             shown: seen.len(),
             sought: region.vertices.len(),
             whole: region.whole,
-        })
+        }
     }
 }
 
