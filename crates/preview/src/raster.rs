@@ -306,7 +306,45 @@ impl ScreenTriangle {
             p[2][0] + p[2][1] * u + p[2][2] * v,
         ];
         let inv = 1.0 / (b[0] + b[1] + b[2]);
-        let b = [b[0] * inv, b[1] * inv, b[2] * inv];
+        self.source_weights([b[0] * inv, b[1] * inv, b[2] * inv], clipped)
+    }
+
+    /// [`ScreenTriangle::barycentrics`] of the `N` samples `(x0 + k, y)`
+    /// of a row, worked out side by side (lane by lane the same
+    /// operations in the same order, so the same floats).
+    #[inline]
+    pub fn barycentrics_run<const N: usize>(
+        &self,
+        x0: u32,
+        y: u32,
+        clipped: &[[[f32; 3]; 3]],
+    ) -> [[f32; 3]; N] {
+        let v = y as f32 + 0.5 - self.origin[1];
+        let p = &self.planes;
+        let mut u = [0f32; N];
+        for (k, u) in u.iter_mut().enumerate() {
+            *u = (x0 + k as u32) as f32 + 0.5 - self.origin[0];
+        }
+        let mut b = [[0f32; N]; 3];
+        for (b, p) in b.iter_mut().zip(p) {
+            for (b, u) in b.iter_mut().zip(&u) {
+                *b = p[0] + p[1] * u + p[2] * v;
+            }
+        }
+        let mut inv = [0f32; N];
+        for (k, inv) in inv.iter_mut().enumerate() {
+            *inv = 1.0 / (b[0][k] + b[1][k] + b[2][k]);
+        }
+        std::array::from_fn(|k| {
+            let w = [b[0][k] * inv[k], b[1][k] * inv[k], b[2][k] * inv[k]];
+            self.source_weights(w, clipped)
+        })
+    }
+
+    /// The source triangle's weights of a sample whose weights on this
+    /// piece are `b`.
+    #[inline]
+    fn source_weights(&self, b: [f32; 3], clipped: &[[[f32; 3]; 3]]) -> [f32; 3] {
         let weights = match self.clip {
             NOT_CLIPPED => return b,
             SWAPPED => {
@@ -683,6 +721,48 @@ mod tests {
         assert_eq!(out.len(), 1);
         setup_triangle(grid, cw, Cull::Front, 2, (&mut out, &mut Vec::new()));
         assert_eq!(out.len(), 2);
+    }
+
+    #[test]
+    fn barycentrics_of_a_run_are_those_of_each_sample() {
+        let grid = Grid {
+            width: 64,
+            height: 64,
+        };
+        // Whole, wound the other way (corners swapped), and clipped by the
+        // near plane into pieces with their own source weights.
+        let whole = [
+            Vec4::new(-0.9, -0.8, 0.1, 1.0),
+            Vec4::new(0.7, -0.6, 0.3, 1.3),
+            Vec4::new(-0.2, 0.9, 0.5, 2.0),
+        ];
+        let swapped = [whole[0], whole[2], whole[1]];
+        let clipped = [
+            Vec4::new(-0.9, -0.8, -1.5, 0.5),
+            Vec4::new(0.7, -0.6, 0.3, 1.3),
+            Vec4::new(-0.2, 0.9, 0.5, 2.0),
+        ];
+        let (mut out, mut weights) = (Vec::new(), Vec::new());
+        for t in [whole, swapped, clipped] {
+            setup_triangle(grid, t, Cull::None, 0, (&mut out, &mut weights));
+        }
+        assert!(out.len() >= 4 && !weights.is_empty());
+        for t in &out {
+            let [x0, y0, x1, y1] = t.bounds();
+            for y in y0 as u32..y1 as u32 {
+                for x in (x0 as u32..x1 as u32).step_by(3) {
+                    let run: [[f32; 3]; 8] = t.barycentrics_run(x, y, &weights);
+                    for (k, b) in run.iter().enumerate() {
+                        let one = t.barycentrics(x + k as u32, y, &weights);
+                        assert_eq!(
+                            b.map(f32::to_bits),
+                            one.map(f32::to_bits),
+                            "({x} + {k}, {y})"
+                        );
+                    }
+                }
+            }
+        }
     }
 
     #[test]

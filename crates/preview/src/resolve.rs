@@ -42,6 +42,59 @@ fn encode_pixel(acc: [f32; 4], inv: f32, lut: &[u8]) -> [u8; 4] {
     out
 }
 
+/// What the resolve of one output row reuses from row to row: per sample
+/// row of the pixel row, the colour of each covered sample and the texels
+/// its textured lookups last decoded.
+#[derive(Default)]
+pub(crate) struct RowScratch {
+    colours: [Vec<[f32; 3]>; 4],
+    runs: [RunCache; 4],
+}
+
+/// Shades the covered samples of sample row `y` (ids `ids`, `edges` the
+/// row's post-outline edges when given) into `colours`. The samples of a
+/// row stay on a triangle for runs of several: a triangle is prepared
+/// once per run, and a run on a textured one is shaded as one.
+fn shade_sample_row(
+    shading: &Shading,
+    y: u32,
+    ids: &[u32],
+    edges: Option<&[bool]>,
+    colours: &mut [[f32; 3]],
+    run: &mut RunCache,
+) {
+    let edge = |x: usize| edges.is_some_and(|e| e[x]);
+    let mut prepared: Option<Prepared> = None;
+    let mut x = 0;
+    while x < ids.len() {
+        let id = ids[x];
+        if id == EMPTY {
+            x += 1;
+            continue;
+        }
+        if let Some(c) = shading.fixed(id).filter(|_| !edge(x)) {
+            colours[x] = c;
+            x += 1;
+            continue;
+        }
+        if prepared.as_ref().map(|p| p.id) != Some(id) {
+            prepared = Some(shading.prepare(id));
+        }
+        let p = prepared.as_ref().expect("prepared");
+        if Shading::textured(p) && !edge(x) {
+            let mut end = x + 1;
+            while end < ids.len() && ids[end] == id && !edge(end) {
+                end += 1;
+            }
+            shading.shade_textured_run(p, (x as u32, y), &mut colours[x..end], run);
+            x = end;
+            continue;
+        }
+        colours[x] = shading.shade_prepared(p, x as u32, y, edge(x), run);
+        x += 1;
+    }
+}
+
 /// Shades and resolves output row `py` into `row` (RGBA8). `ids` holds
 /// the visibility of sample rows from `ids_row0` on; `edges` (post
 /// outline), when given, covers the whole frame.
@@ -52,7 +105,7 @@ fn resolve_row(
     row: &mut [u8],
     (ids, ids_row0): (&[u32], u32),
     edges: Option<&[bool]>,
-    lut: &[u8],
+    (lut, scratch): (&[u8], &mut RowScratch),
 ) {
     let options = frame.options;
     let f = options.samples_per_side();
@@ -74,11 +127,21 @@ fn resolve_row(
         let y = (py * f + (sy as u32).min(f - 1) - ids_row0) * w;
         y as usize
     });
-    // One prepared triangle per sample row of the pixel row: the samples
-    // of one row usually stay on a triangle for several pixels, where the
-    // rows of one pixel often do not.
-    let mut cache: [Option<Prepared>; 4] = [None, None, None, None];
-    let mut runs: [RunCache; 4] = Default::default();
+    for sy in 0..f as usize {
+        let y = py * f + sy as u32;
+        let colours = &mut scratch.colours[sy];
+        colours.resize(w as usize, [0.0; 3]);
+        let row_edges = edges.map(|e| &e[(y * w) as usize..((y + 1) * w) as usize]);
+        let row_ids = &ids[lines[sy]..lines[sy] + w as usize];
+        shade_sample_row(
+            shading,
+            y,
+            row_ids,
+            row_edges,
+            colours,
+            &mut scratch.runs[sy],
+        );
+    }
     for px in 0..options.width {
         let o = px as usize * 4;
         let x0 = (px * f) as usize;
@@ -92,31 +155,17 @@ fn resolve_row(
             continue;
         }
         let mut acc = [0.0f32; 4];
-        for sy in 0..f {
-            let y = py * f + sy;
-            let line = lines[sy as usize];
-            for sx in 0..f {
-                let x = px * f + sx;
-                let id = ids[line + x as usize];
-                if id == EMPTY {
+        for sy in 0..f as usize {
+            let (line, colours) = (lines[sy], &scratch.colours[sy]);
+            for x in x0..x0 + f as usize {
+                if ids[line + x] == EMPTY {
                     for c in 0..3 {
                         acc[c] += bg[c] * bg[3];
                     }
                     acc[3] += bg[3];
                     continue;
                 }
-                let edge = edges.is_some_and(|e| e[(y * w + x) as usize]);
-                let c = match shading.fixed(id) {
-                    Some(c) if !edge => c,
-                    _ => {
-                        let slot = &mut cache[sy as usize];
-                        if slot.as_ref().map(|p| p.id) != Some(id) {
-                            *slot = Some(shading.prepare(id));
-                        }
-                        let p = slot.as_ref().expect("prepared");
-                        shading.shade_prepared(p, x, y, edge, &mut runs[sy as usize])
-                    }
-                };
+                let c = colours[x];
                 // Each sample is clamped to what the target holds before the
                 // mean, as an engine's 8-bit multisampled target stores it,
                 // so a highlight above 1 does not brighten its neighbours.
@@ -152,7 +201,7 @@ pub(crate) fn resolve(
     let mut rgba = vec![0u8; options.width as usize * options.height as usize * 4];
     rgba.par_chunks_mut(options.width as usize * 4)
         .enumerate()
-        .for_each(|(py, row)| {
+        .for_each_init(RowScratch::default, |scratch, (py, row)| {
             resolve_row(
                 frame,
                 shading,
@@ -160,7 +209,7 @@ pub(crate) fn resolve(
                 row,
                 (&visibility.ids, 0),
                 edges,
-                &lut,
+                (&lut, scratch),
             );
             rows_done(1);
         });
@@ -183,8 +232,9 @@ pub(crate) fn render_in_bands(frame: &Frame, shading: &Shading, rows_done: RowsD
         .zip(bins.par_iter())
         .enumerate()
         .for_each_init(
-            || (Vec::new(), Vec::new()),
-            |(depth, ids): &mut (Vec<f32>, Vec<u32>), (band, (pixels, bin))| {
+            || (Vec::new(), Vec::new(), RowScratch::default()),
+            |(depth, ids, scratch): &mut (Vec<f32>, Vec<u32>, RowScratch),
+             (band, (pixels, bin))| {
                 let sample_rows = pixels.len() / row_bytes * f;
                 depth.resize(sample_rows * width, 0.0);
                 ids.resize(sample_rows * width, 0);
@@ -192,7 +242,7 @@ pub(crate) fn render_in_bands(frame: &Frame, shading: &Shading, rows_done: RowsD
                 let row0 = (band * BAND_ROWS) as u32;
                 for (k, row) in pixels.chunks_mut(row_bytes).enumerate() {
                     let py = row0 / f as u32 + k as u32;
-                    resolve_row(frame, shading, py, row, (ids, row0), None, &lut);
+                    resolve_row(frame, shading, py, row, (ids, row0), None, (&lut, scratch));
                 }
                 rows_done((pixels.len() / row_bytes) as u32);
             },

@@ -13,7 +13,7 @@
 //! terminator, [`crate::uniform_lit`]), no sample evaluates it at all.
 
 use cel_profile::VertexColor;
-use cel_sampling::TexelCache;
+use cel_sampling::{Taps, TexelCache};
 use glam::{Vec2, Vec3, Vec4};
 use rayon::prelude::*;
 
@@ -25,7 +25,7 @@ use crate::frame::Frame;
 use crate::inner_lines::{line_mask, sample_texture, LineFilter};
 use crate::materials::{BoundTexture, ShadingMaterial, DEFAULT_ILM, DEFAULT_SSS};
 use crate::raster::{ScreenTriangle, Visibility, EMPTY};
-use crate::shared_taps::{plan, SharedTaps};
+use crate::shared_taps::{first_taps, plain_bilinear, plan, SharedTaps};
 use crate::surface::Surface;
 use crate::toon::{toon, toon_colour, Lighting, SurfaceSample};
 use crate::uniform_lit::{texel_range, uniform_lit};
@@ -402,12 +402,75 @@ impl<'a> Shading<'a> {
     /// [`Shading::shade_sample`]) with the triangle's shared data, each
     /// texture looked up once, and only the lookups the colour reads.
     fn shade_textured(&self, p: &Prepared, x: u32, y: u32, run: &mut RunCache) -> [f32; 3] {
+        let weights = p.triangle.barycentrics(x, y, &self.frame.clipped);
+        let uvs = Self::uvs_at(p, weights);
+        self.shade_textured_at(p, (x, y), weights, &uvs, None, run)
+    }
+
+    /// Each UV set at `weights` on a prepared triangle (as [`Surface::uvs`]).
+    #[inline]
+    fn uvs_at(p: &Prepared, [b0, b1, b2]: [f32; 3]) -> [[f32; 2]; 2] {
+        let mix = |k: usize| (p.uvs[k][0] * b0 + p.uvs[k][1] * b1 + p.uvs[k][2] * b2).to_array();
+        [mix(0), mix(1)]
+    }
+
+    /// Whether a prepared triangle's samples take the textured path.
+    pub(crate) fn textured(p: &Prepared) -> bool {
+        p.hull.is_none() && matches!(p.path, Path::Textured)
+    }
+
+    /// [`Shading::shade_prepared`] of the samples `(x0 + k, y)` of a
+    /// textured triangle (see [`Shading::textured`]), none a post-outline
+    /// edge, into `out`: the same colours, with what the samples do not
+    /// share worked out a few at a time side by side (barycentrics, UVs,
+    /// the bilinear taps of the ilm), the rest sample by sample.
+    pub(crate) fn shade_textured_run(
+        &self,
+        p: &Prepared,
+        (x0, y): (u32, u32),
+        out: &mut [[f32; 3]],
+        run: &mut RunCache,
+    ) {
+        const LANES: usize = 8;
+        let ilm_taps = p.material.ilm.as_ref().filter(|b| plain_bilinear(b));
+        for (chunk, lanes) in out.chunks_mut(LANES).enumerate() {
+            let x = x0 + (chunk * LANES) as u32;
+            let weights: [[f32; 3]; LANES] = p.triangle.barycentrics_run(x, y, &self.frame.clipped);
+            let mut uvs = [[[0f32; 2]; 2]; LANES];
+            for (uv, &w) in uvs.iter_mut().zip(&weights).take(lanes.len()) {
+                *uv = Self::uvs_at(p, w);
+            }
+            let mut taps = [None; LANES];
+            if let Some(bound) = ilm_taps {
+                for (t, uv) in taps.iter_mut().zip(&uvs).take(lanes.len()) {
+                    *t = Some(first_taps(bound, uv));
+                }
+            }
+            for (k, o) in lanes.iter_mut().enumerate() {
+                *o =
+                    self.shade_textured_at(p, (x + k as u32, y), weights[k], &uvs[k], taps[k], run);
+            }
+        }
+    }
+
+    /// [`Shading::shade_textured`] at sample `(x, y)` with its barycentrics
+    /// `weights` and UV sets `uvs`, and the taps of its ilm lookup where
+    /// they were worked out already. Inlined into the run's loop, so the
+    /// lanes' barycentrics and UVs stay in registers.
+    #[inline(always)]
+    fn shade_textured_at(
+        &self,
+        p: &Prepared,
+        (x, y): (u32, u32),
+        weights: [f32; 3],
+        uvs: &[[f32; 2]; 2],
+        ilm_taps: Option<Taps>,
+        run: &mut RunCache,
+    ) -> [f32; 3] {
         let frame = self.frame;
         let (profile, options, material) = (frame.profile, frame.options, p.material);
-        let weights = p.triangle.barycentrics(x, y, &self.frame.clipped);
         let [b0, b1, b2] = weights;
-        let mix = |k: usize| (p.uvs[k][0] * b0 + p.uvs[k][1] * b1 + p.uvs[k][2] * b2).to_array();
-        let uvs = [mix(0), mix(1)];
+        let uvs = *uvs;
         let footprinted = matches!(
             options.line_filter,
             LineFilter::Area | LineFilter::Mip | LineFilter::Distance
@@ -417,7 +480,7 @@ impl<'a> Shading<'a> {
         } else {
             [[0.0; 4]; 2]
         };
-        let mut taps = SharedTaps::default();
+        let mut taps = SharedTaps::starting_with(ilm_taps);
         let [ilm_cache, base_cache, sss_cache] = &mut run.texels;
         let mut tex = |bound: &Option<BoundTexture>,
                        shares: bool,
@@ -427,6 +490,7 @@ impl<'a> Shading<'a> {
             None => default,
         };
         let [ilm_shares, base_shares, sss_shares] = p.taps_plan;
+        let ilm_shares = ilm_shares || ilm_taps.is_some();
         let ilm = tex(&material.ilm, ilm_shares, DEFAULT_ILM, ilm_cache);
         let lit = match p.uniform {
             Some(lit) => lit,
@@ -673,6 +737,17 @@ mod tests {
             let fast = shading.shade_prepared(&prepared, x, y, false, &mut run);
             let general = shading.shade_sample(id, x, y, false);
             assert_eq!(fast, general, "sample ({x}, {y}) on triangle {id}");
+            if Shading::textured(&prepared) {
+                // As one of a run of any length from here (a run's samples
+                // need not be on the triangle: only the colours are compared).
+                let mut out = [[0.0; 3]; 11];
+                let n = 1 + (x as usize % 11);
+                shading.shade_textured_run(&prepared, (x, y), &mut out[..n], &mut run);
+                for (k, c) in out[..n].iter().enumerate() {
+                    let alone = shading.shade_prepared(&prepared, x + k as u32, y, false, &mut run);
+                    assert_eq!(*c, alone, "sample ({x} + {k}, {y}) of a run of {n}");
+                }
+            }
         }
         decided
     }

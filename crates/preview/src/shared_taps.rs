@@ -46,6 +46,20 @@ pub(crate) fn plan(lookups: [&Option<BoundTexture>; 3]) -> [bool; 3] {
     })
 }
 
+/// The lookup of `bound` is the plain bilinear one (no nearest sampler,
+/// no mipmaps), whose taps [`first_taps`] gives.
+pub(crate) fn plain_bilinear(bound: &BoundTexture) -> bool {
+    Layout::of(bound).is_some()
+}
+
+/// The taps of a plain bilinear lookup of `bound` at the UV sets `uvs`.
+#[inline]
+pub(crate) fn first_taps(bound: &BoundTexture, uvs: &[[f32; 2]; 2]) -> Taps {
+    bound
+        .texture
+        .taps(bound.uv(uvs), bound.wrap_s, bound.wrap_t)
+}
+
 /// The taps of the last plain lookup of one sample.
 #[derive(Default)]
 pub(crate) struct SharedTaps {
@@ -53,6 +67,12 @@ pub(crate) struct SharedTaps {
 }
 
 impl SharedTaps {
+    /// The taps of a sample whose first plain lookup's taps are `taps`,
+    /// where they were worked out already.
+    pub(crate) fn starting_with(taps: Option<Taps>) -> SharedTaps {
+        SharedTaps { last: taps }
+    }
+
     /// `bound` at the sample's UV sets, as [`sample_texture`] gives it;
     /// `shares` (from [`plan`]) reuses the last plain lookup's taps, and
     /// `texels` the texels this texture's last plain lookup decoded.
@@ -71,9 +91,7 @@ impl SharedTaps {
         let taps = match self.last {
             Some(taps) if shares => taps,
             _ => {
-                let taps = bound
-                    .texture
-                    .taps(bound.uv(uvs), bound.wrap_s, bound.wrap_t);
+                let taps = first_taps(bound, uvs);
                 self.last = Some(taps);
                 taps
             }
