@@ -335,10 +335,12 @@ impl ScreenTriangle {
         for (k, inv) in inv.iter_mut().enumerate() {
             *inv = 1.0 / (b[0][k] + b[1][k] + b[2][k]);
         }
-        std::array::from_fn(|k| {
+        let mut out = [[0f32; 3]; N];
+        for (k, out) in out.iter_mut().enumerate() {
             let w = [b[0][k] * inv[k], b[1][k] * inv[k], b[2][k] * inv[k]];
-            self.source_weights(w, clipped)
-        })
+            *out = self.source_weights(w, clipped);
+        }
+        out
     }
 
     /// The source triangle's weights of a sample whose weights on this

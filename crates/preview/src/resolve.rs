@@ -43,69 +43,74 @@ fn encode_pixel(acc: [f32; 4], inv: f32, lut: &[u8]) -> [u8; 4] {
 }
 
 /// What the resolve of one output row reuses from row to row: per sample
-/// row of the pixel row, the colour of each covered sample and the texels
-/// its textured lookups last decoded.
+/// row of the pixel row, the colours of the samples shaded ahead and the
+/// texels its textured lookups last decoded; and the triangles prepared
+/// last.
 #[derive(Default)]
-pub(crate) struct RowScratch {
+pub(crate) struct RowScratch<'a> {
     colours: [Vec<[f32; 3]>; 4],
     runs: [RunCache; 4],
+    prepared: Recent<'a>,
 }
 
-/// Shades the covered samples of sample row `y` (ids `ids`, `edges` the
-/// row's post-outline edges when given) into `colours`. The samples of a
-/// row stay on a triangle for runs of several: a triangle is prepared
-/// once per run, and a run on a textured one is shaded as one.
-fn shade_sample_row(
-    shading: &Shading,
-    y: u32,
-    ids: &[u32],
-    edges: Option<&[bool]>,
-    colours: &mut [[f32; 3]],
-    run: &mut RunCache,
-) {
-    let edge = |x: usize| edges.is_some_and(|e| e[x]);
-    let mut prepared: Option<Prepared> = None;
-    let mut x = 0;
-    while x < ids.len() {
-        let id = ids[x];
-        if id == EMPTY {
-            x += 1;
-            continue;
+/// The triangles prepared last: a row's runs meet the triangles of the
+/// sample rows above it again.
+struct Recent<'a> {
+    /// The id of each slot's triangle ([`EMPTY`] for none), apart from
+    /// the slots so that finding one reads one cache line.
+    ids: [u32; RECENT],
+    slots: [Option<Prepared<'a>>; RECENT],
+    /// The slot found last, tried first.
+    last: usize,
+    /// The slot filled next.
+    next: usize,
+}
+
+/// Triangles [`Recent`] keeps.
+const RECENT: usize = 16;
+
+impl Default for Recent<'_> {
+    fn default() -> Self {
+        Recent {
+            ids: [EMPTY; RECENT],
+            slots: Default::default(),
+            last: 0,
+            next: 0,
         }
-        if let Some(c) = shading.fixed(id).filter(|_| !edge(x)) {
-            colours[x] = c;
-            x += 1;
-            continue;
+    }
+}
+
+impl<'a> Recent<'a> {
+    /// Triangle `id` prepared, from the kept ones or made now.
+    #[inline]
+    fn get(&mut self, shading: &'a Shading, id: u32) -> &Prepared<'a> {
+        if self.ids[self.last] != id {
+            self.last = match self.ids.iter().position(|&kept| kept == id) {
+                Some(slot) => slot,
+                None => {
+                    let slot = self.next;
+                    self.next = (slot + 1) % RECENT;
+                    self.slots[slot] = Some(shading.prepare(id));
+                    self.ids[slot] = id;
+                    slot
+                }
+            };
         }
-        if prepared.as_ref().map(|p| p.id) != Some(id) {
-            prepared = Some(shading.prepare(id));
-        }
-        let p = prepared.as_ref().expect("prepared");
-        if Shading::textured(p) && !edge(x) {
-            let mut end = x + 1;
-            while end < ids.len() && ids[end] == id && !edge(end) {
-                end += 1;
-            }
-            shading.shade_textured_run(p, (x as u32, y), &mut colours[x..end], run);
-            x = end;
-            continue;
-        }
-        colours[x] = shading.shade_prepared(p, x as u32, y, edge(x), run);
-        x += 1;
+        self.slots[self.last].as_ref().expect("prepared")
     }
 }
 
 /// Shades and resolves output row `py` into `row` (RGBA8). `ids` holds
 /// the visibility of sample rows from `ids_row0` on; `edges` (post
 /// outline), when given, covers the whole frame.
-fn resolve_row(
+fn resolve_row<'a>(
     frame: &Frame,
-    shading: &Shading,
+    shading: &'a Shading,
     py: u32,
     row: &mut [u8],
     (ids, ids_row0): (&[u32], u32),
     edges: Option<&[bool]>,
-    (lut, scratch): (&[u8], &mut RowScratch),
+    (lut, scratch): (&[u8], &mut RowScratch<'a>),
 ) {
     let options = frame.options;
     let f = options.samples_per_side();
@@ -127,20 +132,11 @@ fn resolve_row(
         let y = (py * f + (sy as u32).min(f - 1) - ids_row0) * w;
         y as usize
     });
-    for sy in 0..f as usize {
-        let y = py * f + sy as u32;
-        let colours = &mut scratch.colours[sy];
+    // Where each sample row's colours shaded ahead (a run on a textured
+    // triangle, shaded as one when its first sample is met) end.
+    let mut ahead = [0usize; 4];
+    for colours in &mut scratch.colours[..f as usize] {
         colours.resize(w as usize, [0.0; 3]);
-        let row_edges = edges.map(|e| &e[(y * w) as usize..((y + 1) * w) as usize]);
-        let row_ids = &ids[lines[sy]..lines[sy] + w as usize];
-        shade_sample_row(
-            shading,
-            y,
-            row_ids,
-            row_edges,
-            colours,
-            &mut scratch.runs[sy],
-        );
     }
     for px in 0..options.width {
         let o = px as usize * 4;
@@ -156,16 +152,39 @@ fn resolve_row(
         }
         let mut acc = [0.0f32; 4];
         for sy in 0..f as usize {
-            let (line, colours) = (lines[sy], &scratch.colours[sy]);
+            let y = py * f + sy as u32;
+            let line = lines[sy];
+            let edge = |x: usize| edges.is_some_and(|e| e[y as usize * w as usize + x]);
             for x in x0..x0 + f as usize {
-                if ids[line + x] == EMPTY {
+                let id = ids[line + x];
+                if id == EMPTY {
                     for c in 0..3 {
                         acc[c] += bg[c] * bg[3];
                     }
                     acc[3] += bg[3];
                     continue;
                 }
-                let c = colours[x];
+                let c = match shading.fixed(id) {
+                    Some(c) if !edge(x) => c,
+                    _ if x < ahead[sy] => scratch.colours[sy][x],
+                    _ => {
+                        let p = scratch.prepared.get(shading, id);
+                        let run = &mut scratch.runs[sy];
+                        if Shading::textured(p) && !edge(x) {
+                            // The run of samples on this triangle from here.
+                            let mut end = x + 1;
+                            while end < w as usize && ids[line + end] == id && !edge(end) {
+                                end += 1;
+                            }
+                            let colours = &mut scratch.colours[sy][x..end];
+                            shading.shade_textured_run(p, (x as u32, y), colours, run);
+                            ahead[sy] = end;
+                            scratch.colours[sy][x]
+                        } else {
+                            shading.shade_prepared(p, x as u32, y, edge(x), run)
+                        }
+                    }
+                };
                 // Each sample is clamped to what the target holds before the
                 // mean, as an engine's 8-bit multisampled target stores it,
                 // so a highlight above 1 does not brighten its neighbours.

@@ -241,6 +241,9 @@ impl<'a> Shading<'a> {
         uniform_lit(profile, self.light.direction, normals, shadow_offset, ilm_g)
     }
 
+    /// Always inlined: returned through memory, its weights would be read
+    /// back whole after being stored one by one (a stalled load).
+    #[inline(always)]
     fn surface(&self, t: &ScreenTriangle, x: u32, y: u32) -> Surface<'_> {
         let geometry = &self.frame.model.geometry;
         let [i0, i1, i2] = geometry.triangles[t.source as usize];

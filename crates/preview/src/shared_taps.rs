@@ -76,7 +76,7 @@ impl SharedTaps {
     /// `bound` at the sample's UV sets, as [`sample_texture`] gives it;
     /// `shares` (from [`plan`]) reuses the last plain lookup's taps, and
     /// `texels` the texels this texture's last plain lookup decoded.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn lookup(
         &mut self,
         bound: &BoundTexture,

@@ -88,6 +88,7 @@ pub fn toon(
 }
 
 /// The colour of a sample once the lit test has decided `lit`.
+#[inline]
 pub fn toon_colour(
     profile: &Profile,
     light: &Lighting,

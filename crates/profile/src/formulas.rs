@@ -134,6 +134,7 @@ impl Profile {
     }
 
     /// Specular weight: ilm.R where `max(N·H, 0)^shininess ≥ 1 − ilm.B`, else 0.
+    #[inline]
     pub fn specular(&self, ilm_r: f32, ilm_b: f32, n_dot_h: f32) -> f32 {
         if self.highlight(ilm_b, n_dot_h) {
             ilm_r
@@ -148,6 +149,7 @@ impl Profile {
     /// `f32` ulp (2⁻²³) of the true power, so wherever the two sides differ
     /// by more than 2⁻²⁰ of a (normal, positive) threshold the answer is
     /// `powf`'s, and only the few samples closer than that pay for the call.
+    #[inline]
     fn highlight(&self, ilm_b: f32, n_dot_h: f32) -> bool {
         let x = n_dot_h.max(0.0);
         let threshold = 1.0 - ilm_b;

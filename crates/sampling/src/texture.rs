@@ -46,7 +46,7 @@ pub struct TexelCache {
 /// `(⌊v⌋ as i64, v − ⌊v⌋)` without the library call that `f32::floor` is on
 /// baseline x86-64, with the same bits: below 2²³ in magnitude the
 /// truncation is exact; above it every `f32` is an integer.
-#[inline]
+#[inline(always)]
 fn floor_split(v: f32) -> (i64, f32) {
     if v.abs() >= 8_388_608.0 {
         // `v − ⌊v⌋` is 0 there, and NaN for an infinity, as the library gives.
@@ -237,8 +237,9 @@ impl Texture {
     }
 
     /// The taps of a bilinear lookup at `uv`, for this texture or any other
-    /// of its size ([`Texture::filter`]).
-    #[inline]
+    /// of its size ([`Texture::filter`]). Always inlined: a renderer works
+    /// out the taps of several samples side by side.
+    #[inline(always)]
     pub fn taps(&self, uv: [f32; 2], wrap_s: Wrap, wrap_t: Wrap) -> Taps {
         let (x0, tx) = floor_split(uv[0] * self.width as f32 - 0.5);
         let (y0, ty) = floor_split(uv[1] * self.height as f32 - 0.5);
