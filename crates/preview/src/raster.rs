@@ -294,8 +294,10 @@ impl ScreenTriangle {
 
     /// Perspective-correct barycentrics of the source triangle at sample
     /// `(x, y)`; `clipped` holds the source weights of the frame's clipped
-    /// pieces.
-    #[inline]
+    /// pieces. Kept out of line: inlined into the per-sample loops of the
+    /// post outline and the debug views it made them slower (measured);
+    /// runs of samples use [`ScreenTriangle::barycentrics_run`].
+    #[inline(never)]
     pub fn barycentrics(&self, x: u32, y: u32, clipped: &[[[f32; 3]; 3]]) -> [f32; 3] {
         let u = x as f32 + 0.5 - self.origin[0];
         let v = y as f32 + 0.5 - self.origin[1];
