@@ -463,7 +463,7 @@ impl Photographer<'_> {
                 let mut image = image.clone();
                 let seen = self.seen_by(probe, &region.vertices);
                 if !region.whole {
-                    for p in self.pixels(&probe, &seen) {
+                    for p in self.pixels(probe, &seen) {
                         image.ring(p.x, p.y, ring_radius(size));
                     }
                 }
