@@ -42,17 +42,75 @@ fn encode_pixel(acc: [f32; 4], inv: f32, lut: &[u8]) -> [u8; 4] {
     out
 }
 
+/// What the resolve of one output row reuses from row to row: per sample
+/// row of the pixel row, the colours of the samples shaded ahead and the
+/// texels its textured lookups last decoded; and the triangles prepared
+/// last.
+#[derive(Default)]
+pub(crate) struct RowScratch<'a> {
+    colours: [Vec<[f32; 3]>; 4],
+    runs: [RunCache; 4],
+    prepared: Recent<'a>,
+}
+
+/// The triangles prepared last: a row's runs meet the triangles of the
+/// sample rows above it again.
+struct Recent<'a> {
+    /// The id of each slot's triangle ([`EMPTY`] for none), apart from
+    /// the slots so that finding one reads one cache line.
+    ids: [u32; RECENT],
+    slots: [Option<Prepared<'a>>; RECENT],
+    /// The slot found last, tried first.
+    last: usize,
+    /// The slot filled next.
+    next: usize,
+}
+
+/// Triangles [`Recent`] keeps.
+const RECENT: usize = 16;
+
+impl Default for Recent<'_> {
+    fn default() -> Self {
+        Recent {
+            ids: [EMPTY; RECENT],
+            slots: Default::default(),
+            last: 0,
+            next: 0,
+        }
+    }
+}
+
+impl<'a> Recent<'a> {
+    /// Triangle `id` prepared, from the kept ones or made now.
+    #[inline]
+    fn get(&mut self, shading: &'a Shading, id: u32) -> &Prepared<'a> {
+        if self.ids[self.last] != id {
+            self.last = match self.ids.iter().position(|&kept| kept == id) {
+                Some(slot) => slot,
+                None => {
+                    let slot = self.next;
+                    self.next = (slot + 1) % RECENT;
+                    self.slots[slot] = Some(shading.prepare(id));
+                    self.ids[slot] = id;
+                    slot
+                }
+            };
+        }
+        self.slots[self.last].as_ref().expect("prepared")
+    }
+}
+
 /// Shades and resolves output row `py` into `row` (RGBA8). `ids` holds
 /// the visibility of sample rows from `ids_row0` on; `edges` (post
 /// outline), when given, covers the whole frame.
-fn resolve_row(
+fn resolve_row<'a>(
     frame: &Frame,
-    shading: &Shading,
+    shading: &'a Shading,
     py: u32,
     row: &mut [u8],
     (ids, ids_row0): (&[u32], u32),
     edges: Option<&[bool]>,
-    lut: &[u8],
+    (lut, scratch): (&[u8], &mut RowScratch<'a>),
 ) {
     let options = frame.options;
     let f = options.samples_per_side();
@@ -74,11 +132,12 @@ fn resolve_row(
         let y = (py * f + (sy as u32).min(f - 1) - ids_row0) * w;
         y as usize
     });
-    // One prepared triangle per sample row of the pixel row: the samples
-    // of one row usually stay on a triangle for several pixels, where the
-    // rows of one pixel often do not.
-    let mut cache: [Option<Prepared>; 4] = [None, None, None, None];
-    let mut runs: [RunCache; 4] = Default::default();
+    // Where each sample row's colours shaded ahead (a run on a textured
+    // triangle, shaded as one when its first sample is met) end.
+    let mut ahead = [0usize; 4];
+    for colours in &mut scratch.colours[..f as usize] {
+        colours.resize(w as usize, [0.0; 3]);
+    }
     for px in 0..options.width {
         let o = px as usize * 4;
         let x0 = (px * f) as usize;
@@ -92,12 +151,12 @@ fn resolve_row(
             continue;
         }
         let mut acc = [0.0f32; 4];
-        for sy in 0..f {
-            let y = py * f + sy;
-            let line = lines[sy as usize];
-            for sx in 0..f {
-                let x = px * f + sx;
-                let id = ids[line + x as usize];
+        for sy in 0..f as usize {
+            let y = py * f + sy as u32;
+            let line = lines[sy];
+            let edge = |x: usize| edges.is_some_and(|e| e[y as usize * w as usize + x]);
+            for x in x0..x0 + f as usize {
+                let id = ids[line + x];
                 if id == EMPTY {
                     for c in 0..3 {
                         acc[c] += bg[c] * bg[3];
@@ -105,16 +164,25 @@ fn resolve_row(
                     acc[3] += bg[3];
                     continue;
                 }
-                let edge = edges.is_some_and(|e| e[(y * w + x) as usize]);
                 let c = match shading.fixed(id) {
-                    Some(c) if !edge => c,
+                    Some(c) if !edge(x) => c,
+                    _ if x < ahead[sy] => scratch.colours[sy][x],
                     _ => {
-                        let slot = &mut cache[sy as usize];
-                        if slot.as_ref().map(|p| p.id) != Some(id) {
-                            *slot = Some(shading.prepare(id));
+                        let p = scratch.prepared.get(shading, id);
+                        let run = &mut scratch.runs[sy];
+                        if Shading::textured(p) && !edge(x) {
+                            // The run of samples on this triangle from here.
+                            let mut end = x + 1;
+                            while end < w as usize && ids[line + end] == id && !edge(end) {
+                                end += 1;
+                            }
+                            let colours = &mut scratch.colours[sy][x..end];
+                            shading.shade_textured_run(p, (x as u32, y), colours, run);
+                            ahead[sy] = end;
+                            scratch.colours[sy][x]
+                        } else {
+                            shading.shade_prepared(p, x as u32, y, edge(x), run)
                         }
-                        let p = slot.as_ref().expect("prepared");
-                        shading.shade_prepared(p, x, y, edge, &mut runs[sy as usize])
                     }
                 };
                 // Each sample is clamped to what the target holds before the
@@ -152,7 +220,7 @@ pub(crate) fn resolve(
     let mut rgba = vec![0u8; options.width as usize * options.height as usize * 4];
     rgba.par_chunks_mut(options.width as usize * 4)
         .enumerate()
-        .for_each(|(py, row)| {
+        .for_each_init(RowScratch::default, |scratch, (py, row)| {
             resolve_row(
                 frame,
                 shading,
@@ -160,7 +228,7 @@ pub(crate) fn resolve(
                 row,
                 (&visibility.ids, 0),
                 edges,
-                &lut,
+                (&lut, scratch),
             );
             rows_done(1);
         });
@@ -183,8 +251,9 @@ pub(crate) fn render_in_bands(frame: &Frame, shading: &Shading, rows_done: RowsD
         .zip(bins.par_iter())
         .enumerate()
         .for_each_init(
-            || (Vec::new(), Vec::new()),
-            |(depth, ids): &mut (Vec<f32>, Vec<u32>), (band, (pixels, bin))| {
+            || (Vec::new(), Vec::new(), RowScratch::default()),
+            |(depth, ids, scratch): &mut (Vec<f32>, Vec<u32>, RowScratch),
+             (band, (pixels, bin))| {
                 let sample_rows = pixels.len() / row_bytes * f;
                 depth.resize(sample_rows * width, 0.0);
                 ids.resize(sample_rows * width, 0);
@@ -192,7 +261,7 @@ pub(crate) fn render_in_bands(frame: &Frame, shading: &Shading, rows_done: RowsD
                 let row0 = (band * BAND_ROWS) as u32;
                 for (k, row) in pixels.chunks_mut(row_bytes).enumerate() {
                     let py = row0 / f as u32 + k as u32;
-                    resolve_row(frame, shading, py, row, (ids, row0), None, &lut);
+                    resolve_row(frame, shading, py, row, (ids, row0), None, (&lut, scratch));
                 }
                 rows_done((pixels.len() / row_bytes) as u32);
             },

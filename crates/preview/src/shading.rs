@@ -13,7 +13,7 @@
 //! terminator, [`crate::uniform_lit`]), no sample evaluates it at all.
 
 use cel_profile::VertexColor;
-use cel_sampling::TexelCache;
+use cel_sampling::{Taps, TexelCache};
 use glam::{Vec2, Vec3, Vec4};
 use rayon::prelude::*;
 
@@ -25,7 +25,7 @@ use crate::frame::Frame;
 use crate::inner_lines::{line_mask, sample_texture, LineFilter};
 use crate::materials::{BoundTexture, ShadingMaterial, DEFAULT_ILM, DEFAULT_SSS};
 use crate::raster::{ScreenTriangle, Visibility, EMPTY};
-use crate::shared_taps::{plan, SharedTaps};
+use crate::shared_taps::{first_taps, plain_bilinear, plan, SharedTaps};
 use crate::surface::Surface;
 use crate::toon::{toon, toon_colour, Lighting, SurfaceSample};
 use crate::uniform_lit::{texel_range, uniform_lit};
@@ -178,9 +178,35 @@ impl<'a> Shading<'a> {
             let c = self.material(item).outline_color;
             return Some([c[0], c[1], c[2]]);
         }
+        if let Some(view) = self.frame.options.debug {
+            return self.fixed_debug_colour(view, triangle, item, self.uniform_of(id)?);
+        }
         let colours = self.plain[item]?;
         self.uniform_of(id)
             .map(|lit| colours[if lit { 0 } else { 1 }])
+    }
+
+    /// [`Shading::fixed`] of a model triangle in debug view `view` whose
+    /// samples all take the lit answer `lit`: the views painted by the lit
+    /// test alone (`lit`, and `findings` on a triangle with no marked
+    /// corner) take one colour, as [`Shading::debug_colour`] gives it.
+    fn fixed_debug_colour(
+        &self,
+        view: DebugView,
+        triangle: &ScreenTriangle,
+        item: usize,
+        lit: bool,
+    ) -> Option<[f32; 3]> {
+        match view {
+            DebugView::LitMask => Some(if lit { LIT_COLOUR } else { SHADOW_COLOUR }),
+            DebugView::Findings => match &self.frame.model.marks {
+                // No marked corner: a mark weight of 0, no place.
+                Some(m) => (self.corners(triangle).iter().all(|&i| m.vertex[i] == 0))
+                    .then(|| finding_colour(lit, m.item[item], false)),
+                None => Some(finding_colour(lit, 0, false)),
+            },
+            _ => None,
+        }
     }
 
     /// The corners of the model triangle `triangle` was set up from.
@@ -196,7 +222,11 @@ impl<'a> Shading<'a> {
         let profile = self.frame.profile;
         let corners = self.corners(t);
         let item = g.vertex_item[corners[0]] as usize;
-        if self.frame.options.debug.is_some() {
+        // Of the debug views, only those painted by the lit test use it.
+        if !matches!(
+            self.frame.options.debug,
+            None | Some(DebugView::LitMask | DebugView::Findings)
+        ) {
             return None;
         }
         let material = self.material(item);
@@ -211,6 +241,9 @@ impl<'a> Shading<'a> {
         uniform_lit(profile, self.light.direction, normals, shadow_offset, ilm_g)
     }
 
+    /// Always inlined: returned through memory, its weights would be read
+    /// back whole after being stored one by one (a stalled load).
+    #[inline(always)]
     fn surface(&self, t: &ScreenTriangle, x: u32, y: u32) -> Surface<'_> {
         let geometry = &self.frame.model.geometry;
         let [i0, i1, i2] = geometry.triangles[t.source as usize];
@@ -372,12 +405,75 @@ impl<'a> Shading<'a> {
     /// [`Shading::shade_sample`]) with the triangle's shared data, each
     /// texture looked up once, and only the lookups the colour reads.
     fn shade_textured(&self, p: &Prepared, x: u32, y: u32, run: &mut RunCache) -> [f32; 3] {
+        let weights = p.triangle.barycentrics(x, y, &self.frame.clipped);
+        let uvs = Self::uvs_at(p, weights);
+        self.shade_textured_at(p, (x, y), weights, &uvs, None, run)
+    }
+
+    /// Each UV set at `weights` on a prepared triangle (as [`Surface::uvs`]).
+    #[inline]
+    fn uvs_at(p: &Prepared, [b0, b1, b2]: [f32; 3]) -> [[f32; 2]; 2] {
+        let mix = |k: usize| (p.uvs[k][0] * b0 + p.uvs[k][1] * b1 + p.uvs[k][2] * b2).to_array();
+        [mix(0), mix(1)]
+    }
+
+    /// Whether a prepared triangle's samples take the textured path.
+    pub(crate) fn textured(p: &Prepared) -> bool {
+        p.hull.is_none() && matches!(p.path, Path::Textured)
+    }
+
+    /// [`Shading::shade_prepared`] of the samples `(x0 + k, y)` of a
+    /// textured triangle (see [`Shading::textured`]), none a post-outline
+    /// edge, into `out`: the same colours, with what the samples do not
+    /// share worked out a few at a time side by side (barycentrics, UVs,
+    /// the bilinear taps of the ilm), the rest sample by sample.
+    pub(crate) fn shade_textured_run(
+        &self,
+        p: &Prepared,
+        (x0, y): (u32, u32),
+        out: &mut [[f32; 3]],
+        run: &mut RunCache,
+    ) {
+        const LANES: usize = 8;
+        let ilm_taps = p.material.ilm.as_ref().filter(|b| plain_bilinear(b));
+        for (chunk, lanes) in out.chunks_mut(LANES).enumerate() {
+            let x = x0 + (chunk * LANES) as u32;
+            let weights: [[f32; 3]; LANES] = p.triangle.barycentrics_run(x, y, &self.frame.clipped);
+            let mut uvs = [[[0f32; 2]; 2]; LANES];
+            for (uv, &w) in uvs.iter_mut().zip(&weights).take(lanes.len()) {
+                *uv = Self::uvs_at(p, w);
+            }
+            let mut taps = [None; LANES];
+            if let Some(bound) = ilm_taps {
+                for (t, uv) in taps.iter_mut().zip(&uvs).take(lanes.len()) {
+                    *t = Some(first_taps(bound, uv));
+                }
+            }
+            for (k, o) in lanes.iter_mut().enumerate() {
+                *o =
+                    self.shade_textured_at(p, (x + k as u32, y), weights[k], &uvs[k], taps[k], run);
+            }
+        }
+    }
+
+    /// [`Shading::shade_textured`] at sample `(x, y)` with its barycentrics
+    /// `weights` and UV sets `uvs`, and the taps of its ilm lookup where
+    /// they were worked out already. Inlined into the run's loop, so the
+    /// lanes' barycentrics and UVs stay in registers.
+    #[inline(always)]
+    fn shade_textured_at(
+        &self,
+        p: &Prepared,
+        (x, y): (u32, u32),
+        weights: [f32; 3],
+        uvs: &[[f32; 2]; 2],
+        ilm_taps: Option<Taps>,
+        run: &mut RunCache,
+    ) -> [f32; 3] {
         let frame = self.frame;
         let (profile, options, material) = (frame.profile, frame.options, p.material);
-        let weights = p.triangle.barycentrics(x, y, &self.frame.clipped);
         let [b0, b1, b2] = weights;
-        let mix = |k: usize| (p.uvs[k][0] * b0 + p.uvs[k][1] * b1 + p.uvs[k][2] * b2).to_array();
-        let uvs = [mix(0), mix(1)];
+        let uvs = *uvs;
         let footprinted = matches!(
             options.line_filter,
             LineFilter::Area | LineFilter::Mip | LineFilter::Distance
@@ -387,7 +483,7 @@ impl<'a> Shading<'a> {
         } else {
             [[0.0; 4]; 2]
         };
-        let mut taps = SharedTaps::default();
+        let mut taps = SharedTaps::starting_with(ilm_taps);
         let [ilm_cache, base_cache, sss_cache] = &mut run.texels;
         let mut tex = |bound: &Option<BoundTexture>,
                        shares: bool,
@@ -397,6 +493,7 @@ impl<'a> Shading<'a> {
             None => default,
         };
         let [ilm_shares, base_shares, sss_shares] = p.taps_plan;
+        let ilm_shares = ilm_shares || ilm_taps.is_some();
         let ilm = tex(&material.ilm, ilm_shares, DEFAULT_ILM, ilm_cache);
         let lit = match p.uniform {
             Some(lit) => lit,
@@ -643,8 +740,64 @@ mod tests {
             let fast = shading.shade_prepared(&prepared, x, y, false, &mut run);
             let general = shading.shade_sample(id, x, y, false);
             assert_eq!(fast, general, "sample ({x}, {y}) on triangle {id}");
+            if Shading::textured(&prepared) {
+                // As one of a run of any length from here (a run's samples
+                // need not be on the triangle: only the colours are compared).
+                let mut out = [[0.0; 3]; 11];
+                let n = 1 + (x as usize % 11);
+                shading.shade_textured_run(&prepared, (x, y), &mut out[..n], &mut run);
+                for (k, c) in out[..n].iter().enumerate() {
+                    let alone = shading.shade_prepared(&prepared, x + k as u32, y, false, &mut run);
+                    assert_eq!(*c, alone, "sample ({x} + {k}, {y}) of a run of {n}");
+                }
+            }
         }
         decided
+    }
+
+    #[test]
+    fn debug_views_take_one_colour_a_triangle_only_where_every_sample_has_it() {
+        let scene = cel_scene::Scene::load(std::path::Path::new("../../samples/character.gltf"))
+            .unwrap_or_else(|e| panic!("{e}"));
+        let profile = Profile::ggxrd();
+        let mut model = Model::from_scene(&scene, &profile).unwrap();
+        // Every eighth vertex marked, and the first item: marked and
+        // unmarked corners side by side.
+        let vertices = model.geometry.positions.len();
+        let items = model.geometry.items.len();
+        model.marks = Some(crate::findings::FindingMarks {
+            vertex: (0..vertices).map(|v| (v % 8 == 0) as u8 * 4).collect(),
+            item: (0..items).map(|i| (i == 0) as u8 * 3).collect(),
+            ..Default::default()
+        });
+        for view in DebugView::ALL {
+            let options = RenderOptions {
+                width: 64,
+                height: 64,
+                ssaa: 4,
+                debug: Some(view),
+                ..RenderOptions::default()
+            };
+            let frame = Frame::new(&model, &profile, &options).unwrap();
+            let shading = Shading::new(&frame);
+            let visibility = rasterize(frame.grid, &frame.triangles, frame.late);
+            let mut fixed = 0;
+            for (i, &id) in visibility.ids.iter().enumerate() {
+                let Some(colour) = (id != EMPTY).then(|| shading.fixed(id)).flatten() else {
+                    continue;
+                };
+                let (x, y) = (i as u32 % frame.grid.width, i as u32 / frame.grid.width);
+                let general = shading.shade_sample(id, x, y, false);
+                assert_eq!(colour, general, "{view:?}: sample ({x}, {y})");
+                fixed += !frame.is_hull(&frame.triangles[id as usize]) as usize;
+            }
+            let by_lit = matches!(view, DebugView::LitMask | DebugView::Findings);
+            assert_eq!(
+                fixed > 1000,
+                by_lit,
+                "{view:?}: {fixed} samples of one colour"
+            );
+        }
     }
 
     #[test]
