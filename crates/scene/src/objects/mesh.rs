@@ -176,6 +176,22 @@ impl Primitive {
         tris
     }
 
+    /// How many triangles [`Primitive::triangles`] gives, without building
+    /// them (a triangle list is counted in place).
+    pub fn triangle_count(&self) -> usize {
+        let n = self.positions.len() as u32;
+        match (self.mode, &self.indices) {
+            (Mode::Triangles, Some(indices)) => indices
+                .as_chunks::<3>()
+                .0
+                .iter()
+                .filter(|t| t.iter().all(|&v| v < n))
+                .count(),
+            (Mode::Triangles, None) => self.positions.len() / 3,
+            _ => self.triangles().len(),
+        }
+    }
+
     /// Axis-aligned bounds `(min, max)` of the positions, ignoring non-finite
     /// values; `None` when there are none.
     pub fn bounds(&self) -> Option<([f32; 3], [f32; 3])> {
@@ -231,5 +247,28 @@ mod tests {
         let mut p = Primitive::from_positions(vec![[0.0; 3]; 3]);
         p.indices = Some(vec![0, 1, 2, 0, 1, 7]);
         assert_eq!(p.triangles(), vec![[0, 1, 2]]);
+    }
+
+    #[test]
+    fn the_triangle_count_is_the_length_of_the_triangles() {
+        let mut p = Primitive::from_positions(vec![[0.0; 3]; 7]);
+        for mode in [
+            Mode::Triangles,
+            Mode::TriangleStrip,
+            Mode::TriangleFan,
+            Mode::Points,
+        ] {
+            p.mode = mode;
+            for indices in [None, Some(vec![0, 1, 2, 0, 1, 7, 3, 4, 5, 6])] {
+                p.indices = indices;
+                assert_eq!(p.triangle_count(), p.triangles().len(), "{mode:?}");
+            }
+        }
+        p.mode = Mode::Triangles;
+        assert_eq!(
+            p.triangle_count(),
+            2,
+            "the triangle over vertex 7 is dropped"
+        );
     }
 }

@@ -64,7 +64,7 @@ impl Scene {
 
     /// Triangle count over all triangle primitives (each mesh counted once, not per instance).
     pub fn triangle_count(&self) -> usize {
-        self.primitives().map(|p| p.triangles().len()).sum()
+        self.primitives().map(Primitive::triangle_count).sum()
     }
 
     /// What the named objects are called, by JSON pointer: meshes,

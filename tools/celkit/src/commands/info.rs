@@ -104,7 +104,7 @@ pub fn describe(scene: &Scene) -> Value {
                         "pointer": p.pointer,
                         "mode": format!("{:?}", p.mode),
                         "vertices": p.vertex_count(),
-                        "triangles": p.triangles().len(),
+                        "triangles": p.triangle_count(),
                         "indices": p.index_format.map(|f| format!("{f:?}")),
                         "material": p.material,
                         "morphTargets": p.morph_targets,
