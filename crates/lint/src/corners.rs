@@ -20,9 +20,11 @@
 //!    of the cell's lower face. Each close pair then meets in the cell with
 //!    the smaller coordinate on every axis.
 //! 2. Cells are grouped into regions (blocks of cells, a sixty-fourth of the
-//!    mesh wide), and regions into buckets by a hash. A parallel counting
-//!    sort distributes the vertex indices to the buckets of the regions their
-//!    entries lie in (almost always just their own).
+//!    mesh wide), and regions into buckets by their place in the grid's
+//!    x-then-y-then-z order of regions (consecutive regions share a bucket,
+//!    and buckets follow one another through space). Each chunk of vertices
+//!    sorts its entries by bucket (a counting sort, in cache) into its own
+//!    list; a bucket's entries are its pieces of every chunk's list.
 //! 3. Bucket by bucket (in parallel, each in cache), the vertices are placed
 //!    in their cells, the entries sorted by a hash of the cell, and within
 //!    each run of one hash every pair of distinct positions compared (copies
@@ -30,13 +32,14 @@
 //!    with union–find, keeping the lowest index as the root.
 //!
 //! A bucket holds whole regions, so the positions it reads lie close together
-//! in memory for any mesh whose vertex order follows its surface.
+//! in memory for any mesh whose vertex order follows its surface, and the
+//! buckets, done in order, read on where the previous ones stopped.
 //!
 //! The result is a property of the positions alone: each group lists its
 //! members ascending and groups are ordered by their lowest member, whatever
 //! the thread count or the order of the work.
 
-use std::sync::atomic::{AtomicU32, AtomicU64, Ordering};
+use std::sync::atomic::{AtomicU32, Ordering};
 
 use rayon::prelude::*;
 
@@ -164,6 +167,10 @@ struct Grid {
     tol2: f32,
     /// Cell coordinates shifted right by this give the region of a cell.
     region_shift: u32,
+    /// Regions along x and along y (see [`Grid::region_key`]).
+    regions: [u64; 2],
+    /// The step of the region key from one region to the next in the grid's order.
+    region_step: u64,
     /// Hash bits that pick a bucket: fewer for small primitives.
     top: u32,
 }
@@ -193,15 +200,24 @@ impl Grid {
             .map(|k| min[k].abs().max(max[k].abs()) as f64 * per_cell)
             .fold(1.0, f64::max);
         let rounding = 16.0 * f64::EPSILON * largest + 1e-9;
+        let region_shift = (extent / REGIONS_PER_AXIS / cell)
+            .log2()
+            .ceil()
+            .clamp(0.0, AXIS_BITS as f64) as u32;
+        // Cell coordinates run from 0 to the extent in cells plus one (see
+        // `locate`); one more for safety.
+        let regions: [u64; 3] = std::array::from_fn(|k| {
+            let cells = ((max[k] as f64 - min[k] as f64) * per_cell + 2.0) as u64;
+            (cells.min(AXIS_MAX as u64) >> region_shift) + 1
+        });
         Grid {
             per_cell,
             base: min.map(|m| m as f64 * per_cell + 0.5),
             reach: tolerance as f64 * (1.0 + 1e-3) * per_cell + rounding - 0.5,
             tol2: tolerance * tolerance,
-            region_shift: (extent / REGIONS_PER_AXIS / cell)
-                .log2()
-                .ceil()
-                .clamp(0.0, AXIS_BITS as f64) as u32,
+            region_shift,
+            regions: [regions[0], regions[1]],
+            region_step: u64::MAX / (regions[0] * regions[1] * regions[2]),
             top: (vertices.max(1).ilog2() + 1).min(TOP_BITS),
         }
     }
@@ -235,6 +251,17 @@ impl Grid {
         (cell, low, first)
     }
 
+    /// The key of region `r`, whose top bits pick its bucket: its place in
+    /// the grid's order of regions (x, then y, then z), spread over the
+    /// whole `u64`, so that consecutive regions fall in one bucket or in
+    /// consecutive ones.
+    #[inline]
+    fn region_key(&self, r: [i64; 3]) -> u64 {
+        let [x, y] = self.regions;
+        let place = r[0] as u64 + x * (r[1] as u64 + y * r[2] as u64);
+        place.wrapping_mul(self.region_step)
+    }
+
     /// Calls `emit` with the entries of a vertex `i` at `p`: its own cell
     /// first, then a ghost in every cell reached by stepping down along some
     /// of the axes where `p` lies within reach of the lower face. An entry
@@ -247,74 +274,67 @@ impl Grid {
         }
         let (cell, low, first) = self.locate(p);
         let region = cell.map(|c| c >> self.region_shift);
-        let region_hash = hash(region);
+        let region_key = self.region_key(region);
         let i = u64::from(i);
-        emit(self.key(region_hash, cell) | i);
+        emit(self.key(region_key, cell) | i);
         for_subsets(low, |step| {
             let crossing = step & first;
-            let region_hash = if crossing == 0 {
-                region_hash
+            let region_key = if crossing == 0 {
+                region_key
             } else {
-                hash(stepped(region, crossing))
+                self.region_key(stepped(region, crossing))
             };
-            emit(self.key(region_hash, stepped(cell, step)) | i);
+            emit(self.key(region_key, stepped(cell, step)) | i);
         });
     }
 
-    /// The key of a cell (in the upper half of a `u64`): its region's hash
-    /// in the top bits, which pick the bucket, and the cell's own below.
+    /// The key of a cell (in the upper half of a `u64`): its region's key
+    /// in the top bits, which pick the bucket, and the cell's hash below.
     #[inline]
-    fn key(&self, region_hash: u64, cell: [i64; 3]) -> u64 {
+    fn key(&self, region_key: u64, cell: [i64; 3]) -> u64 {
         let low_bits = u64::MAX >> self.top;
-        (region_hash & !low_bits | hash(cell) >> self.top & low_bits) & !0xffff_ffff
+        (region_key & !low_bits | hash(cell) >> self.top & low_bits) & !0xffff_ffff
     }
 
     /// Joins every pair of vertices within the tolerance in `roots`.
     fn join_close(&self, positions: &[[f32; 3]], chunk: usize, roots: &Roots) {
         let buckets = 1usize << self.top;
         let bucket_of = |e: u64| (e >> (64 - self.top)) as usize;
-        // Counting sort of the entries by bucket: each chunk makes its
-        // entries and counts them, then writes them, in order, into the
-        // places reserved for it.
-        let mut chunks: Vec<(Vec<u64>, Vec<usize>)> = positions
+        // Counting sort of the entries by bucket, chunk by chunk (in
+        // cache): each chunk makes its entries and counts them, then writes
+        // them in bucket order into its own list.
+        let chunks: Vec<(Vec<u64>, Vec<u32>)> = positions
             .par_chunks(chunk)
             .enumerate()
             .map(|(c, ps)| {
                 let mut entries = Vec::with_capacity(ps.len() + ps.len() / 2);
-                let mut count = vec![0usize; buckets];
+                let mut starts = vec![0u32; buckets + 1];
                 for (i, p) in (c * chunk..).zip(ps) {
                     self.entries(i as u32, p, |e| {
-                        count[bucket_of(e)] += 1;
+                        starts[bucket_of(e) + 1] += 1;
                         entries.push(e);
                     });
                 }
-                (entries, count)
+                for b in 0..buckets {
+                    starts[b + 1] += starts[b];
+                }
+                let mut next = starts.clone();
+                let mut sorted = vec![0u64; entries.len()];
+                for e in entries {
+                    let slot = &mut next[bucket_of(e)];
+                    sorted[*slot as usize] = e;
+                    *slot += 1;
+                }
+                (sorted, starts)
             })
             .collect();
-        let mut bucket_start = Vec::with_capacity(buckets + 1);
-        let mut at = 0usize;
-        for b in 0..buckets {
-            bucket_start.push(at);
-            for (_, places) in chunks.iter_mut() {
-                let count = places[b];
-                places[b] = at;
-                at += count;
-            }
-        }
-        bucket_start.push(at);
-        let sorted: Vec<AtomicU64> = (0..at).map(|_| AtomicU64::new(0)).collect();
-        chunks.into_par_iter().for_each(|(entries, mut next)| {
-            for e in entries {
-                let b = bucket_of(e);
-                sorted[next[b]].store(e, Ordering::Relaxed);
-                next[b] += 1;
-            }
-        });
         (0..buckets)
             .into_par_iter()
             .for_each_init(Bucket::default, |scratch, b| {
-                let entries = &sorted[bucket_start[b]..bucket_start[b + 1]];
-                scratch.join_close(self, positions, entries, roots);
+                let pieces = chunks
+                    .iter()
+                    .map(|(sorted, starts)| &sorted[starts[b] as usize..starts[b + 1] as usize]);
+                scratch.join_close(self, positions, pieces, roots);
             });
     }
 }
@@ -358,16 +378,16 @@ struct Bucket {
 }
 
 impl Bucket {
-    /// Joins the close pairs among `entries` (one bucket of the
-    /// distribution) in `roots`.
-    fn join_close(
+    /// Joins the close pairs among the entries in `pieces` (one bucket of
+    /// the distribution, from every chunk) in `roots`.
+    fn join_close<'e>(
         &mut self,
         grid: &Grid,
         positions: &[[f32; 3]],
-        entries: &[AtomicU64],
+        pieces: impl Iterator<Item = &'e [u64]> + Clone,
         roots: &Roots,
     ) {
-        let count = entries.len();
+        let count: usize = pieces.clone().map(<[u64]>::len).sum();
         if count < 2 {
             return;
         }
@@ -378,8 +398,8 @@ impl Bucket {
         let run_of = |e: u64| ((e << top >> 32) >> (32 - bits)) as usize & (runs - 1);
         self.starts.clear();
         self.starts.resize(runs + 1, 0);
-        for e in entries {
-            self.starts[run_of(e.load(Ordering::Relaxed)) + 1] += 1;
+        for &e in pieces.clone().flatten() {
+            self.starts[run_of(e) + 1] += 1;
         }
         for r in 0..runs {
             self.starts[r + 1] += self.starts[r];
@@ -387,8 +407,7 @@ impl Bucket {
         self.next.clear();
         self.next.extend_from_slice(&self.starts[..runs]);
         self.sorted.resize(count, 0);
-        for e in entries {
-            let e = e.load(Ordering::Relaxed);
+        for &e in pieces.flatten() {
             let slot = &mut self.next[run_of(e)];
             self.sorted[*slot as usize] = e;
             *slot += 1;
@@ -737,6 +756,39 @@ mod tests {
                 brute_force(&positions, 0.0)
             );
         }
+    }
+
+    #[test]
+    fn pairs_across_cell_and_region_borders_in_a_wide_mesh_match_the_definition() {
+        // Points on cell faces (and so, some, on region and bucket borders)
+        // over a mesh some hundred cells wide, each with a partner within or
+        // just beyond the tolerance on the far side of the face, in random order.
+        let tolerance = 1e-3;
+        let cell = tolerance * CELL_IN_TOLERANCES as f32;
+        let mut noise = Noise(11);
+        let mut positions = Vec::new();
+        for _ in 0..1500 {
+            let p: [f32; 3] = std::array::from_fn(|k| {
+                let face = (noise.unit() * if k == 2 { 40.0 } else { 400.0 }).floor() * cell;
+                face + (noise.unit() - 0.5) * tolerance
+            });
+            positions.push(p);
+            let d = tolerance * (0.9 + 0.2 * noise.unit());
+            let k = (noise.unit() * 3.0) as usize % 3;
+            let mut q = p;
+            q[k] += if noise.unit() < 0.5 { d } else { -d };
+            positions.push(q);
+        }
+        for i in (1..positions.len()).rev() {
+            let j = (noise.unit() * (i + 1) as f32) as usize % (i + 1);
+            positions.swap(i, j);
+        }
+        let expected = brute_force(&positions, tolerance);
+        assert!(
+            expected.len() > 300 && expected.len() < 1400,
+            "some pairs close, some not"
+        );
+        assert_eq!(groups(&Corners::build(&positions, tolerance)), expected);
     }
 
     #[test]

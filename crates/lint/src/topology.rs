@@ -9,10 +9,11 @@
 //!
 //! Linear in the triangles, in parallel, with sequential memory access:
 //!
-//! 1. Each triangle side is named by its lower welded end `a`. Chunks of
-//!    triangles count their sides by bucket (`a` over 4096) and write their
-//!    side ids (triangle · 3 + side) ordered by bucket into their own list,
-//!    a counting sort (the distribution pass of a radix sort).
+//! 1. Each triangle side is named by its lower welded end `a`. Each chunk
+//!    of triangles notes its sides with their buckets (`a` over 4096) in
+//!    one reading of its triangles, counts them by bucket and writes their
+//!    side ids (triangle · 3 + side) ordered by bucket into its own list, a
+//!    counting sort (the distribution pass of a radix sort) done in cache.
 //! 2. Bucket by bucket (in parallel, each in cache), the sides are read back
 //!    from every chunk, sorted by `a` with a second counting sort, and the
 //!    few sides at one vertex sorted by their other end and vertices. Equal
@@ -22,9 +23,10 @@
 //! 3. Each bucket's tally is merged in bucket order, so a tally sees the
 //!    edges in the same order for any thread count.
 //!
-//! A mesh whose side lists would pass [`MAX_PASS_SIDES`] is done in several
-//! passes over ranges of buckets, each reading the triangles again, so the
-//! memory the pass holds stays bounded.
+//! A mesh whose side lists could pass [`MAX_PASS_SIDES`] counts its sides
+//! by bucket first and is done in several passes over ranges of buckets,
+//! each reading the triangles again, so the memory the pass holds stays
+//! bounded.
 
 use rayon::prelude::*;
 
@@ -122,6 +124,11 @@ impl Topology {
             "side ids are 32-bit"
         );
         let chunk = MIN_CHUNK.max(triangles.len().div_ceil(MAX_CHUNKS));
+        if 3 * triangles.len() <= max_pass {
+            // Every side fits one pass: each chunk sorts its own sides, read once.
+            let lists = distribute_all(triangles, weld, chunk, buckets);
+            return Some(fold_buckets(0..buckets, &lists, triangles, weld, &new));
+        }
         // Sides per bucket, per chunk.
         let counts: Vec<Vec<u32>> = triangles
             .par_chunks(chunk)
@@ -146,23 +153,10 @@ impl Topology {
                 end += 1;
             }
             let lists = distribute(triangles, weld, chunk, &counts, first..end);
-            let parts: Vec<T> = (first..end)
-                .into_par_iter()
-                .map_init(Scratch::default, |scratch, b| {
-                    let mut tally = new();
-                    let pieces = lists.iter().map(|(sides, starts)| {
-                        let at = b - first;
-                        &sides[starts[at] as usize..starts[at + 1] as usize]
-                    });
-                    scratch.bucket_edges(b, pieces, triangles, weld, &mut tally);
-                    tally
-                })
-                .collect();
-            for part in parts {
-                match &mut all {
-                    Some(all) => all.merge(part),
-                    None => all = Some(part),
-                }
+            let part = fold_buckets(first..end, &lists, triangles, weld, &new);
+            match &mut all {
+                Some(all) => all.merge(part),
+                None => all = Some(part),
             }
             first = end;
         }
@@ -187,6 +181,77 @@ fn lower_sides(t: &[u32; 3], weld: &[u32], mut f: impl FnMut(u32, u32)) {
             f(p.min(q), k as u32);
         }
     }
+}
+
+/// The edges whose lower end lies in `range` of buckets (their sides in
+/// `lists`, which start at the range's first bucket), in `(a, b)` order:
+/// bucket by bucket in parallel, the tallies merged in bucket order.
+fn fold_buckets<T: EdgeTally>(
+    range: std::ops::Range<usize>,
+    lists: &[ChunkSides],
+    triangles: &[[u32; 3]],
+    weld: &[u32],
+    new: &(impl Fn() -> T + Sync),
+) -> T {
+    let first = range.start;
+    let parts: Vec<T> = range
+        .into_par_iter()
+        .map_init(Scratch::default, |scratch, b| {
+            let mut tally = new();
+            let pieces = lists.iter().map(|(sides, starts)| {
+                let at = b - first;
+                &sides[starts[at] as usize..starts[at + 1] as usize]
+            });
+            scratch.bucket_edges(b, pieces, triangles, weld, &mut tally);
+            tally
+        })
+        .collect();
+    let mut parts = parts.into_iter();
+    let mut all = parts.next().unwrap_or_else(new);
+    for part in parts {
+        all.merge(part);
+    }
+    all
+}
+
+/// Every chunk's side ids, ordered by bucket (all `buckets` of them), found
+/// in one reading of the triangles: each chunk notes its sides with their
+/// buckets, counts them, then writes them in bucket order.
+fn distribute_all(
+    triangles: &[[u32; 3]],
+    weld: &[u32],
+    chunk: usize,
+    buckets: usize,
+) -> Vec<ChunkSides> {
+    triangles
+        .par_chunks(chunk)
+        .enumerate()
+        .map(|(c, tris)| {
+            let mut count = vec![0u32; buckets + 1];
+            // Bucket in the upper half, side id in the lower.
+            let mut found = Vec::with_capacity(3 * tris.len());
+            let base = (c * chunk) as u32;
+            for (i, t) in tris.iter().enumerate() {
+                lower_sides(t, weld, |a, k| {
+                    let b = bucket(a);
+                    count[b + 1] += 1;
+                    found.push((b as u64) << 32 | u64::from(3 * (base + i as u32) + k));
+                });
+            }
+            for b in 1..=buckets {
+                count[b] += count[b - 1];
+            }
+            let starts = count;
+            let mut next = starts.clone();
+            let mut sides = vec![0u32; found.len()];
+            for e in found {
+                let slot = &mut next[(e >> 32) as usize];
+                sides[*slot as usize] = e as u32;
+                *slot += 1;
+            }
+            (sides, starts)
+        })
+        .collect()
 }
 
 /// One chunk's side ids in `range` of buckets, ordered by bucket, and where

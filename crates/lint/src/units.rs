@@ -111,7 +111,8 @@ fn used_vertices(n: usize, members: &[&Primitive]) -> Vec<bool> {
                 }
             });
     }
-    used.into_par_iter().map(AtomicBool::into_inner).collect()
+    // In place (a sequential collect into the same allocation).
+    used.into_iter().map(AtomicBool::into_inner).collect()
 }
 
 /// The primitives of `primitives` grouped by the vertex accessors they

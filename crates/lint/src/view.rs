@@ -324,7 +324,10 @@ pub(crate) fn triangles_of(prim: &Primitive) -> Cow<'_, [[u32; 3]]> {
     let n = prim.positions.len() as u32;
     if let (cel_scene::Mode::Triangles, Some(indices)) = (prim.mode, &prim.indices) {
         let (triangles, rest) = indices.as_chunks::<3>();
-        if rest.is_empty() && indices.iter().all(|&i| i < n) {
+        // The largest index, not a test per index: a loop without an early
+        // exit, which the compiler vectorizes (this reads every index).
+        let largest = indices.iter().fold(0, |m, &i| m.max(i));
+        if rest.is_empty() && (indices.is_empty() || largest < n) {
             return Cow::Borrowed(triangles);
         }
     }

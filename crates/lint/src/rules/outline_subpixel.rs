@@ -101,11 +101,13 @@ impl<'p> Width<'p> {
     /// The width at vertex `i` of `view` (0 where no outline is drawn).
     fn at(&mut self, view: &PrimitiveView, i: usize) -> f32 {
         let vc = &self.profile.vertex_color;
-        if view.has_outline(i, self.profile) {
+        // What the shader reads at the vertex, read once for both controls.
+        let rgba = view.rgba(i);
+        let a = vc.outline_thickness.read(rgba);
+        if crate::view::draws_outline(a) {
             // The width is linear in A (`W·(2·A)·…`) until the profile's
             // pixel clamp: one formula call per value of G, then the clamp.
-            let a = view.control(i, vc.outline_thickness);
-            let unit = self.unit_px.get(view.control(i, vc.outline_distance));
+            let unit = self.unit_px.get(vc.outline_distance.read(rgba));
             self.profile.clamp_outline_pixels(a * unit)
         } else {
             0.0
