@@ -69,7 +69,7 @@ const CHUNK: usize = 1 << 15;
 /// (dense meshes, many copies of one position) sort first.
 const SMALL_RUN: usize = 3;
 
-/// Hash bits for the first, parallel distribution pass (2048 buckets).
+/// Key bits that pick a bucket of the distribution (2048 buckets at most).
 const TOP_BITS: u32 = 11;
 
 impl Corners {
@@ -171,7 +171,7 @@ struct Grid {
     regions: [u64; 2],
     /// The step of the region key from one region to the next in the grid's order.
     region_step: u64,
-    /// Hash bits that pick a bucket: fewer for small primitives.
+    /// Key bits that pick a bucket: fewer for small primitives.
     top: u32,
 }
 
