@@ -127,7 +127,7 @@ for out in a/lint.json a/baked.glb a/preview.png a/ilm_packed.png b/lint.json b/
     check "$out is built" "[ -s '$bin/$out' ]"
 done
 "$celkit" pack --preset ggxrd-ilm --r a/maps/ilm_spec.png --g a/maps/ilm_shadow.png \
-    --b a/maps/ilm_ease.png --a a/maps/ilm_lines.png -o "$work/ilm.png" 2>/dev/null
+    --b a/maps/ilm_ease.png --a a/maps/ilm_lines.png -o "$work/ilm.png" --no-config 2>/dev/null
 check "the packed ilm is what celkit pack writes" "cmp -s '$bin/a/ilm_packed.png' '$work/ilm.png'"
 check "the lint report is JSON with no error" "python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); sys.exit(r[0][\"issues\"][\"numErrors\"] != 0)' '$bin/a/lint.json'"
 check "a's preview renders the bake with b's textures the same as b's" "cmp -s '$bin/a/preview.png' '$bin/b/preview.png'"
