@@ -154,6 +154,25 @@ pub fn line_mask(
     }
 }
 
+/// How much of each pixel of `frame` is line ink, in [0, 1]: where the
+/// same frame drawn without ink (`paper`) and drawn all ink (`full`) lie on
+/// a channel, read on that channel. Pixels where the two differ by 0.05 or
+/// less (no line can show there) read 0. For measuring drawn lines.
+pub fn ink_coverage(frame: &[f32], paper: &[f32], full: &[f32]) -> Vec<f32> {
+    frame
+        .iter()
+        .zip(paper.iter().zip(full))
+        .map(|(&f, (&p, &k))| {
+            let range = p - k;
+            if range > 0.05 {
+                ((p - f) / range).clamp(0.0, 1.0)
+            } else {
+                0.0
+            }
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -61,16 +61,7 @@ pub(crate) fn ink_image(
     let paper = red(&square(size, |_| false), &options);
     let full = red(&square(size, |_| true), &options);
     let frame = red(&square(size, ink), &options);
-    (0..frame.len())
-        .map(|i| {
-            let range = paper[i] - full[i];
-            if range > 0.05 {
-                ((paper[i] - frame[i]) / range).clamp(0.0, 1.0)
-            } else {
-                0.0
-            }
-        })
-        .collect()
+    cel_preview::inner_lines::ink_coverage(&frame, &paper, &full)
 }
 
 /// The column of pixels through the middle of the frame.

@@ -164,16 +164,7 @@ pub fn line_frame(
     let (picture, frame) = red(&with(mask.ilm()), &options);
     let (_, paper) = red(&with(Mask::new(1, 1, |_, _| false).ilm()), &options);
     let (_, full) = red(&with(Mask::new(1, 1, |_, _| true).ilm()), &options);
-    let ink = (0..frame.len())
-        .map(|i| {
-            let range = paper[i] - full[i];
-            if range > 0.05 {
-                ((paper[i] - frame[i]) / range).clamp(0.0, 1.0)
-            } else {
-                0.0
-            }
-        })
-        .collect();
+    let ink = cel_preview::inner_lines::ink_coverage(&frame, &paper, &full);
     let model = with(mask.ilm());
     LineFrame {
         picture,
